@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(Feint VERSION 0.1.0 LANGUAGES CXX)
+
+# C++17, not C++20: websocketpp 0.8.2's headers do not compile as C++20.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+# Every binary lands in build/bin (for the release preset; other presets use build/<preset>/bin).
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(FEINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(FEINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Warnings are errors in our own code; third-party headers come in through imported targets,
+# whose include directories CMake marks SYSTEM.
+add_library(feint_warnings INTERFACE)
+add_library(feint::warnings ALIAS feint_warnings)
+target_compile_options(feint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(glm REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+find_package(Catch2 2.13 REQUIRED CONFIG)
+find_package(valijson REQUIRED CONFIG)
+
+include(cmake/EmbedText.cmake)
+
+# The project's data (motion library, scenes, experiments) is read from here by default.
+set(FEINT_SCENARIOS_DIR ${CMAKE_SOURCE_DIR}/scenarios)
+
+add_subdirectory(server)
+
+enable_testing()
+add_subdirectory(tests)

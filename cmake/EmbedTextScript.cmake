@@ -1,0 +1,6 @@
+file(READ ${IN} text)
+string(FIND "${text}" ")feint_text\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${IN} contains the raw-string delimiter")
+endif()
+file(WRITE ${OUT} "namespace feint::embedded {\nextern const char* const ${SYMBOL};\nconst char* const ${SYMBOL} = R\"feint_text(${text})feint_text\";\n}\n")

@@ -1,0 +1,38 @@
+#pragma once
+
+#include "motion/Placement.h"
+#include "motion/Pose.h"
+
+#include <string>
+#include <vector>
+
+namespace feint::motion {
+
+/// One motion clip of the library: a node of the motion graph (Figure 6.1).
+///
+/// Frames are expressed in the clip's own frame: the ground placement of frame 0 is the
+/// identity (standing at the origin, facing +Z), so a clip instance is placed in the world by
+/// one Placement.
+struct Clip {
+    int id = 0;                    ///< the thesis' number, 1..22
+    std::string name;              ///< the thesis' name
+    std::vector<int> next;         ///< ids of the clips that may follow (Figure 6.1)
+    float preference = 1.0f;       ///< mu_motion in [0, 1]: lower for more complex motions
+    int inverse_of = 0;            ///< non-zero: this clip is that clip played backwards
+    std::vector<Pose> frames;      ///< one pose per frame, in the clip's own frame
+    std::vector<Placement> ground; ///< derived: groundOf(frames[i]) for every frame
+
+    int frameCount() const { return static_cast<int>(frames.size()); }
+};
+
+/// The frames of a clip played backwards, frame for frame, re-based so that the new frame 0
+/// stands at the identity placement.
+std::vector<Pose> reversedFrames(const std::vector<Pose>& frames);
+
+/// The same frames re-based so that frame 0 stands at the identity placement.
+std::vector<Pose> rebasedFrames(const std::vector<Pose>& frames);
+
+/// The pose of a clip at a fractional frame (clamped to the clip), interpolating neighbours.
+Pose sampleClip(const Clip& clip, double frame);
+
+}  // namespace feint::motion

@@ -1,0 +1,169 @@
+#include "motion/MotionLibraryFile.h"
+
+#include "core/JsonSchema.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace feint::embedded {
+extern const char* const kMotionLibrarySchema;
+}
+
+namespace feint::motion {
+namespace {
+
+constexpr std::size_t kPoseNumbers = 3 + 4 * kBodyPartCount;
+
+const core::JsonSchema& schema() {
+    static const core::JsonSchema s(embedded::kMotionLibrarySchema);
+    return s;
+}
+
+double rounded(double v) { return std::round(v * 1e6) / 1e6; }
+
+Pose poseFromArray(const nlohmann::json& a) {
+    Pose pose;
+    pose.root = {a[0].get<float>(), a[1].get<float>(), a[2].get<float>()};
+    for (std::size_t p = 0; p < kBodyPartCount; ++p) {
+        const std::size_t o = 3 + 4 * p;
+        pose.rotations[p] =
+            glm::quat(a[o].get<float>(), a[o + 1].get<float>(), a[o + 2].get<float>(),
+                      a[o + 3].get<float>());
+    }
+    return pose;
+}
+
+nlohmann::json poseToArray(const Pose& pose) {
+    nlohmann::json a = nlohmann::json::array();
+    for (int i = 0; i < 3; ++i) {
+        a.push_back(rounded(pose.root[i]));
+    }
+    for (const glm::quat& q : pose.rotations) {
+        const glm::quat n = glm::normalize(q);
+        a.push_back(rounded(n.w));
+        a.push_back(rounded(n.x));
+        a.push_back(rounded(n.y));
+        a.push_back(rounded(n.z));
+    }
+    return a;
+}
+
+}  // namespace
+
+MotionLibrary parseMotionLibrary(const nlohmann::json& document, const std::string& origin) {
+    const std::vector<std::string> errors = schema().validate(document);
+    if (!errors.empty()) {
+        std::string message = origin + ": does not match the motion library schema";
+        for (const std::string& e : errors) {
+            message += "\n  " + e;
+        }
+        throw MotionLibraryError(message);
+    }
+    std::vector<Clip> clips;
+    for (const nlohmann::json& c : document["clips"]) {
+        Clip clip;
+        clip.id = c["id"].get<int>();
+        clip.name = c["name"].get<std::string>();
+        clip.next = c["next"].get<std::vector<int>>();
+        clip.preference = c["preference"].get<float>();
+        clip.inverse_of = c.value("inverse_of", 0);
+        const std::size_t declared = c["frames"].get<std::size_t>();
+        if (c.contains("poses")) {
+            const nlohmann::json& poses = c["poses"];
+            if (poses.size() != declared) {
+                throw MotionLibraryError(origin + ": clip " + std::to_string(clip.id) + " (" +
+                                         clip.name + "), field 'frames': declares " +
+                                         std::to_string(declared) + " frames but 'poses' holds " +
+                                         std::to_string(poses.size()));
+            }
+            for (const nlohmann::json& p : poses) {
+                clip.frames.push_back(poseFromArray(p));
+            }
+        } else {
+            // An inverse clip: the library fills its frames; keep the count to check against.
+            clip.frames.resize(declared);
+        }
+        clips.push_back(std::move(clip));
+    }
+    try {
+        return MotionLibrary(document["fps"].get<float>(), document["blend_frames"].get<int>(),
+                             std::move(clips));
+    } catch (const MotionLibraryError& e) {
+        throw MotionLibraryError(origin + ": " + e.what());
+    }
+}
+
+MotionLibrary loadMotionLibrary(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) {
+        throw MotionLibraryError(path + ": cannot be read");
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    nlohmann::json document;
+    try {
+        document = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::parse_error& e) {
+        throw MotionLibraryError(path + ": not valid JSON: " + e.what());
+    }
+    return parseMotionLibrary(document, path);
+}
+
+nlohmann::json motionLibraryToJson(const MotionLibrary& library, const std::string& source) {
+    nlohmann::json clips = nlohmann::json::array();
+    for (const Clip& clip : library.clips()) {
+        nlohmann::json c = {{"id", clip.id},
+                            {"name", clip.name},
+                            {"frames", clip.frameCount()},
+                            {"next", clip.next},
+                            {"preference", rounded(clip.preference)}};
+        if (clip.inverse_of != 0) {
+            c["inverse_of"] = clip.inverse_of;
+        } else {
+            nlohmann::json poses = nlohmann::json::array();
+            for (const Pose& pose : clip.frames) {
+                poses.push_back(poseToArray(pose));
+            }
+            c["poses"] = std::move(poses);
+        }
+        clips.push_back(std::move(c));
+    }
+    return {{"format", "feint-motion-library"},
+            {"version", 1},
+            {"fps", library.fps()},
+            {"blend_frames", library.blendFrames()},
+            {"skeleton", "standard"},
+            {"source", source},
+            {"clips", std::move(clips)}};
+}
+
+void saveMotionLibrary(const MotionLibrary& library, const std::string& source,
+                       const std::string& path) {
+    std::ofstream out(path);
+    if (!out) {
+        throw MotionLibraryError(path + ": cannot be written");
+    }
+    // One clip per line keeps diffs of the committed library readable.
+    const nlohmann::json doc = motionLibraryToJson(library, source);
+    out << "{\n";
+    bool first = true;
+    for (auto it = doc.begin(); it != doc.end(); ++it) {
+        if (it.key() == "clips") {
+            continue;
+        }
+        out << (first ? "" : ",\n") << "  " << nlohmann::json(it.key()).dump() << ": "
+            << it.value().dump();
+        first = false;
+    }
+    out << ",\n  \"clips\": [\n";
+    const nlohmann::json& clips = doc["clips"];
+    for (std::size_t i = 0; i < clips.size(); ++i) {
+        out << "    " << clips[i].dump() << (i + 1 < clips.size() ? ",\n" : "\n");
+    }
+    out << "  ]\n}\n";
+}
+
+}  // namespace feint::motion

@@ -1,0 +1,25 @@
+# One Catch2 executable per subsystem, mirroring server/; each test case is registered with
+# ctest on its own (label "unit": runs under the sanitizer preset too).
+include(Catch)
+
+add_library(feint_test_main STATIC TestMain.cpp)
+target_link_libraries(feint_test_main PUBLIC Catch2::Catch2 PRIVATE feint::warnings)
+target_compile_definitions(feint_test_main PUBLIC CATCH_CONFIG_ENABLE_BENCHMARKING)
+
+# Where tests find the project's data and the shared mocap files.
+set(FEINT_TEST_DEFINES
+  FEINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FEINT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
+  FEINT_MOCAP_DIR="${PROJECT_SOURCE_DIR}/../shared/mocap"
+  FEINT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+
+function(feint_unit_tests name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE feint_test_main ${ARG_LIBS} feint::warnings)
+  target_compile_definitions(${name} PRIVATE ${FEINT_TEST_DEFINES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  catch_discover_tests(${name} PROPERTIES LABELS unit)
+endfunction()
+
+add_subdirectory(motion)
