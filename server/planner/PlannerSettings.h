@@ -1,0 +1,53 @@
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+
+#include <optional>
+#include <string>
+
+namespace feint::planner {
+
+/// How frontier nodes are ordered for expansion.
+enum class Strategy {
+    GoalAging,     ///< command Type1: M_path * M_aging (eq. 7.6)
+    GoalOnly,      ///< command Type2 / dodge Type2: M_path (* M_blood when dodging)
+    BreadthFirst,  ///< command Type3 / dodge Type4: shallowest first, oldest first
+    GoalDepth,     ///< dodge Type1: M_path * M_depth * M_blood (eq. 7.14)
+    GoalDepthAging ///< dodge Type3: M_path * M_aging * M_blood (aging instead of depth)
+};
+
+/// How the root child to commit is chosen.
+enum class Analysis {
+    BestPath,     ///< Figure 6.6 (commands); leaf health, then minimum avoid rate (dodging)
+    BestSubtree,  ///< mean leaf health, then mean avoid rate of all nodes
+    RootChildren  ///< greedy: look only at the root's children
+};
+
+/// Parameters of the planner, with the defaults Feint uses (documented in server/planner/README.md).
+struct PlannerSettings {
+    Strategy command_strategy = Strategy::GoalAging;
+    Strategy dodge_strategy = Strategy::GoalDepth;
+    Analysis analysis = Analysis::BestPath;
+    int max_depth = 0;             ///< 0: unlimited; n: nodes at depth n are not expanded
+    int node_capacity = 16384;     ///< nodes per avatar's pool
+    float mu_aging = 0.25f;        ///< eq. 7.5, per second
+    float mu_depth = 0.5f;         ///< eq. 7.12, per second
+    float mu_blood = 0.02f;        ///< eq. 7.13, per health point
+    float alert_range_m = 2.0f;    ///< D_max (= MinDistance of Figures 6.18-6.19)
+    float damage_per_hit = 10.0f;  ///< predicted health lost per rocket hit
+    float body_height_m = 1.0f;    ///< height of a node's position for the avoid rates
+    float still_radius_m = 0.1f;   ///< below this a node has no direction (positionMatch)
+};
+
+/// Strategy by name: goal_aging, goal_only, breadth_first, goal_depth, goal_depth_aging.
+std::optional<Strategy> strategyFromName(const std::string& name);
+/// Analysis by name: best_path, best_subtree, root_children.
+std::optional<Analysis> analysisFromName(const std::string& name);
+std::string strategyName(Strategy s);
+std::string analysisName(Analysis a);
+
+/// Reads settings from a JSON object (every field optional; unknown fields and bad values are
+/// errors naming the field). Throws std::invalid_argument.
+PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSettings base = {});
+
+}  // namespace feint::planner

@@ -1,0 +1,234 @@
+#include "sim/Simulation.h"
+
+#include "world/Scene.h"
+
+#include <chrono>
+
+namespace feint::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+    return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+glm::vec2 commandDirection(world::Command command, const glm::vec2& forward) {
+    switch (command) {
+        case world::Command::Forward:
+            return forward;
+        case world::Command::Back:
+            return -forward;
+        case world::Command::Left:
+            return {forward.y, -forward.x};
+        case world::Command::Right:
+            return {-forward.y, forward.x};
+    }
+    return forward;
+}
+
+}  // namespace
+
+Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
+                       const world::ClipVolumes& volumes, SimulationSettings settings)
+    : m_scene(scene),
+      m_library(library),
+      m_volumes(volumes),
+      m_settings(settings),
+      m_world(scene, library, volumes, settings.world),
+      m_context{&library, &volumes, &scene} {
+    m_agents.reserve(settings.world.max_avatars);
+}
+
+std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement& placement,
+                                                         int clip) {
+    const std::optional<world::AvatarHandle> handle = m_world.spawnAvatar(placement, clip);
+    if (!handle) {
+        return std::nullopt;
+    }
+    Agent a;
+    a.handle = *handle;
+    a.tree = std::make_unique<planner::MotionTree>(m_context, m_settings.planner);
+    const world::Avatar* avatar = m_world.avatar(*handle);
+    a.tree->reset(avatar->segments.back(), static_cast<float>(avatar->health));
+    m_agents.push_back(std::move(a));
+    return handle;
+}
+
+void Simulation::setCommand(world::AvatarHandle avatar, std::optional<world::Command> command) {
+    setCommandDirection(avatar, command ? std::optional<glm::vec2>(
+                                              commandDirection(*command, m_scene.forward()))
+                                        : std::nullopt);
+}
+
+void Simulation::setCommandDirection(world::AvatarHandle avatar,
+                                     std::optional<glm::vec2> direction) {
+    if (Agent* a = agent(avatar)) {
+        a->command = direction;
+        a->command_dirty = true;
+    }
+}
+
+void Simulation::addLauncher(const world::RocketLauncherSettings& settings,
+                             world::AvatarHandle target) {
+    m_launchers.push_back({world::RocketLauncher(settings), target});
+}
+
+Simulation::Agent* Simulation::agent(world::AvatarHandle avatar) {
+    for (Agent& a : m_agents) {
+        if (a.handle == avatar) {
+            return &a;
+        }
+    }
+    return nullptr;
+}
+
+const Simulation::Agent* Simulation::agent(world::AvatarHandle avatar) const {
+    for (const Agent& a : m_agents) {
+        if (a.handle == avatar) {
+            return &a;
+        }
+    }
+    return nullptr;
+}
+
+const planner::MotionTree* Simulation::tree(world::AvatarHandle avatar) const {
+    const Agent* a = agent(avatar);
+    return a ? a->tree.get() : nullptr;
+}
+
+const AvatarStats* Simulation::stats(world::AvatarHandle avatar) const {
+    const Agent* a = agent(avatar);
+    return a ? &a->stats : nullptr;
+}
+
+void Simulation::tick() {
+    m_profile = TickProfile{};
+    m_events.clear();
+    Clock::time_point start = Clock::now();
+    inputPhase();
+    m_profile.inputs_s = secondsSince(start);
+    start = Clock::now();
+    worldPhase();
+    m_profile.world_s = secondsSince(start);
+    start = Clock::now();
+    planPhase();
+    m_profile.plan_s = secondsSince(start);
+    start = Clock::now();
+    publishPhase();
+    m_profile.publish_s = secondsSince(start);
+    ++m_ticks;
+}
+
+void Simulation::runUntil(double t_s) {
+    const double dt = 1.0 / m_settings.tick_hz;
+    while (m_world.time() + 0.5 * dt < t_s) {
+        tick();
+    }
+}
+
+void Simulation::inputPhase() {
+    for (Agent& a : m_agents) {
+        if (a.command_dirty) {
+            a.tree->setCommand(a.command);
+            a.command_dirty = false;
+        }
+    }
+}
+
+void Simulation::worldPhase() {
+    const double dt = 1.0 / m_settings.tick_hz;
+    for (Launcher& l : m_launchers) {
+        l.launcher.update(m_world, l.target);
+    }
+    m_world.step(dt);
+    std::vector<world::WorldEvent> events = m_world.drainEvents();
+    for (const world::WorldEvent& e : events) {
+        if (e.kind == world::WorldEventKind::RocketHit) {
+            if (Agent* a = agent(e.avatar)) {
+                a->tree->setHealth(static_cast<float>(e.health_after));
+            }
+        }
+        if (e.kind == world::WorldEventKind::RocketHit ||
+            e.kind == world::WorldEventKind::RocketExploded ||
+            e.kind == world::WorldEventKind::RocketExpired) {
+            m_rocket_end_s.erase(e.rocket_id);
+        }
+    }
+    // Commit for every avatar whose clip reaches its blend window before the next tick ends.
+    for (Agent& a : m_agents) {
+        for (;;) {
+            const std::optional<double> due = m_world.nextSegmentTime(a.handle);
+            if (!due || *due > m_world.time() + dt) {
+                break;
+            }
+            const motion::MotionSegment next = a.tree->commit();
+            const world::AppendResult result = m_world.appendSegment(a.handle, next.clip);
+            if (result != world::AppendResult::Appended) {
+                break;  // cannot happen: the tree only holds successors of its root
+            }
+            ++a.stats.commits;
+            ++a.stats.clips_used[next.clip];
+            a.stats.clip_sequence.push_back(next.clip);
+            ++m_profile.commits;
+        }
+        if (m_settings.count_collisions) {
+            motion::PartBoxes boxes{};
+            if (m_world.partBoxesAt(a.handle, m_world.time(), boxes)) {
+                for (const motion::Aabb& box : boxes) {
+                    if (m_scene.overlapsStatic(box) || m_scene.overlapsMoving(box, m_world.time())) {
+                        ++a.stats.collision_ticks;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    for (world::WorldEvent& e : m_world.drainEvents()) {
+        events.push_back(std::move(e));
+    }
+    m_events = std::move(events);
+}
+
+planner::Threats Simulation::threatsNow() {
+    planner::Threats threats;
+    for (const world::RocketHandle h : m_world.rockets()) {
+        const world::Rocket* r = m_world.rocket(h);
+        if (r == nullptr) {
+            continue;
+        }
+        auto it = m_rocket_end_s.find(r->id);
+        if (it == m_rocket_end_s.end()) {
+            // Predict where it ends: its first obstacle contact over its lifetime, else expiry.
+            const glm::vec3 end = r->positionAt(r->expiryTime());
+            const std::optional<world::SceneContact> contact =
+                m_scene.firstContact(r->origin, end, r->launch_time_s);
+            const double end_s =
+                contact ? r->launch_time_s + contact->fraction * r->lifetime_s : r->expiryTime();
+            it = m_rocket_end_s.emplace(r->id, end_s).first;
+        }
+        threats.rockets.push_back({r->id, r->origin, r->velocity, r->launch_time_s, it->second});
+    }
+    return threats;
+}
+
+void Simulation::planPhase() {
+    const planner::Threats threats = threatsNow();
+    for (Agent& a : m_agents) {
+        a.tree->setThreats(threats);
+        planner::PlanBudget budget =
+            m_settings.budget.wall_clock_s > 0.0
+                ? planner::PlanBudget::wallClock(m_settings.budget.wall_clock_s)
+                : planner::PlanBudget::nodes(m_settings.budget.nodes_per_tick);
+        const std::int64_t done = a.tree->grow(budget);
+        m_profile.expansions += done;
+        m_expansions += done;
+    }
+}
+
+void Simulation::publishPhase() {
+    // In-process runs have no recipients: the events stay in events() for the caller. The
+    // server's room encodes them here.
+}
+
+}  // namespace feint::sim

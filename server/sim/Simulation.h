@@ -1,0 +1,105 @@
+#pragma once
+
+#include "planner/MotionTree.h"
+#include "sim/SimulationSettings.h"
+#include "sim/TickProfile.h"
+#include "world/Command.h"
+#include "world/RocketLauncher.h"
+#include "world/World.h"
+
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace feint::sim {
+
+/// Ground truth about one avatar over a run.
+struct AvatarStats {
+    std::int64_t collision_ticks = 0;  ///< ticks whose played frame overlapped an obstacle
+    std::int64_t commits = 0;
+    std::map<int, std::int64_t> clips_used;  ///< clip id -> times committed
+    std::vector<int> clip_sequence;          ///< every committed clip, in order
+};
+
+/// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.
+/// Each tick runs the named phases in order, each timed into the TickProfile:
+///   1. inputs: apply queued commands;
+///   2. world: launchers fire, the world steps (rockets fly and hit), avatars whose clip reaches
+///      its blend window commit their tree's best child;
+///   3. plan: every avatar's tree learns the threats and grows within its budget (the world is
+///      read-only here);
+///   4. publish: the tick's world events are handed over (drainEvents).
+class Simulation {
+public:
+    /// The scene, library and volumes must outlive the simulation.
+    Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
+               const world::ClipVolumes& volumes, SimulationSettings settings);
+
+    /// A planning avatar standing at a placement (playing `clip`, by default Stand); nullopt
+    /// when the world is full.
+    std::optional<world::AvatarHandle> addAvatar(const motion::Placement& placement, int clip = 13);
+    /// Queues a command for an avatar (applied in the next tick's input phase); none to stop
+    /// steering. The command is a direction in the scene (world::Command).
+    void setCommand(world::AvatarHandle avatar, std::optional<world::Command> command);
+    /// Queues a command as a world direction (x, z), e.g. relative to a pilot's view.
+    void setCommandDirection(world::AvatarHandle avatar, std::optional<glm::vec2> direction);
+    /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar.
+    void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
+
+    /// Runs one tick of 1 / tick_hz seconds.
+    void tick();
+    /// Runs ticks until the world's time reaches t_s.
+    void runUntil(double t_s);
+
+    const world::World& world() const { return m_world; }
+    world::World& world() { return m_world; }
+    const TickProfile& lastProfile() const { return m_profile; }
+    const SimulationSettings& settings() const { return m_settings; }
+    /// The tree of an avatar, or nullptr.
+    const planner::MotionTree* tree(world::AvatarHandle avatar) const;
+    /// Ground truth counters of an avatar, or nullptr.
+    const AvatarStats* stats(world::AvatarHandle avatar) const;
+    /// The events of the last tick (moved out by the caller or left to be overwritten).
+    std::vector<world::WorldEvent>& events() { return m_events; }
+    /// Total node expansions so far, all avatars.
+    std::int64_t expansions() const { return m_expansions; }
+
+private:
+    struct Agent {
+        world::AvatarHandle handle;
+        std::unique_ptr<planner::MotionTree> tree;
+        std::optional<glm::vec2> command;
+        bool command_dirty = false;
+        AvatarStats stats;
+    };
+    struct Launcher {
+        world::RocketLauncher launcher;
+        world::AvatarHandle target;
+    };
+
+    void inputPhase();
+    void worldPhase();
+    void planPhase();
+    void publishPhase();
+    Agent* agent(world::AvatarHandle avatar);
+    const Agent* agent(world::AvatarHandle avatar) const;
+    planner::Threats threatsNow();
+
+    const world::Scene& m_scene;
+    const motion::MotionLibrary& m_library;
+    const world::ClipVolumes& m_volumes;
+    SimulationSettings m_settings;
+    world::World m_world;
+    planner::PlannerContext m_context;
+    std::vector<Agent> m_agents;
+    std::vector<Launcher> m_launchers;
+    std::map<std::uint32_t, double> m_rocket_end_s;  // predicted end per live rocket id
+    std::vector<world::WorldEvent> m_events;
+    TickProfile m_profile;
+    std::int64_t m_expansions = 0;
+    std::int64_t m_ticks = 0;
+};
+
+}  // namespace feint::sim

@@ -1,0 +1,233 @@
+#include "planner/MotionTree.h"
+
+#include "TinyWorld.h"
+
+#include <catch2/catch.hpp>
+
+#include <functional>
+
+using namespace feint;
+using namespace feint::planner;
+using feint::test::kStand;
+using feint::test::kTurnLeft;
+using feint::test::kWalk;
+
+namespace {
+
+struct Fixture {
+    motion::MotionLibrary library = test::tinyLibrary();
+    world::ClipVolumes volumes{library};
+    world::Scene scene;
+    PlannerSettings settings;
+
+    explicit Fixture(world::Scene s) : scene(std::move(s)) {}
+
+    MotionTree tree() { return MotionTree({&library, &volumes, &scene}, settings); }
+};
+
+motion::MotionSegment standing() { return {kStand, 0.0, {}}; }
+
+int countNodes(const MotionTree& tree, const std::function<bool(const TreeNode&)>& pred) {
+    int count = 0;
+    for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().capacity()); ++i) {
+        const TreeNode& n = tree.pool()[i];
+        if ((n.flags & TreeNode::kInUse) != 0 && pred(n)) {
+            ++count;
+        }
+    }
+    return count;
+}
+
+}  // namespace
+
+TEST_CASE("NodePool: fixed capacity, full is reported, reused slots get a new generation") {
+    NodePool pool(3);
+    const NodeIndex a = pool.allocate();
+    const NodeIndex b = pool.allocate();
+    const NodeIndex c = pool.allocate();
+    CHECK(pool.allocate() == kNoNode);
+    CHECK(pool.used() == 3);
+    const std::uint16_t generation = pool[b].generation;
+    pool.release(b);
+    CHECK(pool.available() == 1);
+    const NodeIndex again = pool.allocate();
+    CHECK(again == b);
+    CHECK(pool[again].generation != generation);
+    CHECK(a != c);
+}
+
+TEST_CASE("MotionTree: a node budget is spent exactly and each expansion adds every successor") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(10);
+    CHECK(tree.grow(budget) == 10);
+    CHECK(budget.spent() == 10);
+    CHECK(tree.nodeCount() == 1 + 10 * 3);
+    CHECK(tree.counters().expansions_since_commit == 10);
+}
+
+TEST_CASE("MotionTree: command forward commits the walk; the chosen subtree is kept") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    tree.setCommand(glm::vec2(0.0f, 1.0f));
+    PlanBudget budget = PlanBudget::nodes(30);
+    tree.grow(budget);
+    const std::int64_t before = static_cast<std::int64_t>(tree.nodeCount());
+    const motion::MotionSegment next = tree.commit();
+    CHECK(next.clip == kWalk);
+    CHECK(next.start_time_s == Approx(15.0 / 30.0));  // stand's 16 frames minus the blend
+    const TreeCounters& c = tree.counters();
+    CHECK(c.last_remaining == static_cast<std::int64_t>(tree.nodeCount()));
+    CHECK(c.last_remaining + c.last_deleted == before);
+    CHECK(c.last_remaining > 1);  // work under the chosen child survived
+    CHECK(c.last_expansions == 30);
+    CHECK(tree.pool()[tree.root()].depth == 0);
+    CHECK(countNodes(tree, [](const TreeNode& n) { return n.t_rel_s < 0.0f; }) == 0);
+}
+
+TEST_CASE("MotionTree: collided nodes are dead leaves and the avatar walks around a wall") {
+    // A wall 1.5 m ahead, wide and tall: walking straight on collides.
+    Fixture f(test::boxScene({{-3.0f, 0.0f, 1.5f, 3.0f, 3.0f, 2.0f}}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    tree.setCommand(glm::vec2(0.0f, 1.0f));
+    for (int i = 0; i < 12; ++i) {
+        PlanBudget budget = PlanBudget::nodes(200);
+        tree.grow(budget);
+        CHECK(countNodes(tree, [](const TreeNode& n) {
+                  return n.collided() && n.first_child != kNoNode;
+              }) == 0);
+        tree.commit();
+    }
+    CHECK(tree.counters().all_collided_commits == 0);
+    CHECK(tree.counters().commits == 12);
+}
+
+TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    tree.setCommand(glm::vec2(0.0f, 1.0f));
+    PlanBudget budget = PlanBudget::nodes(40);
+    tree.grow(budget);
+    const std::int64_t rescores = tree.counters().rescores;
+    tree.setCommand(glm::vec2(1.0f, 0.0f));  // to the avatar's left
+    CHECK(tree.counters().rescores == rescores + 1);
+    CHECK(tree.commit().clip == kTurnLeft);
+}
+
+TEST_CASE("MotionTree: a full pool is counted and the avatar keeps committing") {
+    Fixture f(test::boxScene({}));
+    f.settings.node_capacity = 16;
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(100);
+    tree.grow(budget);
+    CHECK(tree.counters().pool_full > 0);
+    CHECK(tree.nodeCount() <= 16);
+    for (int i = 0; i < 5; ++i) {
+        const motion::MotionSegment s = tree.commit();
+        CHECK(f.library.hasClip(s.clip));
+        PlanBudget more = PlanBudget::nodes(100);
+        tree.grow(more);
+    }
+}
+
+TEST_CASE("MotionTree: an empty tree at commit time is expanded at once") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    const motion::MotionSegment s = tree.commit();
+    CHECK(tree.counters().forced_expansions == 1);
+    CHECK(f.library.hasClip(s.clip));
+}
+
+TEST_CASE("MotionTree: when every child collides, the least bad is played and counted") {
+    // A box around the avatar: every successor collides at its first frame.
+    Fixture f(test::boxScene({{-1.0f, 0.0f, -1.0f, 1.0f, 3.0f, 1.0f}}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(5);
+    tree.grow(budget);
+    CHECK(tree.nodeCount() == 4);  // the root's children are dead leaves: nothing more grows
+    const motion::MotionSegment s = tree.commit();
+    CHECK(tree.counters().all_collided_commits == 1);
+    CHECK(s.clip == kWalk);  // all collide at frame 0: the highest preference
+}
+
+TEST_CASE("MotionTree: rockets predict hits, whether known before or after expansion") {
+    Fixture f(test::boxScene({}));
+    // Crosses x = 0 at z = 0.5, chest height, at t = 1 s: where the walk child is then.
+    RocketThreat rocket{7, {-10.0f, 1.2f, 0.5f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0};
+    Threats threats;
+    threats.rockets.push_back(rocket);
+
+    auto hitChildren = [](const MotionTree& tree) {
+        std::vector<int> clips;
+        for (NodeIndex c = tree.pool()[tree.root()].first_child; c != kNoNode;
+             c = tree.pool()[c].next_sibling) {
+            if (tree.pool()[c].own_hits != 0) {
+                clips.push_back(tree.pool()[c].clip);
+            }
+        }
+        return clips;
+    };
+
+    MotionTree before = f.tree();
+    before.reset(standing(), 100.0f);
+    before.setThreats(threats);
+    PlanBudget b1 = PlanBudget::nodes(1);
+    before.grow(b1);
+
+    MotionTree after = f.tree();
+    after.reset(standing(), 100.0f);
+    PlanBudget b2 = PlanBudget::nodes(1);
+    after.grow(b2);
+    after.setThreats(threats);
+
+    CHECK(hitChildren(before) == std::vector<int>{kWalk});
+    CHECK(hitChildren(after) == std::vector<int>{kWalk});
+    // Dodging chooses a child whose best leaf keeps full health.
+    CHECK(before.commit().clip != kWalk);
+    // The rocket ends: its predictions are cleared.
+    after.setThreats(Threats{});
+    CHECK(hitChildren(after).empty());
+}
+
+TEST_CASE("MotionTree: breadth-first expands shallowest first; max depth caps the tree") {
+    Fixture f(test::boxScene({}));
+    f.settings.command_strategy = Strategy::BreadthFirst;
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(4);
+    tree.grow(budget);
+    CHECK(tree.nodeCount() == 13);
+    CHECK(countNodes(tree, [](const TreeNode& n) { return n.depth == 1 && !n.expanded(); }) == 0);
+
+    Fixture g(test::boxScene({}));
+    g.settings.max_depth = 2;
+    MotionTree capped = g.tree();
+    capped.reset(standing(), 100.0f);
+    PlanBudget lots = PlanBudget::nodes(1000);
+    CHECK(capped.grow(lots) == 4);  // the root and its 3 children; depth-2 nodes stay leaves
+    CHECK(countNodes(capped, [](const TreeNode& n) { return n.depth > 2; }) == 0);
+}
+
+TEST_CASE("MotionTree: the same inputs give the same committed clips") {
+    Fixture f(test::boxScene({{-3.0f, 0.0f, 3.0f, 0.5f, 3.0f, 3.5f}}));
+    auto run = [&f]() {
+        MotionTree tree = f.tree();
+        tree.reset(standing(), 100.0f);
+        tree.setCommand(glm::vec2(0.0f, 1.0f));
+        std::vector<int> clips;
+        for (int i = 0; i < 20; ++i) {
+            PlanBudget budget = PlanBudget::nodes(60);
+            tree.grow(budget);
+            clips.push_back(tree.commit().clip);
+        }
+        return clips;
+    };
+    CHECK(run() == run());
+}
