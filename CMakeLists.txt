@@ -21,6 +21,11 @@ endif()
 add_library(feint_warnings INTERFACE)
 add_library(feint::warnings ALIAS feint_warnings)
 target_compile_options(feint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Werror)
+if(FEINT_SANITIZE)
+  # GCC 12's -Wmaybe-uninitialized misfires under -fsanitize inside libstdc++'s std::function
+  # and <regex> (instantiated from third-party headers); it stays on in every other build.
+  target_compile_options(feint_warnings INTERFACE -Wno-maybe-uninitialized)
+endif()
 
 find_package(nlohmann_json 3.11 REQUIRED CONFIG)
 find_package(glm REQUIRED CONFIG)
