@@ -32,12 +32,17 @@ find_package(glm REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Catch2 2.13 REQUIRED CONFIG)
 find_package(valijson REQUIRED CONFIG)
+find_package(websocketpp 0.8.2 EXACT REQUIRED CONFIG)
+find_package(prometheus-cpp REQUIRED CONFIG)
+find_package(spdlog REQUIRED CONFIG)
+find_package(Threads REQUIRED)
 
 include(cmake/EmbedText.cmake)
 
 # The project's data (motion library, scenes, experiments) is read from here by default.
 set(FEINT_SCENARIOS_DIR ${CMAKE_SOURCE_DIR}/scenarios)
 
+add_subdirectory(protocol)
 add_subdirectory(server)
 
 enable_testing()

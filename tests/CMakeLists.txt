@@ -21,5 +21,5 @@ function(feint_unit_tests name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${name} PROPERTIES LABELS unit)
 endfunction()
-
 add_subdirectory(motion)
+add_subdirectory(protocol)

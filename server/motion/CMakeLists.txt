@@ -1,12 +1,27 @@
 add_library(feint_motion STATIC
   BodyPart.cpp
+  BvhFile.cpp
+  BvhForwardKinematics.cpp
+  BvhImporter.cpp
+  BvhParser.cpp
+  BvhRetargeter.cpp
+  BvhSkeletonMap.cpp
   Clip.cpp
+  ClipAnalysis.cpp
   ForwardKinematics.cpp
   MotionLibrary.cpp
   MotionLibraryFile.cpp
   PlacedPose.cpp
   Placement.cpp
+  SegmentPlayback.cpp
   Skeleton.cpp
+  synth/ClipRecipes.cpp
+  synth/CrawlBuilder.cpp
+  synth/GaitBuilder.cpp
+  synth/MotionSynthesizer.cpp
+  synth/PoseRig.cpp
+  synth/RootPath.cpp
+  synth/StepPlan.cpp
 )
 add_library(feint::motion ALIAS feint_motion)
 target_include_directories(feint_motion PUBLIC ${PROJECT_SOURCE_DIR}/server)
@@ -14,3 +29,5 @@ target_link_libraries(feint_motion PUBLIC feint::core glm::glm nlohmann_json::nl
                                    PRIVATE feint::warnings)
 feint_embed_text(feint_motion kMotionLibrarySchema
                  ${PROJECT_SOURCE_DIR}/scenarios/motions/motion-library.schema.json)
+feint_embed_text(feint_motion kBvhSkeletonMapSchema
+                 ${PROJECT_SOURCE_DIR}/scenarios/motions/bvh-maps/bvh-map.schema.json)

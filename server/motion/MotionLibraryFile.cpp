@@ -51,6 +51,38 @@ nlohmann::json poseToArray(const Pose& pose) {
     return a;
 }
 
+// " (clip <id> (<name>))" for a schema error under /clips/<i>, so that the message names the
+// clip as the thesis numbers it; empty otherwise.
+std::string clipOfPointer(const nlohmann::json& document, const std::string& error) {
+    const std::string prefix = "/clips/";
+    if (error.compare(0, prefix.size(), prefix) != 0) {
+        return "";
+    }
+    std::size_t i = 0;
+    std::size_t pos = prefix.size();
+    bool digits = false;
+    while (pos < error.size() && error[pos] >= '0' && error[pos] <= '9') {
+        i = i * 10 + static_cast<std::size_t>(error[pos] - '0');
+        ++pos;
+        digits = true;
+    }
+    const nlohmann::json* clips =
+        document.is_object() && document.contains("clips") ? &document["clips"] : nullptr;
+    if (!digits || clips == nullptr || !clips->is_array() || i >= clips->size()) {
+        return "";
+    }
+    const nlohmann::json& c = (*clips)[i];
+    if (!c.is_object()) {
+        return "";
+    }
+    const std::string id = c.contains("id") && c["id"].is_number_integer()
+                               ? std::to_string(c["id"].get<long long>())
+                               : "?";
+    const std::string name =
+        c.contains("name") && c["name"].is_string() ? c["name"].get<std::string>() : "?";
+    return " (clip " + id + " (" + name + "))";
+}
+
 }  // namespace
 
 MotionLibrary parseMotionLibrary(const nlohmann::json& document, const std::string& origin) {
@@ -58,7 +90,7 @@ MotionLibrary parseMotionLibrary(const nlohmann::json& document, const std::stri
     if (!errors.empty()) {
         std::string message = origin + ": does not match the motion library schema";
         for (const std::string& e : errors) {
-            message += "\n  " + e;
+            message += "\n  " + e + clipOfPointer(document, e);
         }
         throw MotionLibraryError(message);
     }

@@ -1,4 +1,11 @@
 feint_unit_tests(feint_motion_tests
   SOURCES
+    BvhImporterTest.cpp
+    BvhParserTest.cpp
+    ClipAnalysisTest.cpp
+    DefaultLibraryTest.cpp
+    MotionLibraryFileTest.cpp
+    SegmentPlaybackTest.cpp
     PlacementTest.cpp
+    TransitionTest.cpp
   LIBS feint::motion)

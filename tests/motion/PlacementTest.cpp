@@ -37,7 +37,7 @@ TEST_CASE("Placement: compose and relativeOf are inverse") {
     CHECK(step.position.y - a.position.y == Approx(a.forward().y));
 }
 
-TEST_CASE("wrapAngle keeps angles in (-pi, pi]") {
+TEST_CASE("wrapAngle keeps angles between -pi (excluded) and pi") {
     CHECK(wrapAngle(3 * kPi) == Approx(kPi));
     CHECK(wrapAngle(-kPi) == Approx(kPi));
     CHECK(wrapAngle(0.25f) == Approx(0.25f));

@@ -1,0 +1,18 @@
+#pragma once
+
+namespace CLI {
+class App;
+}
+
+namespace feint::app {
+
+/// `feint-motion synth --out FILE`: synthesizes the default motion library and writes it.
+void addSynthCommand(CLI::App& app);
+
+/// `feint-motion summary [--library FILE] [--json]`: one row of measurements per clip.
+void addSummaryCommand(CLI::App& app);
+
+/// `feint-motion import-bvh ...`: brings a clip in from BVH captures (MotionImportCommand.cpp).
+void addImportBvhCommand(CLI::App& app);
+
+}  // namespace feint::app

@@ -1,0 +1,44 @@
+#include "motion/SegmentPlayback.h"
+
+#include "motion/PlacedPose.h"
+
+namespace feint::motion {
+namespace {
+
+Pose placedSample(const MotionLibrary& library, const MotionSegment& segment, double time_s) {
+    if (!library.hasClip(segment.clip)) {
+        Pose rest;
+        rest.root.y = library.skeleton().standing_root_height;
+        return placePose(segment.placement, rest);
+    }
+    const double frame = (time_s - segment.start_time_s) * library.fps();
+    return placePose(segment.placement, sampleClip(library.clip(segment.clip), frame));
+}
+
+}  // namespace
+
+Pose segmentPose(const MotionLibrary& library, const MotionSegment& current,
+                 const MotionSegment* previous, double time_s) {
+    const double f = (time_s - current.start_time_s) * library.fps();
+    if (previous != nullptr && f < 0.0) {
+        return placedSample(library, *previous, time_s);
+    }
+    const Pose cur = placedSample(library, current, time_s);
+    const double n = library.blendFrames();
+    if (previous == nullptr || f >= n) {
+        return cur;
+    }
+    const Pose prv = placedSample(library, *previous, time_s);
+    return blendPoses(prv, cur, static_cast<float>(f / n));
+}
+
+MotionSegment followingSegment(const MotionLibrary& library, const MotionSegment& segment,
+                               int next) {
+    MotionSegment out;
+    out.clip = next;
+    out.start_time_s = segment.start_time_s + library.advanceSeconds(segment.clip);
+    out.placement = segment.placement.compose(library.successorPlacement(segment.clip));
+    return out;
+}
+
+}  // namespace feint::motion

@@ -1,0 +1,53 @@
+#pragma once
+
+#include <glm/vec2.hpp>
+
+#include <vector>
+
+namespace feint::motion::synth {
+
+/// One contact of a limb with the ground: from the frame it lands to the frame it lifts, at a
+/// fixed place and heading.
+struct Plant {
+    double land = 0.0;         ///< frame the limb is down from
+    double lift = 0.0;         ///< frame the limb leaves the ground
+    glm::vec2 position{0.0f};  ///< (x, z) on the ground (metres)
+    float yaw = 0.0f;          ///< heading of the foot/hand/knee (radians)
+};
+
+/// Where a limb is at a frame of its plan.
+struct LimbSample {
+    glm::vec2 position{0.0f};  ///< (x, z) on the ground (metres)
+    float height = 0.0f;       ///< lift above its contact height (metres)
+    float yaw = 0.0f;          ///< heading (radians)
+    float swing = 0.0f;        ///< progress through a swing in [0, 1]; 0 when planted
+    bool planted = true;       ///< true while on the ground
+};
+
+/// A limb's contacts, in time order, and the swings between them: a swing eases the limb
+/// from one plant to the next (zero speed at both ends, so nothing skates) and lifts it by a
+/// sine arc of the given height.
+class StepPlan {
+  public:
+    /// An empty plan with a swing height (metres).
+    explicit StepPlan(float swing_height_m = 0.09f) : m_height(swing_height_m) {}
+
+    /// Appends a plant (its land frame must follow the previous plant's lift frame).
+    StepPlan& add(const Plant& plant) {
+        m_plants.push_back(plant);
+        return *this;
+    }
+
+    /// The limb at a fractional frame; before the first plant and after the last it stays on
+    /// them.
+    LimbSample at(double frame) const;
+
+    /// The plants, in time order.
+    const std::vector<Plant>& plants() const { return m_plants; }
+
+  private:
+    float m_height;
+    std::vector<Plant> m_plants;
+};
+
+}  // namespace feint::motion::synth

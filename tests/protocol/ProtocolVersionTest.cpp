@@ -1,0 +1,16 @@
+#include "protocol/ProtocolVersion.h"
+
+#include <catch2/catch.hpp>
+
+using feint::protocol::negotiateVersion;
+
+TEST_CASE("negotiateVersion picks the highest version both sides speak", "[protocol]") {
+    CHECK(negotiateVersion({1}) == 1);
+    CHECK(negotiateVersion({3, 1, 2}, {1, 2}) == 2);
+    CHECK(negotiateVersion({1, 2}, {2, 1}) == 2);
+}
+
+TEST_CASE("negotiateVersion gives nothing without a common version", "[protocol]") {
+    CHECK_FALSE(negotiateVersion({2, 3}).has_value());
+    CHECK_FALSE(negotiateVersion({}).has_value());
+}

@@ -1,0 +1,103 @@
+#include "VectorFiles.h"
+#include "protocol/JsonCodec.h"
+#include "protocol/PoseCodec.h"
+
+#include <catch2/catch.hpp>
+
+using namespace feint::protocol;
+using feint::protocol::test::base64Decode;
+using feint::protocol::test::loadVectors;
+using feint::protocol::test::sameMeaning;
+
+namespace {
+
+// Checks one JSON vector with the decoder, encoder and meaning functions of one direction.
+template <class Decode, class FromMeaning>
+void checkJsonVector(const nlohmann::json& vector, Decode decode, FromMeaning fromMeaning) {
+    INFO(vector["name"].get<std::string>());
+    const auto result = decode(vector["encoded"].template get<std::string>());
+    if (!vector["valid"].get<bool>()) {
+        const auto* error = std::get_if<ProtocolError>(&result);
+        REQUIRE(error != nullptr);
+        CHECK(error->code == vector["error"]["code"]);
+        CHECK(error->field == vector["error"]["field"]);
+        CHECK_FALSE(error->message.empty());
+        return;
+    }
+    const auto* error = std::get_if<ProtocolError>(&result);
+    REQUIRE(error == nullptr);
+    const auto& message = std::get<0>(result);
+    INFO("meaning: " << toMeaning(message).dump());
+    CHECK(toMeaning(message) == vector["decoded"]);
+    // encode(decoded) decodes to the same meaning again.
+    const auto rebuilt = fromMeaning(vector["decoded"]);
+    REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+    const std::string text = encode(std::get<0>(rebuilt));
+    INFO("re-encoded: " << text);
+    const auto again = decode(text);
+    REQUIRE(std::get_if<ProtocolError>(&again) == nullptr);
+    CHECK(toMeaning(std::get<0>(again)) == vector["decoded"]);
+}
+
+}  // namespace
+
+TEST_CASE("every client vector decodes to its meaning or to its error", "[protocol]") {
+    const auto vectors = loadVectors("client.json");
+    REQUIRE(vectors.size() > 20);
+    for (const auto& vector : vectors) {
+        checkJsonVector(
+            vector, [](const std::string& t) { return decodeClientMessage(t); },
+            [](const nlohmann::json& m) { return clientMessageFromMeaning(m); });
+    }
+}
+
+TEST_CASE("every server vector decodes to its meaning or to its error", "[protocol]") {
+    const auto vectors = loadVectors("server.json");
+    REQUIRE(vectors.size() > 10);
+    for (const auto& vector : vectors) {
+        checkJsonVector(
+            vector, [](const std::string& t) { return decodeServerMessage(t); },
+            [](const nlohmann::json& m) { return serverMessageFromMeaning(m); });
+    }
+}
+
+TEST_CASE("every pose vector decodes to its meaning and re-encodes to its bytes", "[protocol]") {
+    const auto vectors = loadVectors("pose.json");
+    REQUIRE(vectors.size() > 5);
+    for (const auto& vector : vectors) {
+        INFO(vector["name"].get<std::string>());
+        const std::string bytes = base64Decode(vector["encoded"].get<std::string>());
+        const auto result = decodePoseSnapshot(bytes);
+        if (!vector["valid"].get<bool>()) {
+            const auto* error = std::get_if<ProtocolError>(&result);
+            REQUIRE(error != nullptr);
+            CHECK(error->code == vector["error"]["code"]);
+            CHECK(error->field == vector["error"]["field"]);
+            continue;
+        }
+        REQUIRE(std::get_if<ProtocolError>(&result) == nullptr);
+        CHECK(sameMeaning(toMeaning(std::get<PoseSnapshot>(result)), vector["decoded"], 1e-6));
+        const auto rebuilt = poseSnapshotFromMeaning(vector["decoded"]);
+        REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+        CHECK(encodePoseSnapshot(std::get<PoseSnapshot>(rebuilt)) == bytes);
+    }
+}
+
+TEST_CASE("a typical segment event costs at most 32 bytes in a batch", "[protocol]") {
+    // Avatar 12, clip 11, starting 33 ms after the tick, 20 m out, an arbitrary heading.
+    Events events;
+    events.time_ms = 3600000;
+    const std::string empty = encode(ServerMessage(events));
+    SegmentEvent segment;
+    segment.avatar = 12;
+    segment.clip = 11;
+    segment.start_offset_ms = 33;
+    segment.start = GroundTransform{{-20.123f, 14.5f}, -2.3562f};
+    events.segments.push_back(segment);
+    const std::string one = encode(ServerMessage(events));
+    events.segments.push_back(segment);
+    const std::string two = encode(ServerMessage(events));
+    INFO(one);
+    CHECK(two.size() - one.size() <= 32);        // each further event in the same message
+    CHECK(one.size() - empty.size() <= 32 + 8);  // the first adds the "seg" key
+}
