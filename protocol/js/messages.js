@@ -181,4 +181,5 @@ export const SERVER_MESSAGES = {
     intList('best', 'best_path', 0, 511, 512),
   ],
   op_ok: [str('op', 'op', CODE), str('room', 'room', ROOM), intList('a', 'avatars', 0, MAX_ID16, 1024)],
+  fire_ack: [int('seq', 'seq', 0, MAX_U32), flag('ok', 'accepted'), optInt('r', 'rocket', 0, MAX_U32), optStr('why', 'reason', CODE)],
 };

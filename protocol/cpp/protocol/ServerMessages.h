@@ -147,8 +147,19 @@ struct OperatorResult {
     std::vector<AvatarId> avatars;  ///< avatars spawned by the request
 };
 
+/// The server's answer to a shooter's fire request: accepted (the rocket's id; its launch
+/// follows in the events) or refused (why: fire_too_soon, too_many_rockets, bad_origin,
+/// no_camera, rockets_full).
+struct FireResult {
+    static constexpr std::string_view kType = "fire_ack";
+    std::uint32_t seq = 0;               ///< the fire request's seq
+    bool accepted = false;               ///< the rocket flies
+    std::optional<RocketId> rocket;      ///< accepted: its id
+    std::optional<std::string> reason;   ///< refused: why (an error code)
+};
+
 /// Any JSON message the server sends (sampled poses are binary, see PoseCodec.h).
-using ServerMessage =
-    std::variant<Welcome, Pong, Events, Keyframe, ErrorMessage, TreeDebug, OperatorResult>;
+using ServerMessage = std::variant<Welcome, Pong, Events, Keyframe, ErrorMessage, TreeDebug,
+                                   OperatorResult, FireResult>;
 
 }  // namespace feint::protocol

@@ -215,6 +215,13 @@ FEINT_FIELDS(OperatorResult) {
     v.intList("a", "avatars", m.avatars, 0, kMaxId16, 1024);
 }
 
+FEINT_FIELDS(FireResult) {
+    v.integer("seq", "seq", m.seq, 0, kMaxU32);
+    v.flag("ok", "accepted", m.accepted);
+    v.optInteger("r", "rocket", m.rocket, 0, kMaxU32);
+    v.optString("why", "reason", m.reason, kCodeRule);
+}
+
 #undef FEINT_FIELDS
 
 }  // namespace feint::protocol::detail
