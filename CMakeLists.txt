@@ -16,6 +16,15 @@ if(FEINT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The "fuzz" preset (clang): coverage for libFuzzer plus ASan+UBSan on everything; the targets
+# under tests/fuzz then link libFuzzer itself.
+option(FEINT_FUZZ "Build tests/fuzz as libFuzzer targets (clang only), with ASan and UBSan" OFF)
+if(FEINT_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # Warnings are errors in our own code; third-party headers come in through imported targets,
 # whose include directories CMake marks SYSTEM.
 add_library(feint_warnings INTERFACE)
@@ -44,6 +53,7 @@ set(FEINT_SCENARIOS_DIR ${CMAKE_SOURCE_DIR}/scenarios)
 
 add_subdirectory(protocol)
 add_subdirectory(server)
+add_subdirectory(clients)
 
 enable_testing()
 add_subdirectory(tests)

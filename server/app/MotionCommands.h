@@ -15,4 +15,7 @@ void addSummaryCommand(CLI::App& app);
 /// `feint-motion import-bvh ...`: brings a clip in from BVH captures (MotionImportCommand.cpp).
 void addImportBvhCommand(CLI::App& app);
 
+/// `feint-motion pose-vectors --out FILE`: the shared pose vectors (MotionPoseVectorsCommand.cpp).
+void addPoseVectorsCommand(CLI::App& app);
+
 }  // namespace feint::app

@@ -163,7 +163,7 @@ class Cursor {
 class Parser {
   public:
     Parser(std::string_view text, const std::string& origin, const BvhParserSettings& settings)
-        : m_lines(text), m_origin(origin), m_settings(settings), m_cursor(m_lines, origin) {}
+        : m_lines(text), m_settings(settings), m_cursor(m_lines, origin) {}
 
     BvhFile run() {
         m_cursor.expect("HIERARCHY", "'HIERARCHY'");
@@ -365,7 +365,6 @@ class Parser {
     }
 
     Lines m_lines;
-    const std::string& m_origin;
     const BvhParserSettings& m_settings;
     Cursor m_cursor;
     BvhFile m_file;

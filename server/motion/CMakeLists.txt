@@ -12,6 +12,7 @@ add_library(feint_motion STATIC
   MotionLibrary.cpp
   MotionLibraryFile.cpp
   PlacedPose.cpp
+  PoseVectors.cpp
   Placement.cpp
   SegmentPlayback.cpp
   Skeleton.cpp

@@ -15,8 +15,6 @@ extern const char* const kMotionLibrarySchema;
 namespace feint::motion {
 namespace {
 
-constexpr std::size_t kPoseNumbers = 3 + 4 * kBodyPartCount;
-
 const core::JsonSchema& schema() {
     static const core::JsonSchema s(embedded::kMotionLibrarySchema);
     return s;
@@ -138,7 +136,8 @@ MotionLibrary loadMotionLibrary(const std::string& path) {
     nlohmann::json document;
     try {
         document = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // parse_error, or out_of_range for a number beyond a double (e.g. 1e400).
         throw MotionLibraryError(path + ": not valid JSON: " + e.what());
     }
     return parseMotionLibrary(document, path);

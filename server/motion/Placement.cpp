@@ -18,16 +18,16 @@ glm::vec2 Placement::forward() const { return {std::sin(yaw), std::cos(yaw)}; }
 
 glm::vec2 Placement::left() const { return {std::cos(yaw), -std::sin(yaw)}; }
 
+PlacementTransform::PlacementTransform(const Placement& placement)
+    : position(placement.position), c(std::cos(placement.yaw)), s(std::sin(placement.yaw)) {}
+
+// Rotation about +Y by yaw: +Z goes to (sin, 0, cos), +X goes to (cos, 0, -sin).
 glm::vec3 Placement::rotate(const glm::vec3& local) const {
-    const float c = std::cos(yaw);
-    const float s = std::sin(yaw);
-    // Rotation about +Y by yaw: +Z goes to (sin, 0, cos), +X goes to (cos, 0, -sin).
-    return {c * local.x + s * local.z, local.y, -s * local.x + c * local.z};
+    return PlacementTransform(*this).rotate(local);
 }
 
 glm::vec3 Placement::apply(const glm::vec3& local) const {
-    const glm::vec3 r = rotate(local);
-    return {r.x + position.x, r.y, r.z + position.y};
+    return PlacementTransform(*this).apply(local);
 }
 
 Placement Placement::compose(const Placement& relative) const {

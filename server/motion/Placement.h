@@ -31,6 +31,26 @@ struct Placement {
     Placement relativeOf(const Placement& world) const;
 };
 
+/// A placement prepared for transforming many points: its yaw's cosine and sine computed once
+/// (the collision checks place 16 boxes per frame; one sincos instead of 64).
+struct PlacementTransform {
+    explicit PlacementTransform(const Placement& placement);
+
+    /// Rotates a direction given in the placement's frame to world space.
+    glm::vec3 rotate(const glm::vec3& local) const {
+        return {c * local.x + s * local.z, local.y, -s * local.x + c * local.z};
+    }
+    /// Maps a point given in the placement's frame to world space.
+    glm::vec3 apply(const glm::vec3& local) const {
+        const glm::vec3 r = rotate(local);
+        return {r.x + position.x, r.y, r.z + position.y};
+    }
+
+    glm::vec2 position;
+    float c;  ///< cos(yaw)
+    float s;  ///< sin(yaw)
+};
+
 /// Wraps an angle (radians) to (-pi, pi].
 float wrapAngle(float radians);
 

@@ -26,7 +26,9 @@ bool heapLess(const Entry& a, const Entry& b) {
     return a.sequence > b.sequence;
 }
 
-int popcount(std::uint32_t v) { return static_cast<int>(std::bitset<32>(v).count()); }
+int popcount(std::uint32_t v) {
+    return static_cast<int>(std::bitset<32>(v).count());
+}
 
 }  // namespace
 
@@ -53,6 +55,8 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     m_root_time_s = playing.start_time_s;
     m_root_health = health;
     m_counters = TreeCounters{};
+    m_cameras.clear();
+    updateDodging();
     pushFrontier(m_root);
 }
 
@@ -66,16 +70,18 @@ double MotionTree::commitTime() const {
 }
 
 bool MotionTree::dodging() const {
-    if (!m_cameras.empty()) {
-        return true;
-    }
-    return std::any_of(m_rockets.begin(), m_rockets.end(),
-                       [](const RocketSlot& s) { return s.active; });
+    return m_dodging;
+}
+
+void MotionTree::updateDodging() {
+    m_dodging = !m_cameras.empty() || std::any_of(m_rockets.begin(), m_rockets.end(),
+                                                  [](const RocketSlot& s) { return s.active; });
 }
 
 bool MotionTree::expandable(const TreeNode& n) const {
-    return (n.flags & TreeNode::kInUse) != 0 && !n.collided() && !n.expanded() &&
-           (m_settings.max_depth == 0 || n.depth < m_settings.max_depth);
+    return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && !n.expanded() &&
+           (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
+           (m_settings.horizon_s <= 0.0f || n.t_rel_s < m_settings.horizon_s);
 }
 
 void MotionTree::setCommand(std::optional<glm::vec2> direction) {
@@ -108,8 +114,9 @@ void MotionTree::setThreats(const Threats& threats) {
         if (!slot.active) {
             continue;
         }
-        const bool alive = std::any_of(threats.rockets.begin(), threats.rockets.end(),
-                                       [&](const RocketThreat& r) { return r.id == slot.rocket.id; });
+        const bool alive =
+            std::any_of(threats.rockets.begin(), threats.rockets.end(),
+                        [&](const RocketThreat& r) { return r.id == slot.rocket.id; });
         if (!alive) {
             slot.active = false;
             changed = true;
@@ -117,9 +124,9 @@ void MotionTree::setThreats(const Threats& threats) {
     }
     // New rockets: take a slot and check every node against them.
     for (const RocketThreat& rocket : threats.rockets) {
-        const bool known = std::any_of(m_rockets.begin(), m_rockets.end(), [&](const RocketSlot& s) {
-            return s.active && s.rocket.id == rocket.id;
-        });
+        const bool known =
+            std::any_of(m_rockets.begin(), m_rockets.end(),
+                        [&](const RocketSlot& s) { return s.active && s.rocket.id == rocket.id; });
         if (known) {
             continue;
         }
@@ -130,6 +137,7 @@ void MotionTree::setThreats(const Threats& threats) {
         }
         free_slot->active = true;
         free_slot->rocket = rocket;
+        free_slot->end = rocket.positionAt(rocket.end_time_s);
         changed = true;
         const std::uint32_t bit = 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
         m_stack.clear();
@@ -140,7 +148,7 @@ void MotionTree::setThreats(const Threats& threats) {
             const NodeIndex i = m_stack.back();
             m_stack.pop_back();
             TreeNode& n = m_pool[i];
-            if (!n.collided()) {
+            if (!n.dead()) {
                 n.own_hits |= predictHits(n.clip, n.placement, m_root_time_s + n.t_rel_s, bit);
             }
             for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
@@ -159,6 +167,7 @@ void MotionTree::setThreats(const Threats& threats) {
         m_cameras = threats.cameras;
         changed = true;
     }
+    updateDodging();
     if (changed) {
         rescoreAll();
     }
@@ -173,6 +182,8 @@ std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placeme
     const double end_s = start_s + (frames - 1) * dt;
     std::uint32_t hits = 0;
     motion::PartBoxes boxes{};
+    bool have_bound = false;
+    motion::Aabb bound{};
     for (int slot = 0; slot < kMaxRocketSlots; ++slot) {
         const std::uint32_t bit = 1u << static_cast<unsigned>(slot);
         const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
@@ -185,7 +196,10 @@ std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placeme
         if (a > b) {
             continue;
         }
-        const motion::Aabb bound = volumes.clipBound(clip, placement, 0, frames);
+        if (!have_bound) {
+            bound = volumes.clipBound(clip, placement, 0, frames);
+            have_bound = true;
+        }
         if (!world::segmentHitsBox(r.positionAt(a), r.positionAt(b), bound)) {
             continue;
         }
@@ -213,6 +227,38 @@ std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placeme
     return hits;
 }
 
+std::uint32_t MotionTree::tailHits(const TreeNode& n) const {
+    if (!m_settings.common_horizon) {
+        return 0;
+    }
+    const motion::MotionLibrary& lib = *m_context.library;
+    const int frames = lib.clip(n.clip).frameCount();
+    const double end_s = m_root_time_s + n.t_rel_s + (frames - 1) / static_cast<double>(lib.fps());
+    std::uint32_t hits = 0;
+    bool have_bound = false;
+    motion::Aabb bound{};
+    for (int slot = 0; slot < kMaxRocketSlots; ++slot) {
+        const std::uint32_t bit = 1u << static_cast<unsigned>(slot);
+        const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
+        if (!rs.active || (n.path_hits & bit) != 0) {
+            continue;
+        }
+        const double a = std::max(end_s, rs.rocket.launch_time_s);
+        const double b = rs.rocket.end_time_s;
+        if (a >= b) {
+            continue;
+        }
+        if (!have_bound) {
+            bound = m_context.volumes->frameBound(n.clip, frames - 1, n.placement);
+            have_bound = true;
+        }
+        if (world::segmentHitsBox(rs.rocket.positionAt(a), rs.rocket.positionAt(b), bound)) {
+            hits |= bit;
+        }
+    }
+    return hits;
+}
+
 void MotionTree::scoreNode(NodeIndex index) {
     const motion::MotionLibrary& lib = *m_context.library;
     TreeNode& n = m_pool[index];
@@ -230,29 +276,33 @@ void MotionTree::scoreNode(NodeIndex index) {
     float avoid = 1.0f;
     for (const RocketSlot& slot : m_rockets) {
         if (slot.active) {
-            avoid = std::min(avoid, rocketAvoidRate(slot.rocket.origin,
-                                                    slot.rocket.positionAt(slot.rocket.end_time_s),
-                                                    pos3, m_settings.alert_range_m));
+            avoid = std::min(avoid, rocketAvoidRate(slot.rocket.origin, slot.end, pos3,
+                                                    m_settings.alert_range_m));
         }
     }
     for (const CameraThreat& camera : m_cameras) {
-        avoid = std::min(avoid, userAvoidRate(camera.position, camera.view, pos3,
-                                              m_settings.alert_range_m));
+        avoid = std::min(
+            avoid, userAvoidRate(camera.position, camera.view, pos3, m_settings.alert_range_m));
     }
+    // Without a command the avatar is told to stay: a node that keeps it within still_radius
+    // of the root scores 1, one that takes it away idle_match (the sideways value).
     const float position =
         m_command ? positionMatch(*m_command, m_pool[root].placement.position, end.position,
                                   m_settings.still_radius_m)
-                  : 1.0f;
+        : glm::distance(m_pool[root].placement.position, end.position) <= m_settings.still_radius_m
+            ? 1.0f
+            : m_settings.idle_match;
     const float mu = lib.clip(n.clip).preference;
 
     n.avoid = avoid;
     n.min_avoid = std::min(parent_min_avoid, avoid);
     n.path_hits = parent_hits | n.own_hits;
-    n.health = m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
+    n.health =
+        m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
     // M_command (7.3 and 7.10 at once): a piloted avatar under fire is steered by both.
     n.m_path = parent_m_path * position * avoid * mu;
 
-    if (n.collided()) {
+    if (n.dead()) {
         n.priority = 0.0f;
         return;
     }
@@ -361,6 +411,26 @@ void MotionTree::expand(NodeIndex index) {
         }
     }
     n.flags |= TreeNode::kExpanded;
+    propagateDoom(index);
+}
+
+void MotionTree::propagateDoom(NodeIndex index) {
+    // A node all of whose children are dead leads nowhere: mark it, then look at its parent.
+    // The root is never marked (it plays already); commit handles a root with no live child.
+    while (index != kNoNode && index != m_root) {
+        TreeNode& n = m_pool[index];
+        if (n.first_child == kNoNode || n.dead()) {
+            return;
+        }
+        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+            if (!m_pool[c].dead()) {
+                return;
+            }
+        }
+        n.flags |= TreeNode::kDoomed;
+        n.priority = 0.0f;
+        index = n.parent;
+    }
 }
 
 std::int64_t MotionTree::grow(PlanBudget& budget) {
@@ -420,7 +490,7 @@ void MotionTree::evaluate() const {
         const NodeIndex i = *it;
         const TreeNode& n = m_pool[i];
         const std::size_t k = static_cast<std::size_t>(i);
-        if (n.collided()) {
+        if (n.dead()) {
             m_score_value[k] = 0.0f;
             m_score_health[k] = kNone;
             m_score_avoid[k] = kNone;
@@ -442,7 +512,10 @@ void MotionTree::evaluate() const {
         }
         m_score_value[k] = std::max(0.0f, n.priority) + best_value;
         if (best_health == kNone) {  // a leaf: no live child
-            best_health = n.health;
+            // Health at the common horizon: the leaf's own prediction, less the rockets that
+            // would still hit it if the avatar held the leaf's last pose afterwards.
+            best_health =
+                n.health - m_settings.damage_per_hit * static_cast<float>(popcount(tailHits(n)));
             best_avoid = n.min_avoid;
         }
         m_score_health[k] = best_health;
@@ -455,10 +528,11 @@ NodeIndex MotionTree::chooseChild() const {
     if (root.first_child == kNoNode) {
         return kNoNode;
     }
-    // Every child collides: the least bad is the one that collides latest (then the simplest).
+    // Every child is dead: the least bad is a doomed one (it collides only later), else the one
+    // that collides latest (then the simplest).
     bool all_collided = true;
     for (NodeIndex c = root.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-        all_collided = all_collided && m_pool[c].collided();
+        all_collided = all_collided && m_pool[c].dead();
     }
     const motion::MotionLibrary& lib = *m_context.library;
     if (all_collided) {
@@ -466,9 +540,10 @@ NodeIndex MotionTree::chooseChild() const {
         for (NodeIndex c = root.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
             const TreeNode& n = m_pool[c];
             const TreeNode& b = m_pool[best];
-            if (n.collision_frame > b.collision_frame ||
-                (n.collision_frame == b.collision_frame &&
-                 lib.clip(n.clip).preference > lib.clip(b.clip).preference)) {
+            const int nf = n.doomed() ? 1000 : n.collision_frame;
+            const int bf = b.doomed() ? 1000 : b.collision_frame;
+            if (nf > bf ||
+                (nf == bf && lib.clip(n.clip).preference > lib.clip(b.clip).preference)) {
                 best = c;
             }
         }
@@ -479,9 +554,10 @@ NodeIndex MotionTree::chooseChild() const {
     NodeIndex best = kNoNode;
     float best_a = 0.0f;
     float best_b = 0.0f;
+    float best_latency = 0.0f;
     for (NodeIndex c = root.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
         const TreeNode& n = m_pool[c];
-        if (n.collided()) {
+        if (n.dead()) {
             continue;
         }
         float a = 0.0f;
@@ -490,8 +566,8 @@ NodeIndex MotionTree::chooseChild() const {
             case Analysis::BestPath:
                 a = dodge ? m_score_health[static_cast<std::size_t>(c)]
                           : m_score_value[static_cast<std::size_t>(c)];
-                b = dodge ? m_score_avoid[static_cast<std::size_t>(c)]
-                          : 0.0f;
+                b = dodge ? m_score_avoid[static_cast<std::size_t>(c)] : 0.0f;
+
                 break;
             case Analysis::BestSubtree: {
                 // Mean leaf health, then mean avoid rate of all nodes (command: mean priority).
@@ -506,7 +582,7 @@ NodeIndex MotionTree::chooseChild() const {
                     const NodeIndex i = m_stack.back();
                     m_stack.pop_back();
                     const TreeNode& x = m_pool[i];
-                    if (x.collided()) {
+                    if (x.dead()) {
                         continue;
                     }
                     ++nodes;
@@ -514,7 +590,7 @@ NodeIndex MotionTree::chooseChild() const {
                     priority += std::max(0.0f, x.priority);
                     bool leaf = true;
                     for (NodeIndex y = x.first_child; y != kNoNode; y = m_pool[y].next_sibling) {
-                        if (!m_pool[y].collided()) {
+                        if (!m_pool[y].dead()) {
                             leaf = false;
                         }
                         m_stack.push_back(y);
@@ -534,16 +610,26 @@ NodeIndex MotionTree::chooseChild() const {
                 b = dodge ? n.avoid : 0.0f;
                 break;
         }
-        if (best == kNoNode || a > best_a || (a == best_a && b > best_b)) {
+        // Dodging, between equally healthy children the one that commits the avatar for the
+        // shorter time wins (reaction latency: a rocket launched while a clip plays can only
+        // change what follows it), then the higher avoid rate.
+        const float latency = dodge && m_settings.prefer_short_clips_when_dodging
+                                  ? static_cast<float>(lib.advanceSeconds(n.clip))
+                                  : 0.0f;
+        if (best == kNoNode || a > best_a ||
+            (a == best_a && (latency < best_latency || (latency == best_latency && b > best_b)))) {
             best = c;
             best_a = a;
             best_b = b;
+            best_latency = latency;
         }
     }
     return best;
 }
 
-NodeIndex MotionTree::bestChild() const { return chooseChild(); }
+NodeIndex MotionTree::bestChild() const {
+    return chooseChild();
+}
 
 std::vector<NodeIndex> MotionTree::bestPath() const {
     std::vector<NodeIndex> path;
@@ -554,7 +640,7 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
         NodeIndex next = kNoNode;
         for (NodeIndex y = m_pool[c].first_child; y != kNoNode; y = m_pool[y].next_sibling) {
             const std::size_t yk = static_cast<std::size_t>(y);
-            if (m_pool[y].collided()) {
+            if (m_pool[y].dead()) {
                 continue;
             }
             if (next == kNoNode) {
@@ -562,11 +648,10 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
                 continue;
             }
             const std::size_t nk = static_cast<std::size_t>(next);
-            const bool better =
-                dodge ? (m_score_health[yk] > m_score_health[nk] ||
-                         (m_score_health[yk] == m_score_health[nk] &&
-                          m_score_avoid[yk] > m_score_avoid[nk]))
-                      : m_score_value[yk] > m_score_value[nk];
+            const bool better = dodge ? (m_score_health[yk] > m_score_health[nk] ||
+                                         (m_score_health[yk] == m_score_health[nk] &&
+                                          m_score_avoid[yk] > m_score_avoid[nk]))
+                                      : m_score_value[yk] > m_score_value[nk];
             if (better) {
                 next = y;
             }
@@ -585,7 +670,7 @@ motion::MotionSegment MotionTree::commit() {
         expand(m_root);
     }
     const NodeIndex chosen = chooseChild();
-    if (m_pool[chosen].collided()) {
+    if (m_pool[chosen].dead()) {
         ++m_counters.all_collided_commits;
     }
     const std::size_t before = m_pool.used();
@@ -605,7 +690,8 @@ motion::MotionSegment MotionTree::commit() {
     m_root = chosen;
     root.parent = kNoNode;
     root.next_sibling = kNoNode;
-    root.flags &= static_cast<std::uint8_t>(~TreeNode::kCollided);  // it plays regardless
+    // It plays regardless: as the root it may grow again.
+    root.flags &= static_cast<std::uint8_t>(~(TreeNode::kCollided | TreeNode::kDoomed));
     std::int64_t max_depth = 0;
     m_stack.clear();
     m_stack.push_back(chosen);

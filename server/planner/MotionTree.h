@@ -9,6 +9,7 @@
 #include "planner/TreeCounters.h"
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include <array>
 #include <cstdint>
@@ -32,7 +33,7 @@ namespace feint::planner {
 /// - command, health, rockets, cameras, and every commit change scores: the tree is re-scored
 ///   top-down and its frontier rebuilt at once, so no expansion or commit uses a stale score.
 class MotionTree {
-public:
+  public:
     MotionTree(const PlannerContext& context, const PlannerSettings& settings);
 
     /// Starts over from the clip being played now.
@@ -67,7 +68,7 @@ public:
     /// The nodes of the path commit() favours, from the root's child down (for the overlay).
     std::vector<NodeIndex> bestPath() const;
 
-private:
+  private:
     struct FrontierEntry {
         float priority;
         std::uint32_t sequence;
@@ -77,13 +78,19 @@ private:
     struct RocketSlot {
         bool active = false;
         RocketThreat rocket;
+        glm::vec3 end{0.0f};  ///< where it ends (its predicted end), for the avoid rate
     };
     static constexpr int kMaxRocketSlots = 32;
 
     bool dodging() const;
+    void updateDodging();
     bool expandable(const TreeNode& n) const;
     void expand(NodeIndex index);
+    void propagateDoom(NodeIndex index);
     void scoreNode(NodeIndex index);
+    /// Rockets (slot bits) that would still hit a leaf if the avatar held its last pose from
+    /// the leaf's end until each rocket's predicted end (the common horizon of the analysis).
+    std::uint32_t tailHits(const TreeNode& n) const;
     std::uint32_t predictHits(int clip, const motion::Placement& placement, double start_s,
                               std::uint32_t slots) const;
     void rescoreAll();
@@ -101,6 +108,7 @@ private:
     float m_root_health = 0.0f;
     std::optional<glm::vec2> m_command;
     std::vector<CameraThreat> m_cameras;
+    bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};
     std::vector<FrontierEntry> m_frontier;  // a max-heap
     std::uint32_t m_sequence = 0;

@@ -90,7 +90,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
         const std::string& key = it.key();
         const nlohmann::json& v = it.value();
         auto strategy = [&](Strategy& out) {
-            const auto parsed = v.is_string() ? strategyFromName(v.get<std::string>()) : std::nullopt;
+            const auto parsed =
+                v.is_string() ? strategyFromName(v.get<std::string>()) : std::nullopt;
             if (!parsed) {
                 throw std::invalid_argument("planner field '" + key + "': unknown strategy");
             }
@@ -101,7 +102,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
         } else if (key == "dodge_strategy") {
             strategy(s.dodge_strategy);
         } else if (key == "analysis") {
-            const auto parsed = v.is_string() ? analysisFromName(v.get<std::string>()) : std::nullopt;
+            const auto parsed =
+                v.is_string() ? analysisFromName(v.get<std::string>()) : std::nullopt;
             if (!parsed) {
                 throw std::invalid_argument("planner field 'analysis': unknown analysis");
             }
@@ -110,6 +112,10 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.max_depth = integer(v, key, 0, 1000);
         } else if (key == "node_capacity") {
             s.node_capacity = integer(v, key, 16, 1 << 22);
+        } else if (key == "idle_match") {
+            s.idle_match = number(v, key, 0.0f, 1.0f);
+        } else if (key == "horizon_s") {
+            s.horizon_s = number(v, key, 0.0f, 1000.0f);
         } else if (key == "mu_aging") {
             s.mu_aging = number(v, key, 0.0f, 100.0f);
         } else if (key == "mu_depth") {
@@ -124,6 +130,12 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.body_height_m = number(v, key, 0.0f, 3.0f);
         } else if (key == "still_radius_m") {
             s.still_radius_m = number(v, key, 0.0f, 10.0f);
+        } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging") {
+            if (!v.is_boolean()) {
+                throw std::invalid_argument("planner field '" + key + "': expected a boolean");
+            }
+            (key == "common_horizon" ? s.common_horizon : s.prefer_short_clips_when_dodging) =
+                v.get<bool>();
         } else {
             throw std::invalid_argument("planner settings: unknown field '" + key + "'");
         }

@@ -9,11 +9,11 @@ namespace feint::planner {
 
 /// How frontier nodes are ordered for expansion.
 enum class Strategy {
-    GoalAging,     ///< command Type1: M_path * M_aging (eq. 7.6)
-    GoalOnly,      ///< command Type2 / dodge Type2: M_path (* M_blood when dodging)
-    BreadthFirst,  ///< command Type3 / dodge Type4: shallowest first, oldest first
-    GoalDepth,     ///< dodge Type1: M_path * M_depth * M_blood (eq. 7.14)
-    GoalDepthAging ///< dodge Type3: M_path * M_aging * M_blood (aging instead of depth)
+    GoalAging,      ///< command Type1: M_path * M_aging (eq. 7.6)
+    GoalOnly,       ///< command Type2 / dodge Type2: M_path (* M_blood when dodging)
+    BreadthFirst,   ///< command Type3 / dodge Type4: shallowest first, oldest first
+    GoalDepth,      ///< dodge Type1: M_path * M_depth * M_blood (eq. 7.14)
+    GoalDepthAging  ///< dodge Type3: M_path * M_aging * M_blood (aging instead of depth)
 };
 
 /// How the root child to commit is chosen.
@@ -23,13 +23,18 @@ enum class Analysis {
     RootChildren  ///< greedy: look only at the root's children
 };
 
-/// Parameters of the planner, with the defaults Feint uses (documented in server/planner/README.md).
+/// Parameters of the planner, with the defaults Feint uses (documented in
+/// server/planner/README.md).
 struct PlannerSettings {
     Strategy command_strategy = Strategy::GoalAging;
     Strategy dodge_strategy = Strategy::GoalDepth;
     Analysis analysis = Analysis::BestPath;
-    int max_depth = 0;             ///< 0: unlimited; n: nodes at depth n are not expanded
-    int node_capacity = 16384;     ///< nodes per avatar's pool
+    int max_depth = 0;          ///< 0: unlimited; n: nodes at depth n are not expanded
+    int node_capacity = 16384;  ///< nodes per avatar's pool
+    /// Nodes starting this long after the root (seconds) are not expanded: the planning
+    /// horizon; 0 for none. Without it a chain of preference-1 clips (walking on and on, whose
+    /// M_path never decays) runs ahead hundreds of clips under M_depth and fills the pool.
+    float horizon_s = 4.0f;
     float mu_aging = 0.25f;        ///< eq. 7.5, per second
     float mu_depth = 0.5f;         ///< eq. 7.12, per second
     float mu_blood = 0.02f;        ///< eq. 7.13, per health point
@@ -37,6 +42,19 @@ struct PlannerSettings {
     float damage_per_hit = 10.0f;  ///< predicted health lost per rocket hit
     float body_height_m = 1.0f;    ///< height of a node's position for the avoid rates
     float still_radius_m = 0.1f;   ///< below this a node has no direction (positionMatch)
+    /// M_position of a node that moves the avatar when there is no command (one that keeps it
+    /// within still_radius_m scores 1): an avatar nobody steers stays where it is, so that it
+    /// meets the next rocket standing, the state it dodges best from.
+    float idle_match = 0.5f;
+    /// Dodging analyses compare leaves at a common horizon: a leaf's health also loses the
+    /// rockets that would hit it were the avatar to hold the leaf's last pose until each
+    /// rocket's predicted end, so a shallow leaf that ends before a rocket arrives no longer
+    /// looks perfect.
+    bool common_horizon = true;
+    /// Dodging analyses break ties of health by the shorter clip (advance seconds) before the
+    /// avoid rate: a rocket launched while a clip plays can only change what follows it, so a
+    /// short clip keeps the avatar able to react (reaction latency).
+    bool prefer_short_clips_when_dodging = true;
 };
 
 /// Strategy by name: goal_aging, goal_only, breadth_first, goal_depth, goal_depth_aging.

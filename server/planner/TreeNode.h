@@ -35,8 +35,13 @@ struct TreeNode {
     static constexpr std::uint8_t kCollided = 1;  ///< a dead leaf: never expanded, scores 0
     static constexpr std::uint8_t kExpanded = 2;  ///< its successors have been instantiated
     static constexpr std::uint8_t kInUse = 4;
+    /// Every child is dead: whatever follows this clip collides, so it is as dead as they are.
+    static constexpr std::uint8_t kDoomed = 8;
 
     bool collided() const { return (flags & kCollided) != 0; }
+    bool doomed() const { return (flags & kDoomed) != 0; }
+    /// Collided or doomed: scores 0, never expanded, chosen only when nothing else is left.
+    bool dead() const { return (flags & (kCollided | kDoomed)) != 0; }
     bool expanded() const { return (flags & kExpanded) != 0; }
 };
 

@@ -2,6 +2,7 @@
 
 #include "world/Scene.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace feint::sim {
@@ -38,6 +39,9 @@ Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& l
       m_world(scene, library, volumes, settings.world),
       m_context{&library, &volumes, &scene} {
     m_agents.reserve(settings.world.max_avatars);
+    if (settings.planner_threads > 0) {
+        m_pool = std::make_unique<WorkerPool>(settings.planner_threads);
+    }
 }
 
 std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement& placement,
@@ -97,15 +101,27 @@ const planner::MotionTree* Simulation::tree(world::AvatarHandle avatar) const {
     return a ? a->tree.get() : nullptr;
 }
 
+std::optional<motion::Placement> Simulation::placementOf(world::AvatarHandle avatar) const {
+    const std::optional<world::MotionSample> sample = m_world.sampleMotion(avatar, m_world.time());
+    if (!sample) {
+        return std::nullopt;
+    }
+    const motion::Clip& clip = m_library.clip(sample->segment.clip);
+    return sample->segment.placement.compose(clip.ground[static_cast<std::size_t>(sample->frame)]);
+}
+
 const AvatarStats* Simulation::stats(world::AvatarHandle avatar) const {
     const Agent* a = agent(avatar);
     return a ? &a->stats : nullptr;
 }
 
-void Simulation::tick() {
+void Simulation::tick(const std::function<void()>& apply_inputs) {
     m_profile = TickProfile{};
     m_events.clear();
     Clock::time_point start = Clock::now();
+    if (apply_inputs) {
+        apply_inputs();
+    }
     inputPhase();
     m_profile.inputs_s = secondsSince(start);
     start = Clock::now();
@@ -118,6 +134,14 @@ void Simulation::tick() {
     publishPhase();
     m_profile.publish_s = secondsSince(start);
     ++m_ticks;
+    if (m_settings.budget.adaptive) {
+        const double period = 1.0 / m_settings.tick_hz;
+        if (m_profile.total_s() > 0.8 * period) {
+            m_budget_scale = std::max(0.02, m_budget_scale * 0.8);
+        } else if (m_profile.total_s() < 0.5 * period) {
+            m_budget_scale = std::min(1.0, m_budget_scale * 1.05);
+        }
+    }
 }
 
 void Simulation::runUntil(double t_s) {
@@ -187,7 +211,7 @@ void Simulation::worldPhase() {
     for (world::WorldEvent& e : m_world.drainEvents()) {
         events.push_back(std::move(e));
     }
-    m_events = std::move(events);
+    m_pending = std::move(events);
 }
 
 planner::Threats Simulation::threatsNow() {
@@ -214,21 +238,42 @@ planner::Threats Simulation::threatsNow() {
 
 void Simulation::planPhase() {
     const planner::Threats threats = threatsNow();
-    for (Agent& a : m_agents) {
+    const PlanBudgetSettings& b = m_settings.budget;
+    std::int64_t nodes = b.nodes_per_tick;
+    if (b.total_nodes_per_tick > 0 && !m_agents.empty()) {
+        nodes = b.total_nodes_per_tick / static_cast<std::int64_t>(m_agents.size());
+    }
+    nodes = std::max<std::int64_t>(1, static_cast<std::int64_t>(nodes * m_budget_scale));
+    m_profile.nodes_per_avatar = nodes;
+    m_profile.budget_scale = m_budget_scale;
+    // Each tree grows on its own against the read-only world: any thread may take any avatar,
+    // and the result does not depend on which (node budgets).
+    const auto plan = [&](std::size_t i) {
+        Agent& a = m_agents[i];
         a.tree->setThreats(threats);
-        planner::PlanBudget budget =
-            m_settings.budget.wall_clock_s > 0.0
-                ? planner::PlanBudget::wallClock(m_settings.budget.wall_clock_s)
-                : planner::PlanBudget::nodes(m_settings.budget.nodes_per_tick);
-        const std::int64_t done = a.tree->grow(budget);
-        m_profile.expansions += done;
-        m_expansions += done;
+        planner::PlanBudget budget = b.wall_clock_s > 0.0
+                                         ? planner::PlanBudget::wallClock(b.wall_clock_s)
+                                         : planner::PlanBudget::nodes(nodes);
+        a.last_expansions = a.tree->grow(budget);
+    };
+    if (m_pool) {
+        m_pool->run(m_agents.size(), plan);
+    } else {
+        for (std::size_t i = 0; i < m_agents.size(); ++i) {
+            plan(i);
+        }
+    }
+    for (const Agent& a : m_agents) {
+        m_profile.expansions += a.last_expansions;
+        m_expansions += a.last_expansions;
     }
 }
 
 void Simulation::publishPhase() {
-    // In-process runs have no recipients: the events stay in events() for the caller. The
-    // server's room encodes them here.
+    // The tick's events become visible to the caller at once, after the plan phase: in-process
+    // runs read them from events(); the server's room encodes them for its clients.
+    m_events = std::move(m_pending);
+    m_pending.clear();
 }
 
 }  // namespace feint::sim

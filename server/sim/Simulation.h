@@ -3,11 +3,13 @@
 #include "planner/MotionTree.h"
 #include "sim/SimulationSettings.h"
 #include "sim/TickProfile.h"
+#include "sim/WorkerPool.h"
 #include "world/Command.h"
 #include "world/RocketLauncher.h"
 #include "world/World.h"
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -48,8 +50,9 @@ public:
     /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar.
     void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
 
-    /// Runs one tick of 1 / tick_hz seconds.
-    void tick();
+    /// Runs one tick of 1 / tick_hz seconds. `apply_inputs`, if given, runs first within the
+    /// timed inputs phase (a room applies its clients' queued intents there).
+    void tick(const std::function<void()>& apply_inputs = {});
     /// Runs ticks until the world's time reaches t_s.
     void runUntil(double t_s);
 
@@ -59,6 +62,8 @@ public:
     const SimulationSettings& settings() const { return m_settings; }
     /// The tree of an avatar, or nullptr.
     const planner::MotionTree* tree(world::AvatarHandle avatar) const;
+    /// Where the avatar stands now (its played frame's ground placement), if it exists.
+    std::optional<motion::Placement> placementOf(world::AvatarHandle avatar) const;
     /// Ground truth counters of an avatar, or nullptr.
     const AvatarStats* stats(world::AvatarHandle avatar) const;
     /// The events of the last tick (moved out by the caller or left to be overwritten).
@@ -72,6 +77,7 @@ private:
         std::unique_ptr<planner::MotionTree> tree;
         std::optional<glm::vec2> command;
         bool command_dirty = false;
+        std::int64_t last_expansions = 0;
         AvatarStats stats;
     };
     struct Launcher {
@@ -96,10 +102,13 @@ private:
     std::vector<Agent> m_agents;
     std::vector<Launcher> m_launchers;
     std::map<std::uint32_t, double> m_rocket_end_s;  // predicted end per live rocket id
-    std::vector<world::WorldEvent> m_events;
+    std::vector<world::WorldEvent> m_pending;  // this tick's, until published
+    std::vector<world::WorldEvent> m_events;   // the last tick's, published
     TickProfile m_profile;
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;
+    double m_budget_scale = 1.0;
+    std::unique_ptr<WorkerPool> m_pool;
 };
 
 }  // namespace feint::sim

@@ -7,13 +7,20 @@
 
 namespace feint::sim {
 
-/// How much each avatar may plan per tick.
+/// How much the avatars may plan per tick.
 struct PlanBudgetSettings {
-    /// Node expansions per avatar per tick (reproducible). Used when wall_clock_s is 0.
+    /// Node expansions per avatar per tick (reproducible). Used when wall_clock_s is 0 and
+    /// total_nodes_per_tick is 0.
     std::int64_t nodes_per_tick = 200;
+    /// When > 0: a per-tick total of node expansions, split equally across the avatars (at
+    /// least one each).
+    std::int64_t total_nodes_per_tick = 0;
     /// Wall-clock seconds per avatar per tick (as the thesis' "thinking time per frame"); 0 to
-    /// use the node budget.
+    /// use a node budget.
     double wall_clock_s = 0.0;
+    /// Shrink the node budget when a tick runs long (over 80% of its period) and let it grow
+    /// back (under 50%), so the tick rate holds. Off for reproducible runs.
+    bool adaptive = false;
 };
 
 /// Settings of a simulation: the world's, the planner's, the tick rate and the budget.
@@ -25,6 +32,8 @@ struct SimulationSettings {
     /// Check every avatar's played frame against the scene each tick and count collisions
     /// (ground truth for tests and the lab; costs 16 box queries per avatar per tick).
     bool count_collisions = true;
+    /// Planner worker threads besides the tick's own (0: plan on the tick's thread).
+    std::size_t planner_threads = 0;
 };
 
 }  // namespace feint::sim

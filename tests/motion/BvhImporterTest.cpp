@@ -149,7 +149,7 @@ TEST_CASE("BVH import: a map joint missing from the file is named", "[motion][bv
     CHECK_NOTHROW(BvhRetargeter(file, map, "walk.bvh"));
 }
 
-TEST_CASE("BVH map: the shipped CMU map loads; bad maps are refused", "[motion][bvh]") {
+TEST_CASE("BVH map: the shipped CMU map loads, bad maps are refused", "[motion][bvh]") {
     const BvhSkeletonMap map = loadBvhSkeletonMap(kCmuMap);
     CHECK(map.name == "cmu-3dsmax");
     CHECK(map.units_to_metres == Approx(0.056444));

@@ -7,5 +7,6 @@ feint_unit_tests(feint_motion_tests
     MotionLibraryFileTest.cpp
     SegmentPlaybackTest.cpp
     PlacementTest.cpp
+    PoseVectorsTest.cpp
     TransitionTest.cpp
   LIBS feint::motion)

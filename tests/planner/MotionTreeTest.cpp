@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <functional>
 
 using namespace feint;
@@ -25,7 +27,9 @@ struct Fixture {
     MotionTree tree() { return MotionTree({&library, &volumes, &scene}, settings); }
 };
 
-motion::MotionSegment standing() { return {kStand, 0.0, {}}; }
+motion::MotionSegment standing() {
+    return {kStand, 0.0, {}};
+}
 
 int countNodes(const MotionTree& tree, const std::function<bool(const TreeNode&)>& pred) {
     int count = 0;
@@ -67,7 +71,7 @@ TEST_CASE("MotionTree: a node budget is spent exactly and each expansion adds ev
     CHECK(tree.counters().expansions_since_commit == 10);
 }
 
-TEST_CASE("MotionTree: command forward commits the walk; the chosen subtree is kept") {
+TEST_CASE("MotionTree: command forward commits the walk, the chosen subtree is kept") {
     Fixture f(test::boxScene({}));
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
@@ -196,7 +200,7 @@ TEST_CASE("MotionTree: rockets predict hits, whether known before or after expan
     CHECK(hitChildren(after).empty());
 }
 
-TEST_CASE("MotionTree: breadth-first expands shallowest first; max depth caps the tree") {
+TEST_CASE("MotionTree: breadth-first expands shallowest first, max depth caps the tree") {
     Fixture f(test::boxScene({}));
     f.settings.command_strategy = Strategy::BreadthFirst;
     MotionTree tree = f.tree();
@@ -230,4 +234,33 @@ TEST_CASE("MotionTree: the same inputs give the same committed clips") {
         return clips;
     };
     CHECK(run() == run());
+}
+
+TEST_CASE("MotionTree: nodes beyond the planning horizon are not expanded") {
+    Fixture f(test::boxScene({}));
+    f.settings.horizon_s = 2.0f;
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(100000);
+    const std::int64_t done = tree.grow(budget);
+    CHECK(done < 100000);  // the frontier ran dry within the horizon
+    CHECK(countNodes(tree, [](const TreeNode& n) { return n.expanded() && n.t_rel_s >= 2.0f; }) ==
+          0);
+    CHECK(countNodes(tree, [](const TreeNode& n) {
+              return !n.expanded() && n.t_rel_s < 2.0f && !n.dead();
+          }) == 0);
+}
+
+TEST_CASE("PlannerSettings: the horizon, idle and dodge-analysis fields load and are checked") {
+    const PlannerSettings s = plannerSettingsFromJson(nlohmann::json::parse(
+        R"({"horizon_s": 6, "idle_match": 0.25, "common_horizon": false,
+            "prefer_short_clips_when_dodging": false})"));
+    CHECK(s.horizon_s == Approx(6.0f));
+    CHECK(s.idle_match == Approx(0.25f));
+    CHECK_FALSE(s.common_horizon);
+    CHECK_FALSE(s.prefer_short_clips_when_dodging);
+    CHECK_THROWS_WITH(plannerSettingsFromJson(nlohmann::json::parse(R"({"common_horizon": 1})")),
+                      Catch::Contains("common_horizon"));
+    CHECK_THROWS_WITH(plannerSettingsFromJson(nlohmann::json::parse(R"({"idle_match": 2})")),
+                      Catch::Contains("idle_match"));
 }

@@ -137,6 +137,12 @@ struct TreeDebug {
     int total_nodes = 0;          ///< nodes in the whole tree (the message may hold fewer)
     std::vector<TreeNode> nodes;  ///< root first, every parent before its children
     std::vector<int> best_path;   ///< node indices from the root along the best path
+    // The tree's counters (optional: a server may leave them out).
+    std::optional<std::int64_t> last_remaining;   ///< nodes kept at the last commit
+    std::optional<std::int64_t> last_deleted;     ///< nodes freed at the last commit
+    std::optional<std::int64_t> last_expansions;  ///< expansions between the last two commits
+    std::optional<std::int64_t> expansions_since_commit;  ///< budget used since the last commit
+    std::optional<std::int64_t> budget_nodes;     ///< the avatar's node budget per tick
 };
 
 /// An operator request succeeded.

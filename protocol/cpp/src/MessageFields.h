@@ -207,6 +207,11 @@ FEINT_FIELDS(TreeDebug) {
     v.integer("total", "total_nodes", m.total_nodes, 0, 100000000);
     v.structList("n", "nodes", m.nodes, 512, true);
     v.intList("best", "best_path", m.best_path, 0, 511, 512);
+    v.optInteger("rem", "last_remaining", m.last_remaining, 0, 100000000);
+    v.optInteger("del", "last_deleted", m.last_deleted, 0, 100000000);
+    v.optInteger("exp", "last_expansions", m.last_expansions, 0, kMaxU32);
+    v.optInteger("grow", "expansions_since_commit", m.expansions_since_commit, 0, kMaxU32);
+    v.optInteger("bud", "budget_nodes", m.budget_nodes, 0, kMaxU32);
 }
 
 FEINT_FIELDS(OperatorResult) {

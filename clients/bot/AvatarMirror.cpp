@@ -1,0 +1,127 @@
+#include "bot/AvatarMirror.h"
+
+#include "motion/ForwardKinematics.h"
+#include "motion/SegmentPlayback.h"
+
+#include <algorithm>
+
+namespace feint::bot {
+
+motion::MotionSegment toMotionSegment(const protocol::SegmentEvent& segment,
+                                      std::int64_t message_time_ms) {
+    motion::MotionSegment s;
+    s.clip = segment.clip;
+    s.start_time_s = static_cast<double>(message_time_ms + segment.start_offset_ms) / 1000.0;
+    s.placement.position = segment.start.position_m;
+    s.placement.yaw = segment.start.yaw_rad;
+    return s;
+}
+
+void AvatarMirror::applyKeyframe(const protocol::Keyframe& keyframe) {
+    m_segments.clear();
+    for (const protocol::AvatarSpawned& a : keyframe.avatars) {
+        m_segments[a.avatar];
+    }
+    for (const protocol::SegmentEvent& s : keyframe.segments) {
+        addSegment(s, keyframe.time_ms);
+    }
+}
+
+void AvatarMirror::applyEvents(const protocol::Events& events) {
+    for (const protocol::AvatarSpawned& a : events.spawned) {
+        m_segments[a.avatar].clear();
+    }
+    for (const protocol::SegmentEvent& s : events.segments) {
+        addSegment(s, events.time_ms);
+    }
+    for (protocol::AvatarId a : events.removed) {
+        m_segments.erase(a);
+    }
+}
+
+void AvatarMirror::addSegment(const protocol::SegmentEvent& segment, std::int64_t message_time_ms) {
+    std::vector<motion::MotionSegment>& list = m_segments[segment.avatar];
+    const motion::MotionSegment s = toMotionSegment(segment, message_time_ms);
+    // Segments arrive in start order; one that starts no later than queued ones replaces them
+    // (a re-plan), so the list stays ordered by start time.
+    while (!list.empty() && list.back().start_time_s >= s.start_time_s - 1e-6) {
+        list.pop_back();
+    }
+    list.push_back(s);
+}
+
+std::vector<protocol::AvatarId> AvatarMirror::avatars() const {
+    std::vector<protocol::AvatarId> out;
+    for (const auto& [id, list] : m_segments) {
+        if (!list.empty()) {
+            out.push_back(id);
+        }
+    }
+    return out;
+}
+
+bool AvatarMirror::has(protocol::AvatarId avatar) const {
+    auto it = m_segments.find(avatar);
+    return it != m_segments.end() && !it->second.empty();
+}
+
+std::optional<double> AvatarMirror::lastSegmentStart(protocol::AvatarId avatar) const {
+    auto it = m_segments.find(avatar);
+    if (it == m_segments.end() || it->second.empty()) {
+        return std::nullopt;
+    }
+    return it->second.back().start_time_s;
+}
+
+std::optional<motion::Pose> AvatarMirror::poseAt(const motion::MotionLibrary& library,
+                                                 protocol::AvatarId avatar, double time_s) const {
+    auto it = m_segments.find(avatar);
+    if (it == m_segments.end() || it->second.empty()) {
+        return std::nullopt;
+    }
+    const std::vector<motion::MotionSegment>& list = it->second;
+    // The segment playing now is the last one that has started (as the server picks it).
+    std::size_t cur = 0;
+    bool started = false;
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        if (list[i].start_time_s <= time_s + 1e-9) {
+            cur = i;
+            started = true;
+        }
+    }
+    if (!started) {
+        return std::nullopt;
+    }
+    const motion::MotionSegment* prev = cur > 0 ? &list[cur - 1] : nullptr;
+    return motion::segmentPose(library, list[cur], prev, time_s);
+}
+
+std::optional<glm::vec3> AvatarMirror::partCentreAt(const motion::MotionLibrary& library,
+                                                    protocol::AvatarId avatar, int part,
+                                                    double time_s) const {
+    const std::optional<motion::Pose> pose = poseAt(library, avatar, time_s);
+    if (!pose || part < 0 || part >= static_cast<int>(motion::kBodyPartCount)) {
+        return std::nullopt;
+    }
+    const motion::Skeleton& skeleton = library.skeleton();
+    const motion::PartTransforms t = motion::forwardKinematics(skeleton, *pose);
+    const auto p = static_cast<std::size_t>(part);
+    return t[p].position + t[p].rotation * skeleton.parts[p].box_center;
+}
+
+void AvatarMirror::forgetBefore(double time_s) {
+    for (auto& [id, list] : m_segments) {
+        // Keep the segment before the one playing at time_s: it may still blend in.
+        std::size_t playing = 0;
+        for (std::size_t i = 0; i < list.size(); ++i) {
+            if (list[i].start_time_s <= time_s) {
+                playing = i;
+            }
+        }
+        if (playing >= 2) {
+            list.erase(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(playing - 1));
+        }
+    }
+}
+
+}  // namespace feint::bot

@@ -1,0 +1,54 @@
+#pragma once
+
+#include "motion/MotionLibrary.h"
+#include "motion/MotionSegment.h"
+#include "motion/Pose.h"
+#include "protocol/ServerMessages.h"
+
+#include <glm/vec3.hpp>
+
+#include <map>
+#include <optional>
+#include <vector>
+
+namespace feint::bot {
+
+/// The client's copy of every avatar's segment stream (keyframe + `seg` events), from which it
+/// evaluates poses itself with the motion library, exactly as the server does
+/// (motion::segmentPose on the segment playing at a time and the one before it).
+class AvatarMirror {
+  public:
+    /// Replaces everything with a keyframe's avatars and segments.
+    void applyKeyframe(const protocol::Keyframe& keyframe);
+    /// Applies one tick's events (spawned, segments, removed).
+    void applyEvents(const protocol::Events& events);
+
+    /// Avatar ids present, ascending.
+    std::vector<protocol::AvatarId> avatars() const;
+    /// Whether the avatar is present and has at least one segment.
+    bool has(protocol::AvatarId avatar) const;
+    /// Start time (seconds, room clock) of the avatar's last known segment.
+    std::optional<double> lastSegmentStart(protocol::AvatarId avatar) const;
+
+    /// The avatar's world pose at room time `time_s` (seconds); none if it is unknown or has no
+    /// segment that started by then.
+    std::optional<motion::Pose> poseAt(const motion::MotionLibrary& library,
+                                       protocol::AvatarId avatar, double time_s) const;
+    /// The centre of one part's collision box at `time_s` (what the server's launcher aims at).
+    std::optional<glm::vec3> partCentreAt(const motion::MotionLibrary& library,
+                                          protocol::AvatarId avatar, int part, double time_s) const;
+
+    /// Drops segments that ended before `time_s` (keeps the one before the playing one).
+    void forgetBefore(double time_s);
+
+  private:
+    void addSegment(const protocol::SegmentEvent& segment, std::int64_t message_time_ms);
+
+    std::map<protocol::AvatarId, std::vector<motion::MotionSegment>> m_segments;
+};
+
+/// A protocol segment event as a motion segment: start at the message time plus the offset.
+motion::MotionSegment toMotionSegment(const protocol::SegmentEvent& segment,
+                                      std::int64_t message_time_ms);
+
+}  // namespace feint::bot

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "bot/SampleSet.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace feint::bot {
+
+/// What one connection counted and measured; merged over connections for the report.
+struct ConnectionStats {
+    // fire / aim
+    long long requested = 0;                    ///< fire messages sent
+    long long accepted = 0;                     ///< fire_ack ok
+    std::map<std::string, long long> rejected;  ///< fire_ack refused, by reason
+    long long hit = 0;                          ///< own rockets that hit an avatar
+    long long obstacle = 0;                     ///< own rockets that hit an obstacle
+    long long expired = 0;                      ///< own rockets that outlived their lifetime
+    long long lost = 0;                         ///< accepted, and no outcome by the end (a failure)
+    long long unseen = 0;         ///< ended while disconnected or skipped (not in the keyframe)
+    long long unacked = 0;        ///< fire requests without an answer when the connection dropped
+    double speed_used_mps = 0.0;  ///< the speed the last prediction used
+    double speed_observed_mps = 0.0;  ///< measured on own launch events
+    SampleSet miss_m{20000};  ///< fire: distance of the predicted aim point from the aim at launch
+
+    // every mode
+    SampleSet rtt_ms;               ///< ping/pong round trips
+    SampleSet event_latency_ms;     ///< receipt minus the events' server time (clock-corrected)
+    double max_event_gap_ms = 0.0;  ///< longest wait between two events messages
+    long long bytes_received = 0;
+    long long messages_received = 0;
+    long long events_messages = 0;
+    double connected_s = 0.0;   ///< time spent connected (for per-second rates)
+    long long connects = 0;     ///< successful joins (welcome)
+    long long disconnects = 0;  ///< closes the bot did not ask for
+    long long reconnects = 0;
+    std::map<int, long long> close_codes;  ///< close codes of unrequested closes
+    long long protocol_errors = 0;         ///< undecodable frames, server errors, breaches
+    std::map<std::string, long long> server_errors;  ///< `error` messages by code
+    std::vector<std::string> error_samples;          ///< the first few, for humans
+
+    // watch
+    long long pose_frames = 0;
+    long long pose_checks = 0;    ///< avatar poses compared
+    long long pose_failures = 0;  ///< over the tolerance, or not evaluable locally
+    double pose_max_error_m = 0.0;
+
+    // pilot
+    long long commands_sent = 0;
+    long long collisions = 0;         ///< entries into an obstacle (rising edges)
+    long long collision_samples = 0;  ///< poses checked
+
+    /// Adds another connection's counts and samples to these.
+    void merge(const ConnectionStats& other);
+    /// Records a protocol error with a description (kept for the first few).
+    void protocolError(const std::string& what);
+};
+
+}  // namespace feint::bot

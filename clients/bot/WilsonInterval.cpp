@@ -1,0 +1,20 @@
+#include "bot/WilsonInterval.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace feint::bot {
+
+ProportionInterval wilsonInterval(long long successes, long long trials, double z) {
+    if (trials <= 0) {
+        return {0.0, 1.0};
+    }
+    const double n = static_cast<double>(trials);
+    const double p = static_cast<double>(successes) / n;
+    const double z2 = z * z;
+    const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
+    const double half = z * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n)) / (1.0 + z2 / n);
+    return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+}  // namespace feint::bot

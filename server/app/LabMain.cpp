@@ -1,0 +1,13 @@
+// feint-lab: the experiment lab's command line. Each subcommand is one function that adds
+// itself to the app (check now; run and list come with the experiments).
+#include "lab/CheckCommand.h"
+
+#include <CLI/CLI.hpp>
+
+int main(int argc, char** argv) {
+    CLI::App app{"feint-lab: check data files and run the thesis' experiments"};
+    app.require_subcommand(1);
+    feint::lab::addCheckCommand(app);
+    CLI11_PARSE(app, argc, argv);
+    return 0;
+}

@@ -1,0 +1,64 @@
+// feint-server: the authoritative simulation server (see server/net/Server.h).
+#include "net/Server.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iostream>
+
+namespace {
+
+// A replay re-creates the recorded run: its seed, scenario and budget come from the recording.
+bool applyRecordingHeader(feint::net::ServerConfig& config) {
+    std::ifstream in(config.replay_file);
+    std::string first;
+    if (!in || !std::getline(in, first)) {
+        std::cerr << "feint-server: " << config.replay_file << ": cannot be read\n";
+        return false;
+    }
+    const nlohmann::json h = nlohmann::json::parse(first, nullptr, false);
+    if (h.is_discarded() || h.value("format", "") != "feint-recording" || !h.contains("seed") ||
+        !h.contains("scenario")) {
+        std::cerr << "feint-server: " << config.replay_file
+                  << ":1: not a feint recording header (format, seed, scenario)\n";
+        return false;
+    }
+    config.seed = h["seed"].get<std::uint32_t>();
+    config.scenarios = {h["scenario"].get<std::string>()};
+    config.tick_hz = h.value("tick_hz", 0.0);
+    const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});
+    if (nodes > 0) {
+        config.budget_nodes = nodes;
+    }
+    return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    feint::net::ServerConfig config;
+    config.scenarios_dir = FEINT_SCENARIOS_DIR;
+    config.web_dir = FEINT_WEB_DIR;
+    config.protocol_js_dir = FEINT_PROTOCOL_JS_DIR;
+    CLI::App app{
+        "feint-server: rooms of avatars that plan their own motion, streamed over WebSocket.\n"
+        "HTTP and the WebSocket (/ws) share one port; /metrics, /healthz and /readyz too."};
+    config.addFlags(app);
+    CLI11_PARSE(app, argc, argv);
+    spdlog::set_level(spdlog::level::from_str(config.log_level));
+    if (!config.replay_file.empty()) {
+        if (!applyRecordingHeader(config)) {
+            return 1;
+        }
+    }
+    config.deterministic = !config.record_file.empty() || !config.replay_file.empty();
+    try {
+        feint::net::Server server(config);
+        return config.replay_file.empty() ? server.run() : server.replay();
+    } catch (const std::exception& e) {
+        std::cerr << "feint-server: " << e.what() << "\n";
+        return 1;
+    }
+}

@@ -1,0 +1,119 @@
+#include "net/Metrics.h"
+
+#include <prometheus/counter.h>
+#include <prometheus/gauge.h>
+#include <prometheus/histogram.h>
+#include <prometheus/registry.h>
+#include <prometheus/text_serializer.h>
+
+namespace feint::net {
+namespace {
+
+const prometheus::Histogram::BucketBoundaries& secondsBuckets() {
+    static const prometheus::Histogram::BucketBoundaries b = {
+        0.0001, 0.00025, 0.0005, 0.001, 0.002, 0.004, 0.008, 0.0167, 0.033, 0.066, 0.1};
+    return b;
+}
+
+}  // namespace
+
+Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
+    using namespace prometheus;
+    m_phase = &BuildHistogram()
+                   .Name("feint_tick_phase_seconds")
+                   .Help("Wall time of each tick phase (inputs, world, plan, publish)")
+                   .Register(*m_registry);
+    m_tick = &BuildHistogram()
+                  .Name("feint_tick_seconds")
+                  .Help("Wall time of a whole tick")
+                  .Register(*m_registry);
+    m_expansions = &BuildCounter()
+                        .Name("feint_planner_expansions_total")
+                        .Help("Motion tree node expansions")
+                        .Register(*m_registry);
+    m_commits = &BuildCounter()
+                     .Name("feint_planner_commits_total")
+                     .Help("Motion segments committed")
+                     .Register(*m_registry);
+    m_ticks = &BuildCounter().Name("feint_ticks_total").Help("Ticks run").Register(*m_registry);
+    m_budget_scale = &BuildGauge()
+                          .Name("feint_planner_budget_scale")
+                          .Help("Adaptive planning budget factor (1 = full budget)")
+                          .Register(*m_registry);
+    m_avatars = &BuildGauge().Name("feint_avatars").Help("Avatars per room").Register(*m_registry);
+    m_rockets_live =
+        &BuildGauge().Name("feint_rockets_live").Help("Rockets in flight").Register(*m_registry);
+    m_rockets = &BuildCounter()
+                     .Name("feint_rockets_ended_total")
+                     .Help("Rockets ended, by outcome (hit, obstacle, expired)")
+                     .Register(*m_registry);
+    m_launched = &BuildCounter()
+                      .Name("feint_rockets_launched_total")
+                      .Help("Rockets launched, by source (launcher, player)")
+                      .Register(*m_registry);
+    m_errors = &BuildCounter()
+                    .Name("feint_errors_total")
+                    .Help("Refused client messages and faults, by kind")
+                    .Register(*m_registry);
+    m_slow = &BuildCounter()
+                  .Name("feint_slow_client_total")
+                  .Help("Slow-consumer actions (skipped, closed)")
+                  .Register(*m_registry);
+    m_clients =
+        &BuildGauge().Name("feint_clients").Help("Connected clients").Register(*m_registry).Add({});
+    auto& bytes = BuildCounter()
+                      .Name("feint_network_bytes_total")
+                      .Help("WebSocket payload bytes, by direction")
+                      .Register(*m_registry);
+    m_bytes_in = &bytes.Add({{"direction", "in"}});
+    m_bytes_out = &bytes.Add({{"direction", "out"}});
+    auto& messages = BuildCounter()
+                         .Name("feint_network_messages_total")
+                         .Help("WebSocket messages, by direction")
+                         .Register(*m_registry);
+    m_messages_in = &messages.Add({{"direction", "in"}});
+    m_messages_out = &messages.Add({{"direction", "out"}});
+}
+
+Metrics::~Metrics() = default;
+
+void Metrics::recordTick(const std::string& room, const sim::TickProfile& p) {
+    m_phase->Add({{"room", room}, {"phase", "inputs"}}, secondsBuckets()).Observe(p.inputs_s);
+    m_phase->Add({{"room", room}, {"phase", "world"}}, secondsBuckets()).Observe(p.world_s);
+    m_phase->Add({{"room", room}, {"phase", "plan"}}, secondsBuckets()).Observe(p.plan_s);
+    m_phase->Add({{"room", room}, {"phase", "publish"}}, secondsBuckets()).Observe(p.publish_s);
+    m_tick->Add({{"room", room}}, secondsBuckets()).Observe(p.total_s());
+    m_expansions->Add({{"room", room}}).Increment(static_cast<double>(p.expansions));
+    m_commits->Add({{"room", room}}).Increment(static_cast<double>(p.commits));
+    m_ticks->Add({{"room", room}}).Increment();
+    m_budget_scale->Add({{"room", room}}).Set(p.budget_scale);
+}
+
+void Metrics::setAvatars(const std::string& room, double count) {
+    m_avatars->Add({{"room", room}}).Set(count);
+}
+void Metrics::setRockets(const std::string& room, double count) {
+    m_rockets_live->Add({{"room", room}}).Set(count);
+}
+void Metrics::setClients(double count) { m_clients->Set(count); }
+void Metrics::addBytesIn(double bytes) { m_bytes_in->Increment(bytes); }
+void Metrics::addBytesOut(double bytes) { m_bytes_out->Increment(bytes); }
+void Metrics::addMessageIn() { m_messages_in->Increment(); }
+void Metrics::addMessageOut(double count) { m_messages_out->Increment(count); }
+void Metrics::addRocketOutcome(const std::string& outcome) {
+    m_rockets->Add({{"outcome", outcome}}).Increment();
+}
+void Metrics::addRocketLaunched(const std::string& source) {
+    m_launched->Add({{"source", source}}).Increment();
+}
+void Metrics::addError(const std::string& kind) { m_errors->Add({{"kind", kind}}).Increment(); }
+void Metrics::addSlowClient(const std::string& action) {
+    m_slow->Add({{"action", action}}).Increment();
+}
+
+std::string Metrics::serialize() const {
+    prometheus::TextSerializer serializer;
+    return serializer.Serialize(m_registry->Collect());
+}
+
+}  // namespace feint::net

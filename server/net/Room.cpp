@@ -1,0 +1,855 @@
+#include "net/Room.h"
+
+#include "net/Metrics.h"
+#include "motion/SegmentPlayback.h"
+#include "protocol/JsonCodec.h"
+#include "protocol/PoseCodec.h"
+#include "protocol/ProtocolVersion.h"
+#include "world/AvatarCollision.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace feint::net {
+namespace {
+
+constexpr int kStandClip = 13;
+constexpr int kLauncherShooter = -2;  // the rooms' random launchers
+constexpr std::size_t kMaxSamples = 1000000;
+
+glm::vec3 directionOf(float yaw, float pitch) {
+    return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
+}
+
+std::optional<glm::vec2> commandDirection(protocol::Command command, float view_yaw) {
+    const glm::vec2 forward{std::sin(view_yaw), std::cos(view_yaw)};
+    const glm::vec2 left{std::cos(view_yaw), -std::sin(view_yaw)};
+    switch (command) {
+        case protocol::Command::None:
+            return std::nullopt;
+        case protocol::Command::Forward:
+            return forward;
+        case protocol::Command::Back:
+            return -forward;
+        case protocol::Command::Left:
+            return left;
+        case protocol::Command::Right:
+            return -left;
+    }
+    return std::nullopt;
+}
+
+double percentile(std::vector<double> values, double p) {
+    if (values.empty()) {
+        return 0.0;
+    }
+    const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()));
+    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+    return values[k];
+}
+
+const char* outcomeName(world::WorldEventKind kind) {
+    switch (kind) {
+        case world::WorldEventKind::RocketHit:
+            return "hit";
+        case world::WorldEventKind::RocketExploded:
+            return "obstacle";
+        default:
+            return "expired";
+    }
+}
+
+}  // namespace
+
+Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& scene,
+           const motion::MotionLibrary& library, const world::ClipVolumes& volumes,
+           std::uint32_t seed, Metrics* metrics, Deliver deliver)
+    : m_name(std::move(name)),
+      m_scenario(std::move(scenario)),
+      m_scene(scene),
+      m_library(library),
+      m_volumes(volumes),
+      m_seed(seed),
+      m_metrics(metrics),
+      m_deliver(std::move(deliver)),
+      m_wander_rng(seed * 7919u + 17u) {
+    m_summary.name = m_name;
+    build();
+}
+
+Room::~Room() { stop(); }
+
+void Room::build() {
+    m_sim = std::make_unique<sim::Simulation>(m_scene, m_library, m_volumes, m_scenario.simulation);
+    m_avatar_by_id.clear();
+    m_wander_next_s.clear();
+    m_fill_next = 0;
+    for (auto& [session, player] : m_players) {
+        player.avatar.reset();
+    }
+    // The crowd: rings of a square grid around the scene's spawn points, skipping cells where
+    // a standing avatar would touch an obstacle or leave the field.
+    const std::vector<world::SpawnPoint>& spawns = m_scene.spawnPoints();
+    int placed = 0;
+    for (int ring = 0; placed < m_scenario.avatar_count && ring < 64; ++ring) {
+        for (const world::SpawnPoint& spawn : spawns) {
+            for (int dx = -ring; dx <= ring && placed < m_scenario.avatar_count; ++dx) {
+                for (int dz = -ring; dz <= ring && placed < m_scenario.avatar_count; ++dz) {
+                    if (std::max(std::abs(dx), std::abs(dz)) != ring) {
+                        continue;
+                    }
+                    motion::Placement p = spawn.placement;
+                    p.position += glm::vec2(dx, dz) * static_cast<float>(m_scenario.avatar_spacing_m);
+                    if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+                        continue;
+                    }
+                    const bool near_other = std::any_of(
+                        m_avatar_by_id.begin(), m_avatar_by_id.end(), [&](world::AvatarHandle h) {
+                            const auto q = m_sim->placementOf(h);
+                            return q && glm::distance(q->position, p.position) <
+                                            0.9f * static_cast<float>(m_scenario.avatar_spacing_m);
+                        });
+                    if (near_other) {
+                        continue;
+                    }
+                    if (spawnAvatar(p)) {
+                        ++placed;
+                    }
+                }
+            }
+        }
+    }
+}
+
+std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& placement) {
+    if (m_avatar_by_id.size() >= 65535) {
+        return std::nullopt;
+    }
+    const std::optional<world::AvatarHandle> h = m_sim->addAvatar(placement, kStandClip);
+    if (!h) {
+        return std::nullopt;
+    }
+    const auto id = static_cast<protocol::AvatarId>(m_avatar_by_id.size());
+    m_avatar_by_id.push_back(*h);
+    if (m_scenario.launcher_enabled) {
+        world::RocketLauncherSettings l = m_scenario.launcher;
+        l.seed = m_seed * 1000003u + id;
+        l.shooter = kLauncherShooter;
+        m_sim->addLauncher(l, *h);
+    }
+    const world::Avatar* avatar = m_sim->world().avatar(*h);
+    m_pending.spawned.push_back({id, static_cast<float>(avatar->health), std::nullopt});
+    m_pending_segments.push_back(id);
+    return id;
+}
+
+void Room::post(RoomInput input) {
+    std::lock_guard<std::mutex> lock(m_inbox_mutex);
+    m_inbox.push_back(std::move(input));
+}
+
+void Room::setInputObserver(std::function<void(std::int64_t, const RoomInput&)> observer) {
+    m_observer = std::move(observer);
+}
+
+std::int64_t Room::nowMs() const {
+    return static_cast<std::int64_t>(std::llround(m_sim->world().time() * 1000.0));
+}
+
+void Room::toSession(std::uint64_t session, std::string payload, bool binary) {
+    RoomOutput out;
+    out.session = session;
+    out.payload = std::make_shared<const std::string>(std::move(payload));
+    out.binary = binary;
+    m_out.push_back(std::move(out));
+}
+
+void Room::reject(std::uint64_t session, const std::string& code, const std::string& message,
+                  const std::string& field) {
+    protocol::ErrorMessage e;
+    e.code = code;
+    e.message = message;
+    e.field = field;
+    toSession(session, protocol::encode(protocol::ServerMessage(e)));
+    if (m_metrics != nullptr) {
+        m_metrics->addError(code);
+    }
+}
+
+void Room::applyInput(const RoomInput& input) {
+    if (m_observer) {
+        m_observer(m_tick_count.load(), input);
+    }
+    switch (input.kind) {
+        case RoomInput::Kind::Join:
+            if (const auto* hello = std::get_if<protocol::Hello>(&input.message)) {
+                join(input.session, *hello);
+            }
+            return;
+        case RoomInput::Kind::Leave:
+            leave(input.session);
+            return;
+        case RoomInput::Kind::Resync: {
+            if (m_players.count(input.session) != 0) {
+                toSession(input.session, protocol::encode(protocol::ServerMessage(keyframe())));
+            }
+            return;
+        }
+        case RoomInput::Kind::Message: {
+            auto it = m_players.find(input.session);
+            if (it != m_players.end()) {
+                handleMessage(input.session, it->second, input.message);
+            }
+            return;
+        }
+    }
+}
+
+void Room::join(std::uint64_t session, const protocol::Hello& hello) {
+    const std::optional<int> version = protocol::negotiateVersion(hello.versions);
+    if (!version) {
+        protocol::ErrorMessage e;
+        e.code = "unsupported_version";
+        e.message = "no protocol version in common";
+        e.field = "/v";
+        e.supported_versions = protocol::supportedVersions();
+        RoomOutput out;
+        out.session = session;
+        out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(e)));
+        out.close_after = true;
+        m_out.push_back(std::move(out));
+        return;
+    }
+    Player p;
+    p.id = m_next_player++;
+    if (m_next_player == 0) {
+        m_next_player = 1;
+    }
+    p.role = hello.role;
+    p.name = hello.name.value_or("player " + std::to_string(p.id));
+    std::optional<protocol::AvatarId> avatar_id;
+    if (p.role == protocol::Role::Pilot) {
+        auto piloted = [&](world::AvatarHandle h) {
+            return std::any_of(m_players.begin(), m_players.end(),
+                               [&](const auto& kv) { return kv.second.avatar == h; });
+        };
+        if (hello.avatar && *hello.avatar < m_avatar_by_id.size() &&
+            m_sim->world().avatar(m_avatar_by_id[*hello.avatar]) != nullptr &&
+            !piloted(m_avatar_by_id[*hello.avatar])) {
+            avatar_id = *hello.avatar;
+        } else if (hello.avatar) {
+            reject(session, "avatar_unavailable", "that avatar does not exist or has a pilot",
+                   "/avatar");
+        }
+        for (std::size_t i = 0; !avatar_id && i < m_avatar_by_id.size(); ++i) {
+            if (m_sim->world().avatar(m_avatar_by_id[i]) != nullptr && !piloted(m_avatar_by_id[i])) {
+                avatar_id = static_cast<protocol::AvatarId>(i);
+            }
+        }
+        if (!avatar_id && !m_scene.spawnPoints().empty()) {
+            avatar_id = spawnAvatar(m_scene.spawnPoints().front().placement);
+        }
+        if (avatar_id) {
+            p.avatar = m_avatar_by_id[*avatar_id];
+        }
+    }
+    protocol::Welcome w;
+    w.version = *version;
+    w.role = p.role;
+    w.room = m_name;
+    w.player = p.id;
+    w.avatar = avatar_id;
+    w.server_time_ms = nowMs();
+    w.tick_hz = static_cast<int>(std::lround(m_scenario.simulation.tick_hz));
+    w.library_url = "/motions/default.json";
+    w.scene_url = "/scenes/" + m_scene.name() + ".json";
+    w.bounds_min_m = {m_scene.bounds().min.x, 0.0f, m_scene.bounds().min.y};
+    w.bounds_max_m = {m_scene.bounds().max.x, 10.0f, m_scene.bounds().max.y};
+    toSession(session, protocol::encode(protocol::ServerMessage(w)));
+    m_pending.joined.push_back({p.id, p.role, p.name});
+    m_players[session] = p;
+    RoomOutput out;
+    out.session = session;
+    out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(keyframe())));
+    out.joined = true;
+    m_out.push_back(std::move(out));
+}
+
+void Room::leave(std::uint64_t session) {
+    auto it = m_players.find(session);
+    if (it == m_players.end()) {
+        return;
+    }
+    if (it->second.avatar) {
+        m_sim->setCommandDirection(*it->second.avatar, std::nullopt);
+    }
+    m_pending.left.push_back(it->second.id);
+    m_players.erase(it);
+}
+
+void Room::handleMessage(std::uint64_t session, Player& player, const protocol::ClientMessage& m) {
+    using protocol::Role;
+    const bool shooter = player.role == Role::Shooter || player.role == Role::Bot;
+    if (const auto* cam = std::get_if<protocol::CameraPose>(&m)) {
+        if (!shooter) {
+            reject(session, "forbidden", "only shooters send a camera", "/type");
+            return;
+        }
+        player.has_camera = true;
+        player.camera_position = cam->position_m;
+        player.camera_view = directionOf(cam->yaw_rad, cam->pitch_rad);
+        return;
+    }
+    if (const auto* f = std::get_if<protocol::FireRequest>(&m)) {
+        if (!shooter) {
+            reject(session, "forbidden", "only shooters fire", "/type");
+            return;
+        }
+        fire(session, player, *f);
+        return;
+    }
+    if (const auto* cmd = std::get_if<protocol::PilotInput>(&m)) {
+        if (player.role != Role::Pilot || !player.avatar) {
+            reject(session, "forbidden", "only a pilot steers, and only its own avatar", "/type");
+            return;
+        }
+        m_sim->setCommandDirection(*player.avatar, commandDirection(cmd->command, cmd->view_yaw_rad));
+        return;
+    }
+    if (const auto* sub = std::get_if<protocol::SubscribeTree>(&m)) {
+        if (sub->avatar >= m_avatar_by_id.size()) {
+            reject(session, "unknown_avatar", "no such avatar", "/avatar");
+            return;
+        }
+        player.tree_avatar = sub->avatar;
+        player.tree_rate_hz = sub->rate_hz;
+        player.tree_max_nodes = sub->max_nodes;
+        player.next_tree_s = m_sim->world().time();
+        return;
+    }
+    if (const auto* sub = std::get_if<protocol::SubscribePoses>(&m)) {
+        player.pose_rate_hz = sub->rate_hz;
+        player.pose_avatars = sub->avatars;
+        player.next_pose_s = m_sim->world().time();
+        return;
+    }
+    if (player.role == Role::Operator) {
+        if (const auto* fill = std::get_if<protocol::FillRoom>(&m)) {
+            protocol::OperatorResult r;
+            r.op = "op_fill";
+            r.room = m_name;
+            const std::size_t target = static_cast<std::size_t>(fill->avatar_count);
+            const std::vector<world::SpawnPoint>& spawns = m_scene.spawnPoints();
+            // The spiral goes on from where the last fill stopped, so fills add up.
+            for (std::size_t tries = 0; m_sim->world().avatars().size() < target &&
+                                        tries < target * 4 && !spawns.empty();
+                 ++tries) {
+                const std::size_t i = m_fill_next++;
+                motion::Placement p = spawns[i % spawns.size()].placement;
+                const float a = static_cast<float>(i) * 2.39996f;  // golden-angle spiral
+                const float d = 1.5f * std::sqrt(static_cast<float>(i + 1));
+                p.position += glm::vec2(std::cos(a), std::sin(a)) * d;
+                if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+                    continue;
+                }
+                if (const auto id = spawnAvatar(p)) {
+                    r.avatars.push_back(*id);
+                }
+            }
+            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            return;
+        }
+        if (const auto* spawn = std::get_if<protocol::SpawnAvatar>(&m)) {
+            protocol::OperatorResult r;
+            r.op = "op_spawn";
+            r.room = m_name;
+            const motion::Placement p{spawn->placement.position_m, spawn->placement.yaw_rad};
+            if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+                reject(session, "blocked", "an obstacle stands there", "/placement");
+                return;
+            }
+            if (const auto id = spawnAvatar(p)) {
+                r.avatars.push_back(*id);
+            }
+            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            return;
+        }
+        if (std::holds_alternative<protocol::ResetRoom>(m)) {
+            // The removal of every avatar reaches clients as one fresh keyframe.
+            build();
+            m_pending = protocol::Events{};
+            m_pending_segments.clear();
+            const std::string frame = protocol::encode(protocol::ServerMessage(keyframe()));
+            for (const auto& [s, pl] : m_players) {
+                toSession(s, frame);
+            }
+            protocol::OperatorResult r;
+            r.op = "op_reset";
+            r.room = m_name;
+            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            return;
+        }
+    }
+    reject(session, "forbidden", "this message is not for your role", "/type");
+}
+
+void Room::fire(std::uint64_t session, Player& player, const protocol::FireRequest& request) {
+    const double now = m_sim->world().time();
+    const sim::FireRules& rules = m_scenario.fire;
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    ++m_summary.fire_requested;
+    auto refuse = [&](const std::string& reason) {
+        ++m_summary.fire_rejected[reason];
+        protocol::FireResult r;
+        r.seq = request.seq;
+        r.accepted = false;
+        r.reason = reason;
+        toSession(session, protocol::encode(protocol::ServerMessage(r)));
+        if (m_metrics != nullptr) {
+            m_metrics->addError(reason);
+        }
+    };
+    if (!player.has_camera) {
+        refuse("no_camera");
+        return;
+    }
+    if (glm::distance(request.origin_m, player.camera_position) >
+        static_cast<float>(rules.origin_tolerance_m)) {
+        refuse("bad_origin");
+        return;
+    }
+    if (now - player.last_fire_s < rules.min_interval_s - 1e-9) {
+        refuse("fire_too_soon");
+        return;
+    }
+    if (m_sim->world().rocketsAlive(player.id) >= rules.max_alive_per_shooter) {
+        refuse("too_many_rockets");
+        return;
+    }
+    const glm::vec3 velocity =
+        directionOf(request.yaw_rad, request.pitch_rad) * static_cast<float>(rules.speed_mps);
+    const auto rocket =
+        m_sim->world().launchRocket(request.origin_m, velocity, rules.lifetime_s, player.id);
+    if (!rocket) {
+        refuse("rockets_full");
+        return;
+    }
+    player.last_fire_s = now;
+    ++m_summary.fire_accepted;
+    protocol::FireResult r;
+    r.seq = request.seq;
+    r.accepted = true;
+    r.rocket = m_sim->world().rocket(*rocket)->id;
+    toSession(session, protocol::encode(protocol::ServerMessage(r)));
+}
+
+protocol::SegmentEvent Room::segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
+                                          std::int64_t now_ms) const {
+    protocol::SegmentEvent e;
+    e.avatar = id;
+    e.clip = s.clip;
+    e.start_offset_ms = static_cast<int>(std::llround(s.start_time_s * 1000.0) - now_ms);
+    e.start = {s.placement.position, s.placement.yaw};
+    return e;
+}
+
+protocol::Keyframe Room::keyframe() const {
+    protocol::Keyframe k;
+    k.time_ms = nowMs();
+    const world::World& w = m_sim->world();
+    for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
+        const world::Avatar* a = w.avatar(m_avatar_by_id[i]);
+        if (a == nullptr) {
+            continue;
+        }
+        const auto id = static_cast<protocol::AvatarId>(i);
+        std::optional<protocol::PlayerId> pilot;
+        for (const auto& [s, p] : m_players) {
+            if (p.avatar == m_avatar_by_id[i]) {
+                pilot = p.id;
+            }
+        }
+        k.avatars.push_back({id, static_cast<float>(a->health), pilot});
+        for (const motion::MotionSegment& seg : a->segments) {
+            k.segments.push_back(segmentEvent(id, seg, k.time_ms));
+        }
+    }
+    for (const world::RocketHandle h : w.rockets()) {
+        const world::Rocket* r = w.rocket(h);
+        protocol::RocketLaunched l;
+        l.rocket = r->id;
+        l.shooter = r->shooter > 0 ? static_cast<protocol::PlayerId>(r->shooter) : 0;
+        l.position_m = r->positionAt(w.time());
+        l.velocity_mps = r->velocity;
+        l.life_ms = static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
+        k.rockets.push_back(l);
+    }
+    for (const auto& [s, p] : m_players) {
+        k.players.push_back({p.id, p.role, p.name});
+    }
+    return k;
+}
+
+void Room::publish() {
+    const std::int64_t now_ms = nowMs();
+    const world::World& w = m_sim->world();
+    protocol::Events ev = std::move(m_pending);
+    m_pending = protocol::Events{};
+    ev.time_ms = now_ms;
+    auto idOf = [&](world::AvatarHandle h) -> std::optional<protocol::AvatarId> {
+        for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
+            if (m_avatar_by_id[i] == h) {
+                return static_cast<protocol::AvatarId>(i);
+            }
+        }
+        return std::nullopt;
+    };
+    // Newly spawned avatars: their first segment.
+    for (protocol::AvatarId id : m_pending_segments) {
+        const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
+        if (a != nullptr) {
+            for (const motion::MotionSegment& seg : a->segments) {
+                ev.segments.push_back(segmentEvent(id, seg, now_ms));
+            }
+        }
+    }
+    m_pending_segments.clear();
+    const std::vector<world::WorldEvent>& events = m_sim->events();
+    // Several segments of one avatar in a tick: the k-th from the end of its queue.
+    const std::size_t appended_from = ev.segments.size();
+    std::map<std::uint32_t, int> later;
+    for (auto it = events.rbegin(); it != events.rend(); ++it) {
+        if (it->kind != world::WorldEventKind::SegmentAppended) {
+            continue;
+        }
+        const world::Avatar* a = w.avatar(it->avatar);
+        const auto id = idOf(it->avatar);
+        if (a == nullptr || !id) {
+            continue;
+        }
+        const int k = later[it->avatar.index]++;
+        if (k < static_cast<int>(a->segments.size())) {
+            ev.segments.push_back(
+                segmentEvent(*id, a->segments[a->segments.size() - 1 - static_cast<std::size_t>(k)],
+                             now_ms));
+        }
+    }
+    std::reverse(ev.segments.begin() + static_cast<std::ptrdiff_t>(appended_from),
+                 ev.segments.end());
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    for (const world::WorldEvent& e : events) {
+        switch (e.kind) {
+            case world::WorldEventKind::RocketLaunched: {
+                protocol::RocketLaunched l;
+                l.rocket = e.rocket_id;
+                l.shooter = e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
+                l.position_m = e.position;
+                if (const world::Rocket* r = w.rocket(e.rocket)) {
+                    l.position_m = r->positionAt(w.time());
+                    l.velocity_mps = r->velocity;
+                    l.life_ms = static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
+                }
+                ev.launched.push_back(l);
+                ++m_summary.rockets_launched;
+                if (m_metrics != nullptr) {
+                    m_metrics->addRocketLaunched(e.shooter > 0 ? "player" : "launcher");
+                }
+                break;
+            }
+            case world::WorldEventKind::RocketHit:
+            case world::WorldEventKind::RocketExploded:
+            case world::WorldEventKind::RocketExpired: {
+                protocol::RocketEnded r;
+                r.rocket = e.rocket_id;
+                r.position_m = e.position;
+                const std::string outcome = outcomeName(e.kind);
+                r.outcome = e.kind == world::WorldEventKind::RocketHit
+                                ? protocol::RocketOutcome::Hit
+                                : (e.kind == world::WorldEventKind::RocketExploded
+                                       ? protocol::RocketOutcome::Obstacle
+                                       : protocol::RocketOutcome::Expired);
+                if (e.kind == world::WorldEventKind::RocketHit) {
+                    r.avatar = idOf(e.avatar);
+                    r.part = static_cast<int>(motion::index(e.part));
+                    r.damage = static_cast<float>(e.damage);
+                    if (r.avatar) {
+                        ev.health.push_back({*r.avatar, static_cast<float>(e.health_after)});
+                    }
+                }
+                ev.ended.push_back(r);
+                ++m_summary.rockets_ended[outcome];
+                if (e.shooter > 0) {
+                    ++m_summary.player_rockets_ended[outcome];
+                }
+                if (m_metrics != nullptr) {
+                    m_metrics->addRocketOutcome(outcome);
+                }
+                break;
+            }
+            case world::WorldEventKind::SegmentAppended:
+                break;
+        }
+    }
+    const bool empty = ev.joined.empty() && ev.spawned.empty() && ev.segments.empty() &&
+                       ev.launched.empty() && ev.ended.empty() && ev.health.empty() &&
+                       ev.removed.empty() && ev.left.empty();
+    if (!empty) {
+        RoomOutput out;
+        out.session = 0;
+        out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(ev)));
+        out.droppable = true;
+        m_out.push_back(std::move(out));
+    }
+}
+
+void Room::sendTrees() {
+    const double now = m_sim->world().time();
+    const std::int64_t now_ms = nowMs();
+    for (auto& [session, player] : m_players) {
+        if (player.tree_rate_hz <= 0 || now + 1e-9 < player.next_tree_s) {
+            continue;
+        }
+        player.next_tree_s = now + 1.0 / player.tree_rate_hz;
+        const planner::MotionTree* tree = m_sim->tree(m_avatar_by_id[player.tree_avatar]);
+        if (tree == nullptr) {
+            continue;
+        }
+        const planner::NodePool& pool = tree->pool();
+        protocol::TreeDebug t;
+        t.time_ms = now_ms;
+        t.avatar = player.tree_avatar;
+        t.total_nodes = static_cast<int>(tree->nodeCount());
+        // Breadth-first from the root, so the cap keeps the nearest future.
+        std::map<planner::NodeIndex, int> index_of;
+        std::vector<planner::NodeIndex> queue{tree->root()};
+        for (std::size_t q = 0; q < queue.size() &&
+                                static_cast<int>(t.nodes.size()) < player.tree_max_nodes;
+             ++q) {
+            const planner::NodeIndex i = queue[q];
+            const planner::TreeNode& n = pool[i];
+            protocol::TreeNode out;
+            out.parent = n.parent == planner::kNoNode || index_of.count(n.parent) == 0
+                             ? -1
+                             : index_of[n.parent];
+            out.clip = n.clip;
+            out.position_m = n.placement.position;
+            out.start_offset_ms = static_cast<int>(
+                std::llround((tree->rootTime() + n.t_rel_s) * 1000.0) - now_ms);
+            out.priority = n.priority;
+            out.dead = n.dead();
+            index_of[i] = static_cast<int>(t.nodes.size());
+            t.nodes.push_back(out);
+            for (planner::NodeIndex c = n.first_child; c != planner::kNoNode;
+                 c = pool[c].next_sibling) {
+                queue.push_back(c);
+            }
+        }
+        const planner::TreeCounters& k = tree->counters();
+        t.last_remaining = k.last_remaining;
+        t.last_deleted = k.last_deleted;
+        t.last_expansions = k.last_expansions;
+        t.expansions_since_commit = k.expansions_since_commit;
+        t.budget_nodes = m_sim->lastProfile().nodes_per_avatar;
+        t.best_path.push_back(0);
+        for (planner::NodeIndex i : tree->bestPath()) {
+            auto it = index_of.find(i);
+            if (it == index_of.end()) {
+                break;
+            }
+            t.best_path.push_back(it->second);
+        }
+        toSession(session, protocol::encode(protocol::ServerMessage(t)));
+    }
+}
+
+void Room::wanderPhase() {
+    if (!m_scenario.wander) {
+        return;
+    }
+    const double now = m_sim->world().time();
+    m_wander_next_s.resize(m_avatar_by_id.size(), -1.0);
+    for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
+        if (now < m_wander_next_s[i]) {
+            continue;
+        }
+        const world::AvatarHandle h = m_avatar_by_id[i];
+        const bool piloted = std::any_of(m_players.begin(), m_players.end(),
+                                         [&](const auto& kv) { return kv.second.avatar == h; });
+        // Staggered: the first change of each avatar comes at a random moment.
+        const double first = m_wander_next_s[i] < 0.0 ? std::uniform_real_distribution<double>(
+                                                            0.0, m_scenario.wander_change_s)(
+                                                            m_wander_rng)
+                                                      : m_scenario.wander_change_s;
+        m_wander_next_s[i] = now + first;
+        if (piloted) {
+            continue;
+        }
+        const auto command =
+            static_cast<protocol::Command>(std::uniform_int_distribution<int>(0, 4)(m_wander_rng));
+        m_sim->setCommandDirection(h, commandDirection(command, 0.0f));
+    }
+}
+
+void Room::sendPoses() {
+    const double now = m_sim->world().time();
+    const world::World& w = m_sim->world();
+    for (auto& [session, player] : m_players) {
+        if (player.pose_rate_hz <= 0 || now + 1e-9 < player.next_pose_s) {
+            continue;
+        }
+        player.next_pose_s = now + 1.0 / player.pose_rate_hz;
+        protocol::PoseSnapshot snap;
+        snap.time_ms = static_cast<std::uint32_t>(nowMs());
+        snap.bounds_min_m = {m_scene.bounds().min.x, -1.0f, m_scene.bounds().min.y};
+        snap.bounds_max_m = {m_scene.bounds().max.x, 5.0f, m_scene.bounds().max.y};
+        auto add = [&](protocol::AvatarId id) {
+            if (id >= m_avatar_by_id.size()) {
+                return;
+            }
+            const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
+            if (a == nullptr || a->segments.empty()) {
+                return;
+            }
+            // The segment playing now is the last one that has started; blend with the one before.
+            std::size_t cur = 0;
+            for (std::size_t i = 0; i < a->segments.size(); ++i) {
+                if (a->segments[i].start_time_s <= now + 1e-9) {
+                    cur = i;
+                }
+            }
+            const motion::MotionSegment* prev = cur > 0 ? &a->segments[cur - 1] : nullptr;
+            const motion::Pose pose = motion::segmentPose(m_library, a->segments[cur], prev, now);
+            protocol::AvatarPose ap;
+            ap.avatar = id;
+            ap.root_m = pose.root;
+            for (std::size_t p = 0; p < protocol::kPartCount; ++p) {
+                ap.rotations[p] = pose.rotations[p];
+            }
+            snap.avatars.push_back(ap);
+        };
+        if (player.pose_avatars.empty()) {
+            for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
+                add(static_cast<protocol::AvatarId>(i));
+            }
+        } else {
+            for (protocol::AvatarId id : player.pose_avatars) {
+                add(id);
+            }
+        }
+        RoomOutput out;
+        out.session = session;
+        out.payload = std::make_shared<const std::string>(protocol::encodePoseSnapshot(snap));
+        out.binary = true;
+        out.droppable = true;
+        m_out.push_back(std::move(out));
+    }
+}
+
+void Room::tickOnce() {
+    std::vector<RoomInput> inputs;
+    {
+        std::lock_guard<std::mutex> lock(m_inbox_mutex);
+        inputs.swap(m_inbox);
+    }
+    m_sim->tick([&] {
+        for (const RoomInput& in : inputs) {
+            applyInput(in);
+        }
+        wanderPhase();
+    });
+    const auto publish_start = std::chrono::steady_clock::now();
+    publish();
+    sendTrees();
+    sendPoses();
+    std::vector<RoomOutput> out;
+    out.swap(m_out);
+    if (!out.empty()) {
+        m_deliver(std::move(out));
+    }
+    sim::TickProfile profile = m_sim->lastProfile();
+    profile.publish_s += std::chrono::duration<double>(std::chrono::steady_clock::now() -
+                                                       publish_start)
+                             .count();
+    if (m_metrics != nullptr) {
+        m_metrics->recordTick(m_name, profile);
+        m_metrics->setAvatars(m_name, static_cast<double>(m_sim->world().avatars().size()));
+        m_metrics->setRockets(m_name, static_cast<double>(m_sim->world().rockets().size()));
+    }
+    {
+        std::lock_guard<std::mutex> lock(m_summary_mutex);
+        ++m_summary.ticks;
+        m_summary.expansions += profile.expansions;
+        m_summary.min_budget_scale = std::min(m_summary.min_budget_scale, profile.budget_scale);
+        m_summary.avatars = static_cast<std::int64_t>(m_sim->world().avatars().size());
+        m_summary.time_s = m_sim->world().time();
+        if (m_tick_ms.size() < kMaxSamples) {
+            m_tick_ms.push_back(profile.total_s() * 1000.0);
+            m_plan_ms.push_back(profile.plan_s * 1000.0);
+            m_world_ms.push_back(profile.world_s * 1000.0);
+            m_publish_ms.push_back(profile.publish_s * 1000.0);
+            m_inputs_ms.push_back(profile.inputs_s * 1000.0);
+        }
+        m_summary.world_hash = m_sim->world().hash();
+    }
+    m_last_tick_ms.store(nowMs());
+    m_last_tick_wall_us.store(std::chrono::duration_cast<std::chrono::microseconds>(
+                                  std::chrono::steady_clock::now().time_since_epoch())
+                                  .count());
+    m_tick_count.fetch_add(1);
+}
+
+std::int64_t Room::clockMs() const {
+    const std::int64_t now_us = std::chrono::duration_cast<std::chrono::microseconds>(
+                                    std::chrono::steady_clock::now().time_since_epoch())
+                                    .count();
+    const std::int64_t since = std::max<std::int64_t>(0, now_us - m_last_tick_wall_us.load());
+    return m_last_tick_ms.load() + std::min<std::int64_t>(since / 1000, 1000);
+}
+
+RoomSummary Room::summary() const {
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    RoomSummary s = m_summary;
+    s.tick_p50_ms = percentile(m_tick_ms, 0.50);
+    s.tick_p99_ms = percentile(m_tick_ms, 0.99);
+    s.plan_p99_ms = percentile(m_plan_ms, 0.99);
+    s.world_p99_ms = percentile(m_world_ms, 0.99);
+    s.publish_p99_ms = percentile(m_publish_ms, 0.99);
+    s.inputs_p99_ms = percentile(m_inputs_ms, 0.99);
+    return s;
+}
+
+void Room::run() {
+    using Clock = std::chrono::steady_clock;
+    const auto period = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / m_scenario.simulation.tick_hz));
+    Clock::time_point next = Clock::now();
+    while (!m_stop.load()) {
+        tickOnce();
+        next += period;
+        const Clock::time_point now = Clock::now();
+        if (next < now - 5 * period) {
+            next = now;  // far behind: do not try to catch up with a burst of ticks
+        }
+        // Pacing the fixed tick rate, not synchronisation: nothing waits on another thread.
+        std::this_thread::sleep_until(next);
+    }
+}
+
+void Room::start() {
+    if (m_running.exchange(true)) {
+        return;
+    }
+    m_stop.store(false);
+    m_thread = std::thread([this] { run(); });
+}
+
+void Room::stop() {
+    m_stop.store(true);
+    if (m_thread.joinable()) {
+        m_thread.join();
+    }
+    m_running.store(false);
+}
+
+}  // namespace feint::net

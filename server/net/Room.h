@@ -1,0 +1,165 @@
+#pragma once
+
+#include "net/RoomInput.h"
+#include "protocol/ServerMessages.h"
+#include "sim/RoomScenario.h"
+#include "sim/Simulation.h"
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace feint::net {
+
+class Metrics;
+
+/// What a room did, for the summary at exit and the tests.
+struct RoomSummary {
+    std::string name;
+    std::int64_t ticks = 0;
+    double tick_p50_ms = 0.0;
+    double tick_p99_ms = 0.0;
+    double plan_p99_ms = 0.0;
+    double world_p99_ms = 0.0;
+    double publish_p99_ms = 0.0;
+    double inputs_p99_ms = 0.0;
+    double min_budget_scale = 1.0;
+    std::int64_t avatars = 0;
+    std::int64_t fire_requested = 0;
+    std::int64_t fire_accepted = 0;
+    std::map<std::string, std::int64_t> fire_rejected;  ///< by reason
+    std::int64_t rockets_launched = 0;                  ///< all sources
+    std::map<std::string, std::int64_t> rockets_ended;  ///< hit, obstacle, expired
+    std::map<std::string, std::int64_t> player_rockets_ended;
+    std::int64_t expansions = 0;
+    std::uint64_t world_hash = 0;
+    double time_s = 0.0;
+};
+
+/// One room: one world from a scenario, its planning avatars, its players. The tick thread owns
+/// everything here; the network thread only posts inputs (post) and receives encoded frames
+/// (through the deliver callback, called on the tick thread: it must hand them over, not send).
+class Room {
+public:
+    using Deliver = std::function<void(std::vector<RoomOutput>)>;
+
+    /// `scene` and the library and volumes must outlive the room.
+    Room(std::string name, sim::RoomScenario scenario, const world::Scene& scene,
+         const motion::MotionLibrary& library, const world::ClipVolumes& volumes,
+         std::uint32_t seed, Metrics* metrics, Deliver deliver);
+    ~Room();
+
+    const std::string& name() const { return m_name; }
+    const sim::RoomScenario& scenario() const { return m_scenario; }
+    const world::Scene& scene() const { return m_scene; }
+
+    /// Records an intent; thread-safe; applied at the start of the next tick.
+    void post(RoomInput input);
+
+    /// Runs one tick now (the tick thread's body; headless replays call it directly).
+    void tickOnce();
+    /// Starts the tick thread at the scenario's rate.
+    void start();
+    /// Stops the tick thread (idempotent).
+    void stop();
+
+    /// Called on the tick thread with every input applied and the tick it was applied in
+    /// (for --record).
+    void setInputObserver(std::function<void(std::int64_t, const RoomInput&)> observer);
+
+    /// A snapshot of the counters; thread-safe.
+    RoomSummary summary() const;
+    std::int64_t tickCount() const { return m_tick_count.load(); }
+    /// The room clock now (milliseconds): the last tick's time plus the wall time since it.
+    /// Thread-safe: the network thread answers pings with it.
+    std::int64_t clockMs() const;
+    bool running() const { return m_running.load(); }
+
+private:
+    struct Player {
+        protocol::PlayerId id = 0;
+        protocol::Role role = protocol::Role::Spectator;
+        std::string name;
+        std::optional<world::AvatarHandle> avatar;  // pilot
+        bool has_camera = false;
+        glm::vec3 camera_position{0.0f};
+        glm::vec3 camera_view{0.0f, 0.0f, 1.0f};
+        double last_fire_s = -1e30;
+        int tree_rate_hz = 0;
+        protocol::AvatarId tree_avatar = 0;
+        int tree_max_nodes = 256;
+        double next_tree_s = 0.0;
+        int pose_rate_hz = 0;
+        std::vector<protocol::AvatarId> pose_avatars;
+        double next_pose_s = 0.0;
+    };
+
+    void build();
+    void applyInput(const RoomInput& input);
+    void join(std::uint64_t session, const protocol::Hello& hello);
+    void leave(std::uint64_t session);
+    void handleMessage(std::uint64_t session, Player& player, const protocol::ClientMessage& m);
+    void fire(std::uint64_t session, Player& player, const protocol::FireRequest& request);
+    void reject(std::uint64_t session, const std::string& code, const std::string& message,
+                const std::string& field);
+    std::optional<protocol::AvatarId> spawnAvatar(const motion::Placement& placement);
+    void wanderPhase();
+    void publish();
+    void sendTrees();
+    void sendPoses();
+    protocol::Keyframe keyframe() const;
+    protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
+                                        std::int64_t now_ms) const;
+    std::int64_t nowMs() const;
+    void toSession(std::uint64_t session, std::string payload, bool binary = false);
+    void run();
+
+    std::string m_name;
+    sim::RoomScenario m_scenario;
+    const world::Scene& m_scene;
+    const motion::MotionLibrary& m_library;
+    const world::ClipVolumes& m_volumes;
+    std::uint32_t m_seed;
+    Metrics* m_metrics;
+    Deliver m_deliver;
+
+    std::unique_ptr<sim::Simulation> m_sim;
+    std::vector<world::AvatarHandle> m_avatar_by_id;  // index: AvatarId
+    std::map<std::uint64_t, Player> m_players;        // by session
+    protocol::PlayerId m_next_player = 1;
+    std::size_t m_fill_next = 0;  // where the operator's fill spiral goes on
+    std::mt19937 m_wander_rng;    // the wandering commands, seeded by the room's seed
+    std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
+    protocol::Events m_pending;                       // this tick's joined/left/spawned/health
+    std::vector<protocol::AvatarId> m_pending_segments;  // spawned this tick: first segments
+    std::vector<RoomOutput> m_out;
+
+    std::mutex m_inbox_mutex;
+    std::vector<RoomInput> m_inbox;
+    std::function<void(std::int64_t, const RoomInput&)> m_observer;
+
+    mutable std::mutex m_summary_mutex;
+    RoomSummary m_summary;
+    std::vector<double> m_tick_ms;  // recent ticks, for percentiles
+    std::vector<double> m_plan_ms;
+    std::vector<double> m_world_ms;
+    std::vector<double> m_publish_ms;
+    std::vector<double> m_inputs_ms;
+
+    std::atomic<std::int64_t> m_tick_count{0};
+    std::atomic<std::int64_t> m_last_tick_ms{0};
+    std::atomic<std::int64_t> m_last_tick_wall_us{0};
+    std::atomic<bool> m_running{false};
+    std::atomic<bool> m_stop{false};
+    std::thread m_thread;
+};
+
+}  // namespace feint::net

@@ -1,0 +1,826 @@
+#include "net/Server.h"
+
+#include "net/AgonesSdk.h"
+
+#include "motion/MotionLibraryFile.h"
+#include "protocol/JsonCodec.h"
+#include "protocol/ProtocolVersion.h"
+#include "world/ClipVolumes.h"
+#include "world/Scene.h"
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <websocketpp/config/asio_no_tls.hpp>
+#include <websocketpp/server.hpp>
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace feint::net {
+namespace {
+
+using WsServer = websocketpp::server<websocketpp::config::asio>;
+using Hdl = websocketpp::connection_hdl;
+using Clock = std::chrono::steady_clock;
+
+std::string resolveScenario(const std::string& dir, const std::string& name) {
+    if (name.find('/') != std::string::npos || name.find(".json") != std::string::npos) {
+        return name;
+    }
+    return dir + "/rooms/" + name + ".json";
+}
+
+/// One WebSocket connection, owned by the network thread.
+struct Session {
+    std::uint64_t id = 0;
+    Hdl hdl;
+    std::string room;        // set by a successful hello
+    bool hello_sent = false; // a hello is in flight or accepted
+    bool joined = false;     // receives the room's broadcasts
+    protocol::Role role = protocol::Role::Spectator;
+    double tokens = 0.0;     // input token bucket
+    Clock::time_point refill = Clock::now();
+    int refused_this_second = 0;
+    Clock::time_point refused_window = Clock::now();
+    bool behind = false;     // skipped state updates: needs a keyframe when it catches up
+    Clock::time_point behind_since{};
+};
+
+}  // namespace
+
+struct Server::Impl {
+    ServerConfig config;
+    std::unique_ptr<motion::MotionLibrary> library;
+    std::unique_ptr<world::ClipVolumes> volumes;
+    std::map<std::string, std::unique_ptr<world::Scene>> scenes;
+    std::map<std::string, std::unique_ptr<Room>> rooms;
+    std::vector<std::string> room_order;
+    Metrics metrics;
+    StaticFiles web;
+    StaticFiles scene_files;
+    StaticFiles protocol_files;  // the JS codec, for the browser client
+    StaticFiles lab_results;     // the lab's JSON results, for the lab page
+    std::string library_path;
+
+    asio::io_service io;
+    WsServer ws;
+    std::unique_ptr<asio::signal_set> signals;
+    std::unique_ptr<asio::steady_timer> duration_timer;
+    std::unique_ptr<asio::steady_timer> housekeeping;
+    std::unique_ptr<asio::steady_timer> shutdown_timer;
+    std::map<Hdl, Session, std::owner_less<Hdl>> sessions;
+    std::map<std::uint64_t, Hdl> by_id;
+    std::uint64_t next_session = 1;
+    std::size_t max_clients_seen = 0;
+    bool stopping = false;
+    std::uint16_t port = 0;
+    std::ofstream record;
+    Clock::time_point started = Clock::now();
+    std::unique_ptr<AgonesSdk> agones;  // set when AGONES_SDK_HTTP_PORT is
+
+    explicit Impl(ServerConfig c)
+        : config(std::move(c)),
+          web(config.web_dir),
+          scene_files(config.scenarios_dir + "/scenes"),
+          protocol_files(config.protocol_js_dir),
+          lab_results(config.scenarios_dir + "/experiments/results") {}
+
+    const world::Scene& scene(const std::string& name) {
+        auto it = scenes.find(name);
+        if (it == scenes.end()) {
+            auto s = std::make_unique<world::Scene>(
+                world::Scene::load(config.scenarios_dir + "/scenes/" + name + ".json"));
+            it = scenes.emplace(name, std::move(s)).first;
+        }
+        return *it->second;
+    }
+
+    void addRoom(const std::string& name, sim::RoomScenario scenario) {
+        if (config.tick_hz > 0.0) {
+            scenario.simulation.tick_hz = config.tick_hz;
+        }
+        if (config.deterministic) {
+            scenario.simulation.budget.adaptive = false;
+            scenario.simulation.budget.wall_clock_s = 0.0;
+        }
+        if (config.budget_nodes) {
+            scenario.simulation.budget.nodes_per_tick = *config.budget_nodes;
+            scenario.simulation.budget.total_nodes_per_tick = 0;
+            scenario.simulation.budget.wall_clock_s = 0.0;
+            scenario.simulation.budget.adaptive = false;
+        }
+        scenario.simulation.planner_threads =
+            config.planner_threads > 0 ? config.planner_threads : sim::WorkerPool::defaultThreads();
+        const world::Scene& s = scene(scenario.scene);
+        auto room = std::make_unique<Room>(
+            name, std::move(scenario), s, *library, *volumes, config.seed, &metrics,
+            [this, name](std::vector<RoomOutput> outs) {
+                asio::post(io, [this, name, outs = std::move(outs)]() { deliver(name, outs); });
+            });
+        if (record.is_open()) {
+            room->setInputObserver([this, name](std::int64_t tick, const RoomInput& in) {
+                nlohmann::json line = {{"tick", tick},
+                                       {"room", name},
+                                       {"session", in.session},
+                                       {"kind", static_cast<int>(in.kind)},
+                                       {"message", protocol::toMeaning(in.message)}};
+                record << line.dump() << "\n";
+            });
+        }
+        rooms.emplace(name, std::move(room));
+        room_order.push_back(name);
+    }
+
+    void load() {
+        library_path = config.scenarios_dir + "/motions/default.json";
+        library = std::make_unique<motion::MotionLibrary>(motion::loadMotionLibrary(library_path));
+        volumes = std::make_unique<world::ClipVolumes>(*library);
+        if (!config.record_file.empty()) {
+            record.open(config.record_file);
+            if (!record) {
+                throw std::runtime_error(config.record_file + ": cannot be written");
+            }
+        }
+        for (const std::string& s : config.scenarios) {
+            sim::RoomScenario scenario =
+                sim::RoomScenario::load(resolveScenario(config.scenarios_dir, s));
+            if (rooms.count(scenario.name) != 0) {
+                throw std::runtime_error("--scenario " + s + ": a room named '" + scenario.name +
+                                         "' exists already");
+            }
+            if (record.is_open()) {
+                record << nlohmann::json({{"format", "feint-recording"},
+                                          {"version", 1},
+                                          {"seed", config.seed},
+                                          {"scenario", resolveScenario(config.scenarios_dir, s)},
+                                          {"tick_hz", config.tick_hz},
+                                          {"budget_nodes", config.budget_nodes.value_or(0)}})
+                              .dump()
+                       << "\n";
+            }
+            addRoom(scenario.name, scenario);
+        }
+    }
+
+    // ---- sending -------------------------------------------------------------------------
+
+    void send(Session& s, const std::shared_ptr<const std::string>& payload, bool binary,
+              bool droppable) {
+        std::error_code ec;
+        WsServer::connection_ptr con = ws.get_con_from_hdl(s.hdl, ec);
+        if (ec || !con || con->get_state() != websocketpp::session::state::open) {
+            return;
+        }
+        if (droppable && con->get_buffered_amount() > config.send_backlog_bytes) {
+            if (!s.behind) {
+                s.behind = true;
+                s.behind_since = Clock::now();
+            }
+            metrics.addSlowClient("skipped");
+            return;
+        }
+        // The raw-buffer overload: sent as is (no per-message deflate), one copy into the queue.
+        ws.send(s.hdl, payload->data(), payload->size(),
+                binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text, ec);
+        if (!ec) {
+            metrics.addBytesOut(static_cast<double>(payload->size()));
+            metrics.addMessageOut(1.0);
+        }
+    }
+
+    void sendNow(Session& s, const protocol::ServerMessage& m) {
+        send(s, std::make_shared<const std::string>(protocol::encode(m)), false, false);
+    }
+
+    void refuse(Session& s, const std::string& code, const std::string& message,
+                const std::string& field) {
+        protocol::ErrorMessage e;
+        e.code = code;
+        e.message = message;
+        e.field = field;
+        metrics.addError(code);
+        sendNow(s, e);
+    }
+
+    void close(Session& s, websocketpp::close::status::value code, const std::string& reason) {
+        std::error_code ec;
+        ws.close(s.hdl, code, reason, ec);
+    }
+
+    void deliver(const std::string& room, const std::vector<RoomOutput>& outs) {
+        for (const RoomOutput& out : outs) {
+            if (out.session != 0) {
+                auto it = by_id.find(out.session);
+                if (it == by_id.end()) {
+                    continue;
+                }
+                Session& s = sessions[it->second];
+                send(s, out.payload, out.binary, out.droppable);
+                if (out.joined) {
+                    s.joined = true;
+                }
+                if (out.close_after) {
+                    close(s, websocketpp::close::status::policy_violation, "refused");
+                }
+                continue;
+            }
+            for (auto& [hdl, s] : sessions) {
+                if (s.joined && s.room == room) {
+                    send(s, out.payload, out.binary, out.droppable);
+                }
+            }
+        }
+    }
+
+    // ---- receiving -----------------------------------------------------------------------
+
+    bool allowInput(Session& s) {
+        const Clock::time_point now = Clock::now();
+        const double dt = std::chrono::duration<double>(now - s.refill).count();
+        s.refill = now;
+        s.tokens = std::min(config.input_burst, s.tokens + dt * config.max_inputs_per_s);
+        if (s.tokens >= 1.0) {
+            s.tokens -= 1.0;
+            return true;
+        }
+        if (now - s.refused_window > std::chrono::seconds(1)) {
+            s.refused_window = now;
+            s.refused_this_second = 0;
+        }
+        ++s.refused_this_second;
+        return false;
+    }
+
+    bool validOperator(const std::string& token) const {
+        return !config.operator_token.empty() && token == config.operator_token;
+    }
+
+    void onMessage(Hdl hdl, WsServer::message_ptr msg) {
+        auto it = sessions.find(hdl);
+        if (it == sessions.end()) {
+            return;
+        }
+        Session& s = it->second;
+        const std::string& payload = msg->get_payload();
+        metrics.addBytesIn(static_cast<double>(payload.size()));
+        metrics.addMessageIn();
+        if (!allowInput(s)) {
+            metrics.addError("rate_limited");
+            if (s.refused_this_second == 1) {
+                refuse(s, "rate_limited",
+                       "more than " + std::to_string(static_cast<int>(config.max_inputs_per_s)) +
+                           " messages per second",
+                       "");
+            }
+            if (s.refused_this_second > static_cast<int>(config.input_burst)) {
+                metrics.addError("flood_closed");
+                close(s, websocketpp::close::status::policy_violation, "flood");
+            }
+            return;
+        }
+        if (msg->get_opcode() != websocketpp::frame::opcode::text) {
+            refuse(s, "binary_not_expected", "client messages are JSON text frames", "");
+            return;
+        }
+        protocol::DecodeLimits limits = protocol::kClientLimits;
+        limits.max_frame_bytes = config.max_message_bytes;
+        protocol::ClientDecodeResult decoded = protocol::decodeClientMessage(payload, limits);
+        if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+            refuse(s, err->code, err->message, err->field);
+            return;
+        }
+        protocol::ClientMessage& m = std::get<protocol::ClientMessage>(decoded);
+        if (const auto* ping = std::get_if<protocol::Ping>(&m)) {
+            protocol::Pong pong;
+            pong.id = ping->id;
+            pong.client_time_ms = ping->client_time_ms;
+            auto room = rooms.find(s.room);
+            pong.server_time_ms =
+                room != rooms.end()
+                    ? room->second->clockMs()
+                    : std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - started)
+                          .count();
+            sendNow(s, pong);
+            return;
+        }
+        if (const auto* hello = std::get_if<protocol::Hello>(&m)) {
+            if (s.hello_sent) {
+                refuse(s, "already_joined", "this connection has joined a room already", "/type");
+                return;
+            }
+            auto room = rooms.find(hello->room);
+            if (room == rooms.end()) {
+                refuse(s, "unknown_room", "no room named '" + hello->room + "'", "/room");
+                return;
+            }
+            if (hello->role == protocol::Role::Operator && !validOperator(hello->token.value_or(""))) {
+                refuse(s, "forbidden", "operator access needs the server's operator token",
+                       "/token");
+                return;
+            }
+            s.hello_sent = true;
+            s.room = hello->room;
+            s.role = hello->role;
+            room->second->post({RoomInput::Kind::Join, s.id, m});
+            return;
+        }
+        if (const auto* create = std::get_if<protocol::CreateRoom>(&m)) {
+            if (!validOperator(create->token)) {
+                refuse(s, "forbidden", "operator requests need the operator token", "/token");
+                return;
+            }
+            if (rooms.count(create->room) != 0) {
+                refuse(s, "room_exists", "a room of that name exists", "/room");
+                return;
+            }
+            try {
+                sim::RoomScenario scenario = rooms.at(room_order.front())->scenario();
+                scenario.name = create->room;
+                scenario.scene = create->scene;
+                scenario.avatar_count = 0;
+                addRoom(create->room, scenario);
+                rooms.at(create->room)->start();
+            } catch (const std::exception& e) {
+                refuse(s, "bad_scene", e.what(), "/scene");
+                return;
+            }
+            protocol::OperatorResult r;
+            r.op = "op_create";
+            r.room = create->room;
+            sendNow(s, r);
+            return;
+        }
+        auto tokenOf = [](const protocol::ClientMessage& cm) -> const std::string* {
+            if (const auto* x = std::get_if<protocol::ResetRoom>(&cm)) return &x->token;
+            if (const auto* x = std::get_if<protocol::FillRoom>(&cm)) return &x->token;
+            if (const auto* x = std::get_if<protocol::SpawnAvatar>(&cm)) return &x->token;
+            return nullptr;
+        };
+        if (const std::string* token = tokenOf(m)) {
+            if (!validOperator(*token)) {
+                refuse(s, "forbidden", "operator requests need the operator token", "/token");
+                return;
+            }
+        }
+        if (!s.hello_sent) {
+            refuse(s, "not_joined", "send hello first", "/type");
+            return;
+        }
+        rooms.at(s.room)->post({RoomInput::Kind::Message, s.id, m});
+    }
+
+    // ---- HTTP ----------------------------------------------------------------------------
+
+    std::string statusPage() const {
+        std::ostringstream html;
+        html << "<!doctype html><meta charset=utf-8><title>Feint</title><h1>Feint</h1><ul>";
+        for (const std::string& name : room_order) {
+            const RoomSummary s = rooms.at(name)->summary();
+            html << "<li>room <b>" << name << "</b>: " << s.avatars << " avatars, tick p99 "
+                 << s.tick_p99_ms << " ms</li>";
+        }
+        html << "</ul><p>WebSocket at <code>/ws</code>; <a href=/metrics>metrics</a>.</p>";
+        return html.str();
+    }
+
+    void onHttp(Hdl hdl) {
+        WsServer::connection_ptr con = ws.get_con_from_hdl(hdl);
+        const std::string resource = con->get_resource();
+        const std::string path = resource.substr(0, resource.find('?'));
+        auto reply = [&](websocketpp::http::status_code::value code, const std::string& body,
+                         const std::string& type) {
+            con->set_status(code);
+            con->set_body(body);
+            con->replace_header("Content-Type", type);
+            con->replace_header("Cache-Control", "no-cache");
+        };
+        if (path == "/healthz") {
+            reply(websocketpp::http::status_code::ok, "ok\n", "text/plain");
+            return;
+        }
+        if (path == "/readyz") {
+            bool ready = !stopping;
+            for (const auto& [name, room] : rooms) {
+                ready = ready && room->running() && room->tickCount() > 0;
+            }
+            reply(ready ? websocketpp::http::status_code::ok
+                        : websocketpp::http::status_code::service_unavailable,
+                  ready ? "ready\n" : "not ready\n", "text/plain");
+            return;
+        }
+        if (path == "/metrics") {
+            metrics.setClients(static_cast<double>(sessions.size()));
+            reply(websocketpp::http::status_code::ok, metrics.serialize(),
+                  "text/plain; version=0.0.4");
+            return;
+        }
+        if (path == "/rooms") {
+            nlohmann::json list = nlohmann::json::array();
+            for (const std::string& name : room_order) {
+                const RoomSummary s = rooms.at(name)->summary();
+                list.push_back({{"name", name},
+                                {"scene", rooms.at(name)->scene().name()},
+                                {"avatars", s.avatars},
+                                {"tick_hz", rooms.at(name)->scenario().simulation.tick_hz}});
+            }
+            reply(websocketpp::http::status_code::ok, list.dump(), "application/json");
+            return;
+        }
+        if (path == "/motions/default.json") {
+            const StaticFiles motions(config.scenarios_dir + "/motions");
+            if (auto f = motions.serve("default.json")) {
+                reply(websocketpp::http::status_code::ok, f->body, f->content_type);
+                return;
+            }
+        }
+        if (path.rfind("/protocol/", 0) == 0) {
+            if (auto f = protocol_files.serve(path.substr(10))) {
+                reply(websocketpp::http::status_code::ok, f->body, f->content_type);
+                return;
+            }
+        }
+        if (path.rfind("/lab/results/", 0) == 0) {
+            if (auto f = lab_results.serve(path.substr(13))) {
+                reply(websocketpp::http::status_code::ok, f->body, f->content_type);
+                return;
+            }
+        }
+        if (path.rfind("/scenes/", 0) == 0) {
+            if (auto f = scene_files.serve(path.substr(8))) {
+                reply(websocketpp::http::status_code::ok, f->body, f->content_type);
+                return;
+            }
+        }
+        if (auto f = web.serve(path.empty() ? "" : path.substr(1))) {
+            reply(websocketpp::http::status_code::ok, f->body, f->content_type);
+            return;
+        }
+        if (path == "/") {
+            reply(websocketpp::http::status_code::ok, statusPage(), "text/html; charset=utf-8");
+            return;
+        }
+        reply(websocketpp::http::status_code::not_found, "not found\n", "text/plain");
+    }
+
+    bool originAllowed(const std::string& origin) const {
+        if (origin.empty()) {
+            return true;  // not a browser: nothing to check
+        }
+        if (config.allowed_origins.empty()) {
+            const std::string p = std::to_string(port);
+            return origin == "http://127.0.0.1:" + p || origin == "http://localhost:" + p ||
+                   origin == "http://" + config.host + ":" + p;
+        }
+        for (const std::string& o : config.allowed_origins) {
+            if (o == "*" || o == origin) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    bool onValidate(Hdl hdl) {
+        WsServer::connection_ptr con = ws.get_con_from_hdl(hdl);
+        if (stopping) {
+            con->set_status(websocketpp::http::status_code::service_unavailable);
+            return false;
+        }
+        if (con->get_resource() != "/ws") {
+            con->set_status(websocketpp::http::status_code::not_found);
+            return false;
+        }
+        if (sessions.size() >= config.max_clients) {
+            metrics.addError("connection_cap");
+            con->set_status(websocketpp::http::status_code::service_unavailable);
+            return false;
+        }
+        if (!originAllowed(con->get_origin())) {
+            metrics.addError("origin_refused");
+            con->set_status(websocketpp::http::status_code::forbidden);
+            return false;
+        }
+        return true;
+    }
+
+    void onOpen(Hdl hdl) {
+        Session s;
+        s.id = next_session++;
+        s.hdl = hdl;
+        s.tokens = config.input_burst;
+        by_id[s.id] = hdl;
+        sessions[hdl] = s;
+        max_clients_seen = std::max(max_clients_seen, sessions.size());
+        metrics.setClients(static_cast<double>(sessions.size()));
+        if (agones) {
+            agones->playerConnected(s.id);
+        }
+    }
+
+    void onClose(Hdl hdl) {
+        auto it = sessions.find(hdl);
+        if (it == sessions.end()) {
+            return;
+        }
+        WsServer::connection_ptr con = ws.get_con_from_hdl(hdl);
+        if (con && con->get_local_close_code() == websocketpp::close::status::message_too_big) {
+            metrics.addError("frame_too_large");
+        }
+        if (!it->second.room.empty() && rooms.count(it->second.room) != 0) {
+            rooms.at(it->second.room)->post({RoomInput::Kind::Leave, it->second.id, {}});
+        }
+        if (agones) {
+            agones->playerDisconnected(it->second.id);
+        }
+        by_id.erase(it->second.id);
+        sessions.erase(it);
+        metrics.setClients(static_cast<double>(sessions.size()));
+        if (stopping && sessions.empty()) {
+            finish();
+        }
+    }
+
+    void scheduleHousekeeping() {
+        housekeeping->expires_after(std::chrono::milliseconds(100));
+        housekeeping->async_wait([this](const std::error_code& ec) {
+            if (ec || stopping) {
+                return;
+            }
+            const Clock::time_point now = Clock::now();
+            std::vector<Hdl> too_slow;
+            for (auto& [hdl, s] : sessions) {
+                if (!s.behind) {
+                    continue;
+                }
+                std::error_code e2;
+                WsServer::connection_ptr con = ws.get_con_from_hdl(hdl, e2);
+                if (e2 || !con) {
+                    continue;
+                }
+                if (con->get_buffered_amount() <= config.send_backlog_bytes / 2) {
+                    s.behind = false;
+                    rooms.at(s.room)->post({RoomInput::Kind::Resync, s.id, {}});
+                } else if (std::chrono::duration<double>(now - s.behind_since).count() >
+                           config.slow_close_s) {
+                    too_slow.push_back(hdl);
+                }
+            }
+            for (const Hdl& hdl : too_slow) {
+                metrics.addSlowClient("closed");
+                std::error_code e3;
+                // A client that does not read cannot take a close handshake either.
+                ws.get_con_from_hdl(hdl, e3)->terminate(e3);
+            }
+            scheduleHousekeeping();
+        });
+    }
+
+    void beginShutdown() {
+        if (stopping) {
+            return;
+        }
+        stopping = true;
+        if (agones) {
+            agones->shutdown();
+        }
+        std::error_code ec;
+        ws.stop_listening(ec);
+        for (const std::string& name : room_order) {
+            rooms.at(name)->stop();
+        }
+        if (housekeeping) {
+            housekeeping->cancel();
+        }
+        if (duration_timer) {
+            duration_timer->cancel();
+        }
+        for (auto& [hdl, s] : sessions) {
+            std::error_code e2;
+            ws.close(hdl, websocketpp::close::status::going_away, "server shutting down", e2);
+        }
+        // Clients that do not answer the close handshake are cut off after a second.
+        shutdown_timer = std::make_unique<asio::steady_timer>(io);
+        shutdown_timer->expires_after(std::chrono::milliseconds(1000));
+        shutdown_timer->async_wait([this](const std::error_code&) { finish(); });
+        if (sessions.empty()) {
+            finish();
+        }
+    }
+
+    bool finished = false;
+    void finish() {
+        if (finished) {
+            return;
+        }
+        finished = true;
+        if (signals) {
+            std::error_code ec;
+            signals->cancel(ec);
+        }
+        if (shutdown_timer) {
+            shutdown_timer->cancel();
+        }
+        for (auto& [hdl, s] : sessions) {
+            std::error_code ec;
+            WsServer::connection_ptr con = ws.get_con_from_hdl(hdl, ec);
+            if (!ec && con) {
+                con->terminate(ec);
+            }
+        }
+        io.stop();
+    }
+
+    nlohmann::json summaryJson() const {
+        nlohmann::json rooms_json = nlohmann::json::array();
+        for (const std::string& name : room_order) {
+            const RoomSummary s = rooms.at(name)->summary();
+            rooms_json.push_back({{"name", s.name},
+                                  {"ticks", s.ticks},
+                                  {"time_s", s.time_s},
+                                  {"avatars", s.avatars},
+                                  {"tick_p50_ms", s.tick_p50_ms},
+                                  {"tick_p99_ms", s.tick_p99_ms},
+                                  {"plan_p99_ms", s.plan_p99_ms},
+                                  {"world_p99_ms", s.world_p99_ms},
+                                  {"publish_p99_ms", s.publish_p99_ms},
+                                  {"inputs_p99_ms", s.inputs_p99_ms},
+                                  {"min_budget_scale", s.min_budget_scale},
+                                  {"expansions", s.expansions},
+                                  {"fire_requested", s.fire_requested},
+                                  {"fire_accepted", s.fire_accepted},
+                                  {"fire_rejected", s.fire_rejected},
+                                  {"rockets_launched", s.rockets_launched},
+                                  {"rockets_ended", s.rockets_ended},
+                                  {"player_rockets_ended", s.player_rockets_ended},
+                                  {"world_hash", s.world_hash}});
+        }
+        return {{"format", "feint-server-summary"},
+                {"protocol_version", protocol::kProtocolVersion},
+                {"seed", config.seed},
+                {"port", port},
+                {"wall_s", std::chrono::duration<double>(Clock::now() - started).count()},
+                {"max_clients", max_clients_seen},
+                {"rooms", rooms_json}};
+    }
+};
+
+Server::Server(ServerConfig config) : m_impl(std::make_unique<Impl>(std::move(config))) {
+    m_impl->load();
+    m_impl->agones = AgonesSdk::fromEnvironment();
+}
+
+Server::~Server() = default;
+
+int Server::run() {
+    Impl& s = *m_impl;
+    s.ws.clear_access_channels(websocketpp::log::alevel::all);
+    s.ws.clear_error_channels(websocketpp::log::elevel::all);
+    s.ws.init_asio(&s.io);
+    s.ws.set_reuse_addr(true);
+    s.ws.set_listen_backlog(1024);
+    s.ws.set_max_message_size(s.config.max_message_bytes);
+    s.ws.set_http_handler([&s](Hdl h) { s.onHttp(h); });
+    s.ws.set_validate_handler([&s](Hdl h) { return s.onValidate(h); });
+    s.ws.set_open_handler([&s](Hdl h) { s.onOpen(h); });
+    s.ws.set_close_handler([&s](Hdl h) { s.onClose(h); });
+    s.ws.set_fail_handler([&s](Hdl h) { s.onClose(h); });
+    s.ws.set_message_handler([&s](Hdl h, WsServer::message_ptr m) { s.onMessage(h, m); });
+    std::error_code ec;
+    s.ws.listen(asio::ip::tcp::endpoint(asio::ip::make_address(s.config.host), s.config.port), ec);
+    if (ec) {
+        std::cerr << "feint-server: cannot listen on " << s.config.host << ":" << s.config.port
+                  << ": " << ec.message() << "\n";
+        return 1;
+    }
+    s.port = s.ws.get_local_endpoint(ec).port();
+    s.ws.start_accept();
+    for (const std::string& name : s.room_order) {
+        s.rooms.at(name)->start();
+    }
+    s.signals = std::make_unique<asio::signal_set>(s.io, SIGINT, SIGTERM);
+    s.signals->async_wait([&s](const std::error_code& e, int) {
+        if (!e) {
+            s.beginShutdown();
+        }
+    });
+    if (s.config.duration_s > 0.0) {
+        s.duration_timer = std::make_unique<asio::steady_timer>(s.io);
+        s.duration_timer->expires_after(std::chrono::duration_cast<std::chrono::milliseconds>(
+            std::chrono::duration<double>(s.config.duration_s)));
+        s.duration_timer->async_wait([&s](const std::error_code& e) {
+            if (!e) {
+                s.beginShutdown();
+            }
+        });
+    }
+    s.housekeeping = std::make_unique<asio::steady_timer>(s.io);
+    s.scheduleHousekeeping();
+    if (s.agones) {
+        s.agones->start();
+    }
+    std::cout << "feint-server: serving room" << (s.room_order.size() > 1 ? "s" : "");
+    for (const std::string& name : s.room_order) {
+        std::cout << " " << name;
+    }
+    std::cout << " at http://" << s.config.host << ":" << s.port << "/  (WebSocket ws://"
+              << s.config.host << ":" << s.port << "/ws)" << std::endl;
+    s.io.run();
+    for (const std::string& name : s.room_order) {
+        s.rooms.at(name)->stop();
+    }
+    const nlohmann::json summary = s.summaryJson();
+    if (!s.config.summary_file.empty()) {
+        std::ofstream out(s.config.summary_file);
+        out << summary.dump(2) << "\n";
+    }
+    if (s.record.is_open()) {
+        for (const std::string& name : s.room_order) {
+            const RoomSummary r = s.rooms.at(name)->summary();
+            s.record << nlohmann::json({{"end", true},
+                                        {"room", name},
+                                        {"ticks", r.ticks},
+                                        {"world_hash", r.world_hash}})
+                            .dump()
+                     << "\n";
+        }
+        s.record.close();
+    }
+    return 0;
+}
+
+int Server::replay() {
+    Impl& s = *m_impl;
+    std::ifstream in(s.config.replay_file);
+    if (!in) {
+        std::cerr << "feint-server: " << s.config.replay_file << ": cannot be read\n";
+        return 1;
+    }
+    std::string line;
+    std::vector<nlohmann::json> inputs;
+    nlohmann::json end;
+    nlohmann::json header;
+    int line_no = 0;
+    while (std::getline(in, line)) {
+        ++line_no;
+        nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_discarded() || !j.is_object()) {
+            std::cerr << "feint-server: " << s.config.replay_file << ":" << line_no
+                      << ": not a JSON object\n";
+            return 1;
+        }
+        if (j.contains("format")) {
+            header = j;
+        } else if (j.contains("end")) {
+            end = j;
+        } else {
+            inputs.push_back(j);
+        }
+    }
+    if (header.is_null() || end.is_null()) {
+        std::cerr << "feint-server: " << s.config.replay_file
+                  << ": needs a header line and an end line\n";
+        return 1;
+    }
+    const std::string room_name = end.value("room", "");
+    if (s.rooms.count(room_name) == 0) {
+        std::cerr << "feint-server: the recording's room '" << room_name
+                  << "' is not the replayed scenario's\n";
+        return 1;
+    }
+    Room& room = *s.rooms.at(room_name);
+    const std::int64_t ticks = end.value("ticks", std::int64_t{0});
+    std::size_t next = 0;
+    for (std::int64_t t = 0; t < ticks; ++t) {
+        while (next < inputs.size() && inputs[next].value("tick", std::int64_t{-1}) == t) {
+            const nlohmann::json& j = inputs[next++];
+            RoomInput ri;
+            ri.kind = static_cast<RoomInput::Kind>(j.value("kind", 0));
+            ri.session = j.value("session", std::uint64_t{0});
+            const protocol::ClientDecodeResult m = protocol::clientMessageFromMeaning(j["message"]);
+            if (const auto* msg = std::get_if<protocol::ClientMessage>(&m)) {
+                ri.message = *msg;
+            }
+            room.post(std::move(ri));
+        }
+        room.tickOnce();
+    }
+    const std::uint64_t hash = room.summary().world_hash;
+    const std::uint64_t expected = end.value("world_hash", std::uint64_t{0});
+    const nlohmann::json result = {{"format", "feint-replay"},
+                                   {"ticks", ticks},
+                                   {"world_hash", hash},
+                                   {"expected_hash", expected},
+                                   {"match", hash == expected}};
+    std::cout << result.dump() << std::endl;
+    if (!s.config.summary_file.empty()) {
+        std::ofstream out(s.config.summary_file);
+        out << result.dump(2) << "\n";
+    }
+    return hash == expected ? 0 : 1;
+}
+
+}  // namespace feint::net

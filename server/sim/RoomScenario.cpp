@@ -1,0 +1,108 @@
+#include "sim/RoomScenario.h"
+
+#include "core/JsonSchema.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace feint::embedded {
+extern const char* const kRoomSchema;
+}
+
+namespace feint::sim {
+
+RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& origin) {
+    static const core::JsonSchema schema(embedded::kRoomSchema);
+    const std::vector<std::string> errors = schema.validate(doc);
+    if (!errors.empty()) {
+        std::string message = origin + ": does not match the room schema";
+        for (const std::string& e : errors) {
+            message += "\n  " + e;
+        }
+        throw RoomScenarioError(message);
+    }
+    RoomScenario r;
+    r.name = doc["name"].get<std::string>();
+    r.description = doc.value("description", "");
+    r.scene = doc["scene"].get<std::string>();
+    r.simulation.tick_hz = doc.value("tick_hz", 60.0);
+    r.simulation.count_collisions = false;
+    if (doc.contains("avatars")) {
+        const nlohmann::json& a = doc["avatars"];
+        r.avatar_count = a.value("count", 0);
+        r.avatar_spacing_m = a.value("spacing_m", 3.0);
+        r.simulation.world.initial_health = a.value("health", 100.0);
+    }
+    const int max_avatars = doc.contains("avatars") && doc["avatars"].contains("max")
+                                ? doc["avatars"]["max"].get<int>()
+                                : std::max(1024, r.avatar_count);
+    if (max_avatars < r.avatar_count) {
+        throw RoomScenarioError(origin + ": field 'avatars/max': below 'avatars/count'");
+    }
+    r.simulation.world.max_avatars = static_cast<std::size_t>(max_avatars);
+    if (doc.contains("launcher")) {
+        const nlohmann::json& l = doc["launcher"];
+        r.launcher_enabled = l.value("enabled", true);
+        if (l.contains("pitch_deg")) {
+            r.launcher.pitch_deg = l["pitch_deg"].is_null()
+                                       ? std::nullopt
+                                       : std::optional<double>(l["pitch_deg"].get<double>());
+        }
+        r.launcher.dist_m = l.value("dist_m", r.launcher.dist_m);
+        r.launcher.speed_mps = l.value("speed_mps", r.launcher.speed_mps);
+        r.launcher.max_alive = l.value("max_alive", r.launcher.max_alive);
+        r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
+    }
+    if (doc.contains("wander")) {
+        r.wander = doc["wander"].value("enabled", true);
+        r.wander_change_s = doc["wander"].value("change_s", r.wander_change_s);
+    }
+    if (doc.contains("budget")) {
+        const nlohmann::json& b = doc["budget"];
+        PlanBudgetSettings& s = r.simulation.budget;
+        s.nodes_per_tick = b.value("nodes_per_tick", s.nodes_per_tick);
+        s.total_nodes_per_tick = b.value("total_nodes_per_tick", s.total_nodes_per_tick);
+        s.wall_clock_s = b.value("wall_clock_ms", 0.0) / 1000.0;
+        s.adaptive = b.value("adaptive", false);
+    }
+    if (doc.contains("planner")) {
+        try {
+            r.simulation.planner = planner::plannerSettingsFromJson(doc["planner"]);
+        } catch (const std::invalid_argument& e) {
+            throw RoomScenarioError(origin + ": field 'planner': " + e.what());
+        }
+    }
+    if (doc.contains("fire")) {
+        const nlohmann::json& f = doc["fire"];
+        r.fire.min_interval_s = f.value("min_interval_s", r.fire.min_interval_s);
+        r.fire.max_alive_per_shooter = f.value("max_alive_per_shooter", r.fire.max_alive_per_shooter);
+        r.fire.speed_mps = f.value("speed_mps", r.fire.speed_mps);
+        r.fire.lifetime_s = f.value("lifetime_s", r.fire.lifetime_s);
+        r.fire.origin_tolerance_m = f.value("origin_tolerance_m", r.fire.origin_tolerance_m);
+    }
+    r.simulation.world.max_rockets =
+        static_cast<std::size_t>(max_avatars) * static_cast<std::size_t>(r.launcher.max_alive) +
+        1024;
+    return r;
+}
+
+RoomScenario RoomScenario::load(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) {
+        throw RoomScenarioError(path + ": cannot be read");
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    nlohmann::json doc;
+    try {
+        doc = nlohmann::json::parse(text.str());
+    } catch (const nlohmann::json::parse_error& e) {
+        throw RoomScenarioError(path + ": not valid JSON: " + e.what());
+    }
+    return parse(doc, path);
+}
+
+}  // namespace feint::sim

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "motion/Placement.h"
+#include "world/ClipVolumes.h"
+#include "world/Scene.h"
+
+#include <optional>
+
+namespace feint::world {
+
+/// The avatar against the scene, frame by frame: the first frame in [frame_begin, frame_end)
+/// of a clip instance starting at start_time_s (frame f plays at start + f / fps) at which any
+/// of its 16 part boxes overlaps a static box, a moving box at that frame's time, or leaves the
+/// field's bounds; nullopt when every frame is clear. Early rejects (clip bound against the
+/// broadphase and the moving objects' swept bounds, then each frame's bound) come first; the
+/// result is identical to firstCollidingFrameBruteForce. Safe to call from many threads.
+std::optional<int> firstCollidingFrame(const Scene& scene, const ClipVolumes& volumes, int clip,
+                                       const motion::Placement& placement, double start_time_s,
+                                       int frame_begin, int frame_end);
+
+/// The same answer by the plain method: every part box of every frame against every box of the
+/// scene. The reference for tests and benchmarks.
+std::optional<int> firstCollidingFrameBruteForce(const Scene& scene, const ClipVolumes& volumes,
+                                                 int clip, const motion::Placement& placement,
+                                                 double start_time_s, int frame_begin,
+                                                 int frame_end);
+
+}  // namespace feint::world

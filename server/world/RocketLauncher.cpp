@@ -1,0 +1,66 @@
+#include "world/RocketLauncher.h"
+
+#include <cmath>
+
+namespace feint::world {
+namespace {
+
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+}  // namespace
+
+RocketLauncher::RocketLauncher(RocketLauncherSettings settings)
+    : m_settings(settings), m_rng(settings.seed) {}
+
+std::optional<RocketAim> RocketLauncher::aim(const World& world, AvatarHandle target,
+                                             double yaw_deg, double pitch_deg) const {
+    // The launch point lies dist from the aim point, so the flight time is fixed: dist / r.
+    const double flight_s = m_settings.dist_m / m_settings.speed_mps;
+    const double arrival = world.time() + flight_s;
+    const std::optional<glm::vec3> p = world.partCenterAt(target, m_settings.aim_part, arrival);
+    if (!p) {
+        return std::nullopt;
+    }
+    const double yaw = yaw_deg * kDegToRad;
+    const double pitch = pitch_deg * kDegToRad;
+    // From the aim point towards the launch point; yaw 0 is +Z, as motion::Placement.
+    const glm::vec3 dir{static_cast<float>(std::cos(pitch) * std::sin(yaw)),
+                        static_cast<float>(std::fabs(std::sin(pitch))),
+                        static_cast<float>(std::cos(pitch) * std::cos(yaw))};
+    RocketAim out;
+    out.target = *p;
+    out.origin = *p + dir * static_cast<float>(m_settings.dist_m);
+    out.velocity = -dir * static_cast<float>(m_settings.speed_mps);
+    out.arrival_time_s = arrival;
+    return out;
+}
+
+std::optional<RocketHandle> RocketLauncher::update(World& world, AvatarHandle target) {
+    if (world.avatar(target) == nullptr) {
+        return std::nullopt;
+    }
+    if (world.time() - m_last_launch_s < m_settings.min_interval_s - 1e-9) {
+        return std::nullopt;
+    }
+    if (world.rocketsAlive(m_settings.shooter) >= m_settings.max_alive) {
+        return std::nullopt;
+    }
+    const double yaw_deg = static_cast<double>(m_rng() % 18u) * 20.0;
+    const double pitch_deg =
+        m_settings.pitch_deg ? *m_settings.pitch_deg : static_cast<double>(m_rng() % 18u) * 20.0;
+    const std::optional<RocketAim> a = aim(world, target, yaw_deg, pitch_deg);
+    if (!a) {
+        return std::nullopt;
+    }
+    const double flight_s = m_settings.dist_m / m_settings.speed_mps;
+    const double lifetime = m_settings.lifetime_s > 0.0 ? m_settings.lifetime_s : 2.0 * flight_s;
+    const std::optional<RocketHandle> h =
+        world.launchRocket(a->origin, a->velocity, lifetime, m_settings.shooter);
+    if (h) {
+        m_last_launch_s = world.time();
+        ++m_launched;
+    }
+    return h;
+}
+
+}  // namespace feint::world

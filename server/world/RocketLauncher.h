@@ -1,0 +1,64 @@
+#pragma once
+
+#include "motion/BodyPart.h"
+#include "world/World.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <random>
+
+namespace feint::world {
+
+/// Settings of the random-rocket launcher of the thesis' Figure 6.23.
+struct RocketLauncherSettings {
+    double dist_m = 30.0;         ///< launch distance from the aim point (metres)
+    double speed_mps = 20.0;      ///< rocket speed r (metres per second)
+    int max_alive = 7;            ///< no launch while this many of its rockets fly
+    double min_interval_s = 0.1;  ///< at least this long between launches (seconds)
+    /// Fixed elevation of the launch point seen from the aim point (degrees), as in the
+    /// experiments; when empty, drawn like the yaw: k * 20 degrees, k in 0..17, with angles
+    /// past the horizon folded back above it (the direction keeps |sin| as its height).
+    std::optional<double> pitch_deg = 0.0;
+    double lifetime_s = 0.0;  ///< 0: twice the flight time to the aim point
+    motion::BodyPart aim_part = motion::BodyPart::Chest;  ///< where rockets are aimed
+    std::uint32_t seed = 1;                               ///< seeds the std::mt19937
+    int shooter = -2;                                     ///< the shooter id its rockets carry
+};
+
+/// Where a launcher's rocket starts and how it flies.
+struct RocketAim {
+    glm::vec3 origin{0.0f};    ///< launch point (metres)
+    glm::vec3 velocity{0.0f};  ///< metres per second
+    glm::vec3 target{0.0f};    ///< the predicted aim point at arrival (metres)
+    double arrival_time_s = 0.0;
+};
+
+/// The random-rocket launcher (Figure 6.23): draws a yaw of (k % 18) * 20 degrees (k from a
+/// seeded std::mt19937), and aims at the avatar's part where the avatar will be on arrival if
+/// it keeps playing its committed motion, so a rocket hits unless the avatar reacts.
+class RocketLauncher {
+  public:
+    explicit RocketLauncher(RocketLauncherSettings settings);
+
+    /// Launches at the avatar when allowed (fewer than max_alive of its rockets fly and the
+    /// interval has passed); the handle of the rocket launched, if any.
+    std::optional<RocketHandle> update(World& world, AvatarHandle target);
+    /// The aim for given yaw and pitch steps (k * 20 degrees each) at the world's time.
+    std::optional<RocketAim> aim(const World& world, AvatarHandle target, double yaw_deg,
+                                 double pitch_deg) const;
+
+    /// The settings it was made with.
+    const RocketLauncherSettings& settings() const { return m_settings; }
+    /// Rockets launched so far.
+    int launched() const { return m_launched; }
+
+  private:
+    RocketLauncherSettings m_settings;
+    std::mt19937 m_rng;
+    double m_last_launch_s = -1e30;
+    int m_launched = 0;
+};
+
+}  // namespace feint::world

@@ -1,0 +1,42 @@
+#include "world/SegmentHitsBox.h"
+
+namespace feint::world {
+
+std::optional<float> segmentHitsBox(const glm::vec3& p0, const glm::vec3& p1,
+                                    const motion::Aabb& box) {
+    const glm::vec3 d = p1 - p0;
+    float enter = 0.0f;
+    float leave = 1.0f;
+    for (int axis = 0; axis < 3; ++axis) {
+        const float o = p0[axis];
+        const float lo = box.min[axis];
+        const float hi = box.max[axis];
+        if (d[axis] == 0.0f) {
+            // Parallel to this slab: inside it (boundary included) or never.
+            if (o < lo || o > hi) {
+                return std::nullopt;
+            }
+            continue;
+        }
+        const float inv = 1.0f / d[axis];
+        float t0 = (lo - o) * inv;
+        float t1 = (hi - o) * inv;
+        if (t0 > t1) {
+            const float tmp = t0;
+            t0 = t1;
+            t1 = tmp;
+        }
+        if (t0 > enter) {
+            enter = t0;
+        }
+        if (t1 < leave) {
+            leave = t1;
+        }
+        if (enter > leave) {
+            return std::nullopt;
+        }
+    }
+    return enter;
+}
+
+}  // namespace feint::world

@@ -1,0 +1,377 @@
+#include "world/World.h"
+
+#include "world/SegmentHitsBox.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace feint::world {
+namespace {
+
+// FNV-1a, 64 bits.
+class Fnv1a {
+  public:
+    void bytes(const void* data, std::size_t n) {
+        const auto* p = static_cast<const unsigned char*>(data);
+        for (std::size_t i = 0; i < n; ++i) {
+            m_h ^= p[i];
+            m_h *= 1099511628211ull;
+        }
+    }
+    void integer(std::int64_t v) {
+        // Little-endian byte order whatever the host.
+        for (int i = 0; i < 8; ++i) {
+            const unsigned char b =
+                static_cast<unsigned char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xffu);
+            bytes(&b, 1);
+        }
+    }
+    // Quantized to 1e-4 units: the last float bits may differ between builds, these do not.
+    void real(double v) { integer(static_cast<std::int64_t>(std::llround(v * 1e4))); }
+    void vec(const glm::vec3& v) {
+        real(v.x);
+        real(v.y);
+        real(v.z);
+    }
+    std::uint64_t value() const { return m_h; }
+
+  private:
+    std::uint64_t m_h = 14695981039346656037ull;
+};
+
+int frameAt(const motion::MotionLibrary& library, const motion::MotionSegment& s, double t_s) {
+    const double f = std::floor((t_s - s.start_time_s) * library.fps() + 1e-6);
+    const int last = library.clip(s.clip).frameCount() - 1;
+    if (!(f > 0.0)) {
+        return 0;
+    }
+    return f >= last ? last : static_cast<int>(f);
+}
+
+}  // namespace
+
+World::World(const Scene& scene, const motion::MotionLibrary& library, const ClipVolumes& volumes,
+             WorldSettings settings)
+    : m_scene(scene),
+      m_library(library),
+      m_volumes(volumes),
+      m_settings(settings),
+      m_avatars(settings.max_avatars),
+      m_rockets(settings.max_rockets) {}
+
+std::optional<AvatarHandle> World::spawnAvatar(const motion::Placement& placement, int clip) {
+    if (!m_library.hasClip(clip)) {
+        return std::nullopt;
+    }
+    Avatar a;
+    a.health = m_settings.initial_health;
+    a.segments.push_back({clip, m_time, placement});
+    a.segments_committed = 1;
+    const std::optional<AvatarHandle> h = m_avatars.insert(std::move(a));
+    if (h) {
+        WorldEvent e;
+        e.kind = WorldEventKind::SegmentAppended;
+        e.time_s = m_time;
+        e.avatar = *h;
+        e.clip = clip;
+        e.position = {placement.position.x, 0.0f, placement.position.y};
+        m_events.push_back(e);
+    }
+    return h;
+}
+
+bool World::removeAvatar(AvatarHandle avatar) {
+    return m_avatars.erase(avatar);
+}
+
+std::optional<double> World::nextSegmentTime(AvatarHandle handle) const {
+    const Avatar* a = m_avatars.get(handle);
+    if (a == nullptr) {
+        return std::nullopt;
+    }
+    const motion::MotionSegment& last = a->segments.back();
+    return last.start_time_s + m_library.advanceSeconds(last.clip);
+}
+
+std::vector<AvatarHandle> World::avatarsNeedingSegment(double horizon_s) const {
+    std::vector<AvatarHandle> out;
+    for (const AvatarHandle h : m_avatars.handles()) {
+        if (*nextSegmentTime(h) <= m_time + horizon_s) {
+            out.push_back(h);
+        }
+    }
+    return out;
+}
+
+AppendResult World::appendSegment(AvatarHandle handle, int clip) {
+    Avatar* a = m_avatars.get(handle);
+    if (a == nullptr) {
+        return AppendResult::StaleHandle;
+    }
+    if (!m_library.hasClip(clip)) {
+        return AppendResult::UnknownClip;
+    }
+    const motion::MotionSegment last = a->segments.back();
+    const std::vector<int>& next = m_library.clip(last.clip).next;
+    if (std::find(next.begin(), next.end(), clip) == next.end()) {
+        return AppendResult::NotASuccessor;
+    }
+    motion::MotionSegment s;
+    s.clip = clip;
+    s.start_time_s = last.start_time_s + m_library.advanceSeconds(last.clip);
+    s.placement = last.placement.compose(m_library.successorPlacement(last.clip));
+    a->segments.push_back(s);
+    ++a->segments_committed;
+    WorldEvent e;
+    e.kind = WorldEventKind::SegmentAppended;
+    e.time_s = s.start_time_s;
+    e.avatar = handle;
+    e.clip = clip;
+    e.position = {s.placement.position.x, 0.0f, s.placement.position.y};
+    m_events.push_back(e);
+    return AppendResult::Appended;
+}
+
+std::optional<MotionSample> World::sampleMotion(AvatarHandle handle, double t_s) const {
+    const Avatar* a = m_avatars.get(handle);
+    if (a == nullptr) {
+        return std::nullopt;
+    }
+    std::size_t i = 0;
+    while (i + 1 < a->segments.size() && a->segments[i + 1].start_time_s <= t_s) {
+        ++i;
+    }
+    MotionSample out;
+    out.segment = a->segments[i];
+    if (i + 1 == a->segments.size()) {
+        // Past the queue: the last clip again and again, each at its predecessor's window.
+        for (int guard = 0; guard < 100000; ++guard) {
+            const double next =
+                out.segment.start_time_s + m_library.advanceSeconds(out.segment.clip);
+            if (t_s < next) {
+                break;
+            }
+            out.segment.placement =
+                out.segment.placement.compose(m_library.successorPlacement(out.segment.clip));
+            out.segment.start_time_s = next;
+            out.extrapolated = true;
+        }
+    }
+    out.frame = frameAt(m_library, out.segment, t_s);
+    return out;
+}
+
+bool World::partBoxesAt(AvatarHandle handle, double t_s, motion::PartBoxes& out) const {
+    const std::optional<MotionSample> s = sampleMotion(handle, t_s);
+    if (!s) {
+        return false;
+    }
+    m_volumes.partBoxes(s->segment.clip, s->frame, s->segment.placement, out);
+    return true;
+}
+
+std::optional<glm::vec3> World::partCenterAt(AvatarHandle handle, motion::BodyPart part,
+                                             double t_s) const {
+    const std::optional<MotionSample> s = sampleMotion(handle, t_s);
+    if (!s) {
+        return std::nullopt;
+    }
+    return s->segment.placement.apply(
+        m_volumes.orientedBox(s->segment.clip, s->frame, part).center);
+}
+
+std::optional<RocketHandle> World::launchRocket(const glm::vec3& origin, const glm::vec3& velocity,
+                                                double lifetime_s, int shooter) {
+    const bool finite = std::isfinite(origin.x) && std::isfinite(origin.y) &&
+                        std::isfinite(origin.z) && std::isfinite(velocity.x) &&
+                        std::isfinite(velocity.y) && std::isfinite(velocity.z) &&
+                        std::isfinite(lifetime_s);
+    if (!finite || !(lifetime_s > 0.0)) {
+        return std::nullopt;
+    }
+    Rocket r;
+    r.id = m_next_rocket_id;
+    r.origin = origin;
+    r.velocity = velocity;
+    r.launch_time_s = m_time;
+    r.lifetime_s = lifetime_s;
+    r.shooter = shooter;
+    const std::optional<RocketHandle> h = m_rockets.insert(r);
+    if (h) {
+        ++m_next_rocket_id;
+        WorldEvent e;
+        e.kind = WorldEventKind::RocketLaunched;
+        e.time_s = m_time;
+        e.rocket_id = r.id;
+        e.rocket = *h;
+        e.position = origin;
+        e.shooter = shooter;
+        m_events.push_back(e);
+    }
+    return h;
+}
+
+int World::rocketsAlive(int shooter) const {
+    int n = 0;
+    for (const RocketHandle h : m_rockets.handles()) {
+        n += m_rockets.get(h)->shooter == shooter ? 1 : 0;
+    }
+    return n;
+}
+
+void World::step(double dt_s) {
+    if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
+        return;
+    }
+    const double t0 = m_time;
+    const double t1 = t0 + dt_s;
+    for (const RocketHandle h : m_rockets.handles()) {
+        sweepRocket(h, t0, t1);
+    }
+    m_time = t1;
+    dropFinishedSegments();
+}
+
+void World::sweepRocket(RocketHandle handle, double t0, double t1) {
+    const Rocket r = *m_rockets.get(handle);
+    const double a = std::max(t0, r.launch_time_s);
+    const double b = std::min(t1, r.expiryTime());
+    if (a < b) {
+        // Sub-steps no longer than one frame, so each sees the frame playing at its time.
+        const double frame_s = 1.0 / m_library.fps();
+        const int n = std::max(1, static_cast<int>(std::ceil((b - a) / frame_s - 1e-9)));
+        const std::vector<AvatarHandle> avatars = m_avatars.handles();
+        motion::PartBoxes parts{};
+        for (int k = 0; k < n; ++k) {
+            const double sa = a + (b - a) * k / n;
+            const double sb = k + 1 == n ? b : a + (b - a) * (k + 1) / n;
+            const double tm = 0.5 * (sa + sb);
+            const glm::vec3 p0 = r.positionAt(sa);
+            const glm::vec3 p1 = r.positionAt(sb);
+            RocketHit best;
+            if (const std::optional<SceneContact> c = m_scene.firstContact(p0, p1, tm)) {
+                best.fraction = c->fraction;
+                best.contact = *c;
+            }
+            for (const AvatarHandle ah : avatars) {
+                // Frames only: the world plays each segment unblended, clamped at its end.
+                const Avatar& av = *m_avatars.get(ah);
+                std::size_t i = 0;
+                while (i + 1 < av.segments.size() && av.segments[i + 1].start_time_s <= tm) {
+                    ++i;
+                }
+                const motion::MotionSegment& s = av.segments[i];
+                const int frame = frameAt(m_library, s, tm);
+                const std::optional<float> near =
+                    segmentHitsBox(p0, p1, m_volumes.frameBound(s.clip, frame, s.placement));
+                if (!near || *near >= best.fraction) {
+                    continue;
+                }
+                m_volumes.partBoxes(s.clip, frame, s.placement, parts);
+                for (std::size_t p = 0; p < motion::kBodyPartCount; ++p) {
+                    const std::optional<float> f = segmentHitsBox(p0, p1, parts[p]);
+                    if (f && *f < best.fraction) {
+                        best.fraction = *f;
+                        best.avatar = true;
+                        best.who = ah;
+                        best.part = motion::kAllBodyParts[p];
+                    }
+                }
+            }
+            if (best.fraction <= 1.0f) {
+                WorldEvent e;
+                e.time_s = sa + (sb - sa) * best.fraction;
+                e.rocket_id = r.id;
+                e.rocket = handle;
+                e.position = p0 + (p1 - p0) * best.fraction;
+                e.shooter = r.shooter;
+                if (best.avatar) {
+                    Avatar& hit = *m_avatars.get(best.who);
+                    const double damage = std::min(hit.health, m_settings.damage_per_hit);
+                    hit.health -= damage;
+                    ++hit.hits_taken;
+                    e.kind = WorldEventKind::RocketHit;
+                    e.avatar = best.who;
+                    e.part = best.part;
+                    e.damage = damage;
+                    e.health_after = hit.health;
+                } else {
+                    e.kind = WorldEventKind::RocketExploded;
+                    e.object = std::string(best.contact.object);
+                    e.object_part = std::string(best.contact.part);
+                }
+                m_events.push_back(std::move(e));
+                m_rockets.erase(handle);
+                return;
+            }
+        }
+    }
+    if (t1 >= r.expiryTime()) {
+        WorldEvent e;
+        e.kind = WorldEventKind::RocketExpired;
+        e.time_s = r.expiryTime();
+        e.rocket_id = r.id;
+        e.rocket = handle;
+        e.position = r.positionAt(r.expiryTime());
+        e.shooter = r.shooter;
+        m_events.push_back(e);
+        m_rockets.erase(handle);
+    }
+}
+
+void World::dropFinishedSegments() {
+    for (const AvatarHandle h : m_avatars.handles()) {
+        Avatar& a = *m_avatars.get(h);
+        while (a.segments.size() > 1 && a.segments[1].start_time_s <= m_time) {
+            a.segments.pop_front();
+        }
+    }
+}
+
+std::vector<WorldEvent> World::drainEvents() {
+    std::vector<WorldEvent> out;
+    out.swap(m_events);
+    return out;
+}
+
+std::uint64_t World::hash() const {
+    Fnv1a h;
+    h.real(m_time);
+    h.integer(m_next_rocket_id);
+    for (std::size_t i = 0; i < m_avatars.capacity(); ++i) {
+        h.integer(m_avatars.aliveAt(i) ? 1 : 0);
+        h.integer(m_avatars.generationAt(i));
+        if (!m_avatars.aliveAt(i)) {
+            continue;
+        }
+        const Avatar& a = m_avatars.valueAt(i);
+        h.real(a.health);
+        h.integer(a.hits_taken);
+        h.integer(static_cast<std::int64_t>(a.segments_committed));
+        h.integer(static_cast<std::int64_t>(a.segments.size()));
+        for (const motion::MotionSegment& s : a.segments) {
+            h.integer(s.clip);
+            h.real(s.start_time_s);
+            h.real(s.placement.position.x);
+            h.real(s.placement.position.y);
+            h.real(s.placement.yaw);
+        }
+    }
+    for (std::size_t i = 0; i < m_rockets.capacity(); ++i) {
+        h.integer(m_rockets.aliveAt(i) ? 1 : 0);
+        h.integer(m_rockets.generationAt(i));
+        if (!m_rockets.aliveAt(i)) {
+            continue;
+        }
+        const Rocket& r = m_rockets.valueAt(i);
+        h.integer(r.id);
+        h.vec(r.origin);
+        h.vec(r.velocity);
+        h.real(r.launch_time_s);
+        h.real(r.lifetime_s);
+        h.integer(r.shooter);
+    }
+    return h.value();
+}
+
+}  // namespace feint::world

@@ -1,0 +1,127 @@
+#pragma once
+
+#include "motion/ForwardKinematics.h"
+#include "motion/MotionLibrary.h"
+#include "world/Avatar.h"
+#include "world/ClipVolumes.h"
+#include "world/HandlePool.h"
+#include "world/Rocket.h"
+#include "world/Scene.h"
+#include "world/WorldEvent.h"
+
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+namespace feint::world {
+
+/// Settings of a world; plain values with defaults.
+struct WorldSettings {
+    std::size_t max_avatars = 64;    ///< avatar slots (fixed at construction)
+    std::size_t max_rockets = 1024;  ///< rocket slots (fixed at construction)
+    double initial_health = 100.0;   ///< health of a new avatar
+    double damage_per_hit = 10.0;    ///< health a rocket hit takes
+};
+
+/// Why appendSegment refused.
+enum class AppendResult { Appended, StaleHandle, UnknownClip, NotASuccessor };
+
+/// Where an avatar's committed motion puts it at a time: the segment and its unblended frame.
+struct MotionSample {
+    motion::MotionSegment segment;
+    int frame = 0;
+    bool extrapolated = false;  ///< past the committed queue: the last clip played on repeat
+};
+
+/// The simulated world: a scene, avatars playing committed motion segments, rockets. Time moves
+/// by step(dt); rockets are swept over each step against the scene and the avatars' part boxes
+/// (the unblended frame of the segment playing at each sub-step's time), so fast rockets do not
+/// tunnel. The world does not choose clips: it tells which avatars need their next segment and
+/// takes it. Deterministic: the same inputs give the same hash().
+class World {
+  public:
+    /// The scene, library and volumes must outlive the world.
+    World(const Scene& scene, const motion::MotionLibrary& library, const ClipVolumes& volumes,
+          WorldSettings settings = {});
+
+    /// Simulation time (seconds) since the world began.
+    double time() const { return m_time; }
+    /// The scene, library, volumes and settings the world runs on.
+    const Scene& scene() const { return m_scene; }
+    const motion::MotionLibrary& library() const { return m_library; }
+    const ClipVolumes& volumes() const { return m_volumes; }
+    const WorldSettings& settings() const { return m_settings; }
+
+    /// A new avatar playing `clip` from now at a placement; nullopt when the slots are full or
+    /// the clip does not exist.
+    std::optional<AvatarHandle> spawnAvatar(const motion::Placement& placement, int clip);
+    /// Removes an avatar; false for a stale handle.
+    bool removeAvatar(AvatarHandle avatar);
+    /// The avatar of a handle, or nullptr when stale.
+    const Avatar* avatar(AvatarHandle avatar) const { return m_avatars.get(avatar); }
+    /// Every live avatar, in slot order.
+    std::vector<AvatarHandle> avatars() const { return m_avatars.handles(); }
+
+    /// Avatars whose last committed segment reaches its blend window (start + advanceSeconds)
+    /// by time() + horizon_s: they need their next segment.
+    std::vector<AvatarHandle> avatarsNeedingSegment(double horizon_s = 0.0) const;
+    /// When the avatar's next segment must start: its last segment's blend window.
+    std::optional<double> nextSegmentTime(AvatarHandle avatar) const;
+    /// Commits the next segment: `clip` must follow the last segment's clip in the motion graph;
+    /// it starts at the last segment's start + advanceSeconds, placed at its placement composed
+    /// with successorPlacement.
+    AppendResult appendSegment(AvatarHandle avatar, int clip);
+
+    /// Where the avatar's committed motion has it at time t_s; past the queue, the last clip
+    /// is assumed to play again and again ("keeps playing what it plays").
+    std::optional<MotionSample> sampleMotion(AvatarHandle avatar, double t_s) const;
+    /// The avatar's 16 world part boxes at time t_s (see sampleMotion); false when stale.
+    bool partBoxesAt(AvatarHandle avatar, double t_s, motion::PartBoxes& out) const;
+    /// The center of a part's box at time t_s, predicted along the committed motion.
+    std::optional<glm::vec3> partCenterAt(AvatarHandle avatar, motion::BodyPart part,
+                                          double t_s) const;
+
+    /// Launches a rocket now; nullopt when the rocket slots are full or the numbers are not
+    /// finite (lifetime must be positive).
+    std::optional<RocketHandle> launchRocket(const glm::vec3& origin, const glm::vec3& velocity,
+                                             double lifetime_s, int shooter);
+    /// The rocket of a handle, or nullptr once it ended.
+    const Rocket* rocket(RocketHandle rocket) const { return m_rockets.get(rocket); }
+    /// Every live rocket, in slot order.
+    std::vector<RocketHandle> rockets() const { return m_rockets.handles(); }
+    /// Live rockets fired by a shooter.
+    int rocketsAlive(int shooter) const;
+
+    /// Advances time by dt_s: rockets fly, hit, explode or expire; finished segments drop.
+    void step(double dt_s);
+
+    /// Hands over the events since the last call, in the order they happened.
+    std::vector<WorldEvent> drainEvents();
+
+    /// FNV-1a over the avatars (slots, health, segments), the rockets and the time, with
+    /// values quantized (1e-4 units) so that it is stable across builds of one machine.
+    std::uint64_t hash() const;
+
+  private:
+    struct RocketHit {
+        float fraction = 2.0f;
+        bool avatar = false;
+        AvatarHandle who;
+        motion::BodyPart part = motion::BodyPart::Pelvis;
+        SceneContact contact;
+    };
+    void sweepRocket(RocketHandle handle, double t0, double t1);
+    void dropFinishedSegments();
+
+    const Scene& m_scene;
+    const motion::MotionLibrary& m_library;
+    const ClipVolumes& m_volumes;
+    WorldSettings m_settings;
+    double m_time = 0.0;
+    std::uint32_t m_next_rocket_id = 1;
+    HandlePool<Avatar, AvatarTag> m_avatars;
+    HandlePool<Rocket, RocketTag> m_rockets;
+    std::vector<WorldEvent> m_events;
+};
+
+}  // namespace feint::world

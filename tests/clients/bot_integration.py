@@ -1,0 +1,192 @@
+#!/usr/bin/env python3
+"""End-to-end tests of feint-bot against the real feint-server on an ephemeral port.
+
+Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, watch, load, flood)
+Every wait is on a condition (a line of output, a process exit) with a timeout; no sleeps.
+"""
+import json
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+import threading
+
+
+def fail(msg):
+    print("FAIL: " + msg)
+    sys.exit(1)
+
+
+class Server:
+    """feint-server on --port 0; the URL is read from its first stdout line."""
+
+    def __init__(self, bin_dir, scenario, tmp, extra=()):
+        self.summary = os.path.join(tmp, "server-summary.json")
+        self.proc = subprocess.Popen(
+            [os.path.join(bin_dir, "feint-server"), "--port", "0", "--scenario", scenario,
+             "--duration", "170", "--summary", self.summary, *extra],
+            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        found = {}
+
+        def read():
+            for line in self.proc.stdout:
+                if "ws://" in line and "url" not in found:
+                    found["url"] = line.split("WebSocket ")[1].strip(" )\n")
+                    ready.set()
+            ready.set()
+
+        ready = threading.Event()
+        threading.Thread(target=read, daemon=True).start()
+        if not ready.wait(30) or "url" not in found:
+            self.proc.kill()
+            fail("server did not print its URL")
+        self.url = found["url"]
+
+    def stop(self):
+        self.proc.send_signal(signal.SIGINT)
+        try:
+            code = self.proc.wait(20)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            fail("server did not stop on SIGINT")
+        if code != 0:
+            fail("server exited with %d" % code)
+        with open(self.summary) as f:
+            return json.load(f)["rooms"][0]
+
+
+def bot(bin_dir, mode, url, out, *flags):
+    return subprocess.Popen(
+        [os.path.join(bin_dir, "feint-bot"), mode, "--url", url, "--out", out, "--progress", "5",
+         *flags])
+
+
+def wait(proc, what, timeout):
+    try:
+        return proc.wait(timeout)
+    except subprocess.TimeoutExpired:
+        proc.kill()
+        fail(what + " did not finish in %d s" % timeout)
+
+
+def load_report(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def case_fire(bin_dir, tmp):
+    # Open field, four dodging avatars, no room launchers: only the bot's rockets fly.
+    srv = Server(bin_dir, "open_field_dodge", tmp)
+    out = os.path.join(tmp, "fire.json")
+    code = wait(bot(bin_dir, "fire", srv.url, out, "--room", "open_field_dodge", "--duration",
+                    "15", "--dist", "20", "--pitch", "0", "--seed", "3"), "fire bot", 60)
+    room = srv.stop()
+    r = load_report(out)
+    print(json.dumps({k: r[k] for k in ("requested", "accepted", "rejected", "hit", "obstacle",
+                                        "expired", "lost", "hit_rate", "hit_rate_ci95",
+                                        "rtt_ms", "event_latency_ms")}, indent=1))
+    print("server:", json.dumps({k: room[k] for k in ("fire_requested", "fire_accepted",
+                                                       "fire_rejected", "player_rockets_ended")}))
+    if code != 0:
+        fail("fire bot exited with %d: %s" % (code, r["failures"]))
+    if r["protocol_errors"] != 0 or r["lost"] != 0 or r["unseen"] != 0:
+        fail("protocol errors, lost or unseen outcomes")
+    if r["requested"] != room["fire_requested"] or r["accepted"] != room["fire_accepted"]:
+        fail("fire counts differ from the server's")
+    if r["rejected"] != room["fire_rejected"]:
+        fail("rejections differ from the server's")
+    ended = room["player_rockets_ended"]
+    for how in ("hit", "obstacle", "expired"):
+        if r[how] != ended.get(how, 0):
+            fail("%s: bot %d, server %d" % (how, r[how], ended.get(how, 0)))
+    # Every accepted rocket has exactly one outcome (duplicates are protocol errors).
+    if r["hit"] + r["obstacle"] + r["expired"] != r["accepted"]:
+        fail("outcomes do not add up to the accepted rockets")
+    if r["accepted"] < 20:
+        fail("too few rockets to judge (%d)" % r["accepted"])
+    # Band: aimed at the predicted chest the rocket hits unless the avatar dodges; at 20 m and
+    # 20 m/s the avatars have 1 s to react. Measured 60-75 %; some must hit (else the aim is
+    # wrong) and some must miss (else nobody dodges): 1 <= hits <= 90 % of the outcomes.
+    outcomes = r["hit"] + r["obstacle"] + r["expired"]
+    if not (r["hit"] >= 1 and r["hit"] <= 0.9 * outcomes):
+        fail("hit rate %.3f outside the band" % r["hit_rate"])
+    print("PASS")
+
+
+def case_watch(bin_dir, tmp):
+    srv = Server(bin_dir, "arena_crowd", tmp)
+    out = os.path.join(tmp, "watch.json")
+    code = wait(bot(bin_dir, "watch", srv.url, out, "--duration", "12", "--pose-hz", "10",
+                    "--pose-tolerance", "0.02"), "watch bot", 60)
+    srv.stop()
+    r = load_report(out)
+    print(json.dumps(r["pose_check"], indent=1))
+    if code != 0:
+        fail("watch bot exited with %d: %s" % (code, r["failures"]))
+    pc = r["pose_check"]
+    if pc["failures"] != 0 or pc["checks"] < 12 * 50:
+        fail("pose checks: %d failures of %d" % (pc["failures"], pc["checks"]))
+    print("PASS")
+
+
+def case_load(bin_dir, tmp):
+    srv = Server(bin_dir, "arena_crowd", tmp)
+    out = os.path.join(tmp, "load.json")
+    code = wait(bot(bin_dir, "load", srv.url, out, "--connections", "200", "--ramp", "4",
+                    "--duration", "20", "--mix", "watch:0.8,fire:0.05,aim:0.05,pilot:0.1"),
+                "load bot", 90)
+    room = srv.stop()
+    r = load_report(out)
+    print(json.dumps({k: r[k] for k in ("connections", "connections_by_mode", "connects",
+                                        "disconnects", "protocol_errors", "rtt_ms",
+                                        "event_latency_ms", "per_connection", "server")},
+                     indent=1))
+    print("server tick p50/p99 ms: %.2f / %.2f" % (room["tick_p50_ms"], room["tick_p99_ms"]))
+    if code != 0:
+        fail("load bot exited with %d: %s" % (code, r["failures"]))
+    if r["connects"] != 200 or r["disconnects"] != 0 or r["protocol_errors"] != 0:
+        fail("connects %d, disconnects %d, protocol errors %d" %
+             (r["connects"], r["disconnects"], r["protocol_errors"]))
+    if not room["tick_p99_ms"] > 0:
+        fail("no tick p99 in the server summary")
+    print("PASS")
+
+
+def case_flood(bin_dir, tmp):
+    srv = Server(bin_dir, "open_field_dodge", tmp)
+    polite_out = os.path.join(tmp, "polite.json")
+    flood_out = os.path.join(tmp, "flood.json")
+    polite = bot(bin_dir, "watch", srv.url, polite_out, "--room", "open_field_dodge",
+                 "--duration", "8", "--pose-hz", "10")
+    flood = bot(bin_dir, "watch", srv.url, flood_out, "--room", "open_field_dodge",
+                "--duration", "6", "--unsafe-flood", "--pose-hz", "0")
+    flood_code = wait(flood, "flood bot", 40)
+    polite_code = wait(polite, "polite bot", 40)
+    srv.stop()
+    f = load_report(flood_out)
+    p = load_report(polite_out)
+    print("flood:", json.dumps({k: f[k] for k in ("server_errors", "close_codes", "disconnects")}))
+    print("polite:", json.dumps({k: p[k] for k in ("protocol_errors", "disconnects",
+                                                   "max_event_gap_ms", "pose_check")}))
+    if flood_code == 0 or f["server_errors"].get("rate_limited", 0) < 1:
+        fail("the flooding bot was not rate-limited")
+    if f["close_codes"].get("1008", 0) != 1:
+        fail("the flooding bot was not closed with 1008")
+    if polite_code != 0 or p["protocol_errors"] != 0 or p["disconnects"] != 0:
+        fail("the polite bot saw errors or was disconnected")
+    if p["pose_check"]["frames"] < 60 or p["max_event_gap_ms"] > 2000:
+        fail("the polite bot stopped receiving")
+    print("PASS")
+
+
+def main():
+    if len(sys.argv) != 3:
+        fail(__doc__)
+    cases = {"fire": case_fire, "watch": case_watch, "load": case_load, "flood": case_flood}
+    with tempfile.TemporaryDirectory() as tmp:
+        cases[sys.argv[2]](sys.argv[1], tmp)
+
+
+if __name__ == "__main__":
+    main()

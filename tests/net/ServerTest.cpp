@@ -1,0 +1,328 @@
+// The real feint-server over real sockets: HTTP routes, the hello exchange, and every boundary
+// of issue 6 (malformed input, limits, authority, shutdown), each with its error and metric.
+
+#include "HttpGet.h"
+#include "ServerProcess.h"
+#include "SlowReader.h"
+#include "TestClient.h"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+
+using feint::test::hello;
+using feint::test::httpGet;
+using feint::test::ServerProcess;
+using feint::test::TestClient;
+using nlohmann::json;
+
+namespace {
+
+std::vector<std::string> quiet(std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"--scenario", "quiet_field", "--planner-threads", "1"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+}
+
+json joined(TestClient& c, const std::string& role) {
+    c.send(hello(role, "quiet_field"));
+    const auto welcome = c.waitType("welcome");
+    REQUIRE(welcome);
+    REQUIRE(c.waitType("keyframe"));
+    return *welcome;
+}
+
+std::optional<json> errorWith(TestClient& c, const std::string& code) {
+    return c.waitJson([&](const json& j) {
+        return j.value("type", "") == "error" && j.value("code", "") == code;
+    });
+}
+
+double metric(int port, const std::string& line_prefix) {
+    const std::string body = httpGet(port, "/metrics").body;
+    std::size_t at = body.find(line_prefix);
+    if (at == std::string::npos) {
+        return 0.0;
+    }
+    at += line_prefix.size();
+    return std::atof(body.c_str() + body.find(' ', at));
+}
+
+}  // namespace
+
+TEST_CASE("Server: HTTP routes on the WebSocket's port") {
+    ServerProcess server(quiet());
+    CHECK(httpGet(server.port(), "/healthz").status == 200);
+    const auto ready = httpGet(server.port(), "/readyz");
+    CHECK((ready.status == 200 || ready.status == 503));
+    const auto library = httpGet(server.port(), "/motions/default.json");
+    CHECK(library.status == 200);
+    CHECK(json::parse(library.body)["clips"].size() == 22);
+    CHECK(json::parse(httpGet(server.port(), "/scenes/open_field.json").body)["name"] ==
+          "open_field");
+    CHECK(httpGet(server.port(), "/protocol/codec.js").status == 200);
+    CHECK(httpGet(server.port(), "/rooms").body.find("quiet_field") != std::string::npos);
+    const std::string metrics = httpGet(server.port(), "/metrics").body;
+    CHECK(metrics.find("feint_tick_phase_seconds_bucket") != std::string::npos);
+    CHECK(metrics.find("phase=\"plan\"") != std::string::npos);
+    CHECK(metrics.find("feint_planner_expansions_total") != std::string::npos);
+    CHECK(httpGet(server.port(), "/scenes/../motions/default.json").status == 404);
+    CHECK(httpGet(server.port(), "/nothing-here").status == 404);
+}
+
+TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refused and closed") {
+    ServerProcess server(quiet());
+    TestClient c(server.wsUrl());
+    const json w = joined(c, "spectator");
+    CHECK(w["v"] == 1);
+    CHECK(w["room"] == "quiet_field");
+    CHECK(w["lib"] == "/motions/default.json");
+    const auto key = c.waitType("keyframe");
+    CHECK((*key)["avatars"].size() == 4);
+    CHECK((*key)["seg"].size() >= 4);
+
+    TestClient old(server.wsUrl());
+    old.send({{"type", "hello"}, {"v", 99}, {"role", "spectator"}, {"room", "quiet_field"}});
+    const auto e = errorWith(old, "unsupported_version");
+    REQUIRE(e);
+    CHECK((*e)["versions"] == json::array({1}));
+    CHECK(old.waitClosed());
+}
+
+TEST_CASE("Server: malformed client messages get a clear error and the connection carries on") {
+    ServerProcess server(quiet());
+    TestClient c(server.wsUrl());
+    TestClient other(server.wsUrl());
+    joined(c, "shooter");
+    joined(other, "spectator");
+
+    c.sendText("{not json");
+    CHECK(errorWith(c, "malformed_json"));
+    c.send({{"type", "warp"}});
+    const auto unknown = errorWith(c, "unknown_type");
+    REQUIRE(unknown);
+    CHECK((*unknown)["field"] == "/type");
+    c.send({{"type", "cam"}, {"seq", 1}, {"yaw", 0}, {"pitch", 0}});
+    const auto missing = errorWith(c, "missing_field");
+    REQUIRE(missing);
+    CHECK((*missing)["field"] == "/p");
+    c.send({{"type", "cam"}, {"seq", 2}, {"p", {0, "high", 0}}, {"yaw", 0}, {"pitch", 0}});
+    CHECK(errorWith(c, "wrong_type"));
+    c.send({{"type", "cam"}, {"seq", 3}, {"p", {0, 1e300, 0}}, {"yaw", 0}, {"pitch", 0}});
+    CHECK(errorWith(c, "out_of_range"));
+    c.sendBinary(std::string("\x01\x02\x03", 3));
+    CHECK(errorWith(c, "binary_not_expected"));
+
+    // Still connected and answered; the other client saw no error at all.
+    c.send({{"type", "ping"}, {"id", 5}, {"ct", 1}});
+    CHECK(c.waitJson([](const json& j) { return j.value("type", "") == "pong" && j["id"] == 5; }));
+    CHECK(c.open());
+    CHECK_FALSE(other.waitType("error", 0.5));
+    CHECK(metric(server.port(), "feint_errors_total{kind=\"malformed_json\"}") >= 1.0);
+    CHECK(metric(server.port(), "feint_errors_total{kind=\"binary_not_expected\"}") >= 1.0);
+}
+
+TEST_CASE("Server: a frame over the size limit closes that connection only, with 1009") {
+    ServerProcess server(quiet({"--max-message-bytes", "1024"}));
+    TestClient big(server.wsUrl());
+    TestClient other(server.wsUrl());
+    joined(big, "spectator");
+    joined(other, "spectator");
+    big.sendText("{\"type\":\"ping\",\"pad\":\"" + std::string(4000, 'x') + "\"}");
+    const auto code = big.waitClosed();
+    REQUIRE(code);
+    CHECK(*code == 1009);
+    other.send({{"type", "ping"}, {"id", 1}, {"ct", 1}});
+    CHECK(other.waitType("pong"));
+}
+
+TEST_CASE("Server: the server owns fire: interval, origin, camera, role") {
+    ServerProcess server(quiet());
+    TestClient shooter(server.wsUrl());
+    joined(shooter, "shooter");
+    auto ack = [&](int seq) {
+        return shooter.waitJson([&](const json& j) {
+            return j.value("type", "") == "fire_ack" && j.value("seq", -1) == seq;
+        });
+    };
+    shooter.send({{"type", "fire"}, {"seq", 1}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    REQUIRE(ack(1));
+    CHECK(ack(1)->value("why", "") == "no_camera");
+    shooter.send({{"type", "cam"}, {"seq", 2}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send({{"type", "fire"}, {"seq", 3}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send({{"type", "fire"}, {"seq", 4}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send({{"type", "fire"}, {"seq", 5}, {"p", {5000, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    REQUIRE(ack(3));
+    CHECK(ack(3)->value("ok", 0) == 1);
+    CHECK(ack(3)->contains("r"));
+    REQUIRE(ack(4));
+    CHECK(ack(4)->value("why", "") == "fire_too_soon");
+    REQUIRE(ack(5));
+    CHECK(ack(5)->value("why", "") == "bad_origin");
+    // The accepted rocket is launched for everyone, as this shooter's.
+    CHECK(shooter.waitJson([](const json& j) {
+        return j.value("type", "") == "events" && j.contains("launch");
+    }));
+
+    TestClient spectator(server.wsUrl());
+    joined(spectator, "spectator");
+    spectator.send({{"type", "fire"}, {"seq", 1}, {"p", {0, 1700, 0}}, {"yaw", 0}, {"pitch", 0}});
+    CHECK(errorWith(spectator, "forbidden"));
+}
+
+TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
+    ServerProcess server(quiet());
+    TestClient pilot(server.wsUrl());
+    const json w = joined(pilot, "pilot");
+    REQUIRE(w.contains("a"));
+    pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "forward"}, {"vy", 0}});
+    CHECK_FALSE(pilot.waitType("error", 0.5));
+    // A second pilot gets a different avatar; asking for a taken one is refused.
+    TestClient second(server.wsUrl());
+    second.send({{"type", "hello"}, {"v", 1}, {"role", "pilot"}, {"room", "quiet_field"},
+                 {"a", w["a"]}});
+    CHECK(errorWith(second, "avatar_unavailable"));
+    const auto w2 = second.waitType("welcome");
+    REQUIRE(w2);
+    CHECK((*w2)["a"] != w["a"]);
+    TestClient spectator(server.wsUrl());
+    joined(spectator, "spectator");
+    spectator.send({{"type", "cmd"}, {"seq", 1}, {"c", "left"}, {"vy", 0}});
+    CHECK(errorWith(spectator, "forbidden"));
+}
+
+TEST_CASE("Server: operator requests need the token") {
+    ServerProcess server(quiet({"--operator-token", "s3cret"}));
+    TestClient intruder(server.wsUrl());
+    intruder.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+                   {"token", "guess"}});
+    CHECK(errorWith(intruder, "forbidden"));
+    TestClient spectator(server.wsUrl());
+    joined(spectator, "spectator");
+    spectator.send({{"type", "op_fill"}, {"token", "guess"}, {"room", "quiet_field"}, {"n", 8}});
+    CHECK(errorWith(spectator, "forbidden"));
+
+    TestClient op(server.wsUrl());
+    op.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+             {"token", "s3cret"}});
+    REQUIRE(op.waitType("welcome"));
+    op.send({{"type", "op_fill"}, {"token", "s3cret"}, {"room", "quiet_field"}, {"n", 8}});
+    const auto ok = op.waitType("op_ok");
+    REQUIRE(ok);
+    CHECK((*ok)["a"].size() == 4);
+}
+
+TEST_CASE("Server: a flood closes the flooder only") {
+    ServerProcess server(quiet({"--max-inputs-per-s", "20", "--input-burst", "20"}));
+    TestClient flooder(server.wsUrl());
+    TestClient polite(server.wsUrl());
+    joined(flooder, "shooter");
+    joined(polite, "spectator");
+    for (int i = 0; i < 400; ++i) {
+        flooder.send({{"type", "ping"}, {"id", i}, {"ct", 1}});
+    }
+    CHECK(errorWith(flooder, "rate_limited"));
+    const auto code = flooder.waitClosed();
+    REQUIRE(code);
+    CHECK(*code == 1008);
+    polite.send({{"type", "ping"}, {"id", 1}, {"ct", 1}});
+    CHECK(polite.waitType("pong"));
+    CHECK_FALSE(polite.waitType("error", 0.3));
+    CHECK(metric(server.port(), "feint_errors_total{kind=\"flood_closed\"}") >= 1.0);
+}
+
+TEST_CASE("Server: browsers from a foreign Origin and clients over the cap are refused") {
+    ServerProcess server(quiet({"--max-clients", "2"}));
+    TestClient foreign(server.wsUrl(), "http://evil.example.com");
+    CHECK(foreign.failed());
+    CHECK(foreign.httpStatus() == 403);
+    TestClient own(server.wsUrl(), "http://127.0.0.1:" + std::to_string(server.port()));
+    CHECK(own.open());
+    TestClient second(server.wsUrl());
+    CHECK(second.open());
+    TestClient third(server.wsUrl());
+    CHECK(third.failed());
+    CHECK(third.httpStatus() == 503);
+}
+
+TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0 within 2 s") {
+    const std::string summary = "server-test-summary.json";
+    std::remove(summary.c_str());
+    ServerProcess server(quiet({"--summary", summary}));
+    TestClient a(server.wsUrl());
+    TestClient b(server.wsUrl());
+    joined(a, "spectator");
+    joined(b, "shooter");
+    double took = 0.0;
+    CHECK(server.stop(&took) == 0);
+    CHECK(took < 2.0);
+    CHECK(a.waitClosed() == 1001);
+    CHECK(b.waitClosed() == 1001);
+    std::ifstream in(summary);
+    REQUIRE(in);
+    const json s = json::parse(in);
+    CHECK(s["rooms"][0]["name"] == "quiet_field");
+    CHECK(s["rooms"][0]["ticks"].get<int>() > 0);
+}
+
+TEST_CASE("Server: --record then --replay re-simulates to the same world hash") {
+    const std::string recording = "server-test-recording.jsonl";
+    std::remove(recording.c_str());
+    {
+        ServerProcess server(quiet({"--record", recording, "--seed", "7"}));
+        TestClient shooter(server.wsUrl());
+        TestClient pilot(server.wsUrl());
+        joined(shooter, "shooter");
+        joined(pilot, "pilot");
+        pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "left"}, {"vy", 0.5}});
+        shooter.send({{"type", "cam"}, {"seq", 1}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send({{"type", "fire"}, {"seq", 2}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
+        REQUIRE(shooter.waitJson([](const json& j) {
+            return j.value("type", "") == "events" && j.contains("end");
+        }));
+        CHECK(server.stop() == 0);
+    }
+    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
+                            " --summary server-test-replay.json > /dev/null";
+    CHECK(std::system(cmd.c_str()) == 0);
+    std::ifstream in("server-test-replay.json");
+    REQUIRE(in);
+    const json r = json::parse(in);
+    CHECK(r["match"] == true);
+    CHECK(r["ticks"].get<int>() > 0);
+}
+
+TEST_CASE("Server: a client that stops reading is skipped, then closed, and others carry on") {
+    ServerProcess server(quiet({"--operator-token", "t", "--send-backlog-bytes", "32768",
+                                "--slow-close-s", "1"}));
+    TestClient op(server.wsUrl());
+    op.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+             {"token", "t"}});
+    REQUIRE(op.waitType("welcome"));
+    op.send({{"type", "op_fill"}, {"token", "t"}, {"room", "quiet_field"}, {"n", 200}});
+    REQUIRE(op.waitType("op_ok"));
+    TestClient polite(server.wsUrl());
+    joined(polite, "spectator");
+    polite.send({{"type", "sub_pose"}, {"hz", 5}});
+
+    feint::test::SlowReader slow(server.port());
+    REQUIRE(slow.open());
+    slow.sendText(hello("spectator", "quiet_field").dump());
+    slow.sendText(json({{"type", "sub_pose"}, {"hz", 30}}).dump());
+    // Wait (bounded) for the server to give up on it: poses for 204 avatars at 30 Hz are
+    // about 440 KB/s, far more than a reader that reads nothing takes.
+    bool closed = false;
+    for (int i = 0; i < 300 && !closed; ++i) {
+        closed = metric(server.port(), "feint_slow_client_total{action=\"closed\"}") >= 1.0;
+        if (!closed) {
+            polite.waitFor([] { return false; }, 0.1);  // a bounded wait between two polls
+        }
+    }
+    CHECK(closed);
+    CHECK(metric(server.port(), "feint_slow_client_total{action=\"skipped\"}") >= 1.0);
+    polite.send({{"type", "ping"}, {"id", 9}, {"ct", 1}});
+    CHECK(polite.waitJson([](const json& j) { return j.value("type", "") == "pong" && j["id"] == 9; }));
+    CHECK(polite.waitBinary());
+    CHECK(polite.open());
+    CHECK_FALSE(polite.waitType("error", 0.2));
+}

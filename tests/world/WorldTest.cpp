@@ -1,0 +1,232 @@
+#include "world/World.h"
+
+#include "WorldFixture.h"
+#include "world/RocketLauncher.h"
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <random>
+
+using feint::motion::Placement;
+using feint::world::AppendResult;
+using feint::world::AvatarHandle;
+using feint::world::RocketLauncher;
+using feint::world::RocketLauncherSettings;
+using feint::world::Scene;
+using feint::world::World;
+using feint::world::WorldEvent;
+using feint::world::WorldEventKind;
+
+namespace {
+
+// A scripted chooser: the walk loop 1 -> 2 -> 3 -> 2 -> 3 ..., or stand forever.
+int nextClip(int current, bool walk) {
+    if (!walk) {
+        return 13;
+    }
+    return current == 2 ? 3 : 2;
+}
+
+void feed(World& world, const std::map<std::uint32_t, bool>& walking, double horizon_s) {
+    for (const AvatarHandle h : world.avatarsNeedingSegment(horizon_s)) {
+        const int current = world.avatar(h)->segments.back().clip;
+        REQUIRE(world.appendSegment(h, nextClip(current, walking.at(h.index))) ==
+                AppendResult::Appended);
+    }
+}
+
+// The golden scenario: the arena, a walker and a stander, a random launcher at each and
+// random pitch; n steps of 1/60 s.
+std::uint64_t runScenario(std::uint32_t seed, int steps, std::vector<std::uint64_t>* trace) {
+    static const Scene arena = feint::test::shippedScene("arena");
+    World world(arena, feint::test::library(), feint::test::volumes());
+    const AvatarHandle walker = *world.spawnAvatar(arena.spawnPoint("center")->placement, 1);
+    const AvatarHandle stander = *world.spawnAvatar(arena.spawnPoint("east")->placement, 13);
+    const std::map<std::uint32_t, bool> walking = {{walker.index, true}, {stander.index, false}};
+    RocketLauncherSettings a;
+    a.seed = seed;
+    a.pitch_deg.reset();
+    a.shooter = 1;
+    a.max_alive = 5;
+    RocketLauncherSettings b = a;
+    b.seed = seed + 1;
+    b.shooter = 2;
+    b.speed_mps = 35.0;
+    RocketLauncher la(a);
+    RocketLauncher lb(b);
+    for (int i = 0; i < steps; ++i) {
+        feed(world, walking, 1.0 / 60.0);
+        la.update(world, walker);
+        lb.update(world, stander);
+        world.step(1.0 / 60.0);
+        world.drainEvents();
+        if (trace != nullptr) {
+            trace->push_back(world.hash());
+        }
+    }
+    return world.hash();
+}
+
+}  // namespace
+
+TEST_CASE("World: handles of removed avatars and ended rockets are stale") {
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, feint::test::library(), feint::test::volumes());
+    const auto a = world.spawnAvatar(Placement{}, 13);
+    REQUIRE(a);
+    CHECK(world.avatar(*a) != nullptr);
+    CHECK(world.removeAvatar(*a));
+    CHECK(world.avatar(*a) == nullptr);
+    CHECK_FALSE(world.removeAvatar(*a));
+    CHECK(world.appendSegment(*a, 13) == AppendResult::StaleHandle);
+    // The slot is reused with a new generation; the old handle stays stale.
+    const auto b = world.spawnAvatar(Placement{}, 13);
+    REQUIRE(b);
+    CHECK(b->index == a->index);
+    CHECK(b->generation != a->generation);
+    CHECK(world.avatar(*a) == nullptr);
+    CHECK(world.avatar(*b) != nullptr);
+    const auto r = world.launchRocket({0.0f, 1.0f, 100.0f}, {0.0f, 0.0f, 1.0f}, 0.5, 0);
+    REQUIRE(r);
+    CHECK(world.rocket(*r) != nullptr);
+    world.step(1.0);
+    CHECK(world.rocket(*r) == nullptr);
+    // Capacity is fixed: a full world reports it.
+    feint::world::WorldSettings small;
+    small.max_avatars = 1;
+    World tiny(scene, feint::test::library(), feint::test::volumes(), small);
+    CHECK(tiny.spawnAvatar(Placement{}, 13));
+    CHECK_FALSE(tiny.spawnAvatar(Placement{}, 13));
+    CHECK_FALSE(tiny.spawnAvatar(Placement{}, 99));
+    // Bad rockets are refused.
+    CHECK_FALSE(world.launchRocket({0.0f, 1.0f, 0.0f}, {std::nanf(""), 0.0f, 0.0f}, 1.0, 0));
+    CHECK_FALSE(world.launchRocket({0.0f, 1.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, 0.0, 0));
+}
+
+TEST_CASE("World: segments follow at the blend window, placed at the successor placement") {
+    const auto& lib = feint::test::library();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, feint::test::volumes());
+    const Placement start{{1.0f, 2.0f}, 0.5f};
+    const AvatarHandle a = *world.spawnAvatar(start, 1);
+    CHECK(world.avatarsNeedingSegment().empty());
+    CHECK(*world.nextSegmentTime(a) == Approx(lib.advanceSeconds(1)));
+    CHECK(world.appendSegment(a, 13) == AppendResult::NotASuccessor);
+    CHECK(world.appendSegment(a, 2) == AppendResult::Appended);
+    const auto& s = world.avatar(a)->segments;
+    REQUIRE(s.size() == 2);
+    CHECK(s[1].start_time_s == Approx(lib.advanceSeconds(1)));
+    const Placement expected = start.compose(lib.successorPlacement(1));
+    CHECK(s[1].placement.position.x == Approx(expected.position.x));
+    CHECK(s[1].placement.position.y == Approx(expected.position.y));
+    CHECK(s[1].placement.yaw == Approx(expected.yaw));
+    // Once the first segment's successor has started, the first is dropped.
+    while (world.time() < s[1].start_time_s + 0.01) {
+        world.step(1.0 / 60.0);
+    }
+    CHECK(world.avatar(a)->segments.size() == 1);
+    CHECK(world.avatar(a)->segments_committed == 2);
+    // Clip 2 needs its successor within its own advance time.
+    CHECK(world.avatarsNeedingSegment().empty());
+    CHECK(world.avatarsNeedingSegment(lib.advanceSeconds(2)).size() == 1);
+}
+
+TEST_CASE("World: the committed motion is sampled unblended and extrapolated past the queue") {
+    const auto& lib = feint::test::library();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, feint::test::volumes());
+    const AvatarHandle a = *world.spawnAvatar(Placement{}, 2);
+    const auto s0 = world.sampleMotion(a, 0.1);
+    REQUIRE(s0);
+    CHECK(s0->segment.clip == 2);
+    CHECK(s0->frame == 3);
+    CHECK_FALSE(s0->extrapolated);
+    // Past the queue: clip 2 again, placed at its successor placement.
+    const double t = lib.advanceSeconds(2) + 0.1;
+    const auto s1 = world.sampleMotion(a, t);
+    REQUIRE(s1);
+    CHECK(s1->extrapolated);
+    CHECK(s1->frame == 3);
+    CHECK(s1->segment.placement.position.y == Approx(lib.successorPlacement(2).position.y));
+    // The chest moves forward with the walk.
+    CHECK(world.partCenterAt(a, feint::motion::BodyPart::Chest, t)->z >
+          world.partCenterAt(a, feint::motion::BodyPart::Chest, 0.1)->z + 0.5f);
+}
+
+TEST_CASE("World: every launched rocket ends in exactly one of hit, obstacle, expired") {
+    const Scene arena = feint::test::shippedScene("arena");
+    World world(arena, feint::test::library(), feint::test::volumes());
+    const AvatarHandle walker = *world.spawnAvatar(arena.spawnPoint("center")->placement, 1);
+    const AvatarHandle stander = *world.spawnAvatar(arena.spawnPoint("west")->placement, 13);
+    const std::map<std::uint32_t, bool> walking = {{walker.index, true}, {stander.index, false}};
+    RocketLauncherSettings settings;
+    settings.seed = 99;
+    settings.pitch_deg.reset();
+    settings.max_alive = 10;
+    RocketLauncher launcher(settings);
+    std::mt19937 rng(5u);
+    std::uniform_real_distribution<float> pos(-25.0f, 25.0f);
+    std::uniform_real_distribution<float> vel(-30.0f, 30.0f);
+    std::map<std::uint32_t, int> launched;
+    std::map<std::uint32_t, int> ended;
+    std::map<WorldEventKind, int> kinds;
+    double health_lost = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+        feed(world, walking, 1.0 / 60.0);
+        if (i < 2400) {
+            launcher.update(world, i % 240 < 120 ? walker : stander);
+            if (i % 7 == 0) {
+                // Wild shots from anywhere in any direction.
+                world.launchRocket({pos(rng), 1.0f + std::fabs(pos(rng)) * 0.1f, pos(rng)},
+                                   {vel(rng), vel(rng) * 0.1f, vel(rng)}, 1.5, 7);
+            }
+        }
+        world.step(1.0 / 60.0);
+        for (const WorldEvent& e : world.drainEvents()) {
+            if (e.kind == WorldEventKind::SegmentAppended) {
+                continue;
+            }
+            kinds[e.kind] += 1;
+            if (e.kind == WorldEventKind::RocketLaunched) {
+                launched[e.rocket_id] += 1;
+            } else {
+                ended[e.rocket_id] += 1;
+                health_lost += e.damage;
+            }
+        }
+    }
+    CHECK(world.rockets().empty());
+    CHECK(launched.size() > 300);
+    CHECK(ended.size() == launched.size());
+    for (const auto& [id, n] : launched) {
+        INFO("rocket " << id);
+        CHECK(n == 1);
+        CHECK(ended[id] == 1);
+    }
+    // All three endings happened.
+    CHECK(kinds[WorldEventKind::RocketHit] > 0);
+    CHECK(kinds[WorldEventKind::RocketExploded] > 0);
+    CHECK(kinds[WorldEventKind::RocketExpired] > 0);
+    CHECK(kinds[WorldEventKind::RocketLaunched] == kinds[WorldEventKind::RocketHit] +
+                                                       kinds[WorldEventKind::RocketExploded] +
+                                                       kinds[WorldEventKind::RocketExpired]);
+    // Health: 10 per hit, never below 0.
+    const double health = world.avatar(walker)->health + world.avatar(stander)->health;
+    CHECK(health >= 0.0);
+    CHECK(200.0 - health == Approx(health_lost));
+}
+
+TEST_CASE("World: the same seed and inputs give the same hash, side by side and golden") {
+    std::vector<std::uint64_t> a;
+    std::vector<std::uint64_t> b;
+    runScenario(2024u, 900, &a);
+    runScenario(2024u, 900, &b);
+    CHECK(a == b);
+    std::vector<std::uint64_t> c;
+    runScenario(2025u, 900, &c);
+    CHECK(a.back() != c.back());
+    // Golden: recorded on the release build; the asan build must agree. Changing the world's
+    // rules, the arena, the synthetic library or the launcher changes it on purpose.
+    CHECK(a.back() == 0x38c805424717e422ull);
+}

@@ -1,0 +1,125 @@
+// What the client knows of its room: avatars and their segment tracks, rockets in flight,
+// players. Fed with decoded keyframes and events (meaning form); announces what happened to
+// whoever listens (effects, HUD) through EventTarget events.
+
+import { SegmentTrack } from './motion.js';
+
+/**
+ * The room state. Events: 'launch' {rocket}, 'end' {end, rocket}, 'health' {avatar, health},
+ * 'avatars' (the set of avatars changed), 'players'.
+ */
+export class RoomState extends EventTarget {
+  constructor() {
+    super();
+    /** Avatars by id: {id, track: SegmentTrack, health, pilot, index}. */
+    this.avatars = new Map();
+    /** Rockets in flight by id: {id, shooter, position_m, velocity_mps, time_s, life_s}. */
+    this.rockets = new Map();
+    /** Players by id: {id, role, name}. */
+    this.players = new Map();
+    /** Room time (seconds) of the last keyframe or events message. */
+    this.time_s = 0;
+    /** Messages applied (keyframes + events). */
+    this.updates = 0;
+  }
+
+  /** Forgets everything (before a keyframe). */
+  clear() {
+    this.avatars.clear();
+    this.rockets.clear();
+    this.players.clear();
+    this.dispatchEvent(new Event('avatars'));
+    this.dispatchEvent(new Event('players'));
+  }
+
+  avatar(id) {
+    let a = this.avatars.get(id);
+    if (!a) {
+      a = { id, track: new SegmentTrack(), health: 0, max_health: 100, pilot: undefined };
+      this.avatars.set(id, a);
+    }
+    return a;
+  }
+
+  addSegments(timeMs, segments) {
+    for (const s of segments) {
+      const a = this.avatar(s.avatar);
+      a.track.add(s.clip, (timeMs + s.start_offset_ms) / 1000, s.x_m, s.z_m, s.yaw_rad, s.blend_frames);
+      a.track.prune(timeMs / 1000);
+    }
+  }
+
+  launch(timeMs, r) {
+    const rocket = {
+      id: r.rocket,
+      shooter: r.shooter,
+      position_m: r.position_m,
+      velocity_mps: r.velocity_mps,
+      time_s: timeMs / 1000,
+      life_s: r.life_ms / 1000,
+    };
+    this.rockets.set(rocket.id, rocket);
+    this.dispatchEvent(new CustomEvent('launch', { detail: { rocket } }));
+  }
+
+  /** Applies a keyframe: the whole state as of its time. */
+  applyKeyframe(k) {
+    this.clear();
+    this.time_s = k.time_ms / 1000;
+    for (const p of k.players) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
+    for (const s of k.avatars) {
+      const a = this.avatar(s.avatar);
+      a.health = s.health;
+      a.max_health = Math.max(a.max_health, s.health);
+      a.pilot = s.pilot;
+    }
+    this.addSegments(k.time_ms, k.segments);
+    for (const r of k.rockets) this.launch(k.time_ms, r);
+    ++this.updates;
+    this.dispatchEvent(new Event('avatars'));
+    this.dispatchEvent(new Event('players'));
+  }
+
+  /** Applies an events message, in the protocol's order. */
+  applyEvents(e) {
+    this.time_s = e.time_ms / 1000;
+    for (const p of e.joined) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
+    for (const s of e.spawned) {
+      const a = this.avatar(s.avatar);
+      a.health = s.health;
+      a.max_health = Math.max(a.max_health, s.health);
+      a.pilot = s.pilot;
+    }
+    this.addSegments(e.time_ms, e.segments);
+    for (const r of e.launched) this.launch(e.time_ms, r);
+    for (const end of e.ended) {
+      const rocket = this.rockets.get(end.rocket) ?? null;
+      this.rockets.delete(end.rocket);
+      this.dispatchEvent(new CustomEvent('end', { detail: { end, rocket, time_s: this.time_s } }));
+    }
+    for (const h of e.health) {
+      const a = this.avatars.get(h.avatar);
+      if (a) a.health = h.health;
+      this.dispatchEvent(new CustomEvent('health', { detail: h }));
+    }
+    for (const id of e.removed) this.avatars.delete(id);
+    for (const id of e.left) {
+      this.players.delete(id);
+      for (const a of this.avatars.values()) if (a.pilot === id) a.pilot = undefined;
+    }
+    ++this.updates;
+    if (e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
+      this.dispatchEvent(new Event('avatars'));
+      this.dispatchEvent(new Event('players'));
+    }
+  }
+
+  /** A rocket's position at room time timeS (seconds) into out [x, y, z]. */
+  static rocketPosition(rocket, timeS, out) {
+    const dt = Math.max(0, timeS - rocket.time_s);
+    out[0] = rocket.position_m[0] + rocket.velocity_mps[0] * dt;
+    out[1] = rocket.position_m[1] + rocket.velocity_mps[1] * dt;
+    out[2] = rocket.position_m[2] + rocket.velocity_mps[2] * dt;
+    return out;
+  }
+}

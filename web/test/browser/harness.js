@@ -1,0 +1,150 @@
+// Shared by the browser tests and the figures script: starts the real feint-server binary on a
+// port (0: a free one, read from its "serving ... at http://HOST:PORT/" line), drives the
+// system's Chromium through playwright-core, and measures screenshots.
+
+import { spawn } from 'node:child_process';
+import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import path from 'node:path';
+import { chromium } from 'playwright-core';
+
+const webDir = fileURLToPath(new URL('../../', import.meta.url));
+/** The repository root. */
+export const REPO_DIR = path.resolve(webDir, '..');
+/** The server binary (FEINT_SERVER_BIN overrides). */
+export const SERVER_BIN = process.env.FEINT_SERVER_BIN || path.join(REPO_DIR, 'build/bin/feint-server');
+/** Where screenshots go (FEINT_WEB_ARTIFACTS overrides). */
+export const ARTIFACTS_DIR = process.env.FEINT_WEB_ARTIFACTS || path.join(REPO_DIR, 'build/web-artifacts');
+/** The browser (FEINT_CHROMIUM overrides). */
+export const CHROMIUM = process.env.FEINT_CHROMIUM || '/usr/bin/chromium';
+/** Viewport of every test. */
+export const VIEWPORT = Object.freeze({ width: 640, height: 360 });
+
+/** Why the browser tests cannot run here, or '' when they can. */
+export function missingPrerequisite() {
+  if (!existsSync(SERVER_BIN)) return `no server binary at ${SERVER_BIN} (build it first)`;
+  if (!existsSync(CHROMIUM)) return `no Chromium at ${CHROMIUM}`;
+  return '';
+}
+
+/**
+ * Starts feint-server with extra arguments; resolves {url, port, proc, stop()} once it prints
+ * its URL line. Rejects (with its output) if it exits or stays silent for 20 s.
+ */
+export function startServer(args = [], { port = 0 } = {}) {
+  return new Promise((resolve, reject) => {
+    const proc = spawn(SERVER_BIN, ['--port', String(port), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    let done = false;
+    const timer = setTimeout(() => {
+      if (done) return;
+      done = true;
+      proc.kill('SIGKILL');
+      reject(new Error(`feint-server printed no URL within 20 s:\n${out}`));
+    }, 20000);
+    const onData = (chunk) => {
+      out += chunk;
+      const m = /serving room \S+ at http:\/\/([\d.]+):(\d+)\//.exec(out);
+      if (m && !done) {
+        done = true;
+        clearTimeout(timer);
+        const stop = (signal = 'SIGTERM') => new Promise((res) => {
+          if (proc.exitCode !== null || proc.signalCode !== null) {
+            res(proc.exitCode);
+            return;
+          }
+          proc.once('exit', (code) => res(code));
+          proc.kill(signal);
+        });
+        resolve({ url: `http://${m[1]}:${m[2]}/`, port: Number(m[2]), proc, stop, output: () => out });
+      }
+    };
+    proc.stdout.on('data', onData);
+    proc.stderr.on('data', (chunk) => {
+      out += chunk;
+    });
+    proc.on('exit', (code) => {
+      if (done) return;
+      done = true;
+      clearTimeout(timer);
+      reject(new Error(`feint-server exited (${code}) before serving:\n${out}`));
+    });
+  });
+}
+
+/** Launches headless Chromium with WebGL on SwiftShader. */
+export function launchBrowser() {
+  const args = [
+    '--disable-background-networking', '--disable-component-update', '--no-first-run',
+    '--disable-sync', '--use-angle=swiftshader', '--enable-unsafe-swiftshader',
+    '--disable-background-timer-throttling', '--disable-renderer-backgrounding',
+  ];
+  if (typeof process.getuid === 'function' && process.getuid() === 0) args.push('--no-sandbox');
+  return chromium.launch({ executablePath: CHROMIUM, headless: true, args });
+}
+
+/** A new page at the viewport size, collecting console errors and page errors. */
+export async function newPage(browser) {
+  const context = await browser.newContext({ viewport: VIEWPORT });
+  const page = await context.newPage();
+  page.errors = [];
+  page.on('pageerror', (e) => page.errors.push(String(e)));
+  page.on('console', (m) => {
+    if (m.type() === 'error') page.errors.push(m.text());
+  });
+  return page;
+}
+
+/** Waits until fn (evaluated in the page) is truthy; throws with `what` after timeoutMs. */
+export async function waitFor(page, fn, arg, what, timeoutMs = 15000) {
+  try {
+    await page.waitForFunction(fn, arg, { timeout: timeoutMs, polling: 100 });
+  } catch (e) {
+    throw new Error(`timed out waiting for ${what}; page errors: ${JSON.stringify(page.errors)}`);
+  }
+}
+
+/** Saves a screenshot under the artefacts folder; returns the PNG bytes. */
+export async function screenshot(page, name) {
+  mkdirSync(ARTIFACTS_DIR, { recursive: true });
+  const png = await page.screenshot({ type: 'png' });
+  writeFileSync(path.join(ARTIFACTS_DIR, `${name}.png`), png);
+  return png;
+}
+
+/** Distinct colours in a PNG, counted by the page's own image decoder (quantised to 4 bits). */
+export async function distinctColours(page, png) {
+  return page.evaluate(async (b64) => {
+    const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
+    const bitmap = await createImageBitmap(blob);
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = canvas.getContext('2d');
+    g.drawImage(bitmap, 0, 0);
+    const data = g.getImageData(0, 0, bitmap.width, bitmap.height).data;
+    const seen = new Set();
+    for (let i = 0; i < data.length; i += 4) seen.add(((data[i] >> 4) << 8) | ((data[i + 1] >> 4) << 4) | (data[i + 2] >> 4));
+    return seen.size;
+  }, png.toString('base64'));
+}
+
+/** Reads one counter of the server's /metrics (summed over the label sets that match). */
+export async function metric(baseUrl, name, labelFilter = '') {
+  const text = await (await fetch(`${baseUrl}metrics`)).text();
+  let sum = 0;
+  let found = false;
+  for (const line of text.split('\n')) {
+    if (!line.startsWith(name) || line.startsWith('#')) continue;
+    const rest = line.slice(name.length);
+    if (rest[0] !== '{' && rest[0] !== ' ') continue;
+    if (labelFilter && !rest.includes(labelFilter)) continue;
+    sum += Number(line.trim().split(/\s+/).pop());
+    found = true;
+  }
+  return found ? sum : NaN;
+}
+
+/** Writes a small text artefact (logs of a failing run). */
+export function writeArtefact(name, text) {
+  mkdirSync(ARTIFACTS_DIR, { recursive: true });
+  writeFileSync(path.join(ARTIFACTS_DIR, name), text);
+}
