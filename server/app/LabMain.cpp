@@ -1,6 +1,7 @@
 // feint-lab: the experiment lab's command line. Each subcommand is one function that adds
-// itself to the app (check now; run and list come with the experiments).
+// itself to the app: check (data files), run, list and calibrate (the thesis' experiments).
 #include "lab/CheckCommand.h"
+#include "lab/RunCommand.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,6 +9,7 @@ int main(int argc, char** argv) {
     CLI::App app{"feint-lab: check data files and run the thesis' experiments"};
     app.require_subcommand(1);
     feint::lab::addCheckCommand(app);
+    feint::lab::addExperimentCommands(app);
     CLI11_PARSE(app, argc, argv);
     return 0;
 }

@@ -1,7 +1,19 @@
 feint_unit_tests(feint_lab_tests
   SOURCES
     CheckCommandTest.cpp
+    ExperimentSpecTest.cpp
   LIBS feint::lab)
+
+# The thesis' trends through the real program (feint-lab run ... --quick, about 40 s in all).
+# As feint_unit_tests, but labelled "lab" rather than "unit": the release workflow runs them,
+# the sanitizer workflow (label unit) does not, where the simulations would take minutes.
+add_executable(feint_lab_trend_tests TrendTest.cpp)
+target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_main nlohmann_json::nlohmann_json
+                                                    feint::warnings)
+target_compile_definitions(feint_lab_trend_tests PRIVATE ${FEINT_TEST_DEFINES})
+target_include_directories(feint_lab_trend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(feint_lab_trend_tests feint-lab)
+catch_discover_tests(feint_lab_trend_tests PROPERTIES LABELS lab)
 
 # The program itself, on the shipped scenes: every one must pass `feint-lab check`.
 file(GLOB FEINT_SHIPPED_SCENES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/scenes/*.json)
@@ -13,3 +25,6 @@ set_tests_properties(feint-lab.check.shipped_scenes PROPERTIES LABELS unit
 add_test(NAME feint-lab.check.rejects_schema COMMAND feint-lab check
          ${PROJECT_SOURCE_DIR}/scenarios/scenes/scene.schema.json)
 set_tests_properties(feint-lab.check.rejects_schema PROPERTIES LABELS unit WILL_FAIL TRUE)
+# Every shipped experiment file is valid.
+add_test(NAME feint-lab.list COMMAND feint-lab list ${PROJECT_SOURCE_DIR}/scenarios/experiments)
+set_tests_properties(feint-lab.list PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fig6_27b")

@@ -1,0 +1,28 @@
+#pragma once
+
+#include "lab/ExperimentSpec.h"
+#include "lab/RunTally.h"
+#include "motion/MotionLibrary.h"
+#include "world/ClipVolumes.h"
+#include "world/Scene.h"
+
+#include <cstdint>
+#include <map>
+#include <string>
+
+namespace feint::lab {
+
+/// What every run reads and nobody changes: the motion library, its volumes and the scenes.
+struct LabData {
+    const motion::MotionLibrary& library;
+    const world::ClipVolumes& volumes;
+    std::map<std::string, world::Scene> scenes;  ///< by name
+};
+
+/// Runs one point of an experiment once, headless (a sim::Simulation, no network), for
+/// `duration_s` simulated seconds (scenes and maze stop earlier once passed), seeded.
+/// Deterministic for node budgets.
+RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& point, const LabData& data,
+                  std::uint32_t seed, double duration_s);
+
+}  // namespace feint::lab

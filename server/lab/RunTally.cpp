@@ -1,0 +1,26 @@
+#include "lab/RunTally.h"
+
+namespace feint::lab {
+
+void RunTally::merge(const RunTally& o) {
+    launched += o.launched;
+    hits += o.hits;
+    exploded += o.exploded;
+    expired += o.expired;
+    blocked_shots += o.blocked_shots;
+    remaining.merge(o.remaining);
+    commits += o.commits;
+    expansions += o.expansions;
+    plan_s += o.plan_s;
+    sim_s += o.sim_s;
+    runs += o.runs;
+    passed += o.passed;
+    collision_ticks += o.collision_ticks;
+    beyond_m.merge(o.beyond_m);
+    time_to_pass_s.merge(o.time_to_pass_s);
+    for (const auto& [clip, n] : o.clips_used) {
+        clips_used[clip] += n;
+    }
+}
+
+}  // namespace feint::lab

@@ -1,0 +1,124 @@
+#include "lab/ExperimentSpec.h"
+#include "lab/RunCommand.h"
+#include "lab/Statistics.h"
+
+#include "LabRunFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+using Catch::Matchers::Contains;
+using feint::lab::ExperimentError;
+using feint::lab::ExperimentSpec;
+
+namespace {
+
+nlohmann::ordered_json shipped(const std::string& name) {
+    std::ifstream in(feint::test::experimentFile(name));
+    return nlohmann::ordered_json::parse(in);
+}
+
+std::string errorOf(const nlohmann::ordered_json& doc) {
+    try {
+        ExperimentSpec::parse(doc, "bad.json");
+    } catch (const ExperimentError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+}  // namespace
+
+TEST_CASE("Experiment files: every shipped one loads, points are the sweep's product") {
+    const std::vector<std::string> names = {"scenes",   "fig6_15",  "fig6_21",  "fig6_25a",
+                                            "fig6_25b", "fig6_25c", "fig6_25d", "fig6_26",
+                                            "fig6_27a", "fig6_27b"};
+    for (const std::string& name : names) {
+        INFO(name);
+        const ExperimentSpec spec = ExperimentSpec::load(feint::test::experimentFile(name));
+        CHECK(spec.name == name);
+        std::size_t product = 1;
+        for (const auto& axis : spec.sweep) {
+            product *= axis.values.size();
+        }
+        CHECK(spec.points.size() == product);
+    }
+    const ExperimentSpec s = ExperimentSpec::load(feint::test::experimentFile("fig6_26"));
+    REQUIRE(s.points.size() == 16);
+    CHECK(s.points[0].swept.dump() == R"({"strategy":"goal_depth","speed_mps":10})");
+    CHECK(s.points[5].swept.dump() == R"({"strategy":"goal_only","speed_mps":20})");
+    CHECK(s.points[5].speed_mps == 20.0);
+    CHECK(s.points[5].max_alive == 15);  // from base
+}
+
+TEST_CASE("Experiment files: errors name the file and the field") {
+    nlohmann::ordered_json doc = shipped("fig6_25b");
+    doc["sweep"][0]["values"][2] = -4;
+    CHECK_THAT(errorOf(doc),
+               Contains("bad.json") && Contains("sweep[0].values[2]") && Contains("speed_mps"));
+    doc = shipped("fig6_25b");
+    doc["base"]["warp"] = 9;
+    CHECK_THAT(errorOf(doc), Contains("experiment schema") && Contains("warp"));
+    doc = shipped("fig6_26");
+    doc["sweep"][0]["values"][1] = "sideways";
+    CHECK_THAT(errorOf(doc), Contains("sweep[0].values[1]") && Contains("goal_depth"));
+    doc = shipped("fig6_26");
+    doc["sweep"][1]["param"] = "strategy";
+    CHECK_THAT(errorOf(doc), Contains("sweep[1].param") && Contains("twice"));
+    doc = shipped("fig6_26");
+    doc["sweep"][1]["param"] = "colour";
+    CHECK_THAT(errorOf(doc), Contains("sweep[1].values[0]") && Contains("unknown parameter"));
+    doc = shipped("scenes");
+    doc["sweep"][0]["param"] = "ms_per_frame";
+    doc["sweep"][0]["values"] = {5, 10};
+    CHECK_THAT(errorOf(doc), Contains("base.scene"));
+}
+
+TEST_CASE("Experiment files: broken JSON is named by line, nothing runs half") {
+    const auto dir = std::filesystem::temp_directory_path() / "feint-lab-spec";
+    std::filesystem::create_directories(dir);
+    const std::string junk = (dir / "junk.json").string();
+    std::ofstream(junk) << "{\n  \"format\": \"feint-experiment\",\n  oops\n}";
+    CHECK_THROWS_WITH(ExperimentSpec::load(junk), Contains("junk.json") && Contains("line 3"));
+    // run: one bad file among good ones, no result is written.
+    feint::lab::RunArguments args;
+    args.files = {feint::test::experimentFile("scenes"), junk};
+    args.out_dir = (dir / "out").string();
+    args.quick = true;
+    args.quiet = true;
+    std::filesystem::remove_all(args.out_dir);
+    std::ostringstream out;
+    std::ostringstream err;
+    CHECK(feint::lab::runExperiments(args, "test", out, err) == 1);
+    CHECK_THAT(err.str(), Contains("line 3"));
+    CHECK_FALSE(std::filesystem::exists(dir / "out" / "scenes.json"));
+}
+
+TEST_CASE("Budgets: X ms per thesis frame (86 FPS) is the same share of a 60 Hz tick") {
+    feint::lab::BudgetSpec b;
+    b.nodes_per_ms = 75.0;
+    CHECK(b.msPerTick(10.0) == Approx(10.0 * 86.0 / 60.0));
+    CHECK(b.nodesPerTick(10.0) == 1075);
+    CHECK(b.nodesPerTick(0.0001) == 1);  // never zero
+}
+
+TEST_CASE("Statistics: Wilson interval and sample means") {
+    const feint::lab::Estimate p = feint::lab::proportion(20, 100);
+    CHECK(p.mean == Approx(0.2));
+    CHECK(p.lo == Approx(0.1333).margin(1e-3));  // textbook Wilson 95% for 20/100
+    CHECK(p.hi == Approx(0.2888).margin(1e-3));
+    const feint::lab::Estimate zero = feint::lab::proportion(0, 50);
+    CHECK(zero.lo == 0.0);
+    CHECK(zero.hi > 0.05);
+    feint::lab::SampleSums s;
+    for (const double x : {2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0}) {
+        s.add(x);
+    }
+    const feint::lab::Estimate e = s.estimate();
+    CHECK(e.mean == Approx(5.0));
+    CHECK(e.sd == Approx(2.13809).epsilon(1e-4));
+    CHECK(e.hi - e.mean == Approx(1.959964 * 2.13809 / std::sqrt(8.0)).epsilon(1e-4));
+}

@@ -1,0 +1,39 @@
+#pragma once
+
+// Runs the real `feint-lab run ... --quick` on a shipped experiment file and reads its JSON.
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace feint::test {
+
+/// The shipped experiment file of a name.
+inline std::string experimentFile(const std::string& name) {
+    return std::string(FEINT_SCENARIOS_DIR) + "/experiments/" + name + ".json";
+}
+
+/// Runs `feint-lab run FILE --quick --jobs N --out TMP/TAG` and returns the result document;
+/// throws when the program fails.
+inline nlohmann::json runQuick(const std::string& name, int jobs = 2, const std::string& tag = "") {
+    const std::filesystem::path out = std::filesystem::temp_directory_path() / "feint-lab-trends" /
+                                      (name + tag + "-j" + std::to_string(jobs));
+    std::filesystem::remove_all(out);
+    const std::string command = std::string("\"") + FEINT_BIN_DIR + "/feint-lab\" run \"" +
+                                experimentFile(name) + "\" --quick --quiet --jobs " +
+                                std::to_string(jobs) + " --out \"" + out.string() + "\" >/dev/null";
+    if (std::system(command.c_str()) != 0) {
+        throw std::runtime_error("failed: " + command);
+    }
+    std::ifstream in(out / (name + ".json"));
+    if (!in) {
+        throw std::runtime_error("no result for " + name);
+    }
+    return nlohmann::json::parse(in);
+}
+
+}  // namespace feint::test

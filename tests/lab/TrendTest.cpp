@@ -1,0 +1,156 @@
+// The thesis' trends, asserted on the --quick runs of the real program (node budgets: each run
+// is deterministic for its seed). Only trends the current planner shows are asserted here;
+// scenarios/experiments/RESULTS.md lists those it does not show (fig6_15's strategy order,
+// fig6_26's strategies), with numbers.
+
+#include "LabRunFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <map>
+#include <string>
+
+namespace {
+
+struct Rate {
+    long long hits = 0;
+    long long n = 0;
+    double lo = 0.0;
+    double hi = 0.0;
+    double rate() const { return n > 0 ? static_cast<double>(hits) / static_cast<double>(n) : 0.0; }
+};
+
+// Hit rate of the rows where `field` == value (pooled over the other parameters).
+template <typename T>
+Rate pooled(const nlohmann::json& result, const std::string& field, const T& value) {
+    Rate r;
+    int rows = 0;
+    for (const auto& row : result["rows"]) {
+        if (row.at(field).get<T>() == value) {
+            r.hits += row["hit_rate"]["hits"].get<long long>();
+            r.n += row["hit_rate"]["n"].get<long long>();
+            r.lo = row["hit_rate"]["ci95"][0].get<double>();
+            r.hi = row["hit_rate"]["ci95"][1].get<double>();
+            ++rows;
+        }
+    }
+    REQUIRE(rows > 0);
+    return r;
+}
+
+// Hit rate of the one row matching two fields.
+template <typename A, typename B>
+Rate at(const nlohmann::json& result, const std::string& fa, const A& a, const std::string& fb,
+        const B& b) {
+    for (const auto& row : result["rows"]) {
+        if (row.at(fa).get<A>() == a && row.at(fb).get<B>() == b) {
+            Rate r;
+            r.hits = row["hit_rate"]["hits"].get<long long>();
+            r.n = row["hit_rate"]["n"].get<long long>();
+            r.lo = row["hit_rate"]["ci95"][0].get<double>();
+            r.hi = row["hit_rate"]["ci95"][1].get<double>();
+            return r;
+        }
+    }
+    FAIL("no row " << fa << "=" << a << ", " << fb << "=" << b);
+    return {};
+}
+
+std::string rates(const nlohmann::json& result, const std::string& field) {
+    std::string s;
+    for (const auto& row : result["rows"]) {
+        s += row.at(field).dump() + ": " + row["hit_rate"]["hits"].dump() + "/" +
+             row["hit_rate"]["n"].dump() + "  ";
+    }
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE("Lab trend 6.25 A: the hit rate rises with the number of rockets alive") {
+    const nlohmann::json r = feint::test::runQuick("fig6_25a");
+    INFO(rates(r, "max_alive"));
+    const Rate five = pooled(r, "max_alive", 5);
+    CHECK(five.rate() < pooled(r, "max_alive", 10).rate());
+    CHECK(five.rate() < pooled(r, "max_alive", 15).rate());
+    CHECK(five.rate() < pooled(r, "max_alive", 20).rate());
+}
+
+TEST_CASE("Lab trend 6.25 B: the hit rate rises with rocket speed") {
+    const nlohmann::json r = feint::test::runQuick("fig6_25b");
+    INFO(rates(r, "speed_mps"));
+    double previous = -1.0;
+    for (const int speed : {15, 20, 30, 35, 40}) {
+        const double rate = pooled(r, "speed_mps", speed).rate();
+        CHECK(rate > previous);
+        previous = rate;
+    }
+}
+
+TEST_CASE("Lab trend 6.25 C: the hit rate falls with pitch") {
+    const nlohmann::json r = feint::test::runQuick("fig6_25c");
+    INFO(rates(r, "pitch_deg"));
+    const auto rate = [&](int pitch) { return pooled(r, "pitch_deg", pitch).rate(); };
+    CHECK(rate(30) > rate(80));
+    CHECK((rate(30) + rate(45)) / 2.0 > (rate(75) + rate(80)) / 2.0);
+}
+
+TEST_CASE("Lab trend 6.25 D: the hit rate falls with launch distance") {
+    const nlohmann::json r = feint::test::runQuick("fig6_25d");
+    INFO(rates(r, "dist_m"));
+    double previous = 2.0;
+    for (const int dist : {10, 15, 20, 25}) {
+        const double rate = pooled(r, "dist_m", dist).rate();
+        CHECK(rate < previous);
+        previous = rate;
+    }
+    CHECK(pooled(r, "dist_m", 5).rate() >= pooled(r, "dist_m", 10).rate());
+}
+
+TEST_CASE("Lab trend 6.27 (a): looking only at the root's children is clearly worst") {
+    const nlohmann::json r = feint::test::runQuick("fig6_27a");
+    INFO(rates(r, "analysis"));
+    const Rate path = pooled(r, "analysis", std::string("best_path"));
+    const Rate subtree = pooled(r, "analysis", std::string("best_subtree"));
+    const Rate root = pooled(r, "analysis", std::string("root_children"));
+    CHECK(root.rate() > path.rate());
+    CHECK(root.rate() > subtree.rate());
+    // At the slowest rockets the intervals do not even touch.
+    const Rate path10 = at(r, "analysis", std::string("best_path"), "speed_mps", 10);
+    const Rate root10 = at(r, "analysis", std::string("root_children"), "speed_mps", 10);
+    CHECK(root10.lo > path10.hi);
+}
+
+TEST_CASE("Lab trend 6.27 (b): depth 3 is close to unlimited depth, depth 1 is worse") {
+    const nlohmann::json r = feint::test::runQuick("fig6_27b");
+    INFO(rates(r, "max_depth"));
+    const Rate unlimited = pooled(r, "max_depth", 0);
+    CHECK(std::abs(pooled(r, "max_depth", 3).rate() - unlimited.rate()) <= 0.03);
+    CHECK(pooled(r, "max_depth", 1).rate() > unlimited.rate() + 0.03);
+}
+
+TEST_CASE("Lab trend 6.21: a shooter hits more from near than from far") {
+    const nlohmann::json r = feint::test::runQuick("fig6_21");
+    INFO(rates(r, "fire_distance_m"));
+    Rate near;
+    Rate far;
+    for (const int d : {5, 10, 15}) {
+        const Rate x = pooled(r, "fire_distance_m", d);
+        near.hits += x.hits;
+        near.n += x.n;
+    }
+    for (const int d : {30, 35, 40}) {
+        const Rate x = pooled(r, "fire_distance_m", d);
+        far.hits += x.hits;
+        far.n += x.n;
+    }
+    CHECK(near.rate() > far.rate() + 0.2);
+}
+
+TEST_CASE("Lab: the rows do not depend on --jobs") {
+    const nlohmann::json one = feint::test::runQuick("fig6_25a", 1, "-jobs");
+    const nlohmann::json two = feint::test::runQuick("fig6_25a", 2, "-jobs");
+    CHECK(one["jobs"] == 1);
+    CHECK(two["jobs"] == 2);
+    CHECK(one["rows"] == two["rows"]);
+}
