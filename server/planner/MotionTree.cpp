@@ -39,6 +39,38 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
     m_score_value.resize(m_pool.capacity());
     m_score_health.resize(m_pool.capacity());
     m_score_avoid.resize(m_pool.capacity());
+    // The margin (see reachMarginM()): a node's frames stay within the farthest ground point
+    // of its clip from its start, and its parts within the clip's bound around it.
+    const motion::MotionLibrary& lib = *context.library;
+    float step = 0.0f;
+    float body = 0.0f;
+    for (int id = 1; id <= static_cast<int>(lib.clips().size()); ++id) {
+        const motion::Clip& clip = lib.clip(id);
+        for (const motion::Placement& g : clip.ground) {
+            step = std::max(step, glm::length(g.position));
+        }
+        const motion::Aabb b = context.volumes->clipBound(id, {}, 0, clip.frameCount());
+        body = std::max({body, -b.min.x, b.max.x, -b.min.z, b.max.z});
+    }
+    m_margin_m = step + body + settings.alert_range_m;
+}
+
+void MotionTree::includeStart(const glm::vec2& position) {
+    m_starts_min = glm::min(m_starts_min, position);
+    m_starts_max = glm::max(m_starts_max, position);
+}
+
+bool MotionTree::withinReach(const RocketThreat& rocket) const {
+    if (!m_settings.filter_threats_by_reach) {
+        return true;
+    }
+    // The whole flight from launch, as the avoid rate (Figure 6.18) measures it, against the
+    // box of node starts grown by the margin (a square: a superset of the round reach).
+    const glm::vec3 end = rocket.positionAt(rocket.end_time_s);
+    constexpr float kTall = 1e6f;
+    const motion::Aabb box{{m_starts_min.x - m_margin_m, -kTall, m_starts_min.y - m_margin_m},
+                           {m_starts_max.x + m_margin_m, kTall, m_starts_max.y + m_margin_m}};
+    return world::segmentHitsBox(rocket.origin, end, box).has_value();
 }
 
 void MotionTree::reset(const motion::MotionSegment& playing, float health) {
@@ -54,6 +86,8 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     root.health = health;
     m_root_time_s = playing.start_time_s;
     m_root_health = health;
+    m_starts_min = m_starts_max = playing.placement.position;
+    m_out_of_reach.clear();
     m_counters = TreeCounters{};
     m_cameras.clear();
     updateDodging();
@@ -79,9 +113,10 @@ void MotionTree::updateDodging() {
 }
 
 bool MotionTree::expandable(const TreeNode& n) const {
+    const float horizon = dodging() ? m_settings.horizon_s : m_settings.command_horizon_s;
     return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && !n.expanded() &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
-           (m_settings.horizon_s <= 0.0f || n.t_rel_s < m_settings.horizon_s);
+           (horizon <= 0.0f || n.t_rel_s < horizon);
 }
 
 void MotionTree::setCommand(std::optional<glm::vec2> direction) {
@@ -122,7 +157,8 @@ void MotionTree::setThreats(const Threats& threats) {
             changed = true;
         }
     }
-    // New rockets: take a slot and check every node against them.
+    // New rockets within reach: take a slot and check every node against them.
+    m_out_of_reach.clear();
     for (const RocketThreat& rocket : threats.rockets) {
         const bool known =
             std::any_of(m_rockets.begin(), m_rockets.end(),
@@ -130,31 +166,12 @@ void MotionTree::setThreats(const Threats& threats) {
         if (known) {
             continue;
         }
-        auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
-                                      [](const RocketSlot& s) { return !s.active; });
-        if (free_slot == m_rockets.end()) {
-            continue;  // more live rockets than slots: the nearest 32 are enough to dodge
+        if (!withinReach(rocket)) {
+            ++m_counters.rockets_out_of_reach;
+            m_out_of_reach.push_back(rocket);
+            continue;
         }
-        free_slot->active = true;
-        free_slot->rocket = rocket;
-        free_slot->end = rocket.positionAt(rocket.end_time_s);
-        changed = true;
-        const std::uint32_t bit = 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
-        m_stack.clear();
-        for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
-        }
-        while (!m_stack.empty()) {
-            const NodeIndex i = m_stack.back();
-            m_stack.pop_back();
-            TreeNode& n = m_pool[i];
-            if (!n.dead()) {
-                n.own_hits |= predictHits(n.clip, n.placement, m_root_time_s + n.t_rel_s, bit);
-            }
-            for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-                m_stack.push_back(c);
-            }
-        }
+        changed = trackRocket(rocket) || changed;
     }
     // Cameras move every tick; re-score only when one moved noticeably.
     bool cameras_same = threats.cameras.size() == m_cameras.size();
@@ -171,6 +188,34 @@ void MotionTree::setThreats(const Threats& threats) {
     if (changed) {
         rescoreAll();
     }
+}
+
+bool MotionTree::trackRocket(const RocketThreat& rocket) {
+    auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
+                                  [](const RocketSlot& s) { return !s.active; });
+    if (free_slot == m_rockets.end()) {
+        return false;  // more live rockets than slots: the nearest 32 are enough to dodge
+    }
+    free_slot->active = true;
+    free_slot->rocket = rocket;
+    free_slot->end = rocket.positionAt(rocket.end_time_s);
+    const std::uint32_t bit = 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
+    m_stack.clear();
+    for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+        m_stack.push_back(c);
+    }
+    while (!m_stack.empty()) {
+        const NodeIndex i = m_stack.back();
+        m_stack.pop_back();
+        TreeNode& n = m_pool[i];
+        if (!n.dead()) {
+            n.own_hits |= predictHits(n.clip, n.placement, m_root_time_s + n.t_rel_s, bit);
+        }
+        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+            m_stack.push_back(c);
+        }
+    }
+    return true;
 }
 
 std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placement, double start_s,
@@ -343,6 +388,8 @@ void MotionTree::rescoreAll() {
     m_frontier.clear();
     TreeNode& root = m_pool[m_root];
     root.health = m_root_health;
+    // The walk below also re-derives the box of node starts (it shrinks after a commit).
+    m_starts_min = m_starts_max = root.placement.position;
     if (expandable(root)) {
         m_frontier.push_back({root.priority, m_sequence++, m_root, root.generation});
     }
@@ -354,6 +401,7 @@ void MotionTree::rescoreAll() {
         m_stack.pop_back();
         TreeNode& n = m_pool[i];
         if (i != m_root) {
+            includeStart(n.placement.position);
             n.own_hits &= active;
             scoreNode(i);
             if (expandable(n)) {
@@ -380,6 +428,7 @@ void MotionTree::expand(NodeIndex index) {
             active |= 1u << static_cast<unsigned>(s);
         }
     }
+    includeStart(next_placement.position);
     NodeIndex last_child = kNoNode;
     for (int next : clip.next) {
         const NodeIndex ci = m_pool.allocate();
@@ -435,6 +484,8 @@ void MotionTree::propagateDoom(NodeIndex index) {
 
 std::int64_t MotionTree::grow(PlanBudget& budget) {
     std::int64_t done = 0;
+    const glm::vec2 box_min = m_starts_min;
+    const glm::vec2 box_max = m_starts_max;
     const auto less = [](const FrontierEntry& a, const FrontierEntry& b) { return heapLess(a, b); };
     while (!m_frontier.empty() && budget.allowsAnother()) {
         const FrontierEntry top = m_frontier.front();
@@ -456,7 +507,28 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
     }
     m_counters.expansions_total += done;
     m_counters.expansions_since_commit += done;
+    // The tree spread: a rocket left out by setThreats may now come within reach of the new
+    // nodes. Take it now, so that no commit scores a node without it.
+    if (m_starts_min != box_min || m_starts_max != box_max) {
+        trackRocketsNowInReach();
+    }
     return done;
+}
+
+void MotionTree::trackRocketsNowInReach() {
+    bool changed = false;
+    for (auto it = m_out_of_reach.begin(); it != m_out_of_reach.end();) {
+        if (withinReach(*it)) {
+            changed = trackRocket(*it) || changed;
+            it = m_out_of_reach.erase(it);
+        } else {
+            ++it;
+        }
+    }
+    if (changed) {
+        updateDodging();
+        rescoreAll();
+    }
 }
 
 void MotionTree::freeSubtree(NodeIndex index) {
@@ -668,6 +740,7 @@ motion::MotionSegment MotionTree::commit() {
         ++m_counters.forced_expansions;
         m_pool[m_root].flags &= static_cast<std::uint8_t>(~TreeNode::kCollided);
         expand(m_root);
+        trackRocketsNowInReach();
     }
     const NodeIndex chosen = chooseChild();
     if (m_pool[chosen].dead()) {

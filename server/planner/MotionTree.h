@@ -41,8 +41,18 @@ class MotionTree {
 
     /// The commanded direction on the ground (world x, z; normalised here), or none.
     void setCommand(std::optional<glm::vec2> direction);
-    /// The threats now; rockets are matched by id to what the tree already knows.
+    /// The threats now; rockets are matched by id to what the tree already knows. A rocket the
+    /// tree does not track yet is taken only if its flight (from launch to its predicted end)
+    /// passes within `reachMarginM()` of the ground box around every node's start: no body part
+    /// of any node can come closer, so it could neither hit a node nor lower an avoid rate, and
+    /// leaving it out changes no score. Rockets left out are looked at again here on every call
+    /// and at the end of `grow` whenever the tree spread, so no commit misses one; a tracked
+    /// rocket is kept until it ends.
     void setThreats(const Threats& threats);
+    /// Metres around a node's start (on the ground) within which its body parts and its
+    /// position for the avoid rates lie, plus alert_range_m: the largest distance of any frame's
+    /// ground from frame 0, plus the largest horizontal extent of a clip's bound, plus D_max.
+    float reachMarginM() const { return m_margin_m; }
     /// The avatar's health now (after a hit).
     void setHealth(float health);
 
@@ -83,6 +93,13 @@ class MotionTree {
     static constexpr int kMaxRocketSlots = 32;
 
     bool dodging() const;
+    /// Whether a rocket's flight from launch to its predicted end comes within reach.
+    bool withinReach(const RocketThreat& rocket) const;
+    /// Takes a slot for a rocket and checks every node against it; false when no slot is free.
+    bool trackRocket(const RocketThreat& rocket);
+    void includeStart(const glm::vec2& position);
+    /// Tracks the rockets left out by setThreats that the spread tree now reaches.
+    void trackRocketsNowInReach();
     void updateDodging();
     bool expandable(const TreeNode& n) const;
     void expand(NodeIndex index);
@@ -106,6 +123,10 @@ class MotionTree {
     NodeIndex m_root = kNoNode;
     double m_root_time_s = 0.0;
     float m_root_health = 0.0f;
+    float m_margin_m = 0.0f;       ///< see reachMarginM()
+    glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
+    glm::vec2 m_starts_max{0.0f};
+    std::vector<RocketThreat> m_out_of_reach;  ///< live rockets left out by the last setThreats
     std::optional<glm::vec2> m_command;
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)

@@ -116,6 +116,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.idle_match = number(v, key, 0.0f, 1.0f);
         } else if (key == "horizon_s") {
             s.horizon_s = number(v, key, 0.0f, 1000.0f);
+        } else if (key == "command_horizon_s") {
+            s.command_horizon_s = number(v, key, 0.0f, 1000.0f);
         } else if (key == "mu_aging") {
             s.mu_aging = number(v, key, 0.0f, 100.0f);
         } else if (key == "mu_depth") {
@@ -130,12 +132,16 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.body_height_m = number(v, key, 0.0f, 3.0f);
         } else if (key == "still_radius_m") {
             s.still_radius_m = number(v, key, 0.0f, 10.0f);
-        } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging") {
+        } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging" ||
+                   key == "filter_threats_by_reach") {
             if (!v.is_boolean()) {
                 throw std::invalid_argument("planner field '" + key + "': expected a boolean");
             }
-            (key == "common_horizon" ? s.common_horizon : s.prefer_short_clips_when_dodging) =
-                v.get<bool>();
+            bool& field = key == "common_horizon" ? s.common_horizon
+                          : key == "prefer_short_clips_when_dodging"
+                              ? s.prefer_short_clips_when_dodging
+                              : s.filter_threats_by_reach;
+            field = v.get<bool>();
         } else {
             throw std::invalid_argument("planner settings: unknown field '" + key + "'");
         }

@@ -35,7 +35,13 @@ struct PlannerSettings {
     /// horizon; 0 for none. Without it a chain of preference-1 clips (walking on and on, whose
     /// M_path never decays) runs ahead hundreds of clips under M_depth and fills the pool.
     float horizon_s = 4.0f;
-    float mu_aging = 0.25f;        ///< eq. 7.5, per second
+    /// The planning horizon (seconds) while following a command (no threat); 0 for none. It is
+    /// 1 / mu_aging, where M_aging (eq. 7.5) reaches 0 and a node adds nothing to a path. A
+    /// corner of the maze needs a stop, a quarter turn and a new start (about 4 s) before the
+    /// avatar makes way in the new direction; with 4 s the tree cannot tell a turn into the
+    /// side corridor from walking on past it.
+    float command_horizon_s = 8.0f;
+    float mu_aging = 0.125f;       ///< eq. 7.5, per second
     float mu_depth = 0.5f;         ///< eq. 7.12, per second
     float mu_blood = 0.02f;        ///< eq. 7.13, per health point
     float alert_range_m = 2.0f;    ///< D_max (= MinDistance of Figures 6.18-6.19)
@@ -55,6 +61,10 @@ struct PlannerSettings {
     /// avoid rate: a rocket launched while a clip plays can only change what follows it, so a
     /// short clip keeps the avatar able to react (reaction latency).
     bool prefer_short_clips_when_dodging = true;
+    /// A tree tracks only the rockets whose flight comes within reach of its nodes (see
+    /// MotionTree::setThreats); false: every live rocket (up to 32). Either way the scores are
+    /// the same; the filter only spares the work for rockets that cannot matter.
+    bool filter_threats_by_reach = true;
 };
 
 /// Strategy by name: goal_aging, goal_only, breadth_first, goal_depth, goal_depth_aging.

@@ -6,18 +6,19 @@ namespace feint::planner {
 
 /// What a tree did, for the lab, the metrics and the debug overlay.
 struct TreeCounters {
-    std::int64_t expansions_total = 0;       ///< every expansion since reset
+    std::int64_t expansions_total = 0;  ///< every expansion since reset
     std::int64_t expansions_since_commit = 0;
     std::int64_t commits = 0;
-    std::int64_t pool_full = 0;              ///< expansions refused because the pool was full
-    std::int64_t forced_expansions = 0;      ///< commits that found an empty tree
-    std::int64_t all_collided_commits = 0;   ///< commits where every root child collided
+    std::int64_t pool_full = 0;             ///< expansions refused because the pool was full
+    std::int64_t forced_expansions = 0;     ///< commits that found an empty tree
+    std::int64_t all_collided_commits = 0;  ///< commits where every root child collided
     std::int64_t rescores = 0;
+    std::int64_t rockets_out_of_reach = 0;  ///< rockets left out by reach, summed over calls
     // At the last commit:
-    std::int64_t last_remaining = 0;  ///< nodes kept under the new root
-    std::int64_t last_deleted = 0;    ///< nodes freed with the other subtrees
-    std::int64_t last_depth = 0;      ///< depth of the kept tree
-    std::int64_t last_expansions = 0; ///< expansions between the previous commit and this one
+    std::int64_t last_remaining = 0;   ///< nodes kept under the new root
+    std::int64_t last_deleted = 0;     ///< nodes freed with the other subtrees
+    std::int64_t last_depth = 0;       ///< depth of the kept tree
+    std::int64_t last_expansions = 0;  ///< expansions between the previous commit and this one
 };
 
 }  // namespace feint::planner

@@ -111,6 +111,10 @@ TEST_CASE("MotionTree: collided nodes are dead leaves and the avatar walks aroun
 
 TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {
     Fixture f(test::boxScene({}));
+    // The tiny world's clips are sized for a 4 s aging: with the tree grown for forward, the
+    // re-scored turn must beat the walk's long (now sideways) chain at once.
+    f.settings.mu_aging = 0.25f;
+    f.settings.command_horizon_s = 4.0f;
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
     tree.setCommand(glm::vec2(0.0f, 1.0f));
@@ -200,6 +204,54 @@ TEST_CASE("MotionTree: rockets predict hits, whether known before or after expan
     CHECK(hitChildren(after).empty());
 }
 
+TEST_CASE("MotionTree: rockets out of the tree's reach are left out until the tree spreads") {
+    Fixture f(test::boxScene({}));
+    MotionTree probe = f.tree();
+    const float margin = probe.reachMarginM();
+    REQUIRE(margin > f.settings.alert_range_m);
+    auto minAvoid = [](const MotionTree& tree) {
+        float lowest = 1.0f;
+        for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().capacity()); ++i) {
+            const TreeNode& n = tree.pool()[i];
+            if ((n.flags & TreeNode::kInUse) != 0 && i != tree.root()) {
+                lowest = std::min(lowest, n.avoid);
+            }
+        }
+        return lowest;
+    };
+    // Flies along z, 12 m beyond the margin to the side: farther than 8 s (the command horizon)
+    // of 1 m/s walking can take any node.
+    Threats side;
+    side.rockets.push_back({1, {margin + 12.0f, 1.2f, -10.0f}, {0.0f, 0.0f, 10.0f}, 0.0, 3.0});
+    // Crosses the forward path 1.5 m beyond the margin ahead of the root.
+    Threats ahead;
+    ahead.rockets.push_back({2, {-10.0f, 1.2f, margin + 1.5f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+
+    MotionTree plain = f.tree();
+    MotionTree sideways = f.tree();
+    MotionTree forward = f.tree();
+    for (MotionTree* t : {&plain, &sideways, &forward}) {
+        t->reset(standing(), 100.0f);
+        t->setCommand(glm::vec2(0.0f, 1.0f));
+    }
+    sideways.setThreats(side);
+    forward.setThreats(ahead);
+    CHECK(sideways.counters().rockets_out_of_reach == 1);
+    CHECK(forward.counters().rockets_out_of_reach == 1);
+    for (int i = 0; i < 3; ++i) {
+        for (MotionTree* t : {&plain, &sideways, &forward}) {
+            PlanBudget budget = PlanBudget::nodes(200);
+            t->grow(budget);
+        }
+        // No node comes near the side rocket: it changes nothing.
+        CHECK(minAvoid(sideways) == 1.0f);
+        CHECK(sideways.commit().clip == plain.commit().clip);
+        forward.commit();
+    }
+    // The forward tree spread to the rocket ahead: it was taken and lowers avoid rates.
+    CHECK(minAvoid(forward) < 1.0f);
+}
+
 TEST_CASE("MotionTree: breadth-first expands shallowest first, max depth caps the tree") {
     Fixture f(test::boxScene({}));
     f.settings.command_strategy = Strategy::BreadthFirst;
@@ -238,7 +290,9 @@ TEST_CASE("MotionTree: the same inputs give the same committed clips") {
 
 TEST_CASE("MotionTree: nodes beyond the planning horizon are not expanded") {
     Fixture f(test::boxScene({}));
-    f.settings.horizon_s = 2.0f;
+    // No threat: the command horizon applies (the dodging one would allow more).
+    f.settings.command_horizon_s = 2.0f;
+    f.settings.horizon_s = 6.0f;
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
     PlanBudget budget = PlanBudget::nodes(100000);
@@ -253,9 +307,10 @@ TEST_CASE("MotionTree: nodes beyond the planning horizon are not expanded") {
 
 TEST_CASE("PlannerSettings: the horizon, idle and dodge-analysis fields load and are checked") {
     const PlannerSettings s = plannerSettingsFromJson(nlohmann::json::parse(
-        R"({"horizon_s": 6, "idle_match": 0.25, "common_horizon": false,
+        R"({"horizon_s": 6, "command_horizon_s": 7, "idle_match": 0.25, "common_horizon": false,
             "prefer_short_clips_when_dodging": false})"));
     CHECK(s.horizon_s == Approx(6.0f));
+    CHECK(s.command_horizon_s == Approx(7.0f));
     CHECK(s.idle_match == Approx(0.25f));
     CHECK_FALSE(s.common_horizon);
     CHECK_FALSE(s.prefer_short_clips_when_dodging);

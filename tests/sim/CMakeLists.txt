@@ -1,4 +1,6 @@
 feint_unit_tests(feint_sim_tests
   SOURCES
+    DodgeTest.cpp
+    SceneTraversalTest.cpp
     WorkerPoolTest.cpp
   LIBS feint::sim feint::motion)

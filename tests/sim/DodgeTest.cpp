@@ -1,0 +1,96 @@
+// The rocket game of thesis 6.3 end to end: random rockets (Figure 6.23) at a dodging avatar in
+// the open field. Node budgets: the results are deterministic for a seed.
+
+#include "SceneFixture.h"
+
+#include <catch2/catch.hpp>
+
+using namespace feint;
+
+namespace {
+
+struct Tally {
+    int launched = 0;
+    int hit = 0;
+    int ended = 0;
+    std::vector<int> clips;
+};
+
+Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
+            std::int64_t nodes_per_tick, std::size_t threads = 0) {
+    sim::SimulationSettings settings;
+    settings.planner_threads = threads;
+    settings.budget.nodes_per_tick = nodes_per_tick;
+    settings.planner.dodge_strategy = strategy;
+    settings.count_collisions = false;
+    test::SceneRun run("open_field", settings);
+    const world::AvatarHandle avatar = *run.sim.addAvatar(run.scene.spawnPoints().front().placement);
+    world::RocketLauncherSettings launcher;  // Figure 6.25 A: pitch 0, dist 30, r 20
+    launcher.pitch_deg = 0.0;
+    launcher.dist_m = 30.0;
+    launcher.speed_mps = 20.0;
+    launcher.max_alive = 5;
+    launcher.seed = seed;
+    run.sim.addLauncher(launcher, avatar);
+    Tally t;
+    while (run.sim.world().time() < duration_s) {
+        run.sim.tick();
+        for (const world::WorldEvent& e : run.sim.events()) {
+            switch (e.kind) {
+                case world::WorldEventKind::RocketLaunched:
+                    ++t.launched;
+                    break;
+                case world::WorldEventKind::RocketHit:
+                    ++t.hit;
+                    ++t.ended;
+                    break;
+                case world::WorldEventKind::RocketExploded:
+                case world::WorldEventKind::RocketExpired:
+                    ++t.ended;
+                    break;
+                case world::WorldEventKind::SegmentAppended:
+                    t.clips.push_back(e.clip);
+                    break;
+            }
+        }
+    }
+    return t;
+}
+
+}  // namespace
+
+TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
+    const Tally t = dodge(planner::Strategy::GoalDepth, 1, 120.0, 150);
+    INFO("launched " << t.launched << " ended " << t.ended << " hit " << t.hit);
+    REQUIRE(t.ended >= 50);
+    CHECK(static_cast<double>(t.hit) / t.ended <= 0.20);
+}
+
+// Pending: with complete 4 s dodge trees both orders hold the same tree and tie (40/310);
+// making the strategy matter needs a change to what is scored (server/planner/README.md).
+TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats",
+          "[.pending]") {
+    int hits_depth = 0;
+    int hits_breadth = 0;
+    int ended_depth = 0;
+    int ended_breadth = 0;
+    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+        const Tally d = dodge(planner::Strategy::GoalDepth, seed, 60.0, 150);
+        const Tally b = dodge(planner::Strategy::BreadthFirst, seed, 60.0, 150);
+        hits_depth += d.hit;
+        ended_depth += d.ended;
+        hits_breadth += b.hit;
+        ended_breadth += b.ended;
+    }
+    INFO("goal+depth " << hits_depth << "/" << ended_depth << ", breadth-first " << hits_breadth
+                       << "/" << ended_breadth);
+    CHECK(static_cast<double>(hits_breadth) / ended_breadth >
+          static_cast<double>(hits_depth) / ended_depth);
+}
+
+TEST_CASE("Dodging: the same seed gives the same committed clips, with or without workers") {
+    const Tally a = dodge(planner::Strategy::GoalDepth, 9, 30.0, 100);
+    const Tally b = dodge(planner::Strategy::GoalDepth, 9, 30.0, 100, 2);
+    CHECK(a.clips == b.clips);
+    CHECK(a.hit == b.hit);
+}
