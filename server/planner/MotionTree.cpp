@@ -130,8 +130,29 @@ void MotionTree::setCommand(std::optional<glm::vec2> direction) {
     if (same) {
         return;
     }
+    const bool changed = m_command.has_value() || direction.has_value();
     m_command = direction;
+    // A tree grown for another direction is mostly useless for this one, and a full pool would
+    // leave no room to explore the new one: when over half full, keep only the root's children.
+    if (changed && m_pool.used() * 2 > m_pool.capacity()) {
+        pruneBelowRootChildren();
+    }
     rescoreAll();
+}
+
+void MotionTree::pruneBelowRootChildren() {
+    for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+        TreeNode& child = m_pool[c];
+        NodeIndex g = child.first_child;
+        while (g != kNoNode) {
+            const NodeIndex next = m_pool[g].next_sibling;
+            freeSubtree(g);
+            g = next;
+        }
+        child.first_child = kNoNode;
+        child.flags &= static_cast<std::uint8_t>(~(TreeNode::kExpanded | TreeNode::kDoomed));
+    }
+    ++m_counters.command_prunes;
 }
 
 void MotionTree::setHealth(float health) {

@@ -114,6 +114,7 @@ class MotionTree {
     void rebuildFrontier();
     void pushFrontier(NodeIndex index);
     void freeSubtree(NodeIndex index);
+    void pruneBelowRootChildren();
     NodeIndex chooseChild() const;
     void evaluate() const;
 
