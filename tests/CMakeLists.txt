@@ -36,3 +36,6 @@ add_subdirectory(clients)
 
 add_test(NAME test_names_are_ctest_safe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-test-names.sh)
 set_tests_properties(test_names_are_ctest_safe PROPERTIES LABELS unit)
+
+add_test(NAME cpp_sources_are_formatted COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-format.sh)
+set_tests_properties(cpp_sources_are_formatted PROPERTIES LABELS unit)

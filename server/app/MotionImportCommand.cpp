@@ -24,15 +24,16 @@ namespace {
 
 /// The flags of `feint-motion import-bvh`.
 struct ImportBvhOptions {
-    std::string file;                                     ///< the BVH file
-    std::string map = "cmu-3dsmax";                       ///< a map name or a map file
-    std::string maps_dir = FEINT_SCENARIOS_DIR "/motions/bvh-maps";  ///< where map names are looked up
-    std::string frames;                                   ///< "A:B" or "A:" (source frames)
-    std::string into;                                     ///< the library to change
-    int as = 0;                                           ///< the clip id to replace
-    std::string out;                                      ///< where to write (default: into)
-    double fps = 30.0;                                    ///< result rate without a library
-    double units_to_metres = 0.0;                         ///< > 0: overrides the map's unit
+    std::string file;                ///< the BVH file
+    std::string map = "cmu-3dsmax";  ///< a map name or a map file
+    std::string maps_dir =
+        FEINT_SCENARIOS_DIR "/motions/bvh-maps";  ///< where map names are looked up
+    std::string frames;                           ///< "A:B" or "A:" (source frames)
+    std::string into;                             ///< the library to change
+    int as = 0;                                   ///< the clip id to replace
+    std::string out;                              ///< where to write (default: into)
+    double fps = 30.0;                            ///< result rate without a library
+    double units_to_metres = 0.0;                 ///< > 0: overrides the map's unit
     bool stretch = false;
     bool scale_to_figure = false;
     bool dry_run = false;

@@ -22,7 +22,8 @@ void addPoseVectorsCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "pose-vectors", "Write the shared pose vectors: segments and a time -> 16 part transforms");
     cmd->add_option("--library", options->library, "Motion library file")->capture_default_str();
-    cmd->add_option("--out", options->out, "Where to write (e.g. protocol/vectors/segment-poses.json)")
+    cmd->add_option("--out", options->out,
+                    "Where to write (e.g. protocol/vectors/segment-poses.json)")
         ->required();
     cmd->callback([options]() {
         try {

@@ -1,9 +1,9 @@
 // feint-server: the authoritative simulation server (see server/net/Server.h).
 #include "net/Server.h"
 
+#include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
-#include <spdlog/spdlog.h>
 
 #include <fstream>
 #include <iostream>

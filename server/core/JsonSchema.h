@@ -10,7 +10,7 @@ namespace feint::core {
 
 /// A compiled JSON Schema (draft 7) that documents can be checked against.
 class JsonSchema {
-public:
+  public:
     /// Parses a schema given as JSON text; throws std::invalid_argument if it is not one.
     explicit JsonSchema(const std::string& schema_text);
     ~JsonSchema();
@@ -21,7 +21,7 @@ public:
     /// conforms.
     std::vector<std::string> validate(const nlohmann::json& document) const;
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };

@@ -39,14 +39,16 @@ std::string_view bodyPartName(BodyPart part);
 std::optional<BodyPart> bodyPartFromName(std::string_view name);
 
 /// Index of a part into per-part arrays.
-constexpr std::size_t index(BodyPart part) { return static_cast<std::size_t>(part); }
+constexpr std::size_t index(BodyPart part) {
+    return static_cast<std::size_t>(part);
+}
 
 /// Every part in index order, for loops.
 constexpr std::array<BodyPart, kBodyPartCount> kAllBodyParts = {
-    BodyPart::Pelvis,       BodyPart::Abdomen,     BodyPart::Chest,         BodyPart::Head,
-    BodyPart::UpperArmLeft, BodyPart::ForearmLeft, BodyPart::HandLeft,      BodyPart::UpperArmRight,
-    BodyPart::ForearmRight, BodyPart::HandRight,   BodyPart::ThighLeft,     BodyPart::ShinLeft,
-    BodyPart::FootLeft,     BodyPart::ThighRight,  BodyPart::ShinRight,     BodyPart::FootRight,
+    BodyPart::Pelvis,       BodyPart::Abdomen,     BodyPart::Chest,     BodyPart::Head,
+    BodyPart::UpperArmLeft, BodyPart::ForearmLeft, BodyPart::HandLeft,  BodyPart::UpperArmRight,
+    BodyPart::ForearmRight, BodyPart::HandRight,   BodyPart::ThighLeft, BodyPart::ShinLeft,
+    BodyPart::FootLeft,     BodyPart::ThighRight,  BodyPart::ShinRight, BodyPart::FootRight,
 };
 
 }  // namespace feint::motion

@@ -14,13 +14,13 @@ namespace feint::motion {
 /// identity (standing at the origin, facing +Z), so a clip instance is placed in the world by
 /// one Placement.
 struct Clip {
-    int id = 0;                    ///< the thesis' number, 1..22
-    std::string name;              ///< the thesis' name
-    std::vector<int> next;         ///< ids of the clips that may follow (Figure 6.1)
-    float preference = 1.0f;       ///< mu_motion in [0, 1]: lower for more complex motions
-    int inverse_of = 0;            ///< non-zero: this clip is that clip played backwards
-    std::vector<Pose> frames;      ///< one pose per frame, in the clip's own frame
-    std::vector<Placement> ground; ///< derived: groundOf(frames[i]) for every frame
+    int id = 0;                     ///< the thesis' number, 1..22
+    std::string name;               ///< the thesis' name
+    std::vector<int> next;          ///< ids of the clips that may follow (Figure 6.1)
+    float preference = 1.0f;        ///< mu_motion in [0, 1]: lower for more complex motions
+    int inverse_of = 0;             ///< non-zero: this clip is that clip played backwards
+    std::vector<Pose> frames;       ///< one pose per frame, in the clip's own frame
+    std::vector<Placement> ground;  ///< derived: groundOf(frames[i]) for every frame
 
     int frameCount() const { return static_cast<int>(frames.size()); }
 };

@@ -91,8 +91,9 @@ MotionLibrary::MotionLibrary(float fps, int blend_frames, std::vector<Clip> clip
     }
     for (Clip& clip : clips) {
         if (clip.frameCount() <= blend_frames || clip.frameCount() < 2) {
-            fail(clip, "frames", "a clip needs more frames than the blend overlap (" +
-                                     std::to_string(blend_frames) + ")");
+            fail(clip, "frames",
+                 "a clip needs more frames than the blend overlap (" +
+                     std::to_string(blend_frames) + ")");
         }
         checkFrames(clip);
         clip.ground.clear();

@@ -11,14 +11,14 @@ namespace feint::motion {
 
 /// A library that cannot be used, with a message naming the clip and the field at fault.
 class MotionLibraryError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 /// The validated motion library: the clips of the motion graph, their frame rate and the blend
 /// overlap. Immutable once built; shared read-only by every avatar, planner and client.
 class MotionLibrary {
-public:
+  public:
     /// Validates and takes the clips (ids must be 1..N in order; every successor id must exist;
     /// inverse clips get their frames from their source). Throws MotionLibraryError naming the
     /// clip and field at fault; nothing is kept of a library that fails.
@@ -44,7 +44,7 @@ public:
         return m_successor_placement[static_cast<std::size_t>(id - 1)];
     }
 
-private:
+  private:
     float m_fps;
     int m_blend_frames;
     std::vector<Clip> m_clips;

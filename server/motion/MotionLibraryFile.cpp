@@ -20,16 +20,17 @@ const core::JsonSchema& schema() {
     return s;
 }
 
-double rounded(double v) { return std::round(v * 1e6) / 1e6; }
+double rounded(double v) {
+    return std::round(v * 1e6) / 1e6;
+}
 
 Pose poseFromArray(const nlohmann::json& a) {
     Pose pose;
     pose.root = {a[0].get<float>(), a[1].get<float>(), a[2].get<float>()};
     for (std::size_t p = 0; p < kBodyPartCount; ++p) {
         const std::size_t o = 3 + 4 * p;
-        pose.rotations[p] =
-            glm::quat(a[o].get<float>(), a[o + 1].get<float>(), a[o + 2].get<float>(),
-                      a[o + 3].get<float>());
+        pose.rotations[p] = glm::quat(a[o].get<float>(), a[o + 1].get<float>(),
+                                      a[o + 2].get<float>(), a[o + 3].get<float>());
     }
     return pose;
 }

@@ -14,9 +14,13 @@ float wrapAngle(float radians) {
     return wrapped - kPi;
 }
 
-glm::vec2 Placement::forward() const { return {std::sin(yaw), std::cos(yaw)}; }
+glm::vec2 Placement::forward() const {
+    return {std::sin(yaw), std::cos(yaw)};
+}
 
-glm::vec2 Placement::left() const { return {std::cos(yaw), -std::sin(yaw)}; }
+glm::vec2 Placement::left() const {
+    return {std::cos(yaw), -std::sin(yaw)};
+}
 
 PlacementTransform::PlacementTransform(const Placement& placement)
     : position(placement.position), c(std::cos(placement.yaw)), s(std::sin(placement.yaw)) {}

@@ -10,7 +10,9 @@
 namespace feint::motion {
 namespace {
 
-double round7(double v) { return std::round(v * 1e7) / 1e7; }
+double round7(double v) {
+    return std::round(v * 1e7) / 1e7;
+}
 
 MotionSegment at(int clip, double start, float x, float z, float yaw) {
     return {clip, start, {{x, z}, yaw}};
@@ -67,10 +69,9 @@ nlohmann::json evaluatePoseVector(const MotionLibrary& library, const PoseVector
         const glm::quat q = glm::normalize(p.rotation);
         // One sign for a rotation: w >= 0 (q and -q are the same rotation).
         const float s = q.w < 0.0f ? -1.0f : 1.0f;
-        out.push_back({{"position", {round7(p.position.x), round7(p.position.y),
-                                     round7(p.position.z)}},
-                       {"rotation", {round7(s * q.w), round7(s * q.x), round7(s * q.y),
-                                     round7(s * q.z)}}});
+        out.push_back(
+            {{"position", {round7(p.position.x), round7(p.position.y), round7(p.position.z)}},
+             {"rotation", {round7(s * q.w), round7(s * q.x), round7(s * q.y), round7(s * q.z)}}});
     }
     return out;
 }

@@ -11,8 +11,8 @@ Skeleton makeStandard() {
     };
     // Heights in the rest pose: hip joint 0.95 m, spine joint 1.05 m, chest joint 1.25 m,
     // neck base 1.50 m, top of head 1.75 m, shoulders 1.45 m, knees 0.47 m, ankles 0.07 m.
-    s.parts[index(BodyPart::Pelvis)] = {-1, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f},
-                                        {0.16f, 0.09f, 0.10f}};
+    s.parts[index(BodyPart::Pelvis)] = {
+        -1, {0.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 0.0f}, {0.16f, 0.09f, 0.10f}};
     set(BodyPart::Abdomen, BodyPart::Pelvis, {0.0f, 0.10f, 0.0f}, {0.0f, 0.10f, 0.0f},
         {0.15f, 0.10f, 0.10f});
     set(BodyPart::Chest, BodyPart::Abdomen, {0.0f, 0.20f, 0.0f}, {0.0f, 0.13f, 0.0f},

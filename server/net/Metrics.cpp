@@ -95,18 +95,30 @@ void Metrics::setAvatars(const std::string& room, double count) {
 void Metrics::setRockets(const std::string& room, double count) {
     m_rockets_live->Add({{"room", room}}).Set(count);
 }
-void Metrics::setClients(double count) { m_clients->Set(count); }
-void Metrics::addBytesIn(double bytes) { m_bytes_in->Increment(bytes); }
-void Metrics::addBytesOut(double bytes) { m_bytes_out->Increment(bytes); }
-void Metrics::addMessageIn() { m_messages_in->Increment(); }
-void Metrics::addMessageOut(double count) { m_messages_out->Increment(count); }
+void Metrics::setClients(double count) {
+    m_clients->Set(count);
+}
+void Metrics::addBytesIn(double bytes) {
+    m_bytes_in->Increment(bytes);
+}
+void Metrics::addBytesOut(double bytes) {
+    m_bytes_out->Increment(bytes);
+}
+void Metrics::addMessageIn() {
+    m_messages_in->Increment();
+}
+void Metrics::addMessageOut(double count) {
+    m_messages_out->Increment(count);
+}
 void Metrics::addRocketOutcome(const std::string& outcome) {
     m_rockets->Add({{"outcome", outcome}}).Increment();
 }
 void Metrics::addRocketLaunched(const std::string& source) {
     m_launched->Add({{"source", source}}).Increment();
 }
-void Metrics::addError(const std::string& kind) { m_errors->Add({{"kind", kind}}).Increment(); }
+void Metrics::addError(const std::string& kind) {
+    m_errors->Add({{"kind", kind}}).Increment();
+}
 void Metrics::addSlowClient(const std::string& action) {
     m_slow->Add({{"action", action}}).Increment();
 }

@@ -19,7 +19,7 @@ namespace feint::net {
 /// The server's metrics, exposed at /metrics in Prometheus text format. Every update is
 /// thread-safe (the tick, the network thread and the planner workers all report here).
 class Metrics {
-public:
+  public:
     Metrics();
     ~Metrics();
     Metrics(const Metrics&) = delete;
@@ -45,7 +45,7 @@ public:
     /// The exposition text.
     std::string serialize() const;
 
-private:
+  private:
     std::shared_ptr<prometheus::Registry> m_registry;
     prometheus::Family<prometheus::Histogram>* m_phase = nullptr;
     prometheus::Family<prometheus::Histogram>* m_tick = nullptr;

@@ -1,7 +1,7 @@
 #include "net/Room.h"
 
-#include "net/Metrics.h"
 #include "motion/SegmentPlayback.h"
+#include "net/Metrics.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 #include "protocol/ProtocolVersion.h"
@@ -78,7 +78,9 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
     build();
 }
 
-Room::~Room() { stop(); }
+Room::~Room() {
+    stop();
+}
 
 void Room::build() {
     m_sim = std::make_unique<sim::Simulation>(m_scene, m_library, m_volumes, m_scenario.simulation);
@@ -100,7 +102,8 @@ void Room::build() {
                         continue;
                     }
                     motion::Placement p = spawn.placement;
-                    p.position += glm::vec2(dx, dz) * static_cast<float>(m_scenario.avatar_spacing_m);
+                    p.position +=
+                        glm::vec2(dx, dz) * static_cast<float>(m_scenario.avatar_spacing_m);
                     if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
                         continue;
                     }
@@ -216,7 +219,8 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
         e.supported_versions = protocol::supportedVersions();
         RoomOutput out;
         out.session = session;
-        out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(e)));
+        out.payload =
+            std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(e)));
         out.close_after = true;
         m_out.push_back(std::move(out));
         return;
@@ -243,7 +247,8 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
                    "/avatar");
         }
         for (std::size_t i = 0; !avatar_id && i < m_avatar_by_id.size(); ++i) {
-            if (m_sim->world().avatar(m_avatar_by_id[i]) != nullptr && !piloted(m_avatar_by_id[i])) {
+            if (m_sim->world().avatar(m_avatar_by_id[i]) != nullptr &&
+                !piloted(m_avatar_by_id[i])) {
                 avatar_id = static_cast<protocol::AvatarId>(i);
             }
         }
@@ -271,7 +276,8 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     m_players[session] = p;
     RoomOutput out;
     out.session = session;
-    out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(keyframe())));
+    out.payload =
+        std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(keyframe())));
     out.joined = true;
     m_out.push_back(std::move(out));
 }
@@ -314,7 +320,8 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             reject(session, "forbidden", "only a pilot steers, and only its own avatar", "/type");
             return;
         }
-        m_sim->setCommandDirection(*player.avatar, commandDirection(cmd->command, cmd->view_yaw_rad));
+        m_sim->setCommandDirection(*player.avatar,
+                                   commandDirection(cmd->command, cmd->view_yaw_rad));
         return;
     }
     if (const auto* sub = std::get_if<protocol::SubscribeTree>(&m)) {
@@ -342,8 +349,8 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             const std::size_t target = static_cast<std::size_t>(fill->avatar_count);
             const std::vector<world::SpawnPoint>& spawns = m_scene.spawnPoints();
             // The spiral goes on from where the last fill stopped, so fills add up.
-            for (std::size_t tries = 0; m_sim->world().avatars().size() < target &&
-                                        tries < target * 4 && !spawns.empty();
+            for (std::size_t tries = 0;
+                 m_sim->world().avatars().size() < target && tries < target * 4 && !spawns.empty();
                  ++tries) {
                 const std::size_t i = m_fill_next++;
                 motion::Placement p = spawns[i % spawns.size()].placement;
@@ -530,9 +537,8 @@ void Room::publish() {
         }
         const int k = later[it->avatar.index]++;
         if (k < static_cast<int>(a->segments.size())) {
-            ev.segments.push_back(
-                segmentEvent(*id, a->segments[a->segments.size() - 1 - static_cast<std::size_t>(k)],
-                             now_ms));
+            ev.segments.push_back(segmentEvent(
+                *id, a->segments[a->segments.size() - 1 - static_cast<std::size_t>(k)], now_ms));
         }
     }
     std::reverse(ev.segments.begin() + static_cast<std::ptrdiff_t>(appended_from),
@@ -548,7 +554,8 @@ void Room::publish() {
                 if (const world::Rocket* r = w.rocket(e.rocket)) {
                     l.position_m = r->positionAt(w.time());
                     l.velocity_mps = r->velocity;
-                    l.life_ms = static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
+                    l.life_ms =
+                        static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
                 }
                 ev.launched.push_back(l);
                 ++m_summary.rockets_launched;
@@ -597,7 +604,8 @@ void Room::publish() {
     if (!empty) {
         RoomOutput out;
         out.session = 0;
-        out.payload = std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(ev)));
+        out.payload =
+            std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(ev)));
         out.droppable = true;
         m_out.push_back(std::move(out));
     }
@@ -623,9 +631,8 @@ void Room::sendTrees() {
         // Breadth-first from the root, so the cap keeps the nearest future.
         std::map<planner::NodeIndex, int> index_of;
         std::vector<planner::NodeIndex> queue{tree->root()};
-        for (std::size_t q = 0; q < queue.size() &&
-                                static_cast<int>(t.nodes.size()) < player.tree_max_nodes;
-             ++q) {
+        for (std::size_t q = 0;
+             q < queue.size() && static_cast<int>(t.nodes.size()) < player.tree_max_nodes; ++q) {
             const planner::NodeIndex i = queue[q];
             const planner::TreeNode& n = pool[i];
             protocol::TreeNode out;
@@ -634,8 +641,8 @@ void Room::sendTrees() {
                              : index_of[n.parent];
             out.clip = n.clip;
             out.position_m = n.placement.position;
-            out.start_offset_ms = static_cast<int>(
-                std::llround((tree->rootTime() + n.t_rel_s) * 1000.0) - now_ms);
+            out.start_offset_ms =
+                static_cast<int>(std::llround((tree->rootTime() + n.t_rel_s) * 1000.0) - now_ms);
             out.priority = n.priority;
             out.dead = n.dead();
             index_of[i] = static_cast<int>(t.nodes.size());
@@ -677,10 +684,10 @@ void Room::wanderPhase() {
         const bool piloted = std::any_of(m_players.begin(), m_players.end(),
                                          [&](const auto& kv) { return kv.second.avatar == h; });
         // Staggered: the first change of each avatar comes at a random moment.
-        const double first = m_wander_next_s[i] < 0.0 ? std::uniform_real_distribution<double>(
-                                                            0.0, m_scenario.wander_change_s)(
-                                                            m_wander_rng)
-                                                      : m_scenario.wander_change_s;
+        const double first = m_wander_next_s[i] < 0.0
+                                 ? std::uniform_real_distribution<double>(
+                                       0.0, m_scenario.wander_change_s)(m_wander_rng)
+                                 : m_scenario.wander_change_s;
         m_wander_next_s[i] = now + first;
         if (piloted) {
             continue;
@@ -768,9 +775,8 @@ void Room::tickOnce() {
         m_deliver(std::move(out));
     }
     sim::TickProfile profile = m_sim->lastProfile();
-    profile.publish_s += std::chrono::duration<double>(std::chrono::steady_clock::now() -
-                                                       publish_start)
-                             .count();
+    profile.publish_s +=
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - publish_start).count();
     if (m_metrics != nullptr) {
         m_metrics->recordTick(m_name, profile);
         m_metrics->setAvatars(m_name, static_cast<double>(m_sim->world().avatars().size()));

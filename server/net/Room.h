@@ -48,7 +48,7 @@ struct RoomSummary {
 /// everything here; the network thread only posts inputs (post) and receives encoded frames
 /// (through the deliver callback, called on the tick thread: it must hand them over, not send).
 class Room {
-public:
+  public:
     using Deliver = std::function<void(std::vector<RoomOutput>)>;
 
     /// `scene` and the library and volumes must outlive the room.
@@ -83,7 +83,7 @@ public:
     std::int64_t clockMs() const;
     bool running() const { return m_running.load(); }
 
-private:
+  private:
     struct Player {
         protocol::PlayerId id = 0;
         protocol::Role role = protocol::Role::Spectator;
@@ -135,10 +135,10 @@ private:
     std::vector<world::AvatarHandle> m_avatar_by_id;  // index: AvatarId
     std::map<std::uint64_t, Player> m_players;        // by session
     protocol::PlayerId m_next_player = 1;
-    std::size_t m_fill_next = 0;  // where the operator's fill spiral goes on
-    std::mt19937 m_wander_rng;    // the wandering commands, seeded by the room's seed
+    std::size_t m_fill_next = 0;          // where the operator's fill spiral goes on
+    std::mt19937 m_wander_rng;            // the wandering commands, seeded by the room's seed
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
-    protocol::Events m_pending;                       // this tick's joined/left/spawned/health
+    protocol::Events m_pending;           // this tick's joined/left/spawned/health
     std::vector<protocol::AvatarId> m_pending_segments;  // spawned this tick: first segments
     std::vector<RoomOutput> m_out;
 

@@ -8,8 +8,8 @@
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
@@ -39,15 +39,15 @@ std::string resolveScenario(const std::string& dir, const std::string& name) {
 struct Session {
     std::uint64_t id = 0;
     Hdl hdl;
-    std::string room;        // set by a successful hello
-    bool hello_sent = false; // a hello is in flight or accepted
-    bool joined = false;     // receives the room's broadcasts
+    std::string room;         // set by a successful hello
+    bool hello_sent = false;  // a hello is in flight or accepted
+    bool joined = false;      // receives the room's broadcasts
     protocol::Role role = protocol::Role::Spectator;
-    double tokens = 0.0;     // input token bucket
+    double tokens = 0.0;  // input token bucket
     Clock::time_point refill = Clock::now();
     int refused_this_second = 0;
     Clock::time_point refused_window = Clock::now();
-    bool behind = false;     // skipped state updates: needs a keyframe when it catches up
+    bool behind = false;  // skipped state updates: needs a keyframe when it catches up
     Clock::time_point behind_since{};
 };
 
@@ -318,7 +318,8 @@ struct Server::Impl {
                 refuse(s, "unknown_room", "no room named '" + hello->room + "'", "/room");
                 return;
             }
-            if (hello->role == protocol::Role::Operator && !validOperator(hello->token.value_or(""))) {
+            if (hello->role == protocol::Role::Operator &&
+                !validOperator(hello->token.value_or(""))) {
                 refuse(s, "forbidden", "operator access needs the server's operator token",
                        "/token");
                 return;
@@ -356,9 +357,12 @@ struct Server::Impl {
             return;
         }
         auto tokenOf = [](const protocol::ClientMessage& cm) -> const std::string* {
-            if (const auto* x = std::get_if<protocol::ResetRoom>(&cm)) return &x->token;
-            if (const auto* x = std::get_if<protocol::FillRoom>(&cm)) return &x->token;
-            if (const auto* x = std::get_if<protocol::SpawnAvatar>(&cm)) return &x->token;
+            if (const auto* x = std::get_if<protocol::ResetRoom>(&cm))
+                return &x->token;
+            if (const auto* x = std::get_if<protocol::FillRoom>(&cm))
+                return &x->token;
+            if (const auto* x = std::get_if<protocol::SpawnAvatar>(&cm))
+                return &x->token;
             return nullptr;
         };
         if (const std::string* token = tokenOf(m)) {

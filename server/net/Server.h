@@ -17,7 +17,7 @@ namespace feint::net {
 /// ticks on its own thread. The network thread (the one that calls run) owns the sessions and
 /// never blocks on a room; rooms hand it encoded frames.
 class Server {
-public:
+  public:
     /// Loads the motion library, the scenes and the rooms' scenarios; throws std::runtime_error
     /// with a message naming the file and field when any is bad.
     explicit Server(ServerConfig config);
@@ -33,7 +33,7 @@ public:
     /// matches the recorded one.
     int replay();
 
-private:
+  private:
     struct Impl;
     std::unique_ptr<Impl> m_impl;
 };

@@ -1,8 +1,8 @@
 #include "net/StaticFiles.h"
 
+#include <sys/stat.h>
 #include <fstream>
 #include <sstream>
-#include <sys/stat.h>
 
 namespace feint::net {
 
@@ -13,14 +13,22 @@ std::string StaticFiles::contentType(const std::string& name) {
         const std::string e(ext);
         return name.size() >= e.size() && name.compare(name.size() - e.size(), e.size(), e) == 0;
     };
-    if (ends(".html")) return "text/html; charset=utf-8";
-    if (ends(".js") || ends(".mjs")) return "text/javascript; charset=utf-8";
-    if (ends(".json")) return "application/json";
-    if (ends(".css")) return "text/css; charset=utf-8";
-    if (ends(".png")) return "image/png";
-    if (ends(".svg")) return "image/svg+xml";
-    if (ends(".csv")) return "text/csv; charset=utf-8";
-    if (ends(".md")) return "text/markdown; charset=utf-8";
+    if (ends(".html"))
+        return "text/html; charset=utf-8";
+    if (ends(".js") || ends(".mjs"))
+        return "text/javascript; charset=utf-8";
+    if (ends(".json"))
+        return "application/json";
+    if (ends(".css"))
+        return "text/css; charset=utf-8";
+    if (ends(".png"))
+        return "image/png";
+    if (ends(".svg"))
+        return "image/svg+xml";
+    if (ends(".csv"))
+        return "text/csv; charset=utf-8";
+    if (ends(".md"))
+        return "text/markdown; charset=utf-8";
     return "application/octet-stream";
 }
 
@@ -29,8 +37,8 @@ std::optional<HttpFile> StaticFiles::serve(const std::string& path) const {
         return std::nullopt;
     }
     for (char c : path) {
-        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
-                        c == '-' || c == '_' || c == '.' || c == '/';
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') ||
+                        (c >= '0' && c <= '9') || c == '-' || c == '_' || c == '.' || c == '/';
         if (!ok) {
             return std::nullopt;
         }

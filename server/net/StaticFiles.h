@@ -15,7 +15,7 @@ struct HttpFile {
 /// plain name characters (letters, digits, '-', '_', '.', '/'), has no '..' step and stays
 /// inside the folder; a path ending in '/' serves its index.html.
 class StaticFiles {
-public:
+  public:
     /// `root`: the folder (may not exist: then nothing is served).
     explicit StaticFiles(std::string root);
 
@@ -27,7 +27,7 @@ public:
 
     const std::string& root() const { return m_root; }
 
-private:
+  private:
     std::string m_root;
 };
 

@@ -2,7 +2,9 @@
 
 namespace feint::planner {
 
-NodePool::NodePool(std::size_t capacity) : m_nodes(capacity) { clear(); }
+NodePool::NodePool(std::size_t capacity) : m_nodes(capacity) {
+    clear();
+}
 
 void NodePool::clear() {
     m_free = kNoNode;

@@ -10,7 +10,7 @@ namespace feint::planner {
 /// A fixed-capacity pool of tree nodes with a free list. Capacity is set at construction and
 /// never grows: a full pool is reported (allocate returns kNoNode), never a crash.
 class NodePool {
-public:
+  public:
     explicit NodePool(std::size_t capacity);
 
     /// A fresh node (all fields default, generation bumped), or kNoNode when the pool is full.
@@ -27,7 +27,7 @@ public:
     std::size_t used() const { return m_used; }
     std::size_t available() const { return m_nodes.size() - m_used; }
 
-private:
+  private:
     std::vector<TreeNode> m_nodes;
     NodeIndex m_free = kNoNode;
     std::size_t m_used = 0;

@@ -10,7 +10,7 @@ namespace feint::planner {
 /// The planner asks `allowsAnother()` before each expansion, so it overruns a wall-clock budget
 /// by at most the one expansion in flight.
 class PlanBudget {
-public:
+  public:
     using Clock = std::chrono::steady_clock;
 
     /// A budget of at most `expansions` node expansions.
@@ -25,7 +25,7 @@ public:
     std::int64_t spent() const { return m_spent; }
     bool isWallClock() const { return m_wall_clock; }
 
-private:
+  private:
     bool m_wall_clock = false;
     std::int64_t m_limit = 0;
     std::int64_t m_spent = 0;

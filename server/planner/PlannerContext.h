@@ -6,7 +6,7 @@ class MotionLibrary;
 namespace feint::world {
 class Scene;
 class ClipVolumes;
-}
+}  // namespace feint::world
 
 namespace feint::planner {
 

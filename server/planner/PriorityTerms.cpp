@@ -49,7 +49,8 @@ float userAvoidRate(const glm::vec3& camera_pos, const glm::vec3& camera_view,
     if (dist <= 0.0f || view_len <= 0.0f) {
         return 0.0f;
     }
-    const float cosine = std::clamp(glm::dot(to_node, camera_view) / (dist * view_len), -1.0f, 1.0f);
+    const float cosine =
+        std::clamp(glm::dot(to_node, camera_view) / (dist * view_len), -1.0f, 1.0f);
     const float d = dist * std::acos(cosine);
     return d > d_max_m ? 1.0f : d / d_max_m;
 }

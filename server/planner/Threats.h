@@ -14,7 +14,7 @@ struct RocketThreat {
     glm::vec3 origin{0.0f};    ///< position at launch (metres)
     glm::vec3 velocity{0.0f};  ///< metres per second
     double launch_time_s = 0.0;
-    double end_time_s = 0.0;   ///< predicted time it explodes on an obstacle or expires
+    double end_time_s = 0.0;  ///< predicted time it explodes on an obstacle or expires
 
     glm::vec3 positionAt(double t_s) const {
         return origin + velocity * static_cast<float>(t_s - launch_time_s);

@@ -14,20 +14,20 @@ inline constexpr NodeIndex kNoNode = -1;
 /// strategy scored it. Exactly 64 bytes; children are a singly linked list through
 /// `next_sibling`, so a node never owns memory of its own.
 struct TreeNode {
-    float t_rel_s = 0.0f;           ///< start time, seconds after the root's start
-    motion::Placement placement;    ///< where frame 0 stands
-    float priority = 0.0f;          ///< W_expand (eq. 7.6 / 7.14, or the strategy's)
-    float m_path = 1.0f;            ///< product of M_command from the root's child to here
-    float avoid = 1.0f;             ///< this node's R_Avoid (eq. 7.9); 1 without threats
-    float min_avoid = 1.0f;         ///< minimum avoid rate from the root's child to here
-    float health = 0.0f;            ///< predicted health at the end of this node
-    std::uint32_t own_hits = 0;     ///< rocket slots predicted to hit during this clip
-    std::uint32_t path_hits = 0;    ///< rocket slots predicted to hit on the path to here
+    float t_rel_s = 0.0f;         ///< start time, seconds after the root's start
+    motion::Placement placement;  ///< where frame 0 stands
+    float priority = 0.0f;        ///< W_expand (eq. 7.6 / 7.14, or the strategy's)
+    float m_path = 1.0f;          ///< product of M_command from the root's child to here
+    float avoid = 1.0f;           ///< this node's R_Avoid (eq. 7.9); 1 without threats
+    float min_avoid = 1.0f;       ///< minimum avoid rate from the root's child to here
+    float health = 0.0f;          ///< predicted health at the end of this node
+    std::uint32_t own_hits = 0;   ///< rocket slots predicted to hit during this clip
+    std::uint32_t path_hits = 0;  ///< rocket slots predicted to hit on the path to here
     NodeIndex parent = kNoNode;
     NodeIndex first_child = kNoNode;
     NodeIndex next_sibling = kNoNode;  ///< also links the pool's free list
     std::uint16_t clip = 0;
-    std::uint16_t depth = 0;        ///< 0 for the root
+    std::uint16_t depth = 0;  ///< 0 for the root
     std::uint8_t flags = 0;
     std::uint8_t collision_frame = 0;  ///< first colliding frame, when kCollided
     std::uint16_t generation = 0;      ///< bumped each time the slot is reused

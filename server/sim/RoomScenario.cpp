@@ -78,7 +78,8 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
     if (doc.contains("fire")) {
         const nlohmann::json& f = doc["fire"];
         r.fire.min_interval_s = f.value("min_interval_s", r.fire.min_interval_s);
-        r.fire.max_alive_per_shooter = f.value("max_alive_per_shooter", r.fire.max_alive_per_shooter);
+        r.fire.max_alive_per_shooter =
+            f.value("max_alive_per_shooter", r.fire.max_alive_per_shooter);
         r.fire.speed_mps = f.value("speed_mps", r.fire.speed_mps);
         r.fire.lifetime_s = f.value("lifetime_s", r.fire.lifetime_s);
         r.fire.origin_tolerance_m = f.value("origin_tolerance_m", r.fire.origin_tolerance_m);

@@ -12,26 +12,26 @@ namespace feint::sim {
 
 /// A room scenario that cannot be used; the message names the file and the field.
 class RoomScenarioError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 /// The rules for players' rockets in a room.
 struct FireRules {
-    double min_interval_s = 0.1;     ///< thesis: at least 0.1 s between a shooter's rockets
-    int max_alive_per_shooter = 5;   ///< live rockets a shooter may have at once
-    double speed_mps = 25.0;         ///< thesis 6.3.2: 25 m/s
+    double min_interval_s = 0.1;    ///< thesis: at least 0.1 s between a shooter's rockets
+    int max_alive_per_shooter = 5;  ///< live rockets a shooter may have at once
+    double speed_mps = 25.0;        ///< thesis 6.3.2: 25 m/s
     double lifetime_s = 4.0;
-    double origin_tolerance_m = 1.0; ///< a fire origin this far from the known camera is refused
+    double origin_tolerance_m = 1.0;  ///< a fire origin this far from the known camera is refused
 };
 
 /// What a room starts with (scenarios/rooms/NAME.json, schema room.schema.json).
 struct RoomScenario {
     std::string name;
     std::string description;
-    std::string scene = "arena";          ///< a scene of scenarios/scenes/
+    std::string scene = "arena";  ///< a scene of scenarios/scenes/
     int avatar_count = 0;
-    double avatar_spacing_m = 3.0;        ///< grid spacing of the crowd around the spawn points
+    double avatar_spacing_m = 3.0;  ///< grid spacing of the crowd around the spawn points
     bool launcher_enabled = false;
     /// Avatars nobody pilots wander: each takes a random command (one of the four, or none)
     /// every wander_change_s seconds (staggered, seeded), so a crowd is alive between rockets.

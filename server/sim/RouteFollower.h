@@ -15,7 +15,7 @@ namespace feint::sim {
 /// the four commands (relative to the scene's forward) closest to that heading, moving on to the
 /// following waypoint once the avatar is within `reach_m` of it.
 class RouteFollower {
-public:
+  public:
     RouteFollower(const world::Route& route, const glm::vec2& scene_forward, float reach_m = 0.75f);
 
     /// The command for an avatar at a ground position (x, z); none once the route is done.
@@ -23,7 +23,7 @@ public:
     bool finished() const { return m_next >= m_route.waypoints.size(); }
     std::size_t nextWaypoint() const { return m_next; }
 
-private:
+  private:
     world::Route m_route;
     glm::vec2 m_forward;
     float m_reach_m;

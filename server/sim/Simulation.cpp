@@ -60,9 +60,9 @@ std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement
 }
 
 void Simulation::setCommand(world::AvatarHandle avatar, std::optional<world::Command> command) {
-    setCommandDirection(avatar, command ? std::optional<glm::vec2>(
-                                              commandDirection(*command, m_scene.forward()))
-                                        : std::nullopt);
+    setCommandDirection(
+        avatar, command ? std::optional<glm::vec2>(commandDirection(*command, m_scene.forward()))
+                        : std::nullopt);
 }
 
 void Simulation::setCommandDirection(world::AvatarHandle avatar,
@@ -200,7 +200,8 @@ void Simulation::worldPhase() {
             motion::PartBoxes boxes{};
             if (m_world.partBoxesAt(a.handle, m_world.time(), boxes)) {
                 for (const motion::Aabb& box : boxes) {
-                    if (m_scene.overlapsStatic(box) || m_scene.overlapsMoving(box, m_world.time())) {
+                    if (m_scene.overlapsStatic(box) ||
+                        m_scene.overlapsMoving(box, m_world.time())) {
                         ++a.stats.collision_ticks;
                         break;
                     }

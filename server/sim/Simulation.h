@@ -34,7 +34,7 @@ struct AvatarStats {
 ///      read-only here);
 ///   4. publish: the tick's world events are handed over (drainEvents).
 class Simulation {
-public:
+  public:
     /// The scene, library and volumes must outlive the simulation.
     Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
                const world::ClipVolumes& volumes, SimulationSettings settings);
@@ -71,7 +71,7 @@ public:
     /// Total node expansions so far, all avatars.
     std::int64_t expansions() const { return m_expansions; }
 
-private:
+  private:
     struct Agent {
         world::AvatarHandle handle;
         std::unique_ptr<planner::MotionTree> tree;
@@ -102,8 +102,8 @@ private:
     std::vector<Agent> m_agents;
     std::vector<Launcher> m_launchers;
     std::map<std::uint32_t, double> m_rocket_end_s;  // predicted end per live rocket id
-    std::vector<world::WorldEvent> m_pending;  // this tick's, until published
-    std::vector<world::WorldEvent> m_events;   // the last tick's, published
+    std::vector<world::WorldEvent> m_pending;        // this tick's, until published
+    std::vector<world::WorldEvent> m_events;         // the last tick's, published
     TickProfile m_profile;
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;

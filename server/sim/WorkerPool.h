@@ -13,7 +13,7 @@ namespace feint::sim {
 /// for every i in [0, n), spread over the workers and the calling thread, and returns when all
 /// are done. Used by the plan phase, where every avatar's tree grows independently.
 class WorkerPool {
-public:
+  public:
     /// `threads` extra threads besides the caller (0: the caller does everything).
     explicit WorkerPool(std::size_t threads);
     ~WorkerPool();
@@ -28,7 +28,7 @@ public:
     /// Threads to use on this machine for a pool: hardware threads minus one (the tick's own).
     static std::size_t defaultThreads();
 
-private:
+  private:
     void workerLoop();
     void drain();
 

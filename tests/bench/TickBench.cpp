@@ -55,10 +55,11 @@ int main(int argc, char** argv) {
     const world::ClipVolumes volumes(library);
     const world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
-    std::printf("tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
-                "nodes/tick (adaptive), %s, %.0f s per run\n",
-                std::thread::hardware_concurrency(), threads,
-                static_cast<long long>(total_nodes), scene_name.c_str(), seconds);
+    std::printf(
+        "tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
+        "nodes/tick (adaptive), %s, %.0f s per run\n",
+        std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
+        scene_name.c_str(), seconds);
     std::printf("%7s %9s %9s %9s %9s %9s %10s %11s %12s %12s\n", "avatars", "tick_p50", "tick_p99",
                 "plan_p99", "world_p99", "pub_p99", "min_scale", "exp/avatar", "B/avatar/s",
                 "pose B/av");
@@ -92,8 +93,8 @@ int main(int argc, char** argv) {
                            }
                        });
         using Clock = std::chrono::steady_clock;
-        const auto period = std::chrono::duration_cast<Clock::duration>(
-            std::chrono::duration<double>(1.0 / 60.0));
+        const auto period =
+            std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / 60.0));
         const int ticks = static_cast<int>(seconds * 60.0);
         const int warmup = std::min(ticks / 4, 120);
         std::vector<double> tick_ms;
@@ -102,7 +103,8 @@ int main(int argc, char** argv) {
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
             room.tickOnce();
-            const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+            const double ms =
+                std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
             }
@@ -121,10 +123,9 @@ int main(int argc, char** argv) {
         const double bytes_per_avatar_s =
             static_cast<double>(broadcast_bytes - bytes_at_warmup) / measured_s / n;
         const double pose_bytes = static_cast<double>(protocol::kPoseAvatarBytes);
-        std::printf("%7d %8.2fms %8.2fms %8.2fms %8.2fms %8.2fms %10.3f %11.1f %12.1f %12.0f\n",
-                    n, pct(tick_ms, 0.5), pct(tick_ms, 0.99), s.plan_p99_ms, s.world_p99_ms,
-                    s.publish_p99_ms,
-                    s.min_budget_scale,
+        std::printf("%7d %8.2fms %8.2fms %8.2fms %8.2fms %8.2fms %10.3f %11.1f %12.1f %12.0f\n", n,
+                    pct(tick_ms, 0.5), pct(tick_ms, 0.99), s.plan_p99_ms, s.world_p99_ms,
+                    s.publish_p99_ms, s.min_budget_scale,
                     static_cast<double>(s.expansions) / static_cast<double>(s.ticks) / n,
                     bytes_per_avatar_s, pose_bytes);
         std::fflush(stdout);

@@ -24,8 +24,10 @@ TEST_CASE("Pose vectors: the committed file matches the C++ evaluation") {
         pc.name = c["name"].get<std::string>();
         pc.time_s = c["time_s"].get<double>();
         for (const nlohmann::json& s : c["segments"]) {
-            pc.segments.push_back({s["clip"].get<int>(), s["start_time_s"].get<double>(),
-                                   {{s["x"].get<float>(), s["z"].get<float>()}, s["yaw"].get<float>()}});
+            pc.segments.push_back(
+                {s["clip"].get<int>(),
+                 s["start_time_s"].get<double>(),
+                 {{s["x"].get<float>(), s["z"].get<float>()}, s["yaw"].get<float>()}});
         }
         const nlohmann::json got = evaluatePoseVector(library, pc);
         INFO(pc.name);

@@ -3,22 +3,22 @@
 // The real feint-server binary, started on an ephemeral port for a test and stopped with
 // SIGTERM at the end. Waits on its output (the URL line) with a timeout, never on a sleep.
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
 #include <regex>
-#include <signal.h>
 #include <stdexcept>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <vector>
 
 namespace feint::test {
 
 class ServerProcess {
-public:
+  public:
     explicit ServerProcess(std::vector<std::string> args) {
         int out[2];
         if (pipe(out) != 0) {
@@ -88,7 +88,8 @@ public:
             }
         }
         if (took_s != nullptr) {
-            *took_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            *took_s =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         }
         m_pid = -1;
         if (m_out != nullptr) {
@@ -98,7 +99,7 @@ public:
         return m_status;
     }
 
-private:
+  private:
     pid_t m_pid = -1;
     FILE* m_out = nullptr;
     int m_port = 0;

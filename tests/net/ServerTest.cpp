@@ -145,13 +145,17 @@ TEST_CASE("Server: the server owns fire: interval, origin, camera, role") {
             return j.value("type", "") == "fire_ack" && j.value("seq", -1) == seq;
         });
     };
-    shooter.send({{"type", "fire"}, {"seq", 1}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send(
+        {{"type", "fire"}, {"seq", 1}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
     REQUIRE(ack(1));
     CHECK(ack(1)->value("why", "") == "no_camera");
     shooter.send({{"type", "cam"}, {"seq", 2}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
-    shooter.send({{"type", "fire"}, {"seq", 3}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
-    shooter.send({{"type", "fire"}, {"seq", 4}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
-    shooter.send({{"type", "fire"}, {"seq", 5}, {"p", {5000, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send(
+        {{"type", "fire"}, {"seq", 3}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send(
+        {{"type", "fire"}, {"seq", 4}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+    shooter.send(
+        {{"type", "fire"}, {"seq", 5}, {"p", {5000, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
     REQUIRE(ack(3));
     CHECK(ack(3)->value("ok", 0) == 1);
     CHECK(ack(3)->contains("r"));
@@ -160,9 +164,8 @@ TEST_CASE("Server: the server owns fire: interval, origin, camera, role") {
     REQUIRE(ack(5));
     CHECK(ack(5)->value("why", "") == "bad_origin");
     // The accepted rocket is launched for everyone, as this shooter's.
-    CHECK(shooter.waitJson([](const json& j) {
-        return j.value("type", "") == "events" && j.contains("launch");
-    }));
+    CHECK(shooter.waitJson(
+        [](const json& j) { return j.value("type", "") == "events" && j.contains("launch"); }));
 
     TestClient spectator(server.wsUrl());
     joined(spectator, "spectator");
@@ -179,8 +182,8 @@ TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
     CHECK_FALSE(pilot.waitType("error", 0.5));
     // A second pilot gets a different avatar; asking for a taken one is refused.
     TestClient second(server.wsUrl());
-    second.send({{"type", "hello"}, {"v", 1}, {"role", "pilot"}, {"room", "quiet_field"},
-                 {"a", w["a"]}});
+    second.send(
+        {{"type", "hello"}, {"v", 1}, {"role", "pilot"}, {"room", "quiet_field"}, {"a", w["a"]}});
     CHECK(errorWith(second, "avatar_unavailable"));
     const auto w2 = second.waitType("welcome");
     REQUIRE(w2);
@@ -194,7 +197,10 @@ TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
 TEST_CASE("Server: operator requests need the token") {
     ServerProcess server(quiet({"--operator-token", "s3cret"}));
     TestClient intruder(server.wsUrl());
-    intruder.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+    intruder.send({{"type", "hello"},
+                   {"v", 1},
+                   {"role", "operator"},
+                   {"room", "quiet_field"},
                    {"token", "guess"}});
     CHECK(errorWith(intruder, "forbidden"));
     TestClient spectator(server.wsUrl());
@@ -203,7 +209,10 @@ TEST_CASE("Server: operator requests need the token") {
     CHECK(errorWith(spectator, "forbidden"));
 
     TestClient op(server.wsUrl());
-    op.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+    op.send({{"type", "hello"},
+             {"v", 1},
+             {"role", "operator"},
+             {"room", "quiet_field"},
              {"token", "s3cret"}});
     REQUIRE(op.waitType("welcome"));
     op.send({{"type", "op_fill"}, {"token", "s3cret"}, {"room", "quiet_field"}, {"n", 8}});
@@ -275,11 +284,12 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
         joined(shooter, "shooter");
         joined(pilot, "pilot");
         pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "left"}, {"vy", 0.5}});
-        shooter.send({{"type", "cam"}, {"seq", 1}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
-        shooter.send({{"type", "fire"}, {"seq", 2}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
-        REQUIRE(shooter.waitJson([](const json& j) {
-            return j.value("type", "") == "events" && j.contains("end");
-        }));
+        shooter.send(
+            {{"type", "cam"}, {"seq", 1}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send(
+            {{"type", "fire"}, {"seq", 2}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
+        REQUIRE(shooter.waitJson(
+            [](const json& j) { return j.value("type", "") == "events" && j.contains("end"); }));
         CHECK(server.stop() == 0);
     }
     const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
@@ -293,10 +303,13 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
 }
 
 TEST_CASE("Server: a client that stops reading is skipped, then closed, and others carry on") {
-    ServerProcess server(quiet({"--operator-token", "t", "--send-backlog-bytes", "32768",
-                                "--slow-close-s", "1"}));
+    ServerProcess server(
+        quiet({"--operator-token", "t", "--send-backlog-bytes", "32768", "--slow-close-s", "1"}));
     TestClient op(server.wsUrl());
-    op.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", "quiet_field"},
+    op.send({{"type", "hello"},
+             {"v", 1},
+             {"role", "operator"},
+             {"room", "quiet_field"},
              {"token", "t"}});
     REQUIRE(op.waitType("welcome"));
     op.send({{"type", "op_fill"}, {"token", "t"}, {"room", "quiet_field"}, {"n", 200}});
@@ -321,7 +334,8 @@ TEST_CASE("Server: a client that stops reading is skipped, then closed, and othe
     CHECK(closed);
     CHECK(metric(server.port(), "feint_slow_client_total{action=\"skipped\"}") >= 1.0);
     polite.send({{"type", "ping"}, {"id", 9}, {"ct", 1}});
-    CHECK(polite.waitJson([](const json& j) { return j.value("type", "") == "pong" && j["id"] == 9; }));
+    CHECK(polite.waitJson(
+        [](const json& j) { return j.value("type", "") == "pong" && j["id"] == 9; }));
     CHECK(polite.waitBinary());
     CHECK(polite.open());
     CHECK_FALSE(polite.waitType("error", 0.2));

@@ -14,7 +14,7 @@
 namespace feint::test {
 
 class SlowReader {
-public:
+  public:
     explicit SlowReader(int port) {
         m_fd = socket(AF_INET, SOCK_STREAM, 0);
         int tiny = 2048;
@@ -65,7 +65,7 @@ public:
         ::send(m_fd, frame.data(), frame.size(), MSG_NOSIGNAL);
     }
 
-private:
+  private:
     int m_fd = -1;
     bool m_open = false;
 };

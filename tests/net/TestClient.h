@@ -20,7 +20,7 @@
 namespace feint::test {
 
 class TestClient {
-public:
+  public:
     using Client = websocketpp::client<websocketpp::config::asio_client>;
 
     struct Frame {
@@ -33,7 +33,8 @@ public:
         m_client.clear_access_channels(websocketpp::log::alevel::all);
         m_client.clear_error_channels(websocketpp::log::elevel::all);
         m_client.init_asio();
-        m_client.set_open_handler([this](websocketpp::connection_hdl) { notify([&] { m_open = true; }); });
+        m_client.set_open_handler(
+            [this](websocketpp::connection_hdl) { notify([&] { m_open = true; }); });
         m_client.set_fail_handler([this](websocketpp::connection_hdl h) {
             auto con = m_client.get_con_from_hdl(h);
             const int status = con->get_response_code();
@@ -166,7 +167,7 @@ public:
         return m_cv.wait_for(lock, std::chrono::duration<double>(timeout_s), pred);
     }
 
-private:
+  private:
     void notify(const std::function<void()>& change) {
         {
             std::lock_guard<std::mutex> lock(m_mutex);

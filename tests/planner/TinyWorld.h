@@ -48,19 +48,16 @@ inline world::Scene boxScene(const std::vector<std::vector<float>>& boxes) {
     nlohmann::json objects = nlohmann::json::array();
     int i = 0;
     for (const auto& b : boxes) {
-        objects.push_back({{"name", "box" + std::to_string(i++)},
-                           {"kind", "static"},
-                           {"boxes",
-                            {{{"part", "body"},
-                              {"min", {b[0], b[1], b[2]}},
-                              {"max", {b[3], b[4], b[5]}}}}}});
+        objects.push_back(
+            {{"name", "box" + std::to_string(i++)},
+             {"kind", "static"},
+             {"boxes",
+              {{{"part", "body"}, {"min", {b[0], b[1], b[2]}}, {"max", {b[3], b[4], b[5]}}}}}});
     }
-    const nlohmann::json doc = {{"format", "feint-scene"},
-                                {"version", 1},
-                                {"name", "test"},
-                                {"bounds", {{"min", {-50, -50}}, {"max", {50, 50}}}},
-                                {"objects", objects},
-                                {"spawns", {{{"name", "start"}, {"position", {0, 0}}}}}};
+    const nlohmann::json doc = {
+        {"format", "feint-scene"}, {"version", 1},
+        {"name", "test"},          {"bounds", {{"min", {-50, -50}}, {"max", {50, 50}}}},
+        {"objects", objects},      {"spawns", {{{"name", "start"}, {"position", {0, 0}}}}}};
     return world::Scene::parse(doc, "test scene");
 }
 

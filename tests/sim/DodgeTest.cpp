@@ -24,7 +24,8 @@ Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
     settings.planner.dodge_strategy = strategy;
     settings.count_collisions = false;
     test::SceneRun run("open_field", settings);
-    const world::AvatarHandle avatar = *run.sim.addAvatar(run.scene.spawnPoints().front().placement);
+    const world::AvatarHandle avatar =
+        *run.sim.addAvatar(run.scene.spawnPoints().front().placement);
     world::RocketLauncherSettings launcher;  // Figure 6.25 A: pitch 0, dist 30, r 20
     launcher.pitch_deg = 0.0;
     launcher.dist_m = 30.0;
@@ -68,8 +69,7 @@ TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
 
 // Pending: with complete 4 s dodge trees both orders hold the same tree and tie (40/310);
 // making the strategy matter needs a change to what is scored (server/planner/README.md).
-TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats",
-          "[.pending]") {
+TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats", "[.pending]") {
     int hits_depth = 0;
     int hits_breadth = 0;
     int ended_depth = 0;

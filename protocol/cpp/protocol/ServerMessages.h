@@ -142,7 +142,7 @@ struct TreeDebug {
     std::optional<std::int64_t> last_deleted;     ///< nodes freed at the last commit
     std::optional<std::int64_t> last_expansions;  ///< expansions between the last two commits
     std::optional<std::int64_t> expansions_since_commit;  ///< budget used since the last commit
-    std::optional<std::int64_t> budget_nodes;     ///< the avatar's node budget per tick
+    std::optional<std::int64_t> budget_nodes;             ///< the avatar's node budget per tick
 };
 
 /// An operator request succeeded.
@@ -158,10 +158,10 @@ struct OperatorResult {
 /// no_camera, rockets_full).
 struct FireResult {
     static constexpr std::string_view kType = "fire_ack";
-    std::uint32_t seq = 0;               ///< the fire request's seq
-    bool accepted = false;               ///< the rocket flies
-    std::optional<RocketId> rocket;      ///< accepted: its id
-    std::optional<std::string> reason;   ///< refused: why (an error code)
+    std::uint32_t seq = 0;              ///< the fire request's seq
+    bool accepted = false;              ///< the rocket flies
+    std::optional<RocketId> rocket;     ///< accepted: its id
+    std::optional<std::string> reason;  ///< refused: why (an error code)
 };
 
 /// Any JSON message the server sends (sampled poses are binary, see PoseCodec.h).
