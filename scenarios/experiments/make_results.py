@@ -4,7 +4,7 @@
 Usage: python3 scenarios/experiments/make_results.py [RESULTS_DIR]
 
 Reads RESULTS_DIR/NAME.json (default: results/ beside this script) for every experiment file
-NAME.json of this folder, and readings.json (a sentence per experiment on where we agree with
+NAME.json of this folder, and readings/readings.json (a sentence per experiment on where we agree with
 the thesis and why not). Python 3 standard library only.
 """
 import json
@@ -73,11 +73,11 @@ def table(result):
 def main():
     results_dir = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "results")
     names = sorted(f[:-5] for f in os.listdir(HERE)
-                   if f.endswith(".json") and ".schema." not in f and f != "readings.json")
+                   if f.endswith(".json") and ".schema." not in f)
     order = ["scenes", "fig6_15", "fig6_21", "fig6_25a", "fig6_25b", "fig6_25c", "fig6_25d",
              "fig6_26", "fig6_27a", "fig6_27b"]
     names.sort(key=lambda n: (order.index(n) if n in order else len(order), n))
-    readings_path = os.path.join(HERE, "readings.json")
+    readings_path = os.path.join(HERE, "readings", "readings.json")
     readings = json.load(open(readings_path)) if os.path.exists(readings_path) else {}
     present = []
     out = ["# Lab results: our runs beside the thesis' numbers", "",

@@ -60,6 +60,11 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
         p.dist_m = number(value, 0.5, 1000.0, "metres in [0.5, 1000]");
     } else if (name == "min_interval_s") {
         p.min_interval_s = number(value, 0.0, 60.0, "seconds in [0, 60]");
+    } else if (name == "lead") {
+        if (!value.is_boolean()) {
+            throw std::invalid_argument("expected true or false");
+        }
+        p.lead = value.get<bool>();
     } else if (name == "fire_distance_m") {
         p.fire_distance_m = number(value, 0.5, 1000.0, "metres in [0.5, 1000]");
     } else if (name == "shot_speed_mps") {
@@ -68,6 +73,19 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
         p.reload_s = number(value, 0.0, 60.0, "seconds in [0, 60]");
     } else if (name == "route") {
         p.route = text(value);
+    } else if (name == "planner") {
+        if (!value.is_object()) {
+            throw std::invalid_argument("expected an object of planner settings");
+        }
+        for (const char* own : {"command_strategy", "dodge_strategy", "analysis", "max_depth"}) {
+            if (value.contains(own)) {
+                throw std::invalid_argument(std::string("'") + own +
+                                            "' has a parameter of its own (strategy, analysis, "
+                                            "max_depth)");
+            }
+        }
+        planner::plannerSettingsFromJson(value);  // validates: names the bad field
+        p.planner = value;
     } else {
         throw std::invalid_argument("unknown parameter");
     }

@@ -16,16 +16,23 @@ struct ExperimentPoint {
     double ms_per_frame = 10.0;                 ///< the thesis' thinking time per frame (ms)
     std::optional<planner::Strategy> strategy;  ///< the strategy under test (default: Feint's)
     planner::Analysis analysis = planner::Analysis::BestPath;
-    int max_depth = 0;              ///< 0: unlimited
-    int max_alive = 7;              ///< random rockets alive at once
-    double speed_mps = 20.0;        ///< random rockets' speed (metres per second)
-    double pitch_deg = 0.0;         ///< random rockets' elevation (degrees)
-    double dist_m = 30.0;           ///< random rockets' launch distance (metres)
-    double min_interval_s = 0.1;    ///< between two launches (seconds)
+    int max_depth = 0;            ///< 0: unlimited
+    int max_alive = 7;            ///< random rockets alive at once
+    double speed_mps = 20.0;      ///< random rockets' speed (metres per second)
+    double pitch_deg = 0.0;       ///< random rockets' elevation (degrees)
+    double dist_m = 30.0;         ///< random rockets' launch distance (metres)
+    double min_interval_s = 0.1;  ///< between two launches (seconds)
+    /// Random rockets lead the avatar (aim where its committed motion takes it) instead of
+    /// aiming where it is at launch (the thesis).
+    bool lead = false;
     double fire_distance_m = 20.0;  ///< scripted shooter: distance it fires from (metres)
     double shot_speed_mps = 25.0;   ///< scripted shooter: rocket speed (metres per second)
     double reload_s = 0.5;          ///< scripted shooter: pause after a rocket ends (seconds)
     std::string route = "fixed";    ///< maze: the scene's route to follow
+    /// Planner settings the experiment changes from Feint's defaults (fields of
+    /// PlannerSettings as in scenario JSON, e.g. the thesis' tree without a horizon), applied
+    /// before strategy, analysis and max_depth, which have parameters of their own.
+    nlohmann::json planner = nlohmann::json::object();
     /// The swept parameters' values of this point, in sweep order (they open its row).
     nlohmann::ordered_json swept = nlohmann::ordered_json::object();
 };

@@ -22,6 +22,7 @@ sim::SimulationSettings settingsFor(const ExperimentSpec& spec, const Experiment
     s.tick_hz = spec.budget.tick_hz;
     s.world.initial_health = kInitialHealth;
     s.planner_threads = 0;
+    s.planner = planner::plannerSettingsFromJson(p.planner, s.planner);
     if (spec.budget.wall_clock) {
         s.budget.wall_clock_s = spec.budget.msPerTick(p.ms_per_frame) / 1000.0;
     } else {
@@ -179,6 +180,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             l.speed_mps = p.speed_mps;
             l.max_alive = p.max_alive;
             l.min_interval_s = p.min_interval_s;
+            l.lead = p.lead;
             l.seed = seed;
             sim.addLauncher(l, avatar);
             while (sim.world().time() < duration_s) {

@@ -55,6 +55,7 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.launcher.speed_mps = l.value("speed_mps", r.launcher.speed_mps);
         r.launcher.max_alive = l.value("max_alive", r.launcher.max_alive);
         r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
+        r.launcher.lead = l.value("lead", r.launcher.lead);
     }
     if (doc.contains("wander")) {
         r.wander = doc["wander"].value("enabled", true);

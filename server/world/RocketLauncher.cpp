@@ -17,7 +17,8 @@ std::optional<RocketAim> RocketLauncher::aim(const World& world, AvatarHandle ta
     // The launch point lies dist from the aim point, so the flight time is fixed: dist / r.
     const double flight_s = m_settings.dist_m / m_settings.speed_mps;
     const double arrival = world.time() + flight_s;
-    const std::optional<glm::vec3> p = world.partCenterAt(target, m_settings.aim_part, arrival);
+    const std::optional<glm::vec3> p =
+        world.partCenterAt(target, m_settings.aim_part, m_settings.lead ? arrival : world.time());
     if (!p) {
         return std::nullopt;
     }

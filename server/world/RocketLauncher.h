@@ -23,8 +23,13 @@ struct RocketLauncherSettings {
     std::optional<double> pitch_deg = 0.0;
     double lifetime_s = 0.0;  ///< 0: twice the flight time to the aim point
     motion::BodyPart aim_part = motion::BodyPart::Chest;  ///< where rockets are aimed
-    std::uint32_t seed = 1;                               ///< seeds the std::mt19937
-    int shooter = -2;                                     ///< the shooter id its rockets carry
+    /// false (the thesis' Figure 6.23): aim at the part where the avatar is at launch, so a
+    /// rocket hits an avatar that does not move; true: lead it, aiming where the part will be on
+    /// arrival if the avatar keeps playing its committed motion, so a rocket hits unless the
+    /// avatar changes what it planned (a much harder shooter).
+    bool lead = false;
+    std::uint32_t seed = 1;  ///< seeds the std::mt19937
+    int shooter = -2;        ///< the shooter id its rockets carry
 };
 
 /// Where a launcher's rocket starts and how it flies.

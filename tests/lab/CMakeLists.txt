@@ -25,6 +25,8 @@ set_tests_properties(feint-lab.check.shipped_scenes PROPERTIES LABELS unit
 add_test(NAME feint-lab.check.rejects_schema COMMAND feint-lab check
          ${PROJECT_SOURCE_DIR}/scenarios/scenes/scene.schema.json)
 set_tests_properties(feint-lab.check.rejects_schema PROPERTIES LABELS unit WILL_FAIL TRUE)
-# Every shipped experiment file is valid.
+# Every shipped experiment file is valid (exit 0), and the last of them is listed.
 add_test(NAME feint-lab.list COMMAND feint-lab list ${PROJECT_SOURCE_DIR}/scenarios/experiments)
-set_tests_properties(feint-lab.list PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fig6_27b")
+set_tests_properties(feint-lab.list PROPERTIES LABELS unit)
+add_test(NAME feint-lab.list.names COMMAND feint-lab list ${PROJECT_SOURCE_DIR}/scenarios/experiments)
+set_tests_properties(feint-lab.list.names PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fig6_27b")

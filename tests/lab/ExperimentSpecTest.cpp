@@ -75,6 +75,27 @@ TEST_CASE("Experiment files: errors name the file and the field") {
     doc["sweep"][0]["param"] = "ms_per_frame";
     doc["sweep"][0]["values"] = {5, 10};
     CHECK_THAT(errorOf(doc), Contains("base.scene"));
+    // Planner settings: validated by the planner's own reader, the bad field named.
+    doc = shipped("fig6_15");
+    doc["base"]["planner"]["horizon_s"] = -1;
+    CHECK_THAT(errorOf(doc), Contains("base.planner") && Contains("horizon_s"));
+    doc = shipped("fig6_15");
+    doc["base"]["planner"]["horizn_s"] = 0;
+    CHECK_THAT(errorOf(doc), Contains("base.planner") && Contains("horizn_s"));
+    doc = shipped("fig6_15");
+    doc["base"]["planner"]["dodge_strategy"] = "goal_only";
+    CHECK_THAT(errorOf(doc), Contains("dodge_strategy") && Contains("parameter of its own"));
+}
+
+TEST_CASE("Experiment files: planner settings reach every point") {
+    const ExperimentSpec spec = ExperimentSpec::parse(shipped("fig6_15"), "fig6_15.json");
+    REQUIRE(spec.points.size() == 15);
+    for (const auto& p : spec.points) {
+        const auto s = feint::planner::plannerSettingsFromJson(p.planner);
+        CHECK(s.horizon_s == 0.0f);
+        CHECK(s.command_horizon_s == 0.0f);
+        CHECK(s.node_capacity == 262144);
+    }
 }
 
 TEST_CASE("Experiment files: broken JSON is named by line, nothing runs half") {

@@ -1,7 +1,7 @@
 // The thesis' trends, asserted on the --quick runs of the real program (node budgets: each run
 // is deterministic for its seed). Only trends the current planner shows are asserted here;
-// scenarios/experiments/RESULTS.md lists those it does not show (fig6_15's strategy order,
-// fig6_26's strategies), with numbers.
+// scenarios/experiments/RESULTS.md lists those it does not show (goal+aging above goal only in
+// fig6_15, fig6_26's strategies), with numbers.
 
 #include "LabRunFixture.h"
 
@@ -67,6 +67,42 @@ std::string rates(const nlohmann::json& result, const std::string& field) {
 
 }  // namespace
 
+namespace {
+
+// Mean nodes kept at a commit, in the one row of a strategy and a thinking time.
+double remaining(const nlohmann::json& result, const std::string& strategy, int ms) {
+    for (const auto& row : result["rows"]) {
+        if (row.at("strategy") == strategy && row.at("ms_per_frame") == ms) {
+            REQUIRE(row["remaining_nodes"]["n"].get<long long>() >= 10);
+            return row["remaining_nodes"]["mean"].get<double>();
+        }
+    }
+    FAIL("no row " << strategy << " at " << ms << " ms");
+    return 0.0;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Lab trend 6.15: goal-directed trees keep more nodes than breadth-first, more with time") {
+    const nlohmann::json r = feint::test::runQuick("fig6_15");
+    INFO(r["rows"].dump());
+    for (const int ms : {10, 15, 20, 25, 30}) {
+        // Type1 and Type2 clearly above Type3 at every thinking time.
+        CHECK(remaining(r, "goal_aging", ms) > 1.5 * remaining(r, "breadth_first", ms));
+        CHECK(remaining(r, "goal_only", ms) > 1.5 * remaining(r, "breadth_first", ms));
+    }
+    for (const std::string strategy : {"goal_aging", "goal_only", "breadth_first"}) {
+        double previous = 0.0;
+        for (const int ms : {10, 15, 20, 25, 30}) {
+            CHECK(remaining(r, strategy, ms) > previous);
+            previous = remaining(r, strategy, ms);
+        }
+        // Growing about with the thinking time: at 30 ms at least twice what 10 ms keeps.
+        CHECK(remaining(r, strategy, 30) > 2.0 * remaining(r, strategy, 10));
+    }
+}
+
 TEST_CASE("Lab trend 6.25 A: the hit rate rises with the number of rockets alive") {
     const nlohmann::json r = feint::test::runQuick("fig6_25a");
     INFO(rates(r, "max_alive"));
@@ -91,8 +127,12 @@ TEST_CASE("Lab trend 6.25 C: the hit rate falls with pitch") {
     const nlohmann::json r = feint::test::runQuick("fig6_25c");
     INFO(rates(r, "pitch_deg"));
     const auto rate = [&](int pitch) { return pooled(r, "pitch_deg", pitch).rate(); };
-    CHECK(rate(30) > rate(80));
-    CHECK((rate(30) + rate(45)) / 2.0 > (rate(75) + rate(80)) / 2.0);
+    // Level rockets (pitch 0, panel A's point) are clearly the hardest; from 30 degrees up
+    // Feint's avatar dodges nearly all, so the steep end can only be no worse than 30-45.
+    CHECK(rate(0) > 0.03);
+    CHECK(rate(0) > 2.0 * (rate(30) + rate(45)) / 2.0);
+    CHECK(rate(0) > 3.0 * (rate(75) + rate(80)) / 2.0);
+    CHECK((rate(30) + rate(45)) / 2.0 >= (rate(75) + rate(80)) / 2.0);
 }
 
 TEST_CASE("Lab trend 6.25 D: the hit rate falls with launch distance") {
@@ -126,7 +166,12 @@ TEST_CASE("Lab trend 6.27 (b): depth 3 is close to unlimited depth, depth 1 is w
     INFO(rates(r, "max_depth"));
     const Rate unlimited = pooled(r, "max_depth", 0);
     CHECK(std::abs(pooled(r, "max_depth", 3).rate() - unlimited.rate()) <= 0.03);
-    CHECK(pooled(r, "max_depth", 1).rate() > unlimited.rate() + 0.03);
+    // Depth matters where there is time to use it: at 30-40 m/s a rocket arrives within a
+    // second, before any clip change, and every depth gives the same rows.
+    for (const int speed : {10, 20}) {
+        CHECK(at(r, "max_depth", 1, "speed_mps", speed).rate() >
+              at(r, "max_depth", 0, "speed_mps", speed).rate() + 0.03);
+    }
 }
 
 TEST_CASE("Lab trend 6.21: a shooter hits more from near than from far") {

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <set>
+#include <utility>
 
 using feint::motion::Placement;
 using feint::world::AvatarHandle;
@@ -82,14 +83,17 @@ TEST_CASE("RocketLauncher: against an avatar that only stands, every rocket hits
     CHECK(t.hit == t.launched);
 }
 
-TEST_CASE("RocketLauncher: against a walking avatar it leads the target along its motion") {
+namespace {
+
+// Rockets launched at an avatar that walks 2 -> 3 -> 2 ... for 8 s, and how many hit it.
+std::pair<int, int> shootWalker(bool lead) {
     const Scene field = feint::test::shippedScene("open_field");
     World world(field, feint::test::library(), feint::test::volumes());
-    // Walk 2 -> 3 -> 2 ... from the start: the launcher aims where the chest will be.
     const AvatarHandle a = *world.spawnAvatar(Placement{}, 2);
     RocketLauncherSettings s;
     s.speed_mps = 20.0;
     s.max_alive = 5;
+    s.lead = lead;
     RocketLauncher launcher(s);
     int launched = 0;
     int hit = 0;
@@ -107,8 +111,22 @@ TEST_CASE("RocketLauncher: against a walking avatar it leads the target along it
             hit += e.kind == WorldEventKind::RocketHit ? 1 : 0;
         }
     }
+    return {launched, hit};
+}
+
+}  // namespace
+
+TEST_CASE("RocketLauncher: leading, it aims where the walking avatar's motion takes it") {
+    const auto [launched, hit] = shootWalker(true);
     CHECK(launched > 10);
     CHECK(hit == launched);
+}
+
+TEST_CASE("RocketLauncher: by default it aims where the avatar is at launch, as the thesis") {
+    // A walker (about 0.9 m/s) is 1.4 m on by the time a 1.5 s rocket arrives: most miss.
+    const auto [launched, hit] = shootWalker(false);
+    CHECK(launched > 10);
+    CHECK(hit * 4 < launched);
 }
 
 TEST_CASE("RocketLauncher: yaw in steps of 20 degrees, interval and cap respected") {

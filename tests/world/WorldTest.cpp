@@ -49,6 +49,7 @@ std::uint64_t runScenario(std::uint32_t seed, int steps, std::vector<std::uint64
     a.pitch_deg.reset();
     a.shooter = 1;
     a.max_alive = 5;
+    a.lead = true;
     RocketLauncherSettings b = a;
     b.seed = seed + 1;
     b.shooter = 2;
