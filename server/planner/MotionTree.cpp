@@ -10,35 +10,54 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <bitset>
 #include <cmath>
 #include <limits>
 
 namespace feint::planner {
 namespace {
 
-template <typename Entry>
-bool heapLess(const Entry& a, const Entry& b) {
-    // Highest priority on top; among equals the oldest (lowest sequence) first.
-    if (a.priority != b.priority) {
-        return a.priority < b.priority;
-    }
-    return a.sequence > b.sequence;
+int popcount(std::uint32_t v) {
+    // Bit by bit in parallel (a library call otherwise, on the baseline instruction set).
+    v = v - ((v >> 1) & 0x55555555u);
+    v = (v & 0x33333333u) + ((v >> 2) & 0x33333333u);
+    return static_cast<int>((((v + (v >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
 }
 
-int popcount(std::uint32_t v) {
-    return static_cast<int>(std::bitset<32>(v).count());
+// Traversal stacks and the analysis' per-node values, shared by every tree that runs on a thread
+// (a call uses them and is done with them before it returns), so they cost no memory per node
+// of each avatar's pool.
+struct Scratch {
+    std::vector<NodeIndex> stack;
+    std::vector<NodeIndex> order;
+    std::vector<float> value;   // Figure 6.6 per node
+    std::vector<float> health;  // best leaf health below
+    std::vector<float> avoid;   // that leaf's path minimum avoid rate
+};
+
+Scratch& scratch(std::size_t capacity) {
+    thread_local Scratch work;
+    if (work.value.size() < capacity) {
+        work.value.resize(capacity);
+        work.health.resize(capacity);
+        work.avoid.resize(capacity);
+    }
+    return work;
 }
 
 }  // namespace
+
+const motion::PlacementTransform& MotionTree::TransformCache::of(const motion::Placement& p) {
+    if (!m_transform || p.position != m_placement.position || p.yaw != m_placement.yaw) {
+        m_placement = p;
+        m_transform.emplace(p);
+    }
+    return *m_transform;
+}
 
 MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& settings)
     : m_context(context),
       m_settings(settings),
       m_pool(static_cast<std::size_t>(std::max(settings.node_capacity, 16))) {
-    m_score_value.resize(m_pool.capacity());
-    m_score_health.resize(m_pool.capacity());
-    m_score_avoid.resize(m_pool.capacity());
     // The margin (see reachMarginM()): a node's frames stay within the farthest ground point
     // of its clip from its start, and its parts within the clip's bound around it.
     const motion::MotionLibrary& lib = *context.library;
@@ -79,6 +98,10 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     for (RocketSlot& slot : m_rockets) {
         slot.active = false;
     }
+    refreshActive();
+    m_added_slots = 0;
+    m_removed.clear();
+    m_cameras_changed = false;
     m_root = m_pool.allocate();
     TreeNode& root = m_pool[m_root];
     root.clip = static_cast<std::uint16_t>(playing.clip);
@@ -105,6 +128,26 @@ double MotionTree::commitTime() const {
 
 bool MotionTree::dodging() const {
     return m_dodging;
+}
+
+void MotionTree::refreshActive() {
+    ActiveRockets& a = m_active;
+    a.count = 0;
+    a.mask = 0;
+    a.latest_end_s = -1e300;
+    a.segments.clear();
+    for (int slot = 0; slot < kMaxRocketSlots; ++slot) {
+        const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
+        if (!rs.active) {
+            continue;
+        }
+        const std::size_t k = static_cast<std::size_t>(a.count++);
+        a.slot[k] = slot;
+        a.mask |= 1u << static_cast<unsigned>(slot);
+        a.segments.add(rs.rocket.origin, rs.end);
+        a.end_time_s[k] = rs.rocket.end_time_s;
+        a.latest_end_s = std::max(a.latest_end_s, rs.rocket.end_time_s);
+    }
 }
 
 void MotionTree::updateDodging() {
@@ -174,9 +217,14 @@ void MotionTree::setThreats(const Threats& threats) {
             std::any_of(threats.rockets.begin(), threats.rockets.end(),
                         [&](const RocketThreat& r) { return r.id == slot.rocket.id; });
         if (!alive) {
+            m_removed.add(slot.rocket.origin, slot.end);
+            m_added_slots &= ~(1u << static_cast<unsigned>(&slot - m_rockets.data()));
             slot.active = false;
             changed = true;
         }
+    }
+    if (changed) {
+        refreshActive();
     }
     // New rockets within reach: take a slot and check every node against them.
     m_out_of_reach.clear();
@@ -203,6 +251,7 @@ void MotionTree::setThreats(const Threats& threats) {
     }
     if (!cameras_same) {
         m_cameras = threats.cameras;
+        m_cameras_changed = true;
         changed = true;
     }
     updateDodging();
@@ -212,6 +261,7 @@ void MotionTree::setThreats(const Threats& threats) {
 }
 
 bool MotionTree::trackRocket(const RocketThreat& rocket) {
+    Scratch& work = scratch(m_pool.capacity());
     auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
                                   [](const RocketSlot& s) { return !s.active; });
     if (free_slot == m_rockets.end()) {
@@ -220,26 +270,41 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
     free_slot->active = true;
     free_slot->rocket = rocket;
     free_slot->end = rocket.positionAt(rocket.end_time_s);
+    refreshActive();
     const std::uint32_t bit = 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
-    m_stack.clear();
-    for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-        m_stack.push_back(c);
-    }
-    while (!m_stack.empty()) {
-        const NodeIndex i = m_stack.back();
-        m_stack.pop_back();
-        TreeNode& n = m_pool[i];
-        if (!n.dead()) {
-            n.own_hits |= predictHits(n.clip, n.placement, m_root_time_s + n.t_rel_s, bit);
+    m_added_slots |= bit;
+    const motion::MotionLibrary& lib = *m_context.library;
+    // Every node against the new rocket, siblings together (they share a start), down to the
+    // nodes that start after the rocket has ended: nothing below them can meet it.
+    work.stack.clear();
+    work.stack.push_back(m_root);
+    while (!work.stack.empty()) {
+        const TreeNode& n = m_pool[work.stack.back()];
+        work.stack.pop_back();
+        if (n.first_child == kNoNode) {
+            continue;
         }
+        const TreeNode& first = m_pool[n.first_child];
+        const double start_s = m_root_time_s + first.t_rel_s;
+        if (rocket.end_time_s < start_s) {
+            continue;
+        }
+        const motion::PlacementTransform start(first.placement);
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
+            TreeNode& child = m_pool[c];
+            if (!child.dead()) {
+                const motion::Aabb bound = m_context.volumes->clipBox(
+                    child.clip, start, 0, lib.clip(child.clip).frameCount());
+                child.own_hits |= predictHits(child.clip, start, bound, start_s, bit);
+            }
+            work.stack.push_back(c);
         }
     }
     return true;
 }
 
-std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placement, double start_s,
+std::uint32_t MotionTree::predictHits(int clip, const motion::PlacementTransform& placement,
+                                      const motion::Aabb& clip_bound, double start_s,
                                       std::uint32_t slots) const {
     const motion::MotionLibrary& lib = *m_context.library;
     const world::ClipVolumes& volumes = *m_context.volumes;
@@ -247,66 +312,58 @@ std::uint32_t MotionTree::predictHits(int clip, const motion::Placement& placeme
     const double dt = 1.0 / lib.fps();
     const double end_s = start_s + (frames - 1) * dt;
     std::uint32_t hits = 0;
-    motion::PartBoxes boxes{};
-    bool have_bound = false;
-    motion::Aabb bound{};
-    for (int slot = 0; slot < kMaxRocketSlots; ++slot) {
+    for (int k = 0; k < m_active.count; ++k) {
+        const int slot = m_active.slot[static_cast<std::size_t>(k)];
         const std::uint32_t bit = 1u << static_cast<unsigned>(slot);
-        const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
-        if ((slots & bit) == 0 || !rs.active) {
+        if ((slots & bit) == 0) {
             continue;
         }
-        const RocketThreat& r = rs.rocket;
+        const RocketThreat& r = m_rockets[static_cast<std::size_t>(slot)].rocket;
         const double a = std::max(start_s, r.launch_time_s);
         const double b = std::min(end_s + dt, r.end_time_s);
-        if (a > b) {
-            continue;
-        }
-        if (!have_bound) {
-            bound = volumes.clipBound(clip, placement, 0, frames);
-            have_bound = true;
-        }
-        if (!world::segmentHitsBox(r.positionAt(a), r.positionAt(b), bound)) {
+        if (a > b || !world::segmentHitsBox(r.positionAt(a), r.positionAt(b), clip_bound)) {
             continue;
         }
         // Frame f stands for [start + f dt, start + (f + 1) dt): sweep the rocket over it.
         const int first = std::max(0, static_cast<int>(std::floor((a - start_s) / dt)));
         const int last = std::min(frames - 1, static_cast<int>(std::floor((b - start_s) / dt)));
-        for (int f = first; f <= last; ++f) {
+        for (int f = first; f <= last && (hits & bit) == 0; ++f) {
             const double f0 = std::max(a, start_s + f * dt);
             const double f1 = std::min(b, start_s + (f + 1) * dt);
             const glm::vec3 p0 = r.positionAt(f0);
             const glm::vec3 p1 = r.positionAt(f1);
-            if (!world::segmentHitsBox(p0, p1, volumes.frameBound(clip, f, placement))) {
+            if (!world::segmentHitsBox(p0, p1, volumes.frameBox(clip, f, placement))) {
                 continue;
             }
-            volumes.partBoxes(clip, f, placement, boxes);
-            const bool hit = std::any_of(boxes.begin(), boxes.end(), [&](const motion::Aabb& box) {
-                return world::segmentHitsBox(p0, p1, box).has_value();
-            });
-            if (hit) {
-                hits |= bit;
-                break;
+            for (std::size_t part = 0; part < motion::kBodyPartCount; ++part) {
+                if (world::segmentHitsBox(p0, p1, volumes.partBox(clip, f, part, placement))) {
+                    hits |= bit;
+                    break;
+                }
             }
         }
     }
     return hits;
 }
 
-std::uint32_t MotionTree::tailHits(const TreeNode& n) const {
+std::uint32_t MotionTree::tailHits(const TreeNode& n, TransformCache& transforms) const {
     if (!m_settings.common_horizon) {
         return 0;
     }
     const motion::MotionLibrary& lib = *m_context.library;
     const int frames = lib.clip(n.clip).frameCount();
     const double end_s = m_root_time_s + n.t_rel_s + (frames - 1) / static_cast<double>(lib.fps());
+    if (m_active.latest_end_s <= end_s) {
+        return 0;  // every rocket has ended by then
+    }
     std::uint32_t hits = 0;
     bool have_bound = false;
     motion::Aabb bound{};
-    for (int slot = 0; slot < kMaxRocketSlots; ++slot) {
+    for (int k = 0; k < m_active.count; ++k) {
+        const int slot = m_active.slot[static_cast<std::size_t>(k)];
         const std::uint32_t bit = 1u << static_cast<unsigned>(slot);
         const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
-        if (!rs.active || (n.path_hits & bit) != 0) {
+        if ((n.path_hits & bit) != 0) {
             continue;
         }
         const double a = std::max(end_s, rs.rocket.launch_time_s);
@@ -315,7 +372,7 @@ std::uint32_t MotionTree::tailHits(const TreeNode& n) const {
             continue;
         }
         if (!have_bound) {
-            bound = m_context.volumes->frameBound(n.clip, frames - 1, n.placement);
+            bound = m_context.volumes->frameBound(n.clip, frames - 1, transforms.of(n.placement));
             have_bound = true;
         }
         if (world::segmentHitsBox(rs.rocket.positionAt(a), rs.rocket.positionAt(b), bound)) {
@@ -325,7 +382,24 @@ std::uint32_t MotionTree::tailHits(const TreeNode& n) const {
     return hits;
 }
 
-void MotionTree::scoreNode(NodeIndex index) {
+glm::vec2 MotionTree::endPosition(const motion::PlacementTransform& start, int clip) const {
+    const motion::Placement& s = m_context.library->successorPlacement(clip);
+    const glm::vec3 p = start.apply({s.position.x, 0.0f, s.position.y});
+    return {p.x, p.z};
+}
+
+float MotionTree::avoidAt(const glm::vec3& position) const {
+    float avoid = m_active.segments.empty()
+                      ? 1.0f
+                      : m_active.segments.minRate(position, m_settings.alert_range_m);
+    for (const CameraThreat& camera : m_cameras) {
+        avoid = std::min(
+            avoid, userAvoidRate(camera.position, camera.view, position, m_settings.alert_range_m));
+    }
+    return avoid;
+}
+
+void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid) {
     const motion::MotionLibrary& lib = *m_context.library;
     TreeNode& n = m_pool[index];
     const TreeNode& p = m_pool[n.parent];
@@ -335,27 +409,12 @@ void MotionTree::scoreNode(NodeIndex index) {
     const float parent_min_avoid = parent_is_root ? 1.0f : p.min_avoid;
     const std::uint32_t parent_hits = parent_is_root ? 0u : p.path_hits;
 
-    // Where this clip takes the avatar: its position for the terms below.
-    const motion::Placement end = n.placement.compose(lib.successorPlacement(n.clip));
-    const glm::vec3 pos3{end.position.x, m_settings.body_height_m, end.position.y};
-
-    float avoid = 1.0f;
-    for (const RocketSlot& slot : m_rockets) {
-        if (slot.active) {
-            avoid = std::min(avoid, rocketAvoidRate(slot.rocket.origin, slot.end, pos3,
-                                                    m_settings.alert_range_m));
-        }
-    }
-    for (const CameraThreat& camera : m_cameras) {
-        avoid = std::min(
-            avoid, userAvoidRate(camera.position, camera.view, pos3, m_settings.alert_range_m));
-    }
     // Without a command the avatar is told to stay: a node that keeps it within still_radius
     // of the root scores 1, one that takes it away idle_match (the sideways value).
     const float position =
-        m_command ? positionMatch(*m_command, m_pool[root].placement.position, end.position,
+        m_command ? positionMatch(*m_command, m_pool[root].placement.position, end_position,
                                   m_settings.still_radius_m)
-        : glm::distance(m_pool[root].placement.position, end.position) <= m_settings.still_radius_m
+        : glm::distance(m_pool[root].placement.position, end_position) <= m_settings.still_radius_m
             ? 1.0f
             : m_settings.idle_match;
     const float mu = lib.clip(n.clip).preference;
@@ -393,65 +452,108 @@ void MotionTree::scoreNode(NodeIndex index) {
 
 void MotionTree::pushFrontier(NodeIndex index) {
     const TreeNode& n = m_pool[index];
-    m_frontier.push_back({n.priority, m_sequence++, index, n.generation});
-    std::push_heap(m_frontier.begin(), m_frontier.end(),
-                   [](const FrontierEntry& a, const FrontierEntry& b) { return heapLess(a, b); });
+    m_frontier.push({n.priority, m_sequence++, index, n.generation});
 }
 
 void MotionTree::rescoreAll() {
+    Scratch& work = scratch(m_pool.capacity());
     ++m_counters.rescores;
-    std::uint32_t active = 0;
-    for (int s = 0; s < kMaxRocketSlots; ++s) {
-        if (m_rockets[static_cast<std::size_t>(s)].active) {
-            active |= 1u << static_cast<unsigned>(s);
+    const std::uint32_t active = m_active.mask;
+    // The avoid rates: again from scratch when a camera moved; else each node's own, lowered by
+    // the rockets tracked since, unless a rocket that ended was the least (then from scratch).
+    RocketSegments added;
+    for (int k = 0; k < m_active.count; ++k) {
+        const int slot = m_active.slot[static_cast<std::size_t>(k)];
+        if ((m_added_slots & (1u << static_cast<unsigned>(slot))) != 0) {
+            const RocketSlot& rs = m_rockets[static_cast<std::size_t>(slot)];
+            added.add(rs.rocket.origin, rs.end);
         }
     }
+    const bool from_scratch = m_cameras_changed;
+    const float d_max = m_settings.alert_range_m;
+    const auto avoidOf = [&](const TreeNode& n, const glm::vec2& end) {
+        const glm::vec3 position = avoidPoint(end);
+        if (from_scratch) {
+            return avoidAt(position);
+        }
+        const float avoid = n.avoid;
+        if (!m_removed.empty() && avoid < 1.0f && m_removed.minRate(position, d_max) <= avoid) {
+            return avoidAt(position);  // a rocket that ended was the least
+        }
+        return added.empty() ? avoid : std::min(avoid, added.minRate(position, d_max));
+    };
     m_frontier.clear();
     TreeNode& root = m_pool[m_root];
     root.health = m_root_health;
     // The walk below also re-derives the box of node starts (it shrinks after a commit).
     m_starts_min = m_starts_max = root.placement.position;
     if (expandable(root)) {
-        m_frontier.push_back({root.priority, m_sequence++, m_root, root.generation});
+        m_frontier.append({root.priority, m_sequence++, m_root, root.generation});
     }
-    // Pre-order from the root: a parent is always scored before its children.
-    m_stack.clear();
-    m_stack.push_back(m_root);
-    while (!m_stack.empty()) {
-        const NodeIndex i = m_stack.back();
-        m_stack.pop_back();
+    // Pre-order from the root: a node's children are scored together (they share a start)
+    // when it is visited, so a parent is always scored before its children; the frontier
+    // takes nodes in visiting order.
+    work.stack.clear();
+    work.stack.push_back(m_root);
+    while (!work.stack.empty()) {
+        const NodeIndex i = work.stack.back();
+        work.stack.pop_back();
         TreeNode& n = m_pool[i];
         if (i != m_root) {
             includeStart(n.placement.position);
-            n.own_hits &= active;
-            scoreNode(i);
             if (expandable(n)) {
-                m_frontier.push_back({n.priority, m_sequence++, i, n.generation});
+                m_frontier.append({n.priority, m_sequence++, i, n.generation});
             }
         }
+        if (n.first_child == kNoNode) {
+            continue;
+        }
+        const motion::PlacementTransform start(m_pool[n.first_child].placement);
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
+            TreeNode& child = m_pool[c];
+            child.own_hits &= active;
+            const glm::vec2 end = endPosition(start, child.clip);
+            scoreNode(c, end, avoidOf(child, end));
+            work.stack.push_back(c);
         }
     }
-    std::make_heap(m_frontier.begin(), m_frontier.end(),
-                   [](const FrontierEntry& a, const FrontierEntry& b) { return heapLess(a, b); });
+    m_frontier.build();
+    m_added_slots = 0;
+    m_removed.clear();
+    m_cameras_changed = false;
 }
 
 void MotionTree::expand(NodeIndex index) {
     const motion::MotionLibrary& lib = *m_context.library;
+    const world::ClipVolumes& volumes = *m_context.volumes;
     TreeNode& n = m_pool[index];
     const motion::Clip& clip = lib.clip(n.clip);
     const motion::Placement next_placement = n.placement.compose(lib.successorPlacement(n.clip));
+    const motion::PlacementTransform start(next_placement);  // shared by every successor
     const float t_rel = n.t_rel_s + static_cast<float>(lib.advanceSeconds(n.clip));
-    std::uint32_t active = 0;
-    for (int s = 0; s < kMaxRocketSlots; ++s) {
-        if (m_rockets[static_cast<std::size_t>(s)].active) {
-            active |= 1u << static_cast<unsigned>(s);
+    const double start_s = m_root_time_s + t_rel;
+    includeStart(next_placement.position);
+    // One broadphase query for all successors, over the union of their bounds.
+    m_bounds.clear();
+    motion::Aabb region = motion::Aabb::empty();
+    for (int next : clip.next) {
+        m_bounds.push_back(volumes.clipBox(next, start, 0, lib.clip(next).frameCount()));
+        region.merge(m_bounds.back());
+    }
+    m_near.gather(*m_context.scene, region);
+    // Nothing near and inside the field: no successor can collide.
+    const bool all_clear = m_near.statics().empty() && m_near.movers().empty() &&
+                           m_context.scene->bounds().contains(region);
+    // The rockets still flying when the successors start (an ended one cannot hit them).
+    std::uint32_t rockets = 0;
+    for (int k = 0; k < m_active.count; ++k) {
+        if (m_active.end_time_s[static_cast<std::size_t>(k)] >= start_s) {
+            rockets |= 1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(k)]);
         }
     }
-    includeStart(next_placement.position);
     NodeIndex last_child = kNoNode;
-    for (int next : clip.next) {
+    for (std::size_t k = 0; k < clip.next.size(); ++k) {
+        const int next = clip.next[k];
         const NodeIndex ci = m_pool.allocate();
         TreeNode& c = m_pool[ci];
         c.parent = index;
@@ -459,15 +561,16 @@ void MotionTree::expand(NodeIndex index) {
         c.depth = static_cast<std::uint16_t>(n.depth + 1);
         c.t_rel_s = t_rel;
         c.placement = next_placement;
-        const double start_s = m_root_time_s + t_rel;
         const int frames = lib.clip(next).frameCount();
-        const std::optional<int> hit = world::firstCollidingFrame(
-            *m_context.scene, *m_context.volumes, next, next_placement, start_s, 0, frames);
+        const std::optional<int> hit =
+            all_clear ? std::nullopt
+                      : world::firstCollidingFrame(*m_context.scene, volumes, m_near, next, start,
+                                                   start_s, 0, frames);
         if (hit) {
             c.flags |= TreeNode::kCollided;
             c.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
-        } else if (active != 0) {
-            c.own_hits = predictHits(next, next_placement, start_s, active);
+        } else if (rockets != 0) {
+            c.own_hits = predictHits(next, start, m_bounds[k], start_s, rockets);
         }
         if (last_child == kNoNode) {
             n.first_child = ci;
@@ -475,7 +578,8 @@ void MotionTree::expand(NodeIndex index) {
             m_pool[last_child].next_sibling = ci;
         }
         last_child = ci;
-        scoreNode(ci);
+        const glm::vec2 end = endPosition(start, next);
+        scoreNode(ci, end, avoidAt(avoidPoint(end)));
         if (expandable(c)) {
             pushFrontier(ci);
         }
@@ -507,21 +611,18 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
     std::int64_t done = 0;
     const glm::vec2 box_min = m_starts_min;
     const glm::vec2 box_max = m_starts_max;
-    const auto less = [](const FrontierEntry& a, const FrontierEntry& b) { return heapLess(a, b); };
     while (!m_frontier.empty() && budget.allowsAnother()) {
-        const FrontierEntry top = m_frontier.front();
+        const FrontierEntry top = m_frontier.top();
         const TreeNode& n = m_pool[top.index];
         if (n.generation != top.generation || !expandable(n)) {
-            std::pop_heap(m_frontier.begin(), m_frontier.end(), less);
-            m_frontier.pop_back();
+            m_frontier.pop();
             continue;
         }
         if (m_pool.available() < m_context.library->clip(n.clip).next.size()) {
             ++m_counters.pool_full;
             break;
         }
-        std::pop_heap(m_frontier.begin(), m_frontier.end(), less);
-        m_frontier.pop_back();
+        m_frontier.pop();
         expand(top.index);
         budget.spend();
         ++done;
@@ -553,40 +654,43 @@ void MotionTree::trackRocketsNowInReach() {
 }
 
 void MotionTree::freeSubtree(NodeIndex index) {
-    m_stack.clear();
-    m_stack.push_back(index);
-    while (!m_stack.empty()) {
-        const NodeIndex i = m_stack.back();
-        m_stack.pop_back();
+    Scratch& work = scratch(m_pool.capacity());
+    work.stack.clear();
+    work.stack.push_back(index);
+    while (!work.stack.empty()) {
+        const NodeIndex i = work.stack.back();
+        work.stack.pop_back();
         for (NodeIndex c = m_pool[i].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
+            work.stack.push_back(c);
         }
         m_pool.release(i);
     }
 }
 
 void MotionTree::evaluate() const {
+    Scratch& work = scratch(m_pool.capacity());
     // Post-order over the tree: children before parents (reverse of a pre-order).
-    m_order.clear();
-    m_stack.clear();
-    m_stack.push_back(m_root);
-    while (!m_stack.empty()) {
-        const NodeIndex i = m_stack.back();
-        m_stack.pop_back();
-        m_order.push_back(i);
+    work.order.clear();
+    work.stack.clear();
+    work.stack.push_back(m_root);
+    while (!work.stack.empty()) {
+        const NodeIndex i = work.stack.back();
+        work.stack.pop_back();
+        work.order.push_back(i);
         for (NodeIndex c = m_pool[i].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
+            work.stack.push_back(c);
         }
     }
     constexpr float kNone = -std::numeric_limits<float>::infinity();
-    for (auto it = m_order.rbegin(); it != m_order.rend(); ++it) {
+    TransformCache transforms;  // sibling leaves come one after another and share a start
+    for (auto it = work.order.rbegin(); it != work.order.rend(); ++it) {
         const NodeIndex i = *it;
         const TreeNode& n = m_pool[i];
         const std::size_t k = static_cast<std::size_t>(i);
         if (n.dead()) {
-            m_score_value[k] = 0.0f;
-            m_score_health[k] = kNone;
-            m_score_avoid[k] = kNone;
+            work.value[k] = 0.0f;
+            work.health[k] = kNone;
+            work.avoid[k] = kNone;
             continue;
         }
         // Figure 6.6: a node's value is its priority plus its best child's value.
@@ -596,27 +700,28 @@ void MotionTree::evaluate() const {
         float best_avoid = kNone;
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
             const std::size_t ck = static_cast<std::size_t>(c);
-            best_value = std::max(best_value, m_score_value[ck]);
-            if (m_score_health[ck] > best_health ||
-                (m_score_health[ck] == best_health && m_score_avoid[ck] > best_avoid)) {
-                best_health = m_score_health[ck];
-                best_avoid = m_score_avoid[ck];
+            best_value = std::max(best_value, work.value[ck]);
+            if (work.health[ck] > best_health ||
+                (work.health[ck] == best_health && work.avoid[ck] > best_avoid)) {
+                best_health = work.health[ck];
+                best_avoid = work.avoid[ck];
             }
         }
-        m_score_value[k] = std::max(0.0f, n.priority) + best_value;
+        work.value[k] = std::max(0.0f, n.priority) + best_value;
         if (best_health == kNone) {  // a leaf: no live child
             // Health at the common horizon: the leaf's own prediction, less the rockets that
             // would still hit it if the avatar held the leaf's last pose afterwards.
-            best_health =
-                n.health - m_settings.damage_per_hit * static_cast<float>(popcount(tailHits(n)));
+            best_health = n.health - m_settings.damage_per_hit *
+                                         static_cast<float>(popcount(tailHits(n, transforms)));
             best_avoid = n.min_avoid;
         }
-        m_score_health[k] = best_health;
-        m_score_avoid[k] = best_avoid;
+        work.health[k] = best_health;
+        work.avoid[k] = best_avoid;
     }
 }
 
 NodeIndex MotionTree::chooseChild() const {
+    Scratch& work = scratch(m_pool.capacity());
     const TreeNode& root = m_pool[m_root];
     if (root.first_child == kNoNode) {
         return kNoNode;
@@ -657,9 +762,9 @@ NodeIndex MotionTree::chooseChild() const {
         float b = 0.0f;
         switch (m_settings.analysis) {
             case Analysis::BestPath:
-                a = dodge ? m_score_health[static_cast<std::size_t>(c)]
-                          : m_score_value[static_cast<std::size_t>(c)];
-                b = dodge ? m_score_avoid[static_cast<std::size_t>(c)] : 0.0f;
+                a = dodge ? work.health[static_cast<std::size_t>(c)]
+                          : work.value[static_cast<std::size_t>(c)];
+                b = dodge ? work.avoid[static_cast<std::size_t>(c)] : 0.0f;
 
                 break;
             case Analysis::BestSubtree: {
@@ -669,11 +774,11 @@ NodeIndex MotionTree::chooseChild() const {
                 double priority = 0.0;
                 int leaves = 0;
                 int nodes = 0;
-                m_stack.clear();
-                m_stack.push_back(c);
-                while (!m_stack.empty()) {
-                    const NodeIndex i = m_stack.back();
-                    m_stack.pop_back();
+                work.stack.clear();
+                work.stack.push_back(c);
+                while (!work.stack.empty()) {
+                    const NodeIndex i = work.stack.back();
+                    work.stack.pop_back();
                     const TreeNode& x = m_pool[i];
                     if (x.dead()) {
                         continue;
@@ -686,7 +791,7 @@ NodeIndex MotionTree::chooseChild() const {
                         if (!m_pool[y].dead()) {
                             leaf = false;
                         }
-                        m_stack.push_back(y);
+                        work.stack.push_back(y);
                     }
                     if (leaf) {
                         ++leaves;
@@ -725,6 +830,7 @@ NodeIndex MotionTree::bestChild() const {
 }
 
 std::vector<NodeIndex> MotionTree::bestPath() const {
+    Scratch& work = scratch(m_pool.capacity());
     std::vector<NodeIndex> path;
     NodeIndex c = chooseChild();
     const bool dodge = dodging();
@@ -741,10 +847,10 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
                 continue;
             }
             const std::size_t nk = static_cast<std::size_t>(next);
-            const bool better = dodge ? (m_score_health[yk] > m_score_health[nk] ||
-                                         (m_score_health[yk] == m_score_health[nk] &&
-                                          m_score_avoid[yk] > m_score_avoid[nk]))
-                                      : m_score_value[yk] > m_score_value[nk];
+            const bool better =
+                dodge ? (work.health[yk] > work.health[nk] ||
+                         (work.health[yk] == work.health[nk] && work.avoid[yk] > work.avoid[nk]))
+                      : work.value[yk] > work.value[nk];
             if (better) {
                 next = y;
             }
@@ -755,6 +861,7 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
 }
 
 motion::MotionSegment MotionTree::commit() {
+    Scratch& work = scratch(m_pool.capacity());
     if (m_pool[m_root].first_child == kNoNode) {
         // An empty tree at commit time (no budget yet, or a fresh reset): expand the root now,
         // beyond the budget, so the avatar always has a next clip.
@@ -787,17 +894,17 @@ motion::MotionSegment MotionTree::commit() {
     // It plays regardless: as the root it may grow again.
     root.flags &= static_cast<std::uint8_t>(~(TreeNode::kCollided | TreeNode::kDoomed));
     std::int64_t max_depth = 0;
-    m_stack.clear();
-    m_stack.push_back(chosen);
-    while (!m_stack.empty()) {
-        const NodeIndex i = m_stack.back();
-        m_stack.pop_back();
+    work.stack.clear();
+    work.stack.push_back(chosen);
+    while (!work.stack.empty()) {
+        const NodeIndex i = work.stack.back();
+        work.stack.pop_back();
         TreeNode& n = m_pool[i];
         n.t_rel_s -= delta;
         n.depth = static_cast<std::uint16_t>(n.depth - 1);
         max_depth = std::max<std::int64_t>(max_depth, n.depth);
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_stack.push_back(c);
+            work.stack.push_back(c);
         }
     }
     root.t_rel_s = 0.0f;

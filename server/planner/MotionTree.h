@@ -1,12 +1,15 @@
 #pragma once
 
 #include "motion/MotionSegment.h"
+#include "planner/Frontier.h"
 #include "planner/NodePool.h"
 #include "planner/PlanBudget.h"
 #include "planner/PlannerContext.h"
 #include "planner/PlannerSettings.h"
+#include "planner/RocketSegments.h"
 #include "planner/Threats.h"
 #include "planner/TreeCounters.h"
+#include "world/NearbyObstacles.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -31,7 +34,9 @@ namespace feint::planner {
 ///   when a rocket appears every node is checked against it (cheaply rejected by the clip's
 ///   bound); when a rocket ends its slot is cleared from every node;
 /// - command, health, rockets, cameras, and every commit change scores: the tree is re-scored
-///   top-down and its frontier rebuilt at once, so no expansion or commit uses a stale score.
+///   top-down and its frontier rebuilt at once, so no expansion or commit uses a stale score. A
+///   node's avoid rate (a minimum over the threats) is kept through a re-score: a new rocket can
+///   only lower it, and one that ended changes it only where it was the least.
 class MotionTree {
   public:
     MotionTree(const PlannerContext& context, const PlannerSettings& settings);
@@ -79,18 +84,32 @@ class MotionTree {
     std::vector<NodeIndex> bestPath() const;
 
   private:
-    struct FrontierEntry {
-        float priority;
-        std::uint32_t sequence;
-        NodeIndex index;
-        std::uint16_t generation;
-    };
     struct RocketSlot {
         bool active = false;
         RocketThreat rocket;
         glm::vec3 end{0.0f};  ///< where it ends (its predicted end), for the avoid rate
     };
     static constexpr int kMaxRocketSlots = 32;
+    /// The placement transform of the last placement asked for (siblings share a start, so a
+    /// walk meets the same one several times in a row).
+    class TransformCache {
+      public:
+        const motion::PlacementTransform& of(const motion::Placement& placement);
+
+      private:
+        motion::Placement m_placement;
+        std::optional<motion::PlacementTransform> m_transform;
+    };
+    /// The active slots packed for the hot loops (rebuilt whenever a slot changes): their
+    /// flight segments for the avoid rate and their ends for the hit prediction.
+    struct ActiveRockets {
+        int count = 0;
+        std::uint32_t mask = 0;  ///< bits of the active slots
+        std::array<int, kMaxRocketSlots> slot{};
+        RocketSegments segments;  ///< in the order of `slot`
+        std::array<double, kMaxRocketSlots> end_time_s{};
+        double latest_end_s = -1e300;  ///< the latest predicted end of any active rocket
+    };
 
     bool dodging() const;
     /// Whether a rocket's flight from launch to its predicted end comes within reach.
@@ -101,14 +120,31 @@ class MotionTree {
     /// Tracks the rockets left out by setThreats that the spread tree now reaches.
     void trackRocketsNowInReach();
     void updateDodging();
+    /// Rebuilds m_active from the slots.
+    void refreshActive();
     bool expandable(const TreeNode& n) const;
     void expand(NodeIndex index);
     void propagateDoom(NodeIndex index);
-    void scoreNode(NodeIndex index);
+    /// Scores a node whose R_Avoid (eq. 7.9) is `avoid`; `end_position` is where its clip
+    /// takes the avatar (its successor placement's position, computed by the caller once for
+    /// all siblings' shared start).
+    void scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid);
+    /// R_Avoid (eq. 7.9) at a node's position: every tracked rocket and camera.
+    float avoidAt(const glm::vec3& position) const;
+    /// A node position for the avoid rates (at body height).
+    glm::vec3 avoidPoint(const glm::vec2& ground) const {
+        return {ground.x, m_settings.body_height_m, ground.y};
+    }
+    /// Where a clip started at a prepared placement takes the avatar.
+    glm::vec2 endPosition(const motion::PlacementTransform& start, int clip) const;
     /// Rockets (slot bits) that would still hit a leaf if the avatar held its last pose from
     /// the leaf's end until each rocket's predicted end (the common horizon of the analysis).
-    std::uint32_t tailHits(const TreeNode& n) const;
-    std::uint32_t predictHits(int clip, const motion::Placement& placement, double start_s,
+    std::uint32_t tailHits(const TreeNode& n, TransformCache& transforms) const;
+    /// Rockets (slot bits among `slots`) predicted to hit a clip instance: each rocket's path
+    /// over every frame it flies through is swept against the frame's bound, then its 16 part
+    /// boxes. `clip_bound` is the instance's whole-clip bound.
+    std::uint32_t predictHits(int clip, const motion::PlacementTransform& placement,
+                              const motion::Aabb& clip_bound, double start_s,
                               std::uint32_t slots) const;
     void rescoreAll();
     void rebuildFrontier();
@@ -132,14 +168,17 @@ class MotionTree {
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};
-    std::vector<FrontierEntry> m_frontier;  // a max-heap
+    ActiveRockets m_active;
+    // What changed in the threats since the last re-score: a node's avoid rate is a minimum,
+    // so a new rocket only lowers it (a minimum with the new rocket's rate), and a rocket that
+    // ended changes it only where it was the least; cameras moving make it be computed again.
+    std::uint32_t m_added_slots = 0;  ///< slots of rockets tracked since
+    RocketSegments m_removed;         ///< flights of rockets that ended since
+    bool m_cameras_changed = false;
+    world::NearbyObstacles m_near;       ///< scratch: the obstacles near the node being expanded
+    std::vector<motion::Aabb> m_bounds;  ///< scratch: the clip bounds of its successors
+    Frontier m_frontier;
     std::uint32_t m_sequence = 0;
-    // Scratch for traversals and the analysis (sized once; const analyses reuse them).
-    mutable std::vector<NodeIndex> m_stack;
-    mutable std::vector<NodeIndex> m_order;
-    mutable std::vector<float> m_score_value;   // Figure 6.6 per node
-    mutable std::vector<float> m_score_health;  // best leaf health below
-    mutable std::vector<float> m_score_avoid;   // that leaf's path minimum avoid rate
     TreeCounters m_counters;
 };
 

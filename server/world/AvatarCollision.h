@@ -2,6 +2,7 @@
 
 #include "motion/Placement.h"
 #include "world/ClipVolumes.h"
+#include "world/NearbyObstacles.h"
 #include "world/Scene.h"
 
 #include <optional>
@@ -17,6 +18,15 @@ namespace feint::world {
 std::optional<int> firstCollidingFrame(const Scene& scene, const ClipVolumes& volumes, int clip,
                                        const motion::Placement& placement, double start_time_s,
                                        int frame_begin, int frame_end);
+
+/// The same answer for a clip instance whose bound (ClipVolumes::clipBox over the frames)
+/// lies within the region `near` was gathered for: the broadphase query is not repeated, so the
+/// successors of one tree node share one (the caller keeps to the region; the answer for an
+/// instance reaching out of it could miss obstacles).
+std::optional<int> firstCollidingFrame(const Scene& scene, const ClipVolumes& volumes,
+                                       const NearbyObstacles& near, int clip,
+                                       const motion::PlacementTransform& placement,
+                                       double start_time_s, int frame_begin, int frame_end);
 
 /// The same answer by the plain method: every part box of every frame against every box of the
 /// scene. The reference for tests and benchmarks.

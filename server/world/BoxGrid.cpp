@@ -7,6 +7,7 @@ namespace feint::world {
 
 BoxGrid::BoxGrid(const std::vector<motion::Aabb>& boxes, BoxGridSettings settings)
     : m_boxes(boxes) {
+    m_linear = static_cast<int>(m_boxes.size()) <= settings.linear_max_boxes;
     if (m_boxes.empty()) {
         return;
     }
@@ -89,6 +90,14 @@ bool BoxGrid::overlapsAny(const motion::Aabb& q) const {
 }
 
 void BoxGrid::query(const motion::Aabb& q, std::vector<int>& out) const {
+    if (m_linear) {
+        for (std::size_t i = 0; i < m_boxes.size(); ++i) {
+            if (m_boxes[i].overlaps(q)) {
+                out.push_back(static_cast<int>(i));
+            }
+        }
+        return;
+    }
     const std::size_t first = out.size();
     visit(q, [&](int b) {
         if (m_boxes[static_cast<std::size_t>(b)].overlaps(q)) {

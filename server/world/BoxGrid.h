@@ -10,6 +10,9 @@ namespace feint::world {
 struct BoxGridSettings {
     float cell_m = 2.0f;           ///< edge of a square cell on the ground plane (metres)
     int max_cells_per_axis = 256;  ///< the cell grows when the field would need more
+    /// Up to this many boxes, query() scans them all instead of the cells (a room of a few dozen
+    /// boxes answers faster so; the answer is the same).
+    int linear_max_boxes = 32;
 };
 
 /// The broadphase over a scene's static boxes: a uniform grid on the ground plane (x, z), each
@@ -46,6 +49,7 @@ class BoxGrid {
     float m_inv_cell = 1.0f;
     int m_nx = 0;
     int m_nz = 0;
+    bool m_linear = false;          // query() scans every box (settings.linear_max_boxes)
     std::vector<int> m_cell_start;  // CSR: boxes of cell c are m_items[start[c], start[c + 1])
     std::vector<int> m_items;
 };

@@ -5,6 +5,7 @@ add_library(feint_world STATIC
   Command.cpp
   Goal.cpp
   MovingObject.cpp
+  NearbyObstacles.cpp
   OrientedBox.cpp
   RocketLauncher.cpp
   Route.cpp

@@ -3,6 +3,7 @@
 #include "motion/ForwardKinematics.h"
 #include "motion/MotionLibrary.h"
 #include "world/OrientedBox.h"
+#include "world/PlacedParts.h"
 
 #include <array>
 #include <vector>
@@ -25,6 +26,40 @@ class ClipVolumes {
     /// A box containing every part box of frames [frame_begin, frame_end) of the clip.
     motion::Aabb clipBound(int clip, const motion::Placement& placement, int frame_begin,
                            int frame_end) const;
+    // The same three for a placement prepared once (one sine and cosine for many queries); the
+    // answers are identical.
+    void partBoxes(int clip, int frame, const motion::PlacementTransform& placement,
+                   motion::PartBoxes& out) const;
+    motion::Aabb frameBound(int clip, int frame, const motion::PlacementTransform& placement) const;
+    motion::Aabb clipBound(int clip, const motion::PlacementTransform& placement, int frame_begin,
+                           int frame_end) const;
+    /// The 16 part boxes of a frame placed in the world, by coordinate: the same boxes as
+    /// partBoxes, computed for all parts at once.
+    void placedParts(int clip, int frame, const motion::PlacementTransform& placement,
+                     PlacedParts& out) const;
+    // Tighter bounds for early rejects: each frame's own box in the clip's frame (around every
+    // part), turned with the placement. Unlike the cylinders they depend on the yaw, so they
+    // are placed anew for every instance.
+    /// A box containing every part box of a frame (its local box, placed).
+    motion::Aabb frameBox(int clip, int frame, const motion::PlacementTransform& placement) const {
+        return data(clip).frame_boxes[static_cast<std::size_t>(frame)].placedBound(placement);
+    }
+    /// Frames per chunk: a chunk's box contains the boxes of its frames, so a test against it
+    /// can pass over all of them at once.
+    static constexpr int kChunkFrames = 8;
+    /// A box containing every part box of frames [chunk * kChunkFrames, (chunk + 1) *
+    /// kChunkFrames) of the clip (those that exist).
+    motion::Aabb chunkBox(int clip, int chunk, const motion::PlacementTransform& placement) const {
+        return data(clip).chunk_boxes[static_cast<std::size_t>(chunk)].placedBound(placement);
+    }
+    /// A box containing every part box of frames [frame_begin, frame_end) of the clip.
+    motion::Aabb clipBox(int clip, const motion::PlacementTransform& placement, int frame_begin,
+                         int frame_end) const;
+    /// The world box of one part at a frame of a clip placed in the world (one of partBoxes).
+    motion::Aabb partBox(int clip, int frame, std::size_t part,
+                         const motion::PlacementTransform& placement) const {
+        return data(clip).frames[static_cast<std::size_t>(frame)][part].placedBound(placement);
+    }
 
     /// The oriented box of a part at a frame, in the clip's own frame.
     const OrientedBox& orientedBox(int clip, int frame, motion::BodyPart part) const;
@@ -38,10 +73,20 @@ class ClipVolumes {
     float fps() const { return m_fps; }
 
   private:
+    /// One frame's oriented boxes by coordinate: centers, and half axis a of part p as
+    /// (ax[a][p], ay[a][p], az[a][p]).
+    struct FrameParts {
+        PlacedParts::Lanes cx{}, cy{}, cz{};
+        std::array<PlacedParts::Lanes, 3> ax{}, ay{}, az{};
+    };
     struct ClipData {
         std::vector<std::array<OrientedBox, motion::kBodyPartCount>> frames;
+        std::vector<FrameParts> frame_parts;  // the same boxes by coordinate
         std::vector<VerticalCylinder> frame_bounds;
         VerticalCylinder bound;
+        std::vector<LocalBox> frame_boxes;  // see frameBox
+        std::vector<LocalBox> chunk_boxes;  // kChunkFrames frames each
+        LocalBox clip_box;
     };
     const ClipData& data(int clip) const { return m_clips[static_cast<std::size_t>(clip - 1)]; }
 

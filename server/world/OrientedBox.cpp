@@ -19,6 +19,10 @@ motion::Aabb OrientedBox::placedBound(const motion::PlacementTransform& placemen
 }
 
 motion::Aabb VerticalCylinder::placedBound(const motion::Placement& placement) const {
+    return placedBound(motion::PlacementTransform(placement));
+}
+
+motion::Aabb VerticalCylinder::placedBound(const motion::PlacementTransform& placement) const {
     const glm::vec3 c = placement.apply({center.x, 0.0f, center.y});
     return {{c.x - radius, y_min, c.z - radius}, {c.x + radius, y_max, c.z + radius}};
 }

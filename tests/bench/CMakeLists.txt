@@ -7,6 +7,19 @@ target_compile_definitions(feint-bench-world PRIVATE ${FEINT_TEST_DEFINES})
 add_executable(feint-bench-tick TickBench.cpp)
 target_link_libraries(feint-bench-tick PRIVATE feint::net CLI11::CLI11 feint::warnings)
 target_compile_definitions(feint-bench-tick PRIVATE ${FEINT_TEST_DEFINES})
+
+# The thesis' plain planner, the yardstick of the benchmark and of its test.
+add_library(feint_reference_planner STATIC ReferencePlanner.cpp)
+target_include_directories(feint_reference_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(feint_reference_planner PUBLIC feint::planner feint::world feint::motion
+                                              PRIVATE feint::warnings)
+
 add_executable(feint-bench-planner PlannerBench.cpp)
-target_link_libraries(feint-bench-planner PRIVATE feint::sim feint::motion feint::warnings)
+target_link_libraries(feint-bench-planner PRIVATE feint_reference_planner feint::sim feint::motion
+                                                  feint::warnings)
 target_compile_definitions(feint-bench-planner PRIVATE ${FEINT_TEST_DEFINES})
+
+feint_unit_tests(feint_bench_tests
+  SOURCES
+    ReferencePlannerTest.cpp
+  LIBS feint_reference_planner feint::planner feint::motion)

@@ -1,5 +1,7 @@
 feint_unit_tests(feint_planner_tests
   SOURCES
+    FrontierTest.cpp
     MotionTreeTest.cpp
     PriorityTermsTest.cpp
+    RocketSegmentsTest.cpp
   LIBS feint::planner)

@@ -67,7 +67,8 @@ TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
     CHECK(static_cast<double>(t.hit) / t.ended <= 0.20);
 }
 
-// Pending: with complete 4 s dodge trees both orders hold the same tree and tie (40/310);
+// Pending: dodging decisions are made two clips deep, which every budget completes, so both
+// orders choose alike and tie (17/296 each over seeds 1-3 with the thesis' aim);
 // making the strategy matter needs a change to what is scored (server/planner/README.md).
 TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats", "[.pending]") {
     int hits_depth = 0;

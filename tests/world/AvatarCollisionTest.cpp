@@ -144,3 +144,43 @@ TEST_CASE("firstCollidingFrame: a revolving door blocks at some times and not at
     CHECK(blocked > 0);
     CHECK(free > 0);
 }
+
+TEST_CASE("firstCollidingFrame over gathered obstacles equals brute force (seeded)") {
+    // As the planner asks: the successors of a clip share one start, one gather over the union
+    // of their bounds serves them all.
+    const auto& lib = feint::test::library();
+    const auto& vol = feint::test::volumes();
+    std::mt19937 rng(515151u);
+    int collided = 0;
+    int clear = 0;
+    feint::world::NearbyObstacles near;
+    for (int s = 0; s < 60; ++s) {
+        const Scene scene = Scene::parse(randomScene(rng, s), "random scene " + std::to_string(s));
+        const float h = scene.bounds().max.x;
+        std::uniform_real_distribution<float> pos(-h, h);
+        std::uniform_real_distribution<float> yaw(-3.14159f, 3.14159f);
+        std::uniform_real_distribution<double> time(0.0, 60.0);
+        for (int q = 0; q < 20; ++q) {
+            const Placement p{{pos(rng), pos(rng)}, yaw(rng)};
+            const feint::motion::PlacementTransform start(p);
+            const double t0 = time(rng);
+            const int parent = 1 + static_cast<int>(rng() % 22u);
+            Aabb region = Aabb::empty();
+            for (int next : lib.clip(parent).next) {
+                region.merge(vol.clipBound(next, start, 0, lib.clip(next).frameCount()));
+            }
+            near.gather(scene, region);
+            for (int next : lib.clip(parent).next) {
+                const int n = lib.clip(next).frameCount();
+                const auto fast =
+                    feint::world::firstCollidingFrame(scene, vol, near, next, start, t0, 0, n);
+                const auto slow =
+                    feint::world::firstCollidingFrameBruteForce(scene, vol, next, p, t0, 0, n);
+                REQUIRE(fast == slow);
+                (fast ? collided : clear) += 1;
+            }
+        }
+    }
+    CHECK(collided > 300);
+    CHECK(clear > 300);
+}

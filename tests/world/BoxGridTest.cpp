@@ -34,6 +34,7 @@ TEST_CASE("BoxGrid: queries report exactly what a linear scan finds (seeded prop
         BoxGridSettings settings;
         settings.cell_m = scene % 2 == 0 ? 2.0f : 0.5f;
         settings.max_cells_per_axis = scene % 5 == 0 ? 4 : 256;
+        settings.linear_max_boxes = scene % 4 == 0 ? 32 : 0;  // the cells, mostly
         const BoxGrid grid(boxes, settings);
         for (int q = 0; q < 50; ++q) {
             // Queries partly outside the grid's extent too.
