@@ -13,13 +13,19 @@ set(FEINT_TEST_DEFINES
   FEINT_MOCAP_DIR="${PROJECT_SOURCE_DIR}/../shared/mocap"
   FEINT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
 
+# A sanitizer report in a test's output fails the test whatever the exit codes say: reports of
+# the programs a test starts (the server, the bots) reach its output too, and not every test
+# checks their exit status. Every sanitizer ends a report with such a line.
+set(FEINT_SANITIZER_REPORT "(ERROR|WARNING|SUMMARY): [A-Za-z]+Sanitizer")
+
 function(feint_unit_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE feint_test_main ${ARG_LIBS} feint::warnings)
   target_compile_definitions(${name} PRIVATE ${FEINT_TEST_DEFINES})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  catch_discover_tests(${name} PROPERTIES LABELS unit)
+  catch_discover_tests(${name} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION
+                                          "${FEINT_SANITIZER_REPORT}")
 endfunction()
 
 add_subdirectory(motion)

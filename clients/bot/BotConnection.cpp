@@ -327,7 +327,9 @@ void BotConnection::onEvents(const protocol::Events& events) {
             m_stats.protocolError("rocket " + std::to_string(l.rocket) + " launched twice");
         }
         it->second.launched = true;
-        it->second.deadline_ms = m_now_ms + l.life_ms + 2000.0;
+        // On the server's clock: a bot that reads late (a busy machine) still waits until the
+        // stream it reads has passed the rocket's end.
+        it->second.deadline_ms = static_cast<double>(events.time_ms) + l.life_ms + 2000.0;
     }
     for (const protocol::RocketEnded& e : events.ended) {
         auto it = m_outstanding.find(e.rocket);
@@ -372,7 +374,7 @@ void BotConnection::onFireResult(const protocol::FireResult& result) {
         return;
     }
     Outstanding o;
-    o.deadline_ms = m_now_ms + 60000.0;  // the launch event tells the real lifetime
+    o.deadline_ms = m_latest_t_ms + 60000.0;  // the launch event tells the real lifetime
     if (m_launched_early.erase(*result.rocket) != 0) {
         o.launched = true;
     }
@@ -480,7 +482,7 @@ void BotConnection::tick(double now_ms) {
         const bool settled =
             m_pending_acks.empty() &&
             std::all_of(m_outstanding.begin(), m_outstanding.end(),
-                        [&](const auto& kv) { return now_ms > kv.second.deadline_ms; });
+                        [&](const auto& kv) { return m_latest_t_ms > kv.second.deadline_ms; });
         if (settled || now_ms >= m_drain_deadline_ms) {
             closeNow(websocketpp::close::status::normal, "bot done");
         }

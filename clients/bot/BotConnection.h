@@ -63,7 +63,7 @@ class BotConnection {
   private:
     enum class State { Idle, Connecting, Open, Joined, Closing, Done };
     struct Outstanding {
-        double deadline_ms = 0.0;  ///< give up waiting for its outcome after this
+        double deadline_ms = 0.0;  ///< server time: no outcome heard by then is a lost one
         bool launched = false;
     };
 

@@ -11,7 +11,8 @@ namespace {
 
 const prometheus::Histogram::BucketBoundaries& secondsBuckets() {
     static const prometheus::Histogram::BucketBoundaries b = {
-        0.0001, 0.00025, 0.0005, 0.001, 0.002, 0.004, 0.008, 0.0167, 0.033, 0.066, 0.1};
+        0.0001, 0.00025, 0.0005, 0.001, 0.002, 0.004, 0.008, 0.0167,
+        0.033,  0.066,   0.1,    0.25,  0.5,   1.0,   2.5};  // up to seconds: a starved tick shows
     return b;
 }
 
@@ -59,6 +60,19 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                   .Name("feint_slow_client_total")
                   .Help("Slow-consumer actions (skipped, closed)")
                   .Register(*m_registry);
+    m_faults = &BuildCounter()
+                    .Name("feint_faults_total")
+                    .Help("Client faults, by kind (malformed, flood, slow, abrupt)")
+                    .Register(*m_registry);
+    for (const char* kind :
+         {"malformed", "flood_closed", "slow_client_closed", "abrupt_disconnect"}) {
+        m_faults->Add({{"kind", kind}});  // every kind listed from the start, at 0
+    }
+    m_connections_opened = &BuildCounter()
+                                .Name("feint_connections_opened_total")
+                                .Help("WebSocket sessions opened")
+                                .Register(*m_registry)
+                                .Add({});
     m_clients =
         &BuildGauge().Name("feint_clients").Help("Connected clients").Register(*m_registry).Add({});
     auto& bytes = BuildCounter()
@@ -121,6 +135,12 @@ void Metrics::addError(const std::string& kind) {
 }
 void Metrics::addSlowClient(const std::string& action) {
     m_slow->Add({{"action", action}}).Increment();
+}
+void Metrics::addFault(const std::string& kind) {
+    m_faults->Add({{"kind", kind}}).Increment();
+}
+void Metrics::addConnectionOpened() {
+    m_connections_opened->Increment();
 }
 
 std::string Metrics::serialize() const {

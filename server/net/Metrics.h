@@ -41,6 +41,11 @@ class Metrics {
     void addError(const std::string& kind);
     /// A send skipped for a slow client, or a client closed for being too slow.
     void addSlowClient(const std::string& action);
+    /// A client fault, by kind: malformed (a frame that does not decode, a binary or oversized
+    /// frame), flood_closed, slow_client_closed, abrupt_disconnect (gone without a close).
+    void addFault(const std::string& kind);
+    /// A WebSocket session opened (reconnect storms show here).
+    void addConnectionOpened();
 
     /// The exposition text.
     std::string serialize() const;
@@ -59,11 +64,13 @@ class Metrics {
     prometheus::Family<prometheus::Counter>* m_launched = nullptr;
     prometheus::Family<prometheus::Counter>* m_errors = nullptr;
     prometheus::Family<prometheus::Counter>* m_slow = nullptr;
+    prometheus::Family<prometheus::Counter>* m_faults = nullptr;
     prometheus::Gauge* m_clients = nullptr;
     prometheus::Counter* m_bytes_in = nullptr;
     prometheus::Counter* m_bytes_out = nullptr;
     prometheus::Counter* m_messages_in = nullptr;
     prometheus::Counter* m_messages_out = nullptr;
+    prometheus::Counter* m_connections_opened = nullptr;
 };
 
 }  // namespace feint::net

@@ -789,6 +789,11 @@ void Room::tickOnce() {
         m_summary.min_budget_scale = std::min(m_summary.min_budget_scale, profile.budget_scale);
         m_summary.avatars = static_cast<std::int64_t>(m_sim->world().avatars().size());
         m_summary.time_s = m_sim->world().time();
+        const std::vector<world::RocketHandle> rockets = m_sim->world().rockets();
+        m_summary.rockets_in_flight = static_cast<std::int64_t>(rockets.size());
+        m_summary.player_rockets_in_flight = std::count_if(
+            rockets.begin(), rockets.end(),
+            [&](world::RocketHandle h) { return m_sim->world().rocket(h)->shooter > 0; });
         if (m_tick_ms.size() < kMaxSamples) {
             m_tick_ms.push_back(profile.total_s() * 1000.0);
             m_plan_ms.push_back(profile.plan_s * 1000.0);

@@ -39,6 +39,9 @@ struct RoomSummary {
     std::int64_t rockets_launched = 0;                  ///< all sources
     std::map<std::string, std::int64_t> rockets_ended;  ///< hit, obstacle, expired
     std::map<std::string, std::int64_t> player_rockets_ended;
+    /// In flight after the last tick: launched and not ended (launched = ended + in flight).
+    std::int64_t rockets_in_flight = 0;
+    std::int64_t player_rockets_in_flight = 0;
     std::int64_t expansions = 0;
     std::uint64_t world_hash = 0;
     double time_s = 0.0;

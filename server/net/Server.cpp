@@ -21,6 +21,10 @@
 #include <set>
 #include <sstream>
 
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
 namespace feint::net {
 namespace {
 
@@ -49,6 +53,7 @@ struct Session {
     Clock::time_point refused_window = Clock::now();
     bool behind = false;  // skipped state updates: needs a keyframe when it catches up
     Clock::time_point behind_since{};
+    bool server_closed = false;  // the server closed or cut it: its end is no client fault
 };
 
 }  // namespace
@@ -208,6 +213,7 @@ struct Server::Impl {
     }
 
     void close(Session& s, websocketpp::close::status::value code, const std::string& reason) {
+        s.server_closed = true;
         std::error_code ec;
         ws.close(s.hdl, code, reason, ec);
     }
@@ -279,11 +285,13 @@ struct Server::Impl {
             }
             if (s.refused_this_second > static_cast<int>(config.input_burst)) {
                 metrics.addError("flood_closed");
+                metrics.addFault("flood_closed");
                 close(s, websocketpp::close::status::policy_violation, "flood");
             }
             return;
         }
         if (msg->get_opcode() != websocketpp::frame::opcode::text) {
+            metrics.addFault("malformed");
             refuse(s, "binary_not_expected", "client messages are JSON text frames", "");
             return;
         }
@@ -291,6 +299,7 @@ struct Server::Impl {
         limits.max_frame_bytes = config.max_message_bytes;
         protocol::ClientDecodeResult decoded = protocol::decodeClientMessage(payload, limits);
         if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+            metrics.addFault("malformed");
             refuse(s, err->code, err->message, err->field);
             return;
         }
@@ -519,6 +528,7 @@ struct Server::Impl {
         by_id[s.id] = hdl;
         sessions[hdl] = s;
         max_clients_seen = std::max(max_clients_seen, sessions.size());
+        metrics.addConnectionOpened();
         metrics.setClients(static_cast<double>(sessions.size()));
         if (agones) {
             agones->playerConnected(s.id);
@@ -533,6 +543,13 @@ struct Server::Impl {
         WsServer::connection_ptr con = ws.get_con_from_hdl(hdl);
         if (con && con->get_local_close_code() == websocketpp::close::status::message_too_big) {
             metrics.addError("frame_too_large");
+            metrics.addFault("malformed");
+        }
+        // Gone without a close handshake on either side (killed, cable cut), and not cut by us.
+        if (con && !stopping && !it->second.server_closed &&
+            con->get_remote_close_code() == websocketpp::close::status::abnormal_close &&
+            con->get_local_close_code() == websocketpp::close::status::abnormal_close) {
+            metrics.addFault("abrupt_disconnect");
         }
         if (!it->second.room.empty() && rooms.count(it->second.room) != 0) {
             rooms.at(it->second.room)->post({RoomInput::Kind::Leave, it->second.id, {}});
@@ -548,6 +565,20 @@ struct Server::Impl {
         }
     }
 
+    /// Hands memory freed since the last call back to the system, at most every 10 s. A storm
+    /// of joins frees megabytes of keyframes and connection buffers at once; the allocator would
+    /// keep them, and RSS (what a memory limit sees) would stay at each burst's high-water mark.
+    void releaseFreedMemory(Clock::time_point now) {
+        if (now - last_trim < std::chrono::seconds(10)) {
+            return;
+        }
+        last_trim = now;
+#if defined(__GLIBC__)
+        malloc_trim(0);
+#endif
+    }
+    Clock::time_point last_trim = Clock::now();
+
     void scheduleHousekeeping() {
         housekeeping->expires_after(std::chrono::milliseconds(100));
         housekeeping->async_wait([this](const std::error_code& ec) {
@@ -555,6 +586,7 @@ struct Server::Impl {
                 return;
             }
             const Clock::time_point now = Clock::now();
+            releaseFreedMemory(now);
             std::vector<Hdl> too_slow;
             for (auto& [hdl, s] : sessions) {
                 if (!s.behind) {
@@ -575,6 +607,8 @@ struct Server::Impl {
             }
             for (const Hdl& hdl : too_slow) {
                 metrics.addSlowClient("closed");
+                metrics.addFault("slow_client_closed");
+                sessions[hdl].server_closed = true;
                 std::error_code e3;
                 // A client that does not read cannot take a close handshake either.
                 ws.get_con_from_hdl(hdl, e3)->terminate(e3);
@@ -602,10 +636,14 @@ struct Server::Impl {
         if (duration_timer) {
             duration_timer->cancel();
         }
-        for (auto& [hdl, s] : sessions) {
-            std::error_code e2;
-            ws.close(hdl, websocketpp::close::status::going_away, "server shutting down", e2);
-        }
+        // The rooms are stopped and their last frames are queued on this thread: the closes go
+        // after them, so every client hears the last tick before its 1001.
+        asio::post(io, [this]() {
+            for (auto& [hdl, s] : sessions) {
+                std::error_code e2;
+                ws.close(hdl, websocketpp::close::status::going_away, "server shutting down", e2);
+            }
+        });
         // Clients that do not answer the close handshake are cut off after a second.
         shutdown_timer = std::make_unique<asio::steady_timer>(io);
         shutdown_timer->expires_after(std::chrono::milliseconds(1000));
@@ -660,6 +698,8 @@ struct Server::Impl {
                                   {"rockets_launched", s.rockets_launched},
                                   {"rockets_ended", s.rockets_ended},
                                   {"player_rockets_ended", s.player_rockets_ended},
+                                  {"rockets_in_flight", s.rockets_in_flight},
+                                  {"player_rockets_in_flight", s.player_rockets_in_flight},
                                   {"world_hash", s.world_hash}});
         }
         return {{"format", "feint-server-summary"},
@@ -687,6 +727,18 @@ int Server::run() {
     s.ws.set_reuse_addr(true);
     s.ws.set_listen_backlog(1024);
     s.ws.set_max_message_size(s.config.max_message_bytes);
+    if (s.config.socket_send_buffer_bytes > 0) {
+        // Set on each accepted socket before the handshake; a fixed size also turns the
+        // kernel's send-buffer autotuning off for it.
+        s.ws.set_tcp_pre_init_handler([&s](Hdl h) {
+            std::error_code ec;
+            WsServer::connection_ptr con = s.ws.get_con_from_hdl(h, ec);
+            const int bytes = static_cast<int>(s.config.socket_send_buffer_bytes);
+            if (!ec && con) {
+                con->get_socket().set_option(asio::socket_base::send_buffer_size(bytes), ec);
+            }
+        });
+    }
     s.ws.set_http_handler([&s](Hdl h) { s.onHttp(h); });
     s.ws.set_validate_handler([&s](Hdl h) { return s.onValidate(h); });
     s.ws.set_open_handler([&s](Hdl h) { s.onOpen(h); });

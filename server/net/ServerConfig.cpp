@@ -42,6 +42,11 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "Per-client send backlog above which state updates are skipped");
     app.add_option("--slow-close-s", slow_close_s,
                    "Seconds a client may stay over the backlog before it is closed");
+    app.add_option("--socket-send-buffer-bytes", socket_send_buffer_bytes,
+                   "Kernel send buffer per client socket (0: the system's, autotuned up to "
+                   "megabytes); bounds what a client that stops reading takes before its "
+                   "backlog grows")
+        ->check(CLI::Range(static_cast<std::size_t>(0), static_cast<std::size_t>(1 << 26)));
     app.add_option("--allow-origin", allowed_origins,
                    "Browser Origin allowed to connect (repeatable; default: the server's own)");
     app.add_option("--planner-threads", planner_threads,

@@ -34,6 +34,7 @@ struct ServerConfig {
     double input_burst = 120.0;                   ///< token bucket size
     std::size_t send_backlog_bytes = 512 * 1024;  ///< over it, state updates are skipped
     double slow_close_s = 5.0;                    ///< this long over the backlog: closed
+    std::size_t socket_send_buffer_bytes = 0;     ///< kernel send buffer per client (0: system's)
     std::vector<std::string> allowed_origins;     ///< empty: the server's own page only
     std::size_t planner_threads = 0;              ///< 0: hardware threads - 1
     std::string log_level = "warn";

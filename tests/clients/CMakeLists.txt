@@ -13,7 +13,8 @@ if(Python3_Interpreter_FOUND)
     add_test(NAME bot_integration_${case}
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bot_integration.py
                      ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${case})
-    set_tests_properties(bot_integration_${case} PROPERTIES LABELS integration TIMEOUT 150)
+    set_tests_properties(bot_integration_${case} PROPERTIES LABELS integration TIMEOUT 150
+                         FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}")
   endforeach()
 else()
   message(STATUS "python3 not found: the bot's integration tests are not registered")

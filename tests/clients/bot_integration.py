@@ -31,6 +31,8 @@ class Server:
 
         def read():
             for line in self.proc.stdout:
+                # Passed on: a sanitizer report of the server's fails the test (ctest matches it).
+                sys.stdout.write("server: " + line)
                 if "ws://" in line and "url" not in found:
                     found["url"] = line.split("WebSocket ")[1].strip(" )\n")
                     ready.set()
@@ -79,8 +81,10 @@ def case_fire(bin_dir, tmp):
     # Open field, four dodging avatars, no room launchers: only the bot's rockets fly.
     srv = Server(bin_dir, "open_field_dodge", tmp)
     out = os.path.join(tmp, "fire.json")
+    # 20 s: fires are paced on the server's clock, which a sanitizer build's slower ticks hold
+    # back (about 1.7 accepted a second in release, 1.2 under ThreadSanitizer).
     code = wait(bot(bin_dir, "fire", srv.url, out, "--room", "open_field_dodge", "--duration",
-                    "15", "--dist", "20", "--pitch", "0", "--seed", "3"), "fire bot", 60)
+                    "20", "--dist", "20", "--pitch", "0", "--seed", "3"), "fire bot", 60)
     room = srv.stop()
     r = load_report(out)
     print(json.dumps({k: r[k] for k in ("requested", "accepted", "rejected", "hit", "obstacle",
@@ -133,8 +137,11 @@ def case_watch(bin_dir, tmp):
 def case_load(bin_dir, tmp):
     srv = Server(bin_dir, "arena_crowd", tmp)
     out = os.path.join(tmp, "load.json")
+    # The drain waits (up to 30 s) until each shooter has read the stream past its rockets'
+    # ends: a sanitizer build reads 200 connections seconds late.
     code = wait(bot(bin_dir, "load", srv.url, out, "--connections", "200", "--ramp", "4",
-                    "--duration", "20", "--mix", "watch:0.8,fire:0.05,aim:0.05,pilot:0.1"),
+                    "--duration", "20", "--drain-max", "30",
+                    "--mix", "watch:0.8,fire:0.05,aim:0.05,pilot:0.1"),
                 "load bot", 90)
     room = srv.stop()
     r = load_report(out)
@@ -157,8 +164,10 @@ def case_flood(bin_dir, tmp):
     srv = Server(bin_dir, "open_field_dodge", tmp)
     polite_out = os.path.join(tmp, "polite.json")
     flood_out = os.path.join(tmp, "flood.json")
+    # 10 s of 10 Hz poses on the server's clock (slower in a sanitizer build): 60 frames at
+    # least, and no gap over 2 s while the flood is refused.
     polite = bot(bin_dir, "watch", srv.url, polite_out, "--room", "open_field_dodge",
-                 "--duration", "8", "--pose-hz", "10")
+                 "--duration", "10", "--pose-hz", "10")
     flood = bot(bin_dir, "watch", srv.url, flood_out, "--room", "open_field_dodge",
                 "--duration", "6", "--unsafe-flood", "--pose-hz", "0")
     flood_code = wait(flood, "flood bot", 40)

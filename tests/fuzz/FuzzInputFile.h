@@ -10,16 +10,16 @@
 
 namespace feint::fuzz {
 
-/// A per-process scratch file in the system's temporary folder, rewritten with each input so
-/// that the loaders' own file-reading entry points (not a copy of them) are what gets fuzzed.
-/// Removed when the process ends normally.
+/// A per-process scratch file, rewritten with each input so that the loaders' own file-reading
+/// entry points (not a copy of them) are what gets fuzzed. It lives in shared memory (/dev/shm)
+/// when the system has it, else in the temporary folder: on a disk file system each rewrite
+/// costs a flush (ext4 forces a truncated, rewritten file out on close), which made these
+/// targets some fifteen times slower. Removed when the process ends normally.
 class FuzzInputFile {
   public:
     /// `suffix` ends the file name (e.g. ".json").
     explicit FuzzInputFile(const std::string& suffix)
-        : m_path((std::filesystem::temp_directory_path() /
-                  ("feint-fuzz-" + std::to_string(::getpid()) + suffix))
-                     .string()) {}
+        : m_path((folder() / ("feint-fuzz-" + std::to_string(::getpid()) + suffix)).string()) {}
     ~FuzzInputFile() {
         std::error_code ignored;
         std::filesystem::remove(m_path, ignored);
@@ -35,6 +35,15 @@ class FuzzInputFile {
     }
 
   private:
+    static std::filesystem::path folder() {
+        const std::filesystem::path shm("/dev/shm");
+        std::error_code ec;
+        if (std::filesystem::is_directory(shm, ec) && ::access(shm.c_str(), W_OK) == 0) {
+            return shm;
+        }
+        return std::filesystem::temp_directory_path();
+    }
+
     std::string m_path;
 };
 

@@ -6,7 +6,8 @@ feint_unit_tests(feint_lab_tests
 
 # The thesis' trends through the real program (feint-lab run ... --quick, about 40 s in all).
 # As feint_unit_tests, but labelled "lab" rather than "unit": the release workflow runs them,
-# the sanitizer workflow (label unit) does not, where the simulations would take minutes.
+# the sanitizer workflow (labels unit, integration, browser) does not, where the simulations
+# would take many minutes.
 add_executable(feint_lab_trend_tests TrendTest.cpp)
 target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_main nlohmann_json::nlohmann_json
                                                     feint::warnings)

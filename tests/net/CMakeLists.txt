@@ -6,6 +6,7 @@ target_link_libraries(feint_net_tests PRIVATE feint_test_main feint_asio websock
 target_compile_definitions(feint_net_tests PRIVATE ${FEINT_TEST_DEFINES})
 add_dependencies(feint_net_tests feint-server)
 catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
+                     FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The Agones SDK client against a fake SDK server, in process and through the real feint-server.
@@ -18,6 +19,7 @@ target_link_libraries(feint_agones_tests PRIVATE feint_test_main feint_asio webs
 target_compile_definitions(feint_agones_tests PRIVATE ${FEINT_TEST_DEFINES})
 add_dependencies(feint_agones_tests feint-server)
 catch_discover_tests(feint_agones_tests PROPERTIES LABELS integration
+                     FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The Agones manifests against the Agones 1.38 CRD field lists (docker/k8s/check-manifests.py),

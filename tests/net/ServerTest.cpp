@@ -8,7 +8,9 @@
 
 #include <catch2/catch.hpp>
 
+#include <chrono>
 #include <fstream>
+#include <thread>
 
 using feint::test::hello;
 using feint::test::httpGet;
@@ -47,6 +49,21 @@ double metric(int port, const std::string& line_prefix) {
     at += line_prefix.size();
     return std::atof(body.c_str() + body.find(' ', at));
 }
+
+/// Polls /metrics (every 50 ms, for at most 10 s) until the value passes `done`; the last value.
+double metricWhen(int port, const std::string& line_prefix,
+                  const std::function<bool(double)>& done) {
+    double v = metric(port, line_prefix);
+    for (int i = 0; i < 200 && !done(v); ++i) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the poll's interval
+        v = metric(port, line_prefix);
+    }
+    return v;
+}
+
+const std::string kMalformed = "feint_faults_total{kind=\"malformed\"}";
+const std::string kAbrupt = "feint_faults_total{kind=\"abrupt_disconnect\"}";
+const std::string kClients = "\nfeint_clients";  // unlabelled: the sample line, not # HELP
 
 }  // namespace
 
@@ -120,6 +137,9 @@ TEST_CASE("Server: malformed client messages get a clear error and the connectio
     CHECK_FALSE(other.waitType("error", 0.5));
     CHECK(metric(server.port(), "feint_errors_total{kind=\"malformed_json\"}") >= 1.0);
     CHECK(metric(server.port(), "feint_errors_total{kind=\"binary_not_expected\"}") >= 1.0);
+    // Each of the six frames that did not decode is one malformed-frame fault; hellos and
+    // pings are none.
+    CHECK(metric(server.port(), kMalformed) == 6.0);
 }
 
 TEST_CASE("Server: a frame over the size limit closes that connection only, with 1009") {
@@ -134,6 +154,7 @@ TEST_CASE("Server: a frame over the size limit closes that connection only, with
     CHECK(*code == 1009);
     other.send({{"type", "ping"}, {"id", 1}, {"ct", 1}});
     CHECK(other.waitType("pong"));
+    CHECK(metricWhen(server.port(), kMalformed, [](double v) { return v >= 1.0; }) == 1.0);
 }
 
 TEST_CASE("Server: the server owns fire: interval, origin, camera, role") {
@@ -238,6 +259,11 @@ TEST_CASE("Server: a flood closes the flooder only") {
     CHECK(polite.waitType("pong"));
     CHECK_FALSE(polite.waitType("error", 0.3));
     CHECK(metric(server.port(), "feint_errors_total{kind=\"flood_closed\"}") >= 1.0);
+    CHECK(metric(server.port(), "feint_faults_total{kind=\"flood_closed\"}") == 1.0);
+    // Closed by the server, so not an abrupt disconnect; pings are well formed.
+    CHECK(metricWhen(server.port(), kClients, [](double v) { return v <= 1.0; }) == 1.0);
+    CHECK(metric(server.port(), kAbrupt) == 0.0);
+    CHECK(metric(server.port(), kMalformed) == 0.0);
 }
 
 TEST_CASE("Server: browsers from a foreign Origin and clients over the cap are refused") {
@@ -262,6 +288,11 @@ TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0
     TestClient b(server.wsUrl());
     joined(a, "spectator");
     joined(b, "shooter");
+    // A rocket in the air, away from the crowd: it is still flying when the server stops.
+    b.send({{"type", "cam"}, {"seq", 1}, {"p", {0, 1700, -90000}}, {"yaw", 31416}, {"pitch", 0}});
+    b.send({{"type", "fire"}, {"seq", 2}, {"p", {0, 1700, -90000}}, {"yaw", 31416}, {"pitch", 0}});
+    REQUIRE(b.waitJson(
+        [](const json& j) { return j.value("type", "") == "fire_ack" && j.value("ok", 0) == 1; }));
     double took = 0.0;
     CHECK(server.stop(&took) == 0);
     CHECK(took < 2.0);
@@ -272,6 +303,13 @@ TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0
     const json s = json::parse(in);
     CHECK(s["rooms"][0]["name"] == "quiet_field");
     CHECK(s["rooms"][0]["ticks"].get<int>() > 0);
+    // The ledger: every accepted rocket ended once or is still in flight at exit.
+    const json& room = s["rooms"][0];
+    CHECK(room["fire_accepted"] == 1);
+    CHECK(room["player_rockets_in_flight"] == 1);
+    CHECK(room["player_rockets_ended"].empty());
+    CHECK(room["rockets_launched"] == 1);
+    CHECK(room["rockets_in_flight"] == 1);
 }
 
 TEST_CASE("Server: --record then --replay re-simulates to the same world hash") {
@@ -303,8 +341,10 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
 }
 
 TEST_CASE("Server: a client that stops reading is skipped, then closed, and others carry on") {
-    ServerProcess server(
-        quiet({"--operator-token", "t", "--send-backlog-bytes", "32768", "--slow-close-s", "1"}));
+    // The kernel's send buffer is bounded too (16 KiB, doubled by the kernel): else the
+    // loopback's autotuned buffer takes megabytes before the backlog grows at all.
+    ServerProcess server(quiet({"--operator-token", "t", "--send-backlog-bytes", "32768",
+                                "--slow-close-s", "1", "--socket-send-buffer-bytes", "16384"}));
     TestClient op(server.wsUrl());
     op.send({{"type", "hello"},
              {"v", 1},
@@ -322,10 +362,11 @@ TEST_CASE("Server: a client that stops reading is skipped, then closed, and othe
     REQUIRE(slow.open());
     slow.sendText(hello("spectator", "quiet_field").dump());
     slow.sendText(json({{"type", "sub_pose"}, {"hz", 30}}).dump());
-    // Wait (bounded) for the server to give up on it: poses for 204 avatars at 30 Hz are
-    // about 440 KB/s, far more than a reader that reads nothing takes.
+    // Wait (bounded: 60 s) for the server to give up on it: poses for 204 avatars at 30 Hz
+    // are about 15 KB a snapshot, so the backlog passes 32 KiB within a few snapshots even
+    // when the ticks are slow (a busy machine, a sanitizer build).
     bool closed = false;
-    for (int i = 0; i < 300 && !closed; ++i) {
+    for (int i = 0; i < 600 && !closed; ++i) {
         closed = metric(server.port(), "feint_slow_client_total{action=\"closed\"}") >= 1.0;
         if (!closed) {
             polite.waitFor([] { return false; }, 0.1);  // a bounded wait between two polls
@@ -333,10 +374,33 @@ TEST_CASE("Server: a client that stops reading is skipped, then closed, and othe
     }
     CHECK(closed);
     CHECK(metric(server.port(), "feint_slow_client_total{action=\"skipped\"}") >= 1.0);
+    CHECK(metric(server.port(), "feint_faults_total{kind=\"slow_client_closed\"}") == 1.0);
+    // Its session is gone, cut by the server: no abrupt disconnect of the client's.
+    CHECK(metricWhen(server.port(), kClients, [](double v) { return v <= 2.0; }) == 2.0);
+    CHECK(metric(server.port(), kAbrupt) == 0.0);
     polite.send({{"type", "ping"}, {"id", 9}, {"ct", 1}});
     CHECK(polite.waitJson(
         [](const json& j) { return j.value("type", "") == "pong" && j["id"] == 9; }));
     CHECK(polite.waitBinary());
     CHECK(polite.open());
     CHECK_FALSE(polite.waitType("error", 0.2));
+}
+
+TEST_CASE("Server: a client gone mid-frame is an abrupt disconnect, a closing one is not") {
+    ServerProcess server(quiet());
+    {
+        TestClient clean(server.wsUrl());
+        joined(clean, "spectator");
+    }  // closes with 1000
+    {
+        feint::test::SlowReader gone(server.port());
+        REQUIRE(gone.open());
+        gone.sendText(hello("spectator", "quiet_field").dump());
+        // A masked text frame announcing 256 bytes, of which 4 come.
+        gone.sendRaw(std::string("\x81\xfe\x01\x00\x12\x34\x56\x78\x69\x16\x22\x08", 12));
+    }  // the socket closes, no close frame
+    CHECK(metricWhen(server.port(), kClients, [](double v) { return v == 0.0; }) == 0.0);
+    CHECK(metricWhen(server.port(), kAbrupt, [](double v) { return v >= 1.0; }) == 1.0);
+    CHECK(metric(server.port(), "\nfeint_connections_opened_total") == 2.0);
+    CHECK(metric(server.port(), kMalformed) == 0.0);
 }

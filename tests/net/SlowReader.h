@@ -46,6 +46,11 @@ class SlowReader {
 
     bool open() const { return m_open; }
 
+    /// Sends bytes as they are (e.g. the start of a frame that never ends).
+    void sendRaw(const std::string& bytes) {
+        ::send(m_fd, bytes.data(), bytes.size(), MSG_NOSIGNAL);
+    }
+
     /// Sends one masked text frame (client frames must be masked; the key is fixed).
     void sendText(const std::string& text) {
         std::string frame;

@@ -67,7 +67,7 @@ class TestClient {
     }
 
     ~TestClient() {
-        if (m_open && !m_closed) {
+        if (open()) {
             std::error_code ec;
             m_client.close(m_hdl, websocketpp::close::status::normal, "bye", ec);
             waitFor([this] { return m_closed; }, 3.0);
@@ -153,6 +153,7 @@ class TestClient {
         if (!waitFor([this] { return m_closed; }, timeout_s)) {
             return std::nullopt;
         }
+        std::lock_guard<std::mutex> lock(m_mutex);
         return m_close_code;
     }
 

@@ -24,5 +24,6 @@ foreach(name client pilot lab)
     LABELS "browser;web"
     TIMEOUT 300
     RESOURCE_LOCK feint_browser
+    FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
     ENVIRONMENT "FEINT_SERVER_BIN=$<TARGET_FILE:feint-server>;FEINT_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts")
 endforeach()

@@ -20,6 +20,9 @@ export const CHROMIUM = process.env.FEINT_CHROMIUM || '/usr/bin/chromium';
 /** Viewport of every test. */
 export const VIEWPORT = Object.freeze({ width: 640, height: 360 });
 
+/** The line a sanitizer ends its report with (a server built with ASan, UBSan or TSan). */
+export const SANITIZER_REPORT = /(ERROR|WARNING|SUMMARY): [A-Za-z]+Sanitizer/;
+
 /** Why the browser tests cannot run here, or '' when they can. */
 export function missingPrerequisite() {
   if (!existsSync(SERVER_BIN)) return `no server binary at ${SERVER_BIN} (build it first)`;
@@ -29,13 +32,21 @@ export function missingPrerequisite() {
 
 /**
  * Starts feint-server with extra arguments; resolves {url, port, proc, stop()} once it prints
- * its URL line. Rejects (with its output) if it exits or stays silent for 20 s.
+ * its URL line. Rejects (with its output) if it exits or stays silent for 20 s. stop() resolves
+ * with the exit code once the output is complete, and rejects if the output holds a sanitizer
+ * report.
  */
 export function startServer(args = [], { port = 0 } = {}) {
   return new Promise((resolve, reject) => {
     const proc = spawn(SERVER_BIN, ['--port', String(port), ...args], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let done = false;
+    let closed = false;
+    // 'close' comes after the exit and the end of both output streams.
+    const ended = new Promise((res) => proc.once('close', (code) => {
+      closed = true;
+      res(code);
+    }));
     const timer = setTimeout(() => {
       if (done) return;
       done = true;
@@ -48,14 +59,12 @@ export function startServer(args = [], { port = 0 } = {}) {
       if (m && !done) {
         done = true;
         clearTimeout(timer);
-        const stop = (signal = 'SIGTERM') => new Promise((res) => {
-          if (proc.exitCode !== null || proc.signalCode !== null) {
-            res(proc.exitCode);
-            return;
-          }
-          proc.once('exit', (code) => res(code));
-          proc.kill(signal);
-        });
+        const stop = async (signal = 'SIGTERM') => {
+          if (!closed && proc.exitCode === null && proc.signalCode === null) proc.kill(signal);
+          const code = await ended;
+          if (SANITIZER_REPORT.test(out)) throw new Error(`feint-server reported:\n${out}`);
+          return code;
+        };
         resolve({ url: `http://${m[1]}:${m[2]}/`, port: Number(m[2]), proc, stop, output: () => out });
       }
     };
