@@ -582,9 +582,11 @@ void BotConnection::fireTick() {
     // is applied at its next tick.
     const double launch_s =
         serverNowS() + m_clock.bestRttMs() / 2000.0 + 1.0 / std::max(1, m_welcome->tick_hz);
-    const double arrival_s = launch_s + m_settings.dist_m / speed;
+    // Aimed at the avatar where it is at launch (Figure 6.23), or, leading, where its committed
+    // motion has it when the rocket arrives.
+    const double aim_s = m_settings.lead ? launch_s + m_settings.dist_m / speed : launch_s;
     const std::optional<glm::vec3> aim =
-        m_mirror.partCentreAt(*m_library, *target, m_settings.aim_part, arrival_s);
+        m_mirror.partCentreAt(*m_library, *target, m_settings.aim_part, aim_s);
     if (!aim) {
         return;
     }

@@ -69,6 +69,9 @@ int main(int argc, char** argv) {
     app.add_option("--interval", s.interval_s, "fire/aim: seconds between fires, at least 0.1")
         ->check(CLI::Range(0.1, 60.0))
         ->capture_default_str();
+    app.add_flag("--lead", s.lead,
+                 "fire: aim where the avatar's committed motion has it when the rocket arrives "
+                 "(default: where it is at launch, as the thesis' random rockets)");
     app.add_option("--part", s.aim_part, "fire/aim: body part index aimed at (2: chest)")
         ->check(CLI::Range(0, 15))
         ->capture_default_str();

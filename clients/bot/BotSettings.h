@@ -30,6 +30,10 @@ struct BotSettings {
     int max_alive = 5;                      ///< own rockets in flight at most (server: 5)
     double interval_s = 0.1;                ///< between fires at least (server: 0.1 s)
     int aim_part = 2;                       ///< part index aimed at (2: chest)
+    /// fire: aim where the avatar's committed motion takes it by the rocket's arrival (a
+    /// leading shooter); false: where it is at launch, as the thesis' Figure 6.23 and the
+    /// server's random launchers do.
+    bool lead = false;
 
     // pilot
     std::string route = "random";  ///< command:seconds,... or "random"

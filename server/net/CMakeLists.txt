@@ -5,6 +5,7 @@ target_compile_definitions(feint_asio INTERFACE ASIO_STANDALONE)
 
 add_library(feint_net STATIC
   AgonesSdk.cpp
+  LatencyHistogram.cpp
   Metrics.cpp
   Room.cpp
   Server.cpp

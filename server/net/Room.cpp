@@ -16,7 +16,6 @@ namespace {
 
 constexpr int kStandClip = 13;
 constexpr int kLauncherShooter = -2;  // the rooms' random launchers
-constexpr std::size_t kMaxSamples = 1000000;
 
 glm::vec3 directionOf(float yaw, float pitch) {
     return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
@@ -38,15 +37,6 @@ std::optional<glm::vec2> commandDirection(protocol::Command command, float view_
             return -left;
     }
     return std::nullopt;
-}
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) {
-        return 0.0;
-    }
-    const std::size_t k = std::min(values.size() - 1, static_cast<std::size_t>(p * values.size()));
-    std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
-    return values[k];
 }
 
 const char* outcomeName(world::WorldEventKind kind) {
@@ -794,13 +784,11 @@ void Room::tickOnce() {
         m_summary.player_rockets_in_flight = std::count_if(
             rockets.begin(), rockets.end(),
             [&](world::RocketHandle h) { return m_sim->world().rocket(h)->shooter > 0; });
-        if (m_tick_ms.size() < kMaxSamples) {
-            m_tick_ms.push_back(profile.total_s() * 1000.0);
-            m_plan_ms.push_back(profile.plan_s * 1000.0);
-            m_world_ms.push_back(profile.world_s * 1000.0);
-            m_publish_ms.push_back(profile.publish_s * 1000.0);
-            m_inputs_ms.push_back(profile.inputs_s * 1000.0);
-        }
+        m_tick_ms.add(profile.total_s() * 1000.0);
+        m_plan_ms.add(profile.plan_s * 1000.0);
+        m_world_ms.add(profile.world_s * 1000.0);
+        m_publish_ms.add(profile.publish_s * 1000.0);
+        m_inputs_ms.add(profile.inputs_s * 1000.0);
         m_summary.world_hash = m_sim->world().hash();
     }
     m_last_tick_ms.store(nowMs());
@@ -821,12 +809,12 @@ std::int64_t Room::clockMs() const {
 RoomSummary Room::summary() const {
     std::lock_guard<std::mutex> lock(m_summary_mutex);
     RoomSummary s = m_summary;
-    s.tick_p50_ms = percentile(m_tick_ms, 0.50);
-    s.tick_p99_ms = percentile(m_tick_ms, 0.99);
-    s.plan_p99_ms = percentile(m_plan_ms, 0.99);
-    s.world_p99_ms = percentile(m_world_ms, 0.99);
-    s.publish_p99_ms = percentile(m_publish_ms, 0.99);
-    s.inputs_p99_ms = percentile(m_inputs_ms, 0.99);
+    s.tick_p50_ms = m_tick_ms.percentile(0.50);
+    s.tick_p99_ms = m_tick_ms.percentile(0.99);
+    s.plan_p99_ms = m_plan_ms.percentile(0.99);
+    s.world_p99_ms = m_world_ms.percentile(0.99);
+    s.publish_p99_ms = m_publish_ms.percentile(0.99);
+    s.inputs_p99_ms = m_inputs_ms.percentile(0.99);
     return s;
 }
 

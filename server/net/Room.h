@@ -1,5 +1,6 @@
 #pragma once
 
+#include "net/LatencyHistogram.h"
 #include "net/RoomInput.h"
 #include "protocol/ServerMessages.h"
 #include "sim/RoomScenario.h"
@@ -151,11 +152,11 @@ class Room {
 
     mutable std::mutex m_summary_mutex;
     RoomSummary m_summary;
-    std::vector<double> m_tick_ms;  // recent ticks, for percentiles
-    std::vector<double> m_plan_ms;
-    std::vector<double> m_world_ms;
-    std::vector<double> m_publish_ms;
-    std::vector<double> m_inputs_ms;
+    LatencyHistogram m_tick_ms;  // every tick of the run, for percentiles
+    LatencyHistogram m_plan_ms;
+    LatencyHistogram m_world_ms;
+    LatencyHistogram m_publish_ms;
+    LatencyHistogram m_inputs_ms;
 
     std::atomic<std::int64_t> m_tick_count{0};
     std::atomic<std::int64_t> m_last_tick_ms{0};

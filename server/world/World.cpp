@@ -199,6 +199,7 @@ std::optional<RocketHandle> World::launchRocket(const glm::vec3& origin, const g
     const std::optional<RocketHandle> h = m_rockets.insert(r);
     if (h) {
         ++m_next_rocket_id;
+        ++m_alive_by_shooter[shooter];
         WorldEvent e;
         e.kind = WorldEventKind::RocketLaunched;
         e.time_s = m_time;
@@ -212,11 +213,16 @@ std::optional<RocketHandle> World::launchRocket(const glm::vec3& origin, const g
 }
 
 int World::rocketsAlive(int shooter) const {
-    int n = 0;
-    for (const RocketHandle h : m_rockets.handles()) {
-        n += m_rockets.get(h)->shooter == shooter ? 1 : 0;
+    const auto it = m_alive_by_shooter.find(shooter);
+    return it == m_alive_by_shooter.end() ? 0 : it->second;
+}
+
+void World::endRocket(RocketHandle handle) {
+    const auto it = m_alive_by_shooter.find(m_rockets.get(handle)->shooter);
+    if (--it->second == 0) {
+        m_alive_by_shooter.erase(it);
     }
-    return n;
+    m_rockets.erase(handle);
 }
 
 void World::step(double dt_s) {
@@ -301,7 +307,7 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                     e.object_part = std::string(best.contact.part);
                 }
                 m_events.push_back(std::move(e));
-                m_rockets.erase(handle);
+                endRocket(handle);
                 return;
             }
         }
@@ -315,7 +321,7 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
         e.position = r.positionAt(r.expiryTime());
         e.shooter = r.shooter;
         m_events.push_back(e);
-        m_rockets.erase(handle);
+        endRocket(handle);
     }
 }
 

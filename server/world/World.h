@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
 namespace feint::world {
@@ -89,7 +90,8 @@ class World {
     const Rocket* rocket(RocketHandle rocket) const { return m_rockets.get(rocket); }
     /// Every live rocket, in slot order.
     std::vector<RocketHandle> rockets() const { return m_rockets.handles(); }
-    /// Live rockets fired by a shooter.
+    /// Live rockets fired by a shooter (a count kept as rockets launch and end: every launcher
+    /// asks each tick).
     int rocketsAlive(int shooter) const;
 
     /// Advances time by dt_s: rockets fly, hit, explode or expire; finished segments drop.
@@ -111,6 +113,8 @@ class World {
         SceneContact contact;
     };
     void sweepRocket(RocketHandle handle, double t0, double t1);
+    /// Removes an ended rocket and its shooter's count.
+    void endRocket(RocketHandle handle);
     void dropFinishedSegments();
 
     const Scene& m_scene;
@@ -121,6 +125,7 @@ class World {
     std::uint32_t m_next_rocket_id = 1;
     HandlePool<Avatar, AvatarTag> m_avatars;
     HandlePool<Rocket, RocketTag> m_rockets;
+    std::unordered_map<int, int> m_alive_by_shooter;  ///< shooter -> live rockets (none: absent)
     std::vector<WorldEvent> m_events;
 };
 

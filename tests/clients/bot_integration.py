@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """End-to-end tests of feint-bot against the real feint-server on an ephemeral port.
 
-Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, watch, load, flood)
+Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, fire_lead, watch, load, flood)
 Every wait is on a condition (a line of output, a process exit) with a timeout; no sleeps.
 """
 import json
@@ -77,14 +77,15 @@ def load_report(path):
         return json.load(f)
 
 
-def case_fire(bin_dir, tmp):
+def case_fire(bin_dir, tmp, lead=False):
     # Open field, four dodging avatars, no room launchers: only the bot's rockets fly.
     srv = Server(bin_dir, "open_field_dodge", tmp)
     out = os.path.join(tmp, "fire.json")
+    extra = ["--lead"] if lead else []
     # 20 s: fires are paced on the server's clock, which a sanitizer build's slower ticks hold
     # back (about 1.7 accepted a second in release, 1.2 under ThreadSanitizer).
     code = wait(bot(bin_dir, "fire", srv.url, out, "--room", "open_field_dodge", "--duration",
-                    "20", "--dist", "20", "--pitch", "0", "--seed", "3"), "fire bot", 60)
+                    "20", "--dist", "20", "--pitch", "0", "--seed", "3", *extra), "fire bot", 60)
     room = srv.stop()
     r = load_report(out)
     print(json.dumps({k: r[k] for k in ("requested", "accepted", "rejected", "hit", "obstacle",
@@ -94,6 +95,8 @@ def case_fire(bin_dir, tmp):
                                                        "fire_rejected", "player_rockets_ended")}))
     if code != 0:
         fail("fire bot exited with %d: %s" % (code, r["failures"]))
+    if r["rocket"]["lead"] != lead:
+        fail("the report says lead=%s, asked %s" % (r["rocket"]["lead"], lead))
     if r["protocol_errors"] != 0 or r["lost"] != 0 or r["unseen"] != 0:
         fail("protocol errors, lost or unseen outcomes")
     if r["requested"] != room["fire_requested"] or r["accepted"] != room["fire_accepted"]:
@@ -109,8 +112,8 @@ def case_fire(bin_dir, tmp):
         fail("outcomes do not add up to the accepted rockets")
     if r["accepted"] < 20:
         fail("too few rockets to judge (%d)" % r["accepted"])
-    # Band: aimed at the predicted chest the rocket hits unless the avatar dodges; at 20 m and
-    # 20 m/s the avatars have 1 s to react. Measured 60-75 %; some must hit (else the aim is
+    # Band: aimed at the chest where the avatar is at launch, the rocket hits unless the avatar
+    # moves; at 20 m and 20 m/s the avatars have 1 s to react. Some must hit (else the aim is
     # wrong) and some must miss (else nobody dodges): 1 <= hits <= 90 % of the outcomes.
     outcomes = r["hit"] + r["obstacle"] + r["expired"]
     if not (r["hit"] >= 1 and r["hit"] <= 0.9 * outcomes):
@@ -192,7 +195,8 @@ def case_flood(bin_dir, tmp):
 def main():
     if len(sys.argv) != 3:
         fail(__doc__)
-    cases = {"fire": case_fire, "watch": case_watch, "load": case_load, "flood": case_flood}
+    cases = {"fire": case_fire, "fire_lead": lambda b, t: case_fire(b, t, lead=True),
+             "watch": case_watch, "load": case_load, "flood": case_flood}
     with tempfile.TemporaryDirectory() as tmp:
         cases[sys.argv[2]](sys.argv[1], tmp)
 

@@ -184,6 +184,14 @@ TEST_CASE("World: every launched rocket ends in exactly one of hit, obstacle, ex
             }
         }
         world.step(1.0 / 60.0);
+        // The per-shooter counts follow every launch and every ending.
+        std::map<int, int> alive;
+        for (const auto h : world.rockets()) {
+            alive[world.rocket(h)->shooter] += 1;
+        }
+        REQUIRE(world.rocketsAlive(7) == alive[7]);
+        REQUIRE(world.rocketsAlive(settings.shooter) == alive[settings.shooter]);
+        REQUIRE(world.rocketsAlive(12345) == 0);
         for (const WorldEvent& e : world.drainEvents()) {
             if (e.kind == WorldEventKind::SegmentAppended) {
                 continue;
