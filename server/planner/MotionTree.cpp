@@ -109,6 +109,7 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     root.health = health;
     m_root_time_s = playing.start_time_s;
     m_root_health = health;
+    m_origin = endPosition(motion::PlacementTransform(root.placement), root.clip);
     m_starts_min = m_starts_max = playing.placement.position;
     m_out_of_reach.clear();
     m_counters = TreeCounters{};
@@ -409,11 +410,11 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
     const float parent_min_avoid = parent_is_root ? 1.0f : p.min_avoid;
     const std::uint32_t parent_hits = parent_is_root ? 0u : p.path_hits;
 
-    // Without a command the avatar is told to stay: a node that keeps it within still_radius
-    // of the root scores 1, one that takes it away idle_match (the sideways value).
+    // With a command, the way the node makes from the origin (metres). Without one the avatar
+    // is told to stay: a node that keeps it within still_radius of the root scores 1, one that
+    // takes it away idle_match.
     const float position =
-        m_command ? positionMatch(*m_command, m_pool[root].placement.position, end_position,
-                                  m_settings.still_radius_m)
+        m_command ? positionMatch(*m_command, m_origin, end_position)
         : glm::distance(m_pool[root].placement.position, end_position) <= m_settings.still_radius_m
             ? 1.0f
             : m_settings.idle_match;
@@ -424,35 +425,48 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
     n.path_hits = parent_hits | n.own_hits;
     n.health =
         m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
-    // M_command (7.3 and 7.10 at once): a piloted avatar under fire is steered by both.
-    n.m_path = parent_m_path * position * avoid * mu;
+    // M_path (7.4 and 7.11 at once, a piloted avatar under fire is steered by both): the
+    // preferences and avoid rates along the path; M_position enters the node's own priority.
+    n.m_path = parent_m_path * avoid * mu;
 
     if (n.dead()) {
         n.priority = 0.0f;
         return;
     }
-    const Strategy strategy = dodging() ? m_settings.dodge_strategy : m_settings.command_strategy;
-    float temporal = 1.0f;
-    switch (strategy) {
-        case Strategy::BreadthFirst:
-            n.priority = -static_cast<float>(n.depth);
-            return;
+    n.priority = n.m_path * position * temporalFactor(n) *
+                 bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+}
+
+float MotionTree::temporalFactor(const TreeNode& n) const {
+    switch (dodging() ? m_settings.dodge_strategy : m_settings.command_strategy) {
         case Strategy::GoalOnly:
-            break;
+            return 1.0f;
+        case Strategy::BreadthFirst:  // expands by depth (expansionKey), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            temporal = agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
-            break;
+            return agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
-            temporal = depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
-            break;
+            return depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }
-    n.priority = n.m_path * temporal * bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    return 1.0f;
+}
+
+float MotionTree::expansionKey(const TreeNode& n) const {
+    const Strategy strategy = dodging() ? m_settings.dodge_strategy : m_settings.command_strategy;
+    if (strategy == Strategy::BreadthFirst) {
+        return -static_cast<float>(n.depth);
+    }
+    if (n.priority > 0.0f || n.dead() || !m_command) {
+        return n.priority;
+    }
+    // A node that makes no way is expanded as if it had made a little (kNoWayExpansionM).
+    return kNoWayExpansionM * n.m_path * temporalFactor(n) *
+           bloodFactor(m_settings.mu_blood, m_root_health, n.health);
 }
 
 void MotionTree::pushFrontier(NodeIndex index) {
     const TreeNode& n = m_pool[index];
-    m_frontier.push({n.priority, m_sequence++, index, n.generation});
+    m_frontier.push({expansionKey(n), m_sequence++, index, n.generation});
 }
 
 void MotionTree::rescoreAll() {
@@ -488,7 +502,7 @@ void MotionTree::rescoreAll() {
     // The walk below also re-derives the box of node starts (it shrinks after a commit).
     m_starts_min = m_starts_max = root.placement.position;
     if (expandable(root)) {
-        m_frontier.append({root.priority, m_sequence++, m_root, root.generation});
+        m_frontier.append({expansionKey(root), m_sequence++, m_root, root.generation});
     }
     // Pre-order from the root: a node's children are scored together (they share a start)
     // when it is visited, so a parent is always scored before its children; the frontier
@@ -502,7 +516,7 @@ void MotionTree::rescoreAll() {
         if (i != m_root) {
             includeStart(n.placement.position);
             if (expandable(n)) {
-                m_frontier.append({n.priority, m_sequence++, i, n.generation});
+                m_frontier.append({expansionKey(n), m_sequence++, i, n.generation});
             }
         }
         if (n.first_child == kNoNode) {
@@ -889,6 +903,7 @@ motion::MotionSegment MotionTree::commit() {
     const float delta = root.t_rel_s;
     m_root_time_s += delta;
     m_root = chosen;
+    m_origin = endPosition(motion::PlacementTransform(root.placement), root.clip);
     root.parent = kNoNode;
     root.next_sibling = kNoNode;
     // It plays regardless: as the root it may grow again.

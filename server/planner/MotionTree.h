@@ -148,6 +148,10 @@ class MotionTree {
                               std::uint32_t slots) const;
     void rescoreAll();
     void rebuildFrontier();
+    /// The strategy's temporal term: M_aging (7.5), M_depth (7.12) or 1.
+    float temporalFactor(const TreeNode& n) const;
+    /// The frontier's key: the priority, or for breadth-first the negated depth.
+    float expansionKey(const TreeNode& n) const;
     void pushFrontier(NodeIndex index);
     void freeSubtree(NodeIndex index);
     void pruneBelowRootChildren();
@@ -160,6 +164,9 @@ class MotionTree {
     NodeIndex m_root = kNoNode;
     double m_root_time_s = 0.0;
     float m_root_health = 0.0f;
+    /// Where the root's clip ends: the first place a choice can change, from which M_position
+    /// measures the way a node makes.
+    glm::vec2 m_origin{0.0f};
     float m_margin_m = 0.0f;       ///< see reachMarginM()
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};

@@ -39,18 +39,17 @@ struct PlannerSettings {
     /// 1 / mu_aging, where M_aging (eq. 7.5) reaches 0 and a node adds nothing to a path. A
     /// corner of the maze needs a stop, a quarter turn and a new start (about 4 s) before the
     /// avatar makes way in the new direction, so with 4 s the tree cannot tell a turn into the
-    /// side corridor from walking on past it: 8 s (mu_aging 0.125) gets the maze route to its
-    /// goal, but then a pilot's reversal becomes a wide walking U-turn (4-8 s, 2.5 m of
-    /// overshoot) instead of a stop and a turn, which the browser's pilot test refuses. The
-    /// default stays 4 s until scoring tells the two apart (see README.md, "Pending").
-    float command_horizon_s = 4.0f;
-    float mu_aging = 0.25f;        ///< eq. 7.5, per second
+    /// side corridor from walking on past it; with 8 s (mu_aging 0.125) the maze route reaches
+    /// its goal and scene B's drum is crossed. A pilot's reversal needs no shorter horizon since
+    /// M_position is the way a node makes (positionMatch), counted once per node.
+    float command_horizon_s = 8.0f;
+    float mu_aging = 0.125f;       ///< eq. 7.5, per second
     float mu_depth = 0.5f;         ///< eq. 7.12, per second
     float mu_blood = 0.02f;        ///< eq. 7.13, per health point
     float alert_range_m = 2.0f;    ///< D_max (= MinDistance of Figures 6.18-6.19)
     float damage_per_hit = 10.0f;  ///< predicted health lost per rocket hit
     float body_height_m = 1.0f;    ///< height of a node's position for the avoid rates
-    float still_radius_m = 0.1f;   ///< below this a node has no direction (positionMatch)
+    float still_radius_m = 0.1f;   ///< without a command, a node this near the root stays
     /// M_position of a node that moves the avatar when there is no command (one that keeps it
     /// within still_radius_m scores 1): an avatar nobody steers stays where it is, so that it
     /// meets the next rocket standing, the state it dodges best from.

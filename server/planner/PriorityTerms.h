@@ -13,21 +13,22 @@ namespace feint::planner {
 // the choice is stated at the function. The small ones are defined here, inline: every node
 // of every tree is scored with them.
 
-/// Eq. 7.1-7.2, M_position = u . v. Choice: v = P_node - P_avatar is normalised, and the cosine
-/// is mapped to [0, 1] as (1 + u.v)/2, because M_path multiplies these terms along a path and a
-/// negative factor would flip the sign of whole subtrees (two steps back would score as well as
-/// two forward). Ahead scores 1, sideways 0.5, behind 0. A node within `still_radius_m` of the
-/// avatar (turning on the spot) has no direction and scores the neutral 0.5.
-inline float positionMatch(const glm::vec2& command_dir, const glm::vec2& avatar_pos,
-                           const glm::vec2& node_pos, float still_radius_m = 0.1f) {
-    const glm::vec2 v = node_pos - avatar_pos;
-    const float len = glm::length(v);
-    if (len < still_radius_m) {
-        return 0.5f;
-    }
-    const float cosine = glm::dot(command_dir, v) / len;
-    return std::clamp(0.5f * (1.0f + cosine), 0.0f, 1.0f);
+/// Eq. 7.1-7.2, M_position = u . v: the way a node makes in the commanded direction, in metres.
+/// Choices: v = P_node - P_origin is not normalised, so a node 3 m ahead scores three times one
+/// 1 m ahead, and a node behind, beside or on the spot scores 0 rather than a negative value. It
+/// is not multiplied into M_path (eq. 7.4 keeps only the preferences and avoid rates): each node
+/// counts the way it has made once, so a step aside or back on the way round an obstacle does
+/// not zero everything after it (see README.md, "Scores").
+inline float positionMatch(const glm::vec2& command_dir, const glm::vec2& origin,
+                           const glm::vec2& node_pos) {
+    return std::max(0.0f, glm::dot(command_dir, node_pos - origin));
 }
+
+/// The way (metres) a node that makes none (M_position 0: a turn on the spot, a step aside or
+/// back) is expanded as if it had made: it scores 0, yet what follows it may, so it is expanded
+/// after the nodes that make way, in the order of its path's preferences and age. Only the
+/// order of expansion uses it, never a path's value.
+inline constexpr float kNoWayExpansionM = 0.1f;
 
 /// Eq. 7.5 and its mirror: M_aging = 1 - mu_aging * (t_node - t_avatar), floored at 0 so a far
 /// future node never scores negative.

@@ -79,7 +79,16 @@ bool ReferencePlanner::expandable(const Node& n) const {
 }
 
 void ReferencePlanner::push(Node& n) {
-    m_frontier.push_back({n.priority, m_sequence++, &n});
+    const Strategy strategy = dodging() ? m_settings.dodge_strategy : m_settings.command_strategy;
+    float key = n.priority;
+    if (strategy == Strategy::BreadthFirst) {
+        key = -static_cast<float>(n.depth);
+    } else if (n.priority <= 0.0f && !n.dead() && m_command) {
+        // A node that makes no way is expanded as if it had made a little (MotionTree's rule).
+        key = planner::kNoWayExpansionM * n.m_path * temporal(n) *
+              planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    }
+    m_frontier.push_back({key, m_sequence++, &n});
     std::push_heap(m_frontier.begin(), m_frontier.end(), [](const Waiting& a, const Waiting& b) {
         return a.priority != b.priority ? a.priority < b.priority : a.sequence > b.sequence;
     });
@@ -264,8 +273,9 @@ void ReferencePlanner::score(Node& n) {
     const glm::vec2 avatar = m_root->placement.position;
     float position = m_settings.idle_match;
     if (m_command) {
-        position =
-            planner::positionMatch(*m_command, avatar, end.position, m_settings.still_radius_m);
+        const glm::vec2 origin =
+            m_root->placement.compose(lib.successorPlacement(m_root->clip)).position;
+        position = planner::positionMatch(*m_command, origin, end.position);
     } else if (glm::distance(avatar, end.position) <= m_settings.still_radius_m) {
         position = 1.0f;
     }
@@ -276,28 +286,27 @@ void ReferencePlanner::score(Node& n) {
     n.path_hits = parent_hits | n.own_hits;
     n.health =
         m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
-    n.m_path = parent_m_path * position * avoid * mu;
+    n.m_path = parent_m_path * avoid * mu;
     if (n.dead()) {
         n.priority = 0.0f;
         return;
     }
-    float temporal = 1.0f;
+    n.priority = n.m_path * position * temporal(n) *
+                 planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+}
+
+float ReferencePlanner::temporal(const Node& n) const {
     switch (dodging() ? m_settings.dodge_strategy : m_settings.command_strategy) {
-        case Strategy::BreadthFirst:
-            n.priority = -static_cast<float>(n.depth);
-            return;
         case Strategy::GoalOnly:
-            break;
+            return 1.0f;
+        case Strategy::BreadthFirst:  // expands by depth (push), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            temporal = planner::agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
-            break;
+            return planner::agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
-            temporal = planner::depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
-            break;
+            return planner::depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }
-    n.priority =
-        n.m_path * temporal * planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    return 1.0f;
 }
 
 void ReferencePlanner::rescore() {

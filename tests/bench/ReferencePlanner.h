@@ -88,6 +88,7 @@ class ReferencePlanner {
     void expand(Node& n);
     void markDoomed(Node* n);
     void score(Node& n);
+    float temporal(const Node& n) const;
     std::uint32_t hitsOf(int clip, const motion::Placement& placement, double start_s,
                          std::uint32_t slots) const;
     std::uint32_t tailHits(const Node& n) const;

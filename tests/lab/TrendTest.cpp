@@ -92,15 +92,19 @@ TEST_CASE(
         CHECK(remaining(r, "goal_aging", ms) > 1.5 * remaining(r, "breadth_first", ms));
         CHECK(remaining(r, "goal_only", ms) > 1.5 * remaining(r, "breadth_first", ms));
     }
-    for (const std::string strategy : {"goal_aging", "goal_only", "breadth_first"}) {
+    // Growing with the thinking time, at 30 ms at least twice what 10 ms keeps. Not goal only:
+    // with no aging and no horizon its tree is one greedy dive along the path that makes the
+    // most way (its keys grow with the way made), as deep as the pool allows, so its size
+    // follows where the dive went more than the budget; there only 30 ms > 10 ms is asked.
+    for (const std::string strategy : {"goal_aging", "breadth_first"}) {
         double previous = 0.0;
         for (const int ms : {10, 15, 20, 25, 30}) {
             CHECK(remaining(r, strategy, ms) > previous);
             previous = remaining(r, strategy, ms);
         }
-        // Growing about with the thinking time: at 30 ms at least twice what 10 ms keeps.
         CHECK(remaining(r, strategy, 30) > 2.0 * remaining(r, strategy, 10));
     }
+    CHECK(remaining(r, "goal_only", 30) > remaining(r, "goal_only", 10));
 }
 
 TEST_CASE("Lab trend 6.25 A: the hit rate rises with the number of rockets alive") {

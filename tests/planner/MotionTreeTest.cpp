@@ -111,9 +111,7 @@ TEST_CASE("MotionTree: collided nodes are dead leaves and the avatar walks aroun
 
 TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {
     Fixture f(test::boxScene({}));
-    // The tiny world's clips are sized for a 4 s aging: with the tree grown for forward, the
-    // re-scored turn must beat the walk's long (now sideways) chain at once.
-    f.settings.mu_aging = 0.25f;
+    f.settings.mu_aging = 0.25f;  // the tiny world's clips are sized for a 4 s horizon
     f.settings.command_horizon_s = 4.0f;
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
@@ -123,6 +121,10 @@ TEST_CASE("MotionTree: a changed command re-scores the tree before the next comm
     const std::int64_t rescores = tree.counters().rescores;
     tree.setCommand(glm::vec2(1.0f, 0.0f));  // to the avatar's left
     CHECK(tree.counters().rescores == rescores + 1);
+    // Grown for forward, the tree holds walks ahead, which make no way to the left: the
+    // re-scored walk chain is worth nothing, and what the tree grows next turns.
+    PlanBudget more = PlanBudget::nodes(40);
+    tree.grow(more);
     CHECK(tree.commit().clip == kTurnLeft);
 }
 

@@ -6,16 +6,17 @@
 
 using namespace feint::planner;
 
-TEST_CASE("positionMatch (7.1-7.2): ahead 1, sideways 0.5, behind 0, still 0.5") {
+TEST_CASE("positionMatch (7.1-7.2): the way made along the command, in metres, never below 0") {
     const glm::vec2 u{0.0f, 1.0f};
-    const glm::vec2 avatar{1.0f, 1.0f};
-    CHECK(positionMatch(u, avatar, {1.0f, 3.0f}) == Approx(1.0f));
-    CHECK(positionMatch(u, avatar, {3.0f, 1.0f}) == Approx(0.5f));
-    CHECK(positionMatch(u, avatar, {1.0f, -2.0f}) == Approx(0.0f));
-    // 45 degrees off: (1 + cos 45)/2 = 0.853553.
-    CHECK(positionMatch(u, avatar, {2.0f, 2.0f}) == Approx(0.853553f));
-    // Closer than the still radius: no direction.
-    CHECK(positionMatch(u, avatar, {1.05f, 1.0f}) == Approx(0.5f));
+    const glm::vec2 origin{1.0f, 1.0f};
+    CHECK(positionMatch(u, origin, {1.0f, 3.0f}) == Approx(2.0f));   // 2 m ahead
+    CHECK(positionMatch(u, origin, {1.0f, 1.5f}) == Approx(0.5f));   // 0.5 m ahead
+    CHECK(positionMatch(u, origin, {3.0f, 1.0f}) == Approx(0.0f));   // beside
+    CHECK(positionMatch(u, origin, {1.0f, -2.0f}) == Approx(0.0f));  // behind: 0, not -3
+    CHECK(positionMatch(u, origin, {1.0f, 1.0f}) == Approx(0.0f));   // on the spot
+    // 45 degrees off, 2 m away: 2 cos 45 = 1.414214 m of way.
+    CHECK(positionMatch(u, origin, {1.0f + std::sqrt(2.0f), 1.0f + std::sqrt(2.0f)}) ==
+          Approx(1.414214f));
 }
 
 TEST_CASE("agingFactor (7.5): 1 - mu (t_node - t_avatar), floored at 0") {

@@ -1,6 +1,7 @@
 feint_unit_tests(feint_sim_tests
   SOURCES
     DodgeTest.cpp
+    PilotReversalTest.cpp
     SceneTraversalTest.cpp
     WorkerPoolTest.cpp
   LIBS feint::sim feint::motion)

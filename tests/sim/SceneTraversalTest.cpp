@@ -82,10 +82,7 @@ TEST_CASE("Scene A (table and chair): forward, the avatar detours with no collis
     CHECK(o.stats.collision_ticks == 0);
 }
 
-// Pending ([.pending]: not run by default; run with `feint_sim_tests "[pending]"`): the avatar
-// enters the drum side-on and is caught by a wing (diagnosis in server/planner/README.md).
-TEST_CASE("Scene B (revolving door): forward, the avatar passes through with no collision",
-          "[.pending]") {
+TEST_CASE("Scene B (revolving door): forward, the avatar passes through with no collision") {
     const Outcome o = runForward("revolving_door", 60.0);
     INFO("clips: " << clipsUsed(o.stats));
     CHECK(o.reached);
@@ -100,8 +97,8 @@ TEST_CASE("Scene C (narrow gap): forward, the avatar side-steps through with no 
     CHECK(usedAny(o.stats, {19, 20}));  // walk sideway left / right
 }
 
-// Pending: the avatar passes D by the detour; crawling needs 8.6-12 s of clips beyond the
-// decision, and Figure 6.6's per-clip sum favours short walking clips (server/planner/README.md).
+// Pending ([.pending]: not run by default; run with `feint_sim_tests "[pending]"`): the avatar
+// neither crawls under the desk nor takes the detour (diagnosis in server/planner/README.md).
 TEST_CASE("Scene D (office desk): forward, the avatar crawls under with no collision",
           "[.pending]") {
     const Outcome o = runForward("office_desk", 60.0);
@@ -111,10 +108,7 @@ TEST_CASE("Scene D (office desk): forward, the avatar crawls under with no colli
     CHECK(usedAny(o.stats, {11}));  // crawl forward
 }
 
-// Pending: with the default 4 s command horizon the avatar overshoots the corners and ends in a
-// side-step loop; an 8 s horizon (mu_aging 0.125) passes it but spoils a pilot's reversals
-// (server/planner/PlannerSettings.h, command_horizon_s).
-TEST_CASE("Maze: following the fixed route by the four commands reaches the goal", "[.pending]") {
+TEST_CASE("Maze: following the fixed route by the four commands reaches the goal") {
     test::SceneRun run("maze", commandSettings());
     const world::Scene& scene = run.scene;
     const world::AvatarHandle avatar = *run.sim.addAvatar(scene.spawnPoints().front().placement);
