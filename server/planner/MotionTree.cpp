@@ -157,7 +157,8 @@ void MotionTree::updateDodging() {
 }
 
 bool MotionTree::expandable(const TreeNode& n) const {
-    const float horizon = dodging() ? m_settings.horizon_s : m_settings.command_horizon_s;
+    const float horizon =
+        m_command && !dodging() ? m_settings.command_horizon_s : m_settings.horizon_s;
     return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && !n.expanded() &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
@@ -426,14 +427,18 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
     n.health =
         m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
     // M_path (7.4 and 7.11 at once, a piloted avatar under fire is steered by both): the
-    // preferences and avoid rates along the path; M_position enters the node's own priority.
-    n.m_path = parent_m_path * avoid * mu;
+    // preferences and avoid rates along the path. The way made by a commanded node enters its
+    // own priority; the idle match is a factor of the path (each clip that moves an avatar
+    // nobody steers takes it further from staying put).
+    const float path_position = m_command ? 1.0f : position;
+    const float own_position = m_command ? position : 1.0f;
+    n.m_path = parent_m_path * path_position * avoid * mu;
 
     if (n.dead()) {
         n.priority = 0.0f;
         return;
     }
-    n.priority = n.m_path * position * temporalFactor(n) *
+    n.priority = n.m_path * own_position * temporalFactor(n) *
                  bloodFactor(m_settings.mu_blood, m_root_health, n.health);
 }
 
@@ -444,7 +449,9 @@ float MotionTree::temporalFactor(const TreeNode& n) const {
         case Strategy::BreadthFirst:  // expands by depth (expansionKey), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            return agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
+            return agingFactor(
+                m_command && !dodging() ? m_settings.command_mu_aging : m_settings.mu_aging,
+                n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
             return depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }

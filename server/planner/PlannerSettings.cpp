@@ -120,6 +120,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.command_horizon_s = number(v, key, 0.0f, 1000.0f);
         } else if (key == "mu_aging") {
             s.mu_aging = number(v, key, 0.0f, 100.0f);
+        } else if (key == "command_mu_aging") {
+            s.command_mu_aging = number(v, key, 0.0f, 100.0f);
         } else if (key == "mu_depth") {
             s.mu_depth = number(v, key, 0.0f, 100.0f);
         } else if (key == "mu_blood") {

@@ -36,20 +36,22 @@ struct PlannerSettings {
     /// M_path never decays) runs ahead hundreds of clips under M_depth and fills the pool.
     float horizon_s = 4.0f;
     /// The planning horizon (seconds) while following a command (no threat); 0 for none. It is
-    /// 1 / mu_aging, where M_aging (eq. 7.5) reaches 0 and a node adds nothing to a path. A
-    /// corner of the maze needs a stop, a quarter turn and a new start (about 4 s) before the
-    /// avatar makes way in the new direction, so with 4 s the tree cannot tell a turn into the
-    /// side corridor from walking on past it; with 8 s (mu_aging 0.125) the maze route reaches
-    /// its goal and scene B's drum is crossed. A pilot's reversal needs no shorter horizon since
-    /// M_position is the way a node makes (positionMatch), counted once per node.
+    /// 1 / command_mu_aging, where M_aging (eq. 7.5) reaches 0 and a node adds nothing to a
+    /// path. A corner of the maze needs a stop, a quarter turn and a new start (about 4 s)
+    /// before the avatar makes way in the new direction, so with 4 s the tree cannot tell a turn
+    /// into the side corridor from walking on past it; with 8 s the maze route reaches its goal
+    /// and scene B's drum is crossed. A pilot's reversal needs no shorter horizon since
+    /// M_position is the way a node makes (positionMatch), counted once per node. A tree with
+    /// neither a command nor a threat (an idle avatar) plans to horizon_s with mu_aging.
     float command_horizon_s = 8.0f;
-    float mu_aging = 0.125f;       ///< eq. 7.5, per second
-    float mu_depth = 0.5f;         ///< eq. 7.12, per second
-    float mu_blood = 0.02f;        ///< eq. 7.13, per health point
-    float alert_range_m = 2.0f;    ///< D_max (= MinDistance of Figures 6.18-6.19)
-    float damage_per_hit = 10.0f;  ///< predicted health lost per rocket hit
-    float body_height_m = 1.0f;    ///< height of a node's position for the avoid rates
-    float still_radius_m = 0.1f;   ///< without a command, a node this near the root stays
+    float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
+    float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
+    float mu_depth = 0.5f;            ///< eq. 7.12, per second
+    float mu_blood = 0.02f;           ///< eq. 7.13, per health point
+    float alert_range_m = 2.0f;       ///< D_max (= MinDistance of Figures 6.18-6.19)
+    float damage_per_hit = 10.0f;     ///< predicted health lost per rocket hit
+    float body_height_m = 1.0f;       ///< height of a node's position for the avoid rates
+    float still_radius_m = 0.1f;      ///< without a command, a node this near the root stays
     /// M_position of a node that moves the avatar when there is no command (one that keeps it
     /// within still_radius_m scores 1): an avatar nobody steers stays where it is, so that it
     /// meets the next rocket standing, the state it dodges best from.

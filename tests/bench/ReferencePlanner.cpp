@@ -72,7 +72,8 @@ std::uint32_t ReferencePlanner::activeSlots() const {
 }
 
 bool ReferencePlanner::expandable(const Node& n) const {
-    const float horizon = dodging() ? m_settings.horizon_s : m_settings.command_horizon_s;
+    const float horizon =
+        m_command && !dodging() ? m_settings.command_horizon_s : m_settings.horizon_s;
     return !n.dead() && !n.expanded &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
@@ -286,12 +287,14 @@ void ReferencePlanner::score(Node& n) {
     n.path_hits = parent_hits | n.own_hits;
     n.health =
         m_root_health - m_settings.damage_per_hit * static_cast<float>(popcount(n.path_hits));
-    n.m_path = parent_m_path * avoid * mu;
+    const float path_position = m_command ? 1.0f : position;  // as MotionTree::scoreNode
+    const float own_position = m_command ? position : 1.0f;
+    n.m_path = parent_m_path * path_position * avoid * mu;
     if (n.dead()) {
         n.priority = 0.0f;
         return;
     }
-    n.priority = n.m_path * position * temporal(n) *
+    n.priority = n.m_path * own_position * temporal(n) *
                  planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
 }
 
@@ -302,7 +305,9 @@ float ReferencePlanner::temporal(const Node& n) const {
         case Strategy::BreadthFirst:  // expands by depth (push), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            return planner::agingFactor(m_settings.mu_aging, n.t_rel_s, 0.0);
+            return planner::agingFactor(
+                m_command && !dodging() ? m_settings.command_mu_aging : m_settings.mu_aging,
+                n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
             return planner::depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }

@@ -111,7 +111,7 @@ TEST_CASE("MotionTree: collided nodes are dead leaves and the avatar walks aroun
 
 TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {
     Fixture f(test::boxScene({}));
-    f.settings.mu_aging = 0.25f;  // the tiny world's clips are sized for a 4 s horizon
+    f.settings.command_mu_aging = 0.25f;  // the tiny world's clips are sized for a 4 s horizon
     f.settings.command_horizon_s = 4.0f;
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
@@ -292,11 +292,13 @@ TEST_CASE("MotionTree: the same inputs give the same committed clips") {
 
 TEST_CASE("MotionTree: nodes beyond the planning horizon are not expanded") {
     Fixture f(test::boxScene({}));
-    // No threat: the command horizon applies (the dodging one would allow more).
+    // A command and no threat: the command horizon applies (the dodging and idle one, 6 s here,
+    // would allow more).
     f.settings.command_horizon_s = 2.0f;
     f.settings.horizon_s = 6.0f;
     MotionTree tree = f.tree();
     tree.reset(standing(), 100.0f);
+    tree.setCommand(glm::vec2(0.0f, 1.0f));
     PlanBudget budget = PlanBudget::nodes(100000);
     const std::int64_t done = tree.grow(budget);
     CHECK(done < 100000);  // the frontier ran dry within the horizon
