@@ -54,13 +54,14 @@ test('a spectator sees a drawn world whose avatars move, and a followed avatar\'
   const colours = await distinctColours(page, png);
   assert.ok(colours > 40, `the canvas looks blank: ${colours} distinct colours`);
 
-  // Avatars move: the poses of the crowd change over a second of room time.
-  const poses = () => page.evaluate(() => [...window.feint.room.avatars.keys()].map((id) => window.feint.pelvis(id)));
-  const first = await poses();
-  await page.waitForTimeout(1500);
-  const second = await poses();
-  const moved = first.filter((p, i) => Math.hypot(p[0] - second[i][0], p[2] - second[i][2]) > 0.2).length;
-  assert.ok(moved >= 3, `only ${moved} avatars moved in 1.5 s`);
+  // Avatars move: at least three of the crowd go 0.2 m from where they stood (waited for, as
+  // a slow build plans fewer nodes a tick and the crowd may start later).
+  const first = await page.evaluate(() => [...window.feint.room.avatars.keys()]
+    .map((id) => [id, window.feint.pelvis(id)]));
+  await waitFor(page, (start) => start.filter(([id, p]) => {
+    const q = window.feint.pelvis(id);
+    return q !== null && Math.hypot(p[0] - q[0], p[2] - q[2]) > 0.2;
+  }).length >= 3, first, 'three avatars to move 0.2 m', 20000);
 
   // Click an avatar: the page follows it and draws its tree.
   const target = await page.evaluate(() => {
