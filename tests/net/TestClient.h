@@ -89,14 +89,10 @@ class TestClient {
         return m_http_status;
     }
 
-    void sendText(const std::string& text) {
-        std::error_code ec;
-        m_client.send(m_hdl, text, websocketpp::frame::opcode::text, ec);
-    }
-    void sendBinary(const std::string& bytes) {
-        std::error_code ec;
-        m_client.send(m_hdl, bytes, websocketpp::frame::opcode::binary, ec);
-    }
+    // Sends run on the client's io thread, as every other use of the connection does: a send
+    // from the test's thread raced the io thread answering the server's close (TSan).
+    void sendText(const std::string& text) { post(text, websocketpp::frame::opcode::text); }
+    void sendBinary(const std::string& bytes) { post(bytes, websocketpp::frame::opcode::binary); }
     void send(const nlohmann::json& j) { sendText(j.dump()); }
 
     /// The first JSON frame (from index `from` on) for which pred holds, within timeout_s.
@@ -180,6 +176,13 @@ class TestClient {
     Client m_client;
     websocketpp::connection_hdl m_hdl;
     std::thread m_thread;
+
+    void post(const std::string& payload, websocketpp::frame::opcode::value op) {
+        m_client.get_io_service().post([this, payload, op] {
+            std::error_code ec;
+            m_client.send(m_hdl, payload, op, ec);
+        });
+    }
     std::mutex m_mutex;
     std::condition_variable m_cv;
     std::vector<Frame> m_frames;
