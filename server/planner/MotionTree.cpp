@@ -157,8 +157,7 @@ void MotionTree::updateDodging() {
 }
 
 bool MotionTree::expandable(const TreeNode& n) const {
-    const float horizon =
-        m_command && !dodging() ? m_settings.command_horizon_s : m_settings.horizon_s;
+    const float horizon = m_settings.horizonS(following());
     return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && !n.expanded() &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
@@ -443,15 +442,13 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
 }
 
 float MotionTree::temporalFactor(const TreeNode& n) const {
-    switch (dodging() ? m_settings.dodge_strategy : m_settings.command_strategy) {
+    switch (m_settings.strategy(dodging())) {
         case Strategy::GoalOnly:
             return 1.0f;
         case Strategy::BreadthFirst:  // expands by depth (expansionKey), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            return agingFactor(
-                m_command && !dodging() ? m_settings.command_mu_aging : m_settings.mu_aging,
-                n.t_rel_s, 0.0);
+            return agingFactor(m_settings.muAging(following()), n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
             return depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }
@@ -459,8 +456,7 @@ float MotionTree::temporalFactor(const TreeNode& n) const {
 }
 
 float MotionTree::expansionKey(const TreeNode& n) const {
-    const Strategy strategy = dodging() ? m_settings.dodge_strategy : m_settings.command_strategy;
-    if (strategy == Strategy::BreadthFirst) {
+    if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         return -static_cast<float>(n.depth);
     }
     if (n.priority > 0.0f || n.dead() || !m_command) {

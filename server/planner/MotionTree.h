@@ -148,6 +148,8 @@ class MotionTree {
                               std::uint32_t slots) const;
     void rescoreAll();
     void rebuildFrontier();
+    /// A command and no threat: the command's horizon and aging apply.
+    bool following() const { return m_command.has_value() && !dodging(); }
     /// The strategy's temporal term: M_aging (7.5), M_depth (7.12) or 1.
     float temporalFactor(const TreeNode& n) const;
     /// The frontier's key: the priority, or for breadth-first the negated depth.

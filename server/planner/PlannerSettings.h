@@ -69,6 +69,12 @@ struct PlannerSettings {
     /// MotionTree::setThreats); false: every live rocket (up to 32). Either way the scores are
     /// the same; the filter only spares the work for rockets that cannot matter.
     bool filter_threats_by_reach = true;
+
+    /// What a tree in a given state plans with: dodging (any threat), following a command (a
+    /// command and no threat), or idle (neither).
+    Strategy strategy(bool dodging) const { return dodging ? dodge_strategy : command_strategy; }
+    float horizonS(bool following) const { return following ? command_horizon_s : horizon_s; }
+    float muAging(bool following) const { return following ? command_mu_aging : mu_aging; }
 };
 
 /// Strategy by name: goal_aging, goal_only, breadth_first, goal_depth, goal_depth_aging.

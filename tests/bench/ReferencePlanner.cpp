@@ -72,17 +72,15 @@ std::uint32_t ReferencePlanner::activeSlots() const {
 }
 
 bool ReferencePlanner::expandable(const Node& n) const {
-    const float horizon =
-        m_command && !dodging() ? m_settings.command_horizon_s : m_settings.horizon_s;
+    const float horizon = m_settings.horizonS(m_command && !dodging());
     return !n.dead() && !n.expanded &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
 }
 
 void ReferencePlanner::push(Node& n) {
-    const Strategy strategy = dodging() ? m_settings.dodge_strategy : m_settings.command_strategy;
     float key = n.priority;
-    if (strategy == Strategy::BreadthFirst) {
+    if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         key = -static_cast<float>(n.depth);
     } else if (n.priority <= 0.0f && !n.dead() && m_command) {
         // A node that makes no way is expanded as if it had made a little (MotionTree's rule).
@@ -299,15 +297,14 @@ void ReferencePlanner::score(Node& n) {
 }
 
 float ReferencePlanner::temporal(const Node& n) const {
-    switch (dodging() ? m_settings.dodge_strategy : m_settings.command_strategy) {
+    switch (m_settings.strategy(dodging())) {
         case Strategy::GoalOnly:
             return 1.0f;
         case Strategy::BreadthFirst:  // expands by depth (push), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            return planner::agingFactor(
-                m_command && !dodging() ? m_settings.command_mu_aging : m_settings.mu_aging,
-                n.t_rel_s, 0.0);
+            return planner::agingFactor(m_settings.muAging(m_command && !dodging()), n.t_rel_s,
+                                        0.0);
         case Strategy::GoalDepth:
             return planner::depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }

@@ -6,8 +6,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <sstream>
-
 using namespace feint;
 
 namespace {
@@ -43,11 +41,7 @@ TEST_CASE("Pilot: holding left then right takes the avatar 1.5 m each way within
     const glm::vec2 left{forward.y, -forward.x};
     const float gone_left = holdUntil(run, avatar, world::Command::Left, left, 1.5f, 15.0);
     const float gone_right = holdUntil(run, avatar, world::Command::Right, -left, 1.5f, 15.0);
-    std::ostringstream clips;
-    for (int c : run.sim.stats(avatar)->clip_sequence) {
-        clips << c << ' ';
-    }
-    INFO("clips: " << clips.str());
+    INFO("clips: " << test::clipsUsed(*run.sim.stats(avatar)));
     CHECK(gone_left >= 1.5f);
     CHECK(gone_right >= 1.5f);
     CHECK(run.sim.stats(avatar)->collision_ticks == 0);

@@ -8,6 +8,7 @@
 #include "world/Scene.h"
 
 #include <memory>
+#include <sstream>
 #include <string>
 
 namespace feint::test {
@@ -21,6 +22,15 @@ inline const motion::MotionLibrary& defaultLibrary() {
 inline const world::ClipVolumes& defaultVolumes() {
     static const world::ClipVolumes volumes(defaultLibrary());
     return volumes;
+}
+
+/// The clips an avatar committed, in order, for a failure message.
+inline std::string clipsUsed(const sim::AvatarStats& stats) {
+    std::ostringstream out;
+    for (int c : stats.clip_sequence) {
+        out << c << ' ';
+    }
+    return out.str();
 }
 
 struct SceneRun {

@@ -8,9 +8,9 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
-#include <sstream>
 
 using namespace feint;
+using feint::test::clipsUsed;
 
 namespace {
 
@@ -18,14 +18,6 @@ sim::SimulationSettings commandSettings() {
     sim::SimulationSettings s;
     s.budget.nodes_per_tick = 60;
     return s;
-}
-
-std::string clipsUsed(const sim::AvatarStats& stats) {
-    std::ostringstream out;
-    for (int c : stats.clip_sequence) {
-        out << c << ' ';
-    }
-    return out.str();
 }
 
 struct Outcome {
