@@ -72,7 +72,7 @@ std::uint32_t ReferencePlanner::activeSlots() const {
 }
 
 bool ReferencePlanner::expandable(const Node& n) const {
-    const float horizon = m_settings.horizonS(m_command && !dodging());
+    const float horizon = m_settings.horizonS(following());
     return !n.dead() && !n.expanded &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
@@ -303,8 +303,7 @@ float ReferencePlanner::temporal(const Node& n) const {
         case Strategy::BreadthFirst:  // expands by depth (push), scores as goal+aging
         case Strategy::GoalAging:
         case Strategy::GoalDepthAging:
-            return planner::agingFactor(m_settings.muAging(m_command && !dodging()), n.t_rel_s,
-                                        0.0);
+            return planner::agingFactor(m_settings.muAging(following()), n.t_rel_s, 0.0);
         case Strategy::GoalDepth:
             return planner::depthFactor(m_settings.mu_depth, n.t_rel_s, 0.0);
     }

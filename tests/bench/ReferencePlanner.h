@@ -84,6 +84,8 @@ class ReferencePlanner {
     static constexpr int kSlots = 32;
 
     bool dodging() const;
+    /// A command and no threat: the command's horizon and aging apply (MotionTree's rule).
+    bool following() const { return m_command.has_value() && !dodging(); }
     bool expandable(const Node& n) const;
     void expand(Node& n);
     void markDoomed(Node* n);
