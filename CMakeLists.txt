@@ -7,6 +7,19 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Compile through ccache when it is installed (.ci/setup installs it): a rebuild, or a fresh
+# clone built again on the same machine, then takes seconds instead of minutes. .ci/test sets
+# CCACHE_BASEDIR and CCACHE_NOHASHDIR so that clones at other paths share the cache; the
+# checkout's path reaches the compile command lines of a handful of files only (the
+# FEINT_*_DIR definitions and tests/TestPaths.h).
+option(FEINT_CCACHE "Compile through ccache when it is installed" ON)
+if(FEINT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  find_program(FEINT_CCACHE_PROGRAM ccache)
+  if(FEINT_CCACHE_PROGRAM)
+    set(CMAKE_CXX_COMPILER_LAUNCHER ${FEINT_CCACHE_PROGRAM})
+  endif()
+endif()
+
 # Every binary lands in build/bin (for the release preset; other presets use build/<preset>/bin).
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

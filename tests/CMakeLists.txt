@@ -6,12 +6,11 @@ add_library(feint_test_main STATIC TestMain.cpp)
 target_link_libraries(feint_test_main PUBLIC Catch2::Catch2 PRIVATE feint::warnings)
 target_compile_definitions(feint_test_main PUBLIC CATCH_CONFIG_ENABLE_BENCHMARKING)
 
-# Where tests find the project's data and the shared mocap files.
-set(FEINT_TEST_DEFINES
-  FEINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  FEINT_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios"
-  FEINT_MOCAP_DIR="${PROJECT_SOURCE_DIR}/../shared/mocap"
-  FEINT_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+# Where tests find the project's data, the shared mocap files and the built programs: a
+# generated header (TestPaths.h), so that the checkout's path is on no compile command line.
+configure_file(TestPaths.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/TestPaths.h @ONLY)
+add_library(feint_test_paths INTERFACE)
+target_include_directories(feint_test_paths INTERFACE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
 # A sanitizer report in a test's output fails the test whatever the exit codes say: reports of
 # the programs a test starts (the server, the bots) reach its output too, and not every test
@@ -21,8 +20,7 @@ set(FEINT_SANITIZER_REPORT "(ERROR|WARNING|SUMMARY): [A-Za-z]+Sanitizer")
 function(feint_unit_tests name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE feint_test_main ${ARG_LIBS} feint::warnings)
-  target_compile_definitions(${name} PRIVATE ${FEINT_TEST_DEFINES})
+  target_link_libraries(${name} PRIVATE feint_test_main feint_test_paths ${ARG_LIBS} feint::warnings)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   catch_discover_tests(${name} PROPERTIES LABELS unit FAIL_REGULAR_EXPRESSION
                                           "${FEINT_SANITIZER_REPORT}")

@@ -15,6 +15,9 @@ target_include_directories(feint_lab PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(feint_lab PUBLIC feint::sim feint::world feint::motion feint::core
                                        CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads
                                 PRIVATE feint::warnings)
-target_compile_definitions(feint_lab PRIVATE FEINT_SCENARIOS_DIR="${FEINT_SCENARIOS_DIR}")
+# Only the file that needs the checkout's path has it on its command line (a compiler cache then
+# serves the others to a clone at another path).
+set_source_files_properties(RunCommand.cpp PROPERTIES
+                            COMPILE_DEFINITIONS FEINT_SCENARIOS_DIR="${FEINT_SCENARIOS_DIR}")
 feint_embed_text(feint_lab kExperimentSchema
                  ${PROJECT_SOURCE_DIR}/scenarios/experiments/experiment.schema.json)

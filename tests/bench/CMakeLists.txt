@@ -2,11 +2,11 @@
 add_executable(feint-bench-world WorldBench.cpp)
 target_link_libraries(feint-bench-world PRIVATE feint_world_test_support feint::world
                                                 CLI11::CLI11 feint::warnings)
-target_compile_definitions(feint-bench-world PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint-bench-world PRIVATE feint_test_paths)
 
 add_executable(feint-bench-tick TickBench.cpp)
 target_link_libraries(feint-bench-tick PRIVATE feint::net CLI11::CLI11 feint::warnings)
-target_compile_definitions(feint-bench-tick PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint-bench-tick PRIVATE feint_test_paths)
 
 # The thesis' plain planner, the yardstick of the benchmark and of its test.
 add_library(feint_reference_planner STATIC ReferencePlanner.cpp)
@@ -17,7 +17,7 @@ target_link_libraries(feint_reference_planner PUBLIC feint::planner feint::world
 add_executable(feint-bench-planner PlannerBench.cpp)
 target_link_libraries(feint-bench-planner PRIVATE feint_reference_planner feint::sim feint::motion
                                                   feint::warnings)
-target_compile_definitions(feint-bench-planner PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint-bench-planner PRIVATE feint_test_paths)
 
 feint_unit_tests(feint_bench_tests
   SOURCES

@@ -14,6 +14,8 @@
 //   feint-bench-planner throughput noref [arena|maze]   (our planner only, for a profiler)
 //   feint-bench-planner replay NODES_PER_TICK   (one dodge run's planner calls, for a profiler)
 
+#include "TestPaths.h"
+
 #include "CpuTime.h"
 #include "ReferencePlanner.h"
 #include "SeededRun.h"

@@ -2,6 +2,8 @@
 // rejects and the node pool must not change a single committed clip. Seeded scenes, node
 // budgets; either planner being wrong fails these.
 
+#include "TestPaths.h"
+
 #include "ReferencePlanner.h"
 #include "SeededRun.h"
 

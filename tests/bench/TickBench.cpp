@@ -3,6 +3,8 @@
 // times at 60 Hz for each N, what the adaptive budget did, and the bytes per avatar per second
 // that the segment stream costs every client. A benchmark: it prints, it asserts nothing.
 
+#include "TestPaths.h"
+
 #include "motion/MotionLibraryFile.h"
 #include "net/Room.h"
 #include "protocol/PoseCodec.h"

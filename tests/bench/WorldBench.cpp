@@ -1,6 +1,8 @@
 // feint-bench-world: throughput of the world's queries on the arena: box queries with the
 // broadphase against brute force, whole-clip-against-scene checks (early rejects against brute
 // force), and rocket sweeps. Prints figures; asserts nothing about time.
+#include "TestPaths.h"
+
 #include "SyntheticLibrary.h"
 
 #include "motion/MotionLibraryFile.h"

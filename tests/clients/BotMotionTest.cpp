@@ -1,3 +1,5 @@
+#include "TestPaths.h"
+
 #include "bot/AvatarMirror.h"
 #include "bot/RandomRocketModel.h"
 #include "bot/SceneObstacles.h"

@@ -19,7 +19,7 @@ while(FEINT_FUZZ_TARGETS)
     add_executable(${target} ${target}.cpp FuzzReplayMain.cpp)
   endif()
   target_link_libraries(${target} PRIVATE ${lib} feint::warnings)
-  target_compile_definitions(${target} PRIVATE ${FEINT_TEST_DEFINES})
+  target_link_libraries(${target} PRIVATE feint_test_paths)
   target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 
   # Replay the seeds and every input a fuzzer once crashed on (regressions/<target>/).

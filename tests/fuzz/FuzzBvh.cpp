@@ -2,6 +2,8 @@
 // when the hierarchy has the joints of the CMU name map, importBvh (retargeting and resampling
 // to 30 fps). Bad input must end in a BvhError; any other exception escaping, a crash, a leak
 // or a hang is a finding.
+#include "TestPaths.h"
+
 #include "motion/BvhError.h"
 #include "motion/BvhImporter.h"
 #include "motion/BvhParser.h"

@@ -11,7 +11,7 @@ feint_unit_tests(feint_lab_tests
 add_executable(feint_lab_trend_tests TrendTest.cpp)
 target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_main nlohmann_json::nlohmann_json
                                                     feint::warnings)
-target_compile_definitions(feint_lab_trend_tests PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_paths)
 target_include_directories(feint_lab_trend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(feint_lab_trend_tests feint-lab)
 catch_discover_tests(feint_lab_trend_tests PROPERTIES LABELS lab)

@@ -1,3 +1,5 @@
+#include "TestPaths.h"
+
 #include "lab/CheckCommand.h"
 
 #include <catch2/catch.hpp>

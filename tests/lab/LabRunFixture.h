@@ -2,6 +2,8 @@
 
 // Runs the real `feint-lab run ... --quick` on a shipped experiment file and reads its JSON.
 
+#include "TestPaths.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdlib>

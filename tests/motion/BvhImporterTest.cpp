@@ -1,3 +1,5 @@
+#include "TestPaths.h"
+
 #include "motion/BvhError.h"
 #include "motion/BvhForwardKinematics.h"
 #include "motion/BvhImporter.h"

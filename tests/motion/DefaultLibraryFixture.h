@@ -1,5 +1,7 @@
 #pragma once
 
+#include "TestPaths.h"
+
 #include "motion/MotionLibrary.h"
 #include "motion/MotionLibraryFile.h"
 

@@ -1,5 +1,7 @@
 // The shared pose vectors (protocol/vectors/segment-poses.json) are what every pose evaluator
 // must reproduce; the C++ one passes them here, the browser's in web/'s tests.
+#include "TestPaths.h"
+
 #include "motion/MotionLibraryFile.h"
 #include "motion/PoseVectors.h"
 

@@ -1,6 +1,8 @@
 // The Agones SDK client (net/AgonesSdk) against a fake SDK server that implements the REST
 // contract of Agones 1.38 and records the calls: in process, and through the real feint-server
 // binary started with AGONES_SDK_HTTP_PORT.
+#include "TestPaths.h"
+
 #include "FakeAgonesSdk.h"
 #include "TestClient.h"
 #include "net/AgonesSdk.h"

@@ -3,7 +3,7 @@ add_executable(feint_net_tests ServerTest.cpp)
 target_link_libraries(feint_net_tests PRIVATE feint_test_main feint_asio websocketpp::websocketpp
                                               nlohmann_json::nlohmann_json Threads::Threads
                                               feint::warnings)
-target_compile_definitions(feint_net_tests PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint_net_tests PRIVATE feint_test_paths)
 add_dependencies(feint_net_tests feint-server)
 catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
                      FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
@@ -16,7 +16,7 @@ target_include_directories(feint_agones_tests PRIVATE ${PROJECT_SOURCE_DIR}/serv
 target_link_libraries(feint_agones_tests PRIVATE feint_test_main feint_asio websocketpp::websocketpp
                                                  nlohmann_json::nlohmann_json spdlog::spdlog
                                                  Threads::Threads feint::warnings)
-target_compile_definitions(feint_agones_tests PRIVATE ${FEINT_TEST_DEFINES})
+target_link_libraries(feint_agones_tests PRIVATE feint_test_paths)
 add_dependencies(feint_agones_tests feint-server)
 catch_discover_tests(feint_agones_tests PROPERTIES LABELS integration
                      FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"

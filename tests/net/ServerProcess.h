@@ -3,6 +3,8 @@
 // The real feint-server binary, started on an ephemeral port for a test and stopped with
 // SIGTERM at the end. Waits on its output (the URL line) with a timeout, never on a sleep.
 
+#include "TestPaths.h"
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>

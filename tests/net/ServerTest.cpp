@@ -1,6 +1,8 @@
 // The real feint-server over real sockets: HTTP routes, the hello exchange, and every boundary
 // of issue 6 (malformed input, limits, authority, shutdown), each with its error and metric.
 
+#include "TestPaths.h"
+
 #include "HttpGet.h"
 #include "ServerProcess.h"
 #include "SlowReader.h"

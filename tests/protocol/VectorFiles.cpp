@@ -1,3 +1,5 @@
+#include "TestPaths.h"
+
 #include "VectorFiles.h"
 
 #include <cmath>

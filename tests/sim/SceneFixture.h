@@ -2,6 +2,8 @@
 
 // The shipped motion library and a shipped scene, loaded once per test in one line.
 
+#include "TestPaths.h"
+
 #include "motion/MotionLibraryFile.h"
 #include "sim/Simulation.h"
 #include "world/ClipVolumes.h"

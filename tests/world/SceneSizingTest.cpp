@@ -1,5 +1,7 @@
 // The scenes are sized for the motion library: only the intended reaction passes. Checked
 // against the shipped library's actual part boxes when it exists.
+#include "TestPaths.h"
+
 #include "WorldFixture.h"
 #include "motion/MotionLibraryFile.h"
 #include "world/ClipVolumes.h"

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "TestPaths.h"
+
 #include "SyntheticLibrary.h"
 
 #include "motion/MotionLibrary.h"
