@@ -437,8 +437,20 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
         n.priority = 0.0f;
         return;
     }
+    if (following()) {
+        // Figure 6.6's term while following a command: the way this node adds to its path's
+        // (negative when it walks back), weighted by the path's preferences; summed along a
+        // path it is the way the path has made where it ends. Its parent's way is the way at
+        // this node's start. W_expand (7.6) orders the expansion (expansionKey).
+        n.priority = n.m_path * wayGained(own_position, n.placement.position);
+        return;
+    }
     n.priority = n.m_path * own_position * temporalFactor(n) *
                  bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+}
+
+float MotionTree::wayGained(float way_at_end, const glm::vec2& start_position) const {
+    return way_at_end - positionMatch(*m_command, m_origin, start_position);
 }
 
 float MotionTree::temporalFactor(const TreeNode& n) const {
@@ -459,8 +471,18 @@ float MotionTree::expansionKey(const TreeNode& n) const {
     if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         return -static_cast<float>(n.depth);
     }
-    if (n.priority > 0.0f || n.dead() || !m_command) {
+    if (n.dead() || !m_command) {
         return n.priority;
+    }
+    // W_expand (7.6 / 7.14): the priority, except while following, when the priority is the
+    // way gained and W_expand is made here from the way at the node's end.
+    float w_expand = n.priority;
+    if (following()) {
+        const glm::vec2 end = endPosition(motion::PlacementTransform(n.placement), n.clip);
+        w_expand = n.m_path * positionMatch(*m_command, m_origin, end) * temporalFactor(n);
+    }
+    if (w_expand > 0.0f) {
+        return w_expand;
     }
     // A node that makes no way is expanded as if it had made a little (kNoWayExpansionM).
     return kNoWayExpansionM * n.m_path * temporalFactor(n) *
@@ -710,7 +732,8 @@ void MotionTree::evaluate() const {
             work.avoid[k] = kNone;
             continue;
         }
-        // Figure 6.6: a node's value is its priority plus its best child's value.
+        // Figure 6.6: a node's value is its priority plus its best child's value (a path may
+        // end at any node: a child worth less than 0 is not taken).
         float best_value = 0.0f;
         // Dodging: the best leaf below, by health then by the path's minimum avoid rate.
         float best_health = kNone;
@@ -724,7 +747,7 @@ void MotionTree::evaluate() const {
                 best_avoid = work.avoid[ck];
             }
         }
-        work.value[k] = std::max(0.0f, n.priority) + best_value;
+        work.value[k] = n.priority + best_value;
         if (best_health == kNone) {  // a leaf: no live child
             // Health at the common horizon: the leaf's own prediction, less the rockets that
             // would still hit it if the avatar held the leaf's last pose afterwards.

@@ -152,7 +152,10 @@ class MotionTree {
     bool following() const { return m_command.has_value() && !dodging(); }
     /// The strategy's temporal term: M_aging (7.5), M_depth (7.12) or 1.
     float temporalFactor(const TreeNode& n) const;
-    /// The frontier's key: the priority, or for breadth-first the negated depth.
+    /// The way a node whose clip ends `way_at_end` metres along the command (M_position)
+    /// gains over its start: its share of its path's way (following a command).
+    float wayGained(float way_at_end, const glm::vec2& start_position) const;
+    /// The frontier's key: W_expand (7.6 / 7.14), or for breadth-first the negated depth.
     float expansionKey(const TreeNode& n) const;
     void pushFrontier(NodeIndex index);
     void freeSubtree(NodeIndex index);

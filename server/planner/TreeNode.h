@@ -16,7 +16,8 @@ inline constexpr NodeIndex kNoNode = -1;
 struct TreeNode {
     float t_rel_s = 0.0f;         ///< start time, seconds after the root's start
     motion::Placement placement;  ///< where frame 0 stands
-    float priority = 0.0f;        ///< W_expand (eq. 7.6 / 7.14, or the strategy's)
+    float priority = 0.0f;        ///< Figure 6.6's term: W_expand, or following a command
+                                  ///< without threats the way gained (README.md, "Scores")
     float m_path = 1.0f;          ///< product of M_command from the root's child to here
     float avoid = 1.0f;           ///< this node's R_Avoid (eq. 7.9); 1 without threats
     float min_avoid = 1.0f;       ///< minimum avoid rate from the root's child to here

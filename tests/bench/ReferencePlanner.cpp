@@ -79,10 +79,10 @@ bool ReferencePlanner::expandable(const Node& n) const {
 }
 
 void ReferencePlanner::push(Node& n) {
-    float key = n.priority;
+    float key = n.w_expand;
     if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         key = -static_cast<float>(n.depth);
-    } else if (n.priority <= 0.0f && !n.dead() && m_command) {
+    } else if (n.w_expand <= 0.0f && !n.dead() && m_command) {
         // A node that makes no way is expanded as if it had made a little (MotionTree's rule).
         key = planner::kNoWayExpansionM * n.m_path * temporal(n) *
               planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
@@ -290,10 +290,19 @@ void ReferencePlanner::score(Node& n) {
     n.m_path = parent_m_path * path_position * avoid * mu;
     if (n.dead()) {
         n.priority = 0.0f;
+        n.w_expand = 0.0f;
         return;
     }
-    n.priority = n.m_path * own_position * temporal(n) *
+    n.w_expand = n.m_path * own_position * temporal(n) *
                  planner::bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    n.priority = n.w_expand;
+    if (following()) {
+        // The way gained over the node's start (where its parent's clip ends).
+        const glm::vec2 origin =
+            m_root->placement.compose(lib.successorPlacement(m_root->clip)).position;
+        n.priority = n.m_path *
+                     (position - planner::positionMatch(*m_command, origin, n.placement.position));
+    }
 }
 
 float ReferencePlanner::temporal(const Node& n) const {
@@ -382,6 +391,7 @@ void ReferencePlanner::markDoomed(Node* n) {
         }
         n->doomed = true;
         n->priority = 0.0f;
+        n->w_expand = 0.0f;
         n = n->parent;
     }
 }
@@ -442,7 +452,7 @@ void ReferencePlanner::evaluate(Node& n) const {
             best_avoid = c->best_avoid;
         }
     }
-    n.value = std::max(0.0f, n.priority) + best_value;
+    n.value = n.priority + best_value;
     if (best_health == kNone) {
         best_health =
             n.health - m_settings.damage_per_hit * static_cast<float>(popcount(tailHits(n)));

@@ -57,7 +57,8 @@ class ReferencePlanner {
         bool doomed = false;
         bool expanded = false;
         int collision_frame = 0;
-        float priority = 0.0f;
+        float priority = 0.0f;  // Figure 6.6's term (the way gained, following a command)
+        float w_expand = 0.0f;  // eq. 7.6 / 7.14: the frontier's order
         float m_path = 1.0f;
         float avoid = 1.0f;
         float min_avoid = 1.0f;

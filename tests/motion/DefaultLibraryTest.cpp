@@ -102,10 +102,14 @@ TEST_CASE("Default library: the motion graph of Figure 6.1 at 30 fps") {
     CHECK(lib.clip(16).inverse_of == 2);
     CHECK(lib.clip(17).inverse_of == 3);
     CHECK(lib.clip(18).inverse_of == 1);
-    // Complex motions are preferred less than walking.
+    // Complex motions are preferred less than walking, the acrobatics least; crawling forward,
+    // a plain gait, above getting down to it and up from it (server/planner/README.md, Scene D).
     CHECK(lib.clip(2).preference > lib.clip(19).preference);
-    CHECK(lib.clip(19).preference > lib.clip(11).preference);
-    CHECK(lib.clip(11).preference > lib.clip(21).preference);
+    CHECK(lib.clip(2).preference > lib.clip(11).preference);
+    CHECK(lib.clip(11).preference > lib.clip(10).preference);
+    CHECK(lib.clip(11).preference > lib.clip(12).preference);
+    CHECK(lib.clip(19).preference > lib.clip(21).preference);
+    CHECK(lib.clip(10).preference > lib.clip(21).preference);
 }
 
 TEST_CASE("Default library: the synthesizer regenerates the committed file byte for byte") {

@@ -42,6 +42,20 @@ int countNodes(const MotionTree& tree, const std::function<bool(const TreeNode&)
     return count;
 }
 
+// The node reached from the root through children of the given clips, in order.
+const TreeNode& nodeAt(const MotionTree& tree, std::initializer_list<int> clips) {
+    NodeIndex i = tree.root();
+    for (int clip : clips) {
+        NodeIndex c = tree.pool()[i].first_child;
+        while (c != kNoNode && tree.pool()[c].clip != clip) {
+            c = tree.pool()[c].next_sibling;
+        }
+        REQUIRE(c != kNoNode);
+        i = c;
+    }
+    return tree.pool()[i];
+}
+
 }  // namespace
 
 TEST_CASE("NodePool: fixed capacity, full is reported, reused slots get a new generation") {
@@ -107,6 +121,33 @@ TEST_CASE("MotionTree: collided nodes are dead leaves and the avatar walks aroun
     }
     CHECK(tree.counters().all_collided_commits == 0);
     CHECK(tree.counters().commits == 12);
+}
+
+TEST_CASE("MotionTree: following a command, a node's term in Figure 6.6 is the way it gains") {
+    // Hand-computed on the tiny library: a walk makes 1 m, a turn and a stand none; M_path is
+    // the product of the preferences (walk 1, turn 0.8, stand 0.5) from the root's child down.
+    Fixture f(test::boxScene({}));
+    f.settings.command_strategy = Strategy::BreadthFirst;  // complete to depth 4: 1+3+9+27
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    tree.setCommand(glm::vec2(0.0f, 1.0f));
+    PlanBudget budget = PlanBudget::nodes(1 + 3 + 9 + 27);
+    tree.grow(budget);
+    CHECK(nodeAt(tree, {kWalk}).priority == Approx(1.0f));
+    CHECK(nodeAt(tree, {kWalk, kWalk}).priority == Approx(1.0f));  // 1 m more
+    // A stand keeps the metre made before it and adds none (summing W_expand counted it again).
+    CHECK(nodeAt(tree, {kWalk, kStand}).priority == Approx(0.0f));
+    CHECK(nodeAt(tree, {kStand, kWalk}).priority == Approx(0.5f));  // 1 m at M_path 0.5
+    // Walk, turn, turn (now facing back), walk back to the origin: 1 m lost at M_path 0.64.
+    CHECK(nodeAt(tree, {kWalk, kTurnLeft, kTurnLeft, kWalk}).priority == Approx(-0.64f));
+    // Summed along the path (Figure 6.6): the way made where it ends, each metre at its M_path.
+    float sum = 0.0f;
+    for (const TreeNode* n = &nodeAt(tree, {kWalk, kTurnLeft, kTurnLeft, kWalk}); n->depth > 0;
+         n = &tree.pool()[n->parent]) {
+        sum += n->priority;
+    }
+    CHECK(sum == Approx(1.0f - 0.64f));
+    CHECK(tree.pool()[tree.bestChild()].clip == kWalk);
 }
 
 TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {

@@ -23,6 +23,7 @@ sim::SimulationSettings commandSettings() {
 struct Outcome {
     bool reached = false;
     double beyond_m = 0.0;  // how far past the obstacles' far edge the avatar got
+    double x_m = 0.0;       // where it got to across the forward axis
     sim::AvatarStats stats;
 };
 
@@ -47,6 +48,7 @@ Outcome runForward(const std::string& scene_name, double max_time_s) {
         run.sim.tick();
         const motion::Placement p = *run.sim.placementOf(avatar);
         out.beyond_m = p.position.y - far_edge;
+        out.x_m = p.position.x;
         if (out.beyond_m >= 3.0) {
             out.reached = true;
             break;
@@ -89,15 +91,17 @@ TEST_CASE("Scene C (narrow gap): forward, the avatar side-steps through with no 
     CHECK(usedAny(o.stats, {19, 20}));  // walk sideway left / right
 }
 
-// Pending ([.pending]: not run by default; run with `feint_sim_tests "[pending]"`): the avatar
-// neither crawls under the desk nor takes the detour (diagnosis in server/planner/README.md).
-TEST_CASE("Scene D (office desk): forward, the avatar crawls under with no collision",
-          "[.pending]") {
+TEST_CASE("Scene D (office desk): forward, the avatar crawls under with no collision") {
     const Outcome o = runForward("office_desk", 60.0);
     INFO("clips: " << clipsUsed(o.stats));
     CHECK(o.reached);
     CHECK(o.stats.collision_ticks == 0);
-    CHECK(usedAny(o.stats, {11}));  // crawl forward
+    // Straight under the desk (4 m wide, centred on x = 0), not through the opening 7-9 m to
+    // its left: walk to crawl, crawl forward, crawl to walk.
+    CHECK(std::abs(o.x_m) < 2.0);
+    CHECK(usedAny(o.stats, {10}));
+    CHECK(usedAny(o.stats, {11}));
+    CHECK(usedAny(o.stats, {12}));
 }
 
 TEST_CASE("Maze: following the fixed route by the four commands reaches the goal") {

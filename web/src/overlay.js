@@ -1,6 +1,7 @@
 // The motion-tree overlay of one followed avatar (the `tree` debug messages): nodes in the
-// world at their start positions coloured by expansion priority, dead nodes marked, edges to
-// their parents, the best path highlighted, and the counters the message carries.
+// world at their start positions coloured by priority (their term of Figure 6.6), dead nodes
+// marked, edges to their parents, the best path highlighted, and the counters the message
+// carries.
 
 import * as THREE from 'three';
 
