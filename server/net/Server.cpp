@@ -116,6 +116,7 @@ struct Server::Impl {
         if (config.budget_nodes) {
             scenario.simulation.budget.nodes_per_tick = *config.budget_nodes;
             scenario.simulation.budget.total_nodes_per_tick = 0;
+            scenario.simulation.budget.nodes_per_second = 0.0;
             scenario.simulation.budget.wall_clock_s = 0.0;
             scenario.simulation.budget.adaptive = false;
         }

@@ -66,6 +66,7 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         PlanBudgetSettings& s = r.simulation.budget;
         s.nodes_per_tick = b.value("nodes_per_tick", s.nodes_per_tick);
         s.total_nodes_per_tick = b.value("total_nodes_per_tick", s.total_nodes_per_tick);
+        s.nodes_per_second = b.value("nodes_per_second", s.nodes_per_second);
         s.wall_clock_s = b.value("wall_clock_ms", 0.0) / 1000.0;
         s.adaptive = b.value("adaptive", false);
     }

@@ -245,16 +245,24 @@ void Simulation::planPhase() {
         nodes = b.total_nodes_per_tick / static_cast<std::int64_t>(m_agents.size());
     }
     nodes = std::max<std::int64_t>(1, static_cast<std::int64_t>(nodes * m_budget_scale));
-    m_profile.nodes_per_avatar = nodes;
+    m_profile.nodes_per_avatar = b.nodes_per_second > 0.0 ? 0 : nodes;
     m_profile.budget_scale = m_budget_scale;
     // Each tree grows on its own against the read-only world: any thread may take any avatar,
     // and the result does not depend on which (node budgets).
     const auto plan = [&](std::size_t i) {
         Agent& a = m_agents[i];
         a.tree->setThreats(threats);
+        std::int64_t own = nodes;
+        if (b.nodes_per_second > 0.0) {
+            // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
+            // (six ticks of 1/6 sum to just under 1).
+            a.accrued_nodes += b.nodes_per_second * m_budget_scale / m_settings.tick_hz;
+            own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
+            a.accrued_nodes -= static_cast<double>(own);
+        }
         planner::PlanBudget budget = b.wall_clock_s > 0.0
                                          ? planner::PlanBudget::wallClock(b.wall_clock_s)
-                                         : planner::PlanBudget::nodes(nodes);
+                                         : planner::PlanBudget::nodes(own);
         a.last_expansions = a.tree->grow(budget);
     };
     if (m_pool) {

@@ -78,6 +78,7 @@ class Simulation {
         std::optional<glm::vec2> command;
         bool command_dirty = false;
         std::int64_t last_expansions = 0;
+        double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;
     };
     struct Launcher {

@@ -9,12 +9,17 @@ namespace feint::sim {
 
 /// How much the avatars may plan per tick.
 struct PlanBudgetSettings {
-    /// Node expansions per avatar per tick (reproducible). Used when wall_clock_s is 0 and
-    /// total_nodes_per_tick is 0.
+    /// Node expansions per avatar per tick (reproducible). Used when wall_clock_s,
+    /// total_nodes_per_tick and nodes_per_second are 0.
     std::int64_t nodes_per_tick = 200;
     /// When > 0: a per-tick total of node expansions, split equally across the avatars (at
     /// least one each).
     std::int64_t total_nodes_per_tick = 0;
+    /// When > 0 (and wall_clock_s is 0): node expansions per avatar per second of simulated
+    /// time, instead of a whole number a tick: each avatar's share accrues tick by tick and
+    /// whole expansions are spent as they accrue (10 a second at 60 Hz is one expansion every
+    /// sixth tick). Reproducible, and it reaches below one expansion a tick.
+    double nodes_per_second = 0.0;
     /// Wall-clock seconds per avatar per tick (as the thesis' "thinking time per frame"); 0 to
     /// use a node budget.
     double wall_clock_s = 0.0;

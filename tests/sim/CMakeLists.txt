@@ -2,6 +2,8 @@ feint_unit_tests(feint_sim_tests
   SOURCES
     DodgeTest.cpp
     PilotReversalTest.cpp
+    PlanBudgetSettingsTest.cpp
+    RoomScenarioTest.cpp
     SceneTraversalTest.cpp
     WorkerPoolTest.cpp
   LIBS feint::sim feint::motion)

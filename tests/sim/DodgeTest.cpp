@@ -16,11 +16,13 @@ struct Tally {
     std::vector<int> clips;
 };
 
+// A node budget: `nodes_per_tick`, or when `nodes_per_second` is > 0 that many a second.
 Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
-            std::int64_t nodes_per_tick, std::size_t threads = 0) {
+            std::int64_t nodes_per_tick, std::size_t threads = 0, double nodes_per_second = 0.0) {
     sim::SimulationSettings settings;
     settings.planner_threads = threads;
     settings.budget.nodes_per_tick = nodes_per_tick;
+    settings.budget.nodes_per_second = nodes_per_second;
     settings.planner.dodge_strategy = strategy;
     settings.count_collisions = false;
     test::SceneRun run("open_field", settings);
@@ -67,26 +69,38 @@ TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
     CHECK(static_cast<double>(t.hit) / t.ended <= 0.20);
 }
 
-// Pending: dodging decisions are made two clips deep, which every budget completes, so both
-// orders choose alike and tie (17/296 each over seeds 1-3 with the thesis' aim);
-// making the strategy matter needs a change to what is scored (server/planner/README.md).
+// Pending: dodging decisions are made at the root's children and their children, so every
+// order of expansion chooses alike once the budget allows a dozen expansions a second (17/296
+// hits for each strategy over seeds 1-3 at 12, 24, 48 expansions a second and at 150 a tick);
+// at 6 a second breadth-first does better, at 3 worse, by a few rockets either way
+// (server/planner/README.md, "Breadth-first vs goal+depth"). Making the strategy matter needs a
+// change to what is scored.
 TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats", "[.pending]") {
-    int hits_depth = 0;
-    int hits_breadth = 0;
-    int ended_depth = 0;
-    int ended_breadth = 0;
-    for (std::uint32_t seed = 1; seed <= 3; ++seed) {
-        const Tally d = dodge(planner::Strategy::GoalDepth, seed, 60.0, 150);
-        const Tally b = dodge(planner::Strategy::BreadthFirst, seed, 60.0, 150);
-        hits_depth += d.hit;
-        ended_depth += d.ended;
-        hits_breadth += b.hit;
-        ended_breadth += b.ended;
-    }
-    INFO("goal+depth " << hits_depth << "/" << ended_depth << ", breadth-first " << hits_breadth
+    struct Budget {
+        std::int64_t per_tick;
+        double per_second;
+    };
+    for (const Budget budget : {Budget{1, 3.0}, Budget{1, 6.0}, Budget{150, 0.0}}) {
+        int hits_depth = 0;
+        int hits_breadth = 0;
+        int ended_depth = 0;
+        int ended_breadth = 0;
+        for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+            const Tally d = dodge(planner::Strategy::GoalDepth, seed, 60.0, budget.per_tick, 0,
+                                  budget.per_second);
+            const Tally b = dodge(planner::Strategy::BreadthFirst, seed, 60.0, budget.per_tick, 0,
+                                  budget.per_second);
+            hits_depth += d.hit;
+            ended_depth += d.ended;
+            hits_breadth += b.hit;
+            ended_breadth += b.ended;
+        }
+        INFO("budget " << budget.per_tick << "/tick or " << budget.per_second << "/s: goal+depth "
+                       << hits_depth << "/" << ended_depth << ", breadth-first " << hits_breadth
                        << "/" << ended_breadth);
-    CHECK(static_cast<double>(hits_breadth) / ended_breadth >
-          static_cast<double>(hits_depth) / ended_depth);
+        CHECK(static_cast<double>(hits_breadth) / ended_breadth >
+              static_cast<double>(hits_depth) / ended_depth);
+    }
 }
 
 TEST_CASE("Dodging: the same seed gives the same committed clips, with or without workers") {
