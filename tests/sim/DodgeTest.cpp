@@ -5,6 +5,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+
 using namespace feint;
 
 namespace {
@@ -16,14 +18,8 @@ struct Tally {
     std::vector<int> clips;
 };
 
-// A node budget: `nodes_per_tick`, or when `nodes_per_second` is > 0 that many a second.
-Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
-            std::int64_t nodes_per_tick, std::size_t threads = 0, double nodes_per_second = 0.0) {
-    sim::SimulationSettings settings;
-    settings.planner_threads = threads;
-    settings.budget.nodes_per_tick = nodes_per_tick;
-    settings.budget.nodes_per_second = nodes_per_second;
-    settings.planner.dodge_strategy = strategy;
+// Random rockets (seeded) at one avatar in the open field for `duration_s`, tallied.
+Tally dodge(sim::SimulationSettings settings, std::uint32_t seed, double duration_s) {
     settings.count_collisions = false;
     test::SceneRun run("open_field", settings);
     const world::AvatarHandle avatar =
@@ -60,6 +56,15 @@ Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
     return t;
 }
 
+Tally dodge(planner::Strategy strategy, std::uint32_t seed, double duration_s,
+            std::int64_t nodes_per_tick, std::size_t threads = 0) {
+    sim::SimulationSettings settings;
+    settings.planner_threads = threads;
+    settings.budget.nodes_per_tick = nodes_per_tick;
+    settings.planner.dodge_strategy = strategy;
+    return dodge(settings, seed, duration_s);
+}
+
 }  // namespace
 
 TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
@@ -69,38 +74,39 @@ TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
     CHECK(static_cast<double>(t.hit) / t.ended <= 0.20);
 }
 
-// Pending: dodging decisions are made at the root's children and their children, so every
-// order of expansion chooses alike once the budget allows a dozen expansions a second (17/296
-// hits for each strategy over seeds 1-3 at 12, 24, 48 expansions a second and at 150 a tick);
-// at 6 a second breadth-first does better, at 3 worse, by a few rockets either way
-// (server/planner/README.md, "Breadth-first vs goal+depth"). Making the strategy matter needs a
-// change to what is scored.
-TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats", "[.pending]") {
-    struct Budget {
-        std::int64_t per_tick;
-        double per_second;
-    };
-    for (const Budget budget : {Budget{1, 3.0}, Budget{1, 6.0}, Budget{150, 0.0}}) {
-        int hits_depth = 0;
-        int hits_breadth = 0;
-        int ended_depth = 0;
-        int ended_breadth = 0;
+// Figure 6.26's breadth-first worse than goal+depth. It shows where the thesis' trees are judged
+// by their leaves (no common horizon: a leaf that ends before a rocket arrives looks unhurt)
+// and the budget is too small for breadth-first to reach past the rockets' arrival: 6
+// expansions a second (one every tenth tick). With Feint's common horizon the same budget
+// dodges alike in both orders, and from 12 expansions a second on every order ties with
+// either analysis: dodging is decided at the root's children and their children
+// (server/planner/README.md, "Breadth-first vs goal+depth").
+TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats") {
+    const auto rate = [](planner::Strategy strategy, bool common_horizon) {
+        int hits = 0;
+        int ended = 0;
         for (std::uint32_t seed = 1; seed <= 3; ++seed) {
-            const Tally d = dodge(planner::Strategy::GoalDepth, seed, 60.0, budget.per_tick, 0,
-                                  budget.per_second);
-            const Tally b = dodge(planner::Strategy::BreadthFirst, seed, 60.0, budget.per_tick, 0,
-                                  budget.per_second);
-            hits_depth += d.hit;
-            ended_depth += d.ended;
-            hits_breadth += b.hit;
-            ended_breadth += b.ended;
+            sim::SimulationSettings settings;
+            settings.budget.nodes_per_second = 6.0;
+            settings.planner.dodge_strategy = strategy;
+            settings.planner.common_horizon = common_horizon;
+            const Tally t = dodge(settings, seed, 60.0);
+            hits += t.hit;
+            ended += t.ended;
         }
-        INFO("budget " << budget.per_tick << "/tick or " << budget.per_second << "/s: goal+depth "
-                       << hits_depth << "/" << ended_depth << ", breadth-first " << hits_breadth
-                       << "/" << ended_breadth);
-        CHECK(static_cast<double>(hits_breadth) / ended_breadth >
-              static_cast<double>(hits_depth) / ended_depth);
-    }
+        REQUIRE(ended >= 200);
+        return static_cast<double>(hits) / ended;
+    };
+    const double depth_at_leaves = rate(planner::Strategy::GoalDepth, false);
+    const double breadth_at_leaves = rate(planner::Strategy::BreadthFirst, false);
+    INFO("judged at the leaves: goal+depth " << depth_at_leaves << ", breadth-first "
+                                             << breadth_at_leaves);
+    CHECK(breadth_at_leaves > 2.0 * depth_at_leaves);
+    CHECK(depth_at_leaves <= 0.20);
+    const double depth = rate(planner::Strategy::GoalDepth, true);
+    const double breadth = rate(planner::Strategy::BreadthFirst, true);
+    INFO("with the common horizon: goal+depth " << depth << ", breadth-first " << breadth);
+    CHECK(std::abs(breadth - depth) < 0.05);
 }
 
 TEST_CASE("Dodging: the same seed gives the same committed clips, with or without workers") {
