@@ -16,9 +16,10 @@ namespace feint::planner {
 /// Eq. 7.1-7.2, M_position = u . v: the way a node makes in the commanded direction, in metres.
 /// Choices: v = P_node - P_origin is not normalised, so a node 3 m ahead scores three times one
 /// 1 m ahead, and a node behind, beside or on the spot scores 0 rather than a negative value. It
-/// is not multiplied into M_path (eq. 7.4 keeps only the preferences and avoid rates): each node
-/// counts the way it has made once, so a step aside or back on the way round an obstacle does
-/// not zero everything after it (see README.md, "Scores").
+/// is not multiplied into M_path (eq. 7.4 keeps only the preferences and avoid rates), so a
+/// step aside or back on the way round an obstacle does not zero everything after it. While
+/// following a command, Figure 6.6 sums the difference of this term between a node's end and
+/// its start (the way it gains), so each metre counts once (see README.md, "Scores").
 inline float positionMatch(const glm::vec2& command_dir, const glm::vec2& origin,
                            const glm::vec2& node_pos) {
     return std::max(0.0f, glm::dot(command_dir, node_pos - origin));
