@@ -29,9 +29,10 @@ int popcount(std::uint32_t v) {
 struct Scratch {
     std::vector<NodeIndex> stack;
     std::vector<NodeIndex> order;
-    std::vector<float> value;   // Figure 6.6 per node
-    std::vector<float> health;  // best leaf health below
-    std::vector<float> avoid;   // that leaf's path minimum avoid rate
+    std::vector<float> value;     // Figure 6.6 per node
+    std::vector<float> health;    // best leaf health below
+    std::vector<float> avoid;     // that leaf's path minimum avoid rate
+    std::vector<float> w_expand;  // W_expand per node, from its scoring to its frontier entry
 };
 
 Scratch& scratch(std::size_t capacity) {
@@ -40,6 +41,7 @@ Scratch& scratch(std::size_t capacity) {
         work.value.resize(capacity);
         work.health.resize(capacity);
         work.avoid.resize(capacity);
+        work.w_expand.resize(capacity);
     }
     return work;
 }
@@ -115,7 +117,7 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     m_counters = TreeCounters{};
     m_cameras.clear();
     updateDodging();
-    pushFrontier(m_root);
+    pushFrontier(m_root, root.priority);
 }
 
 motion::MotionSegment MotionTree::playing() const {
@@ -400,7 +402,7 @@ float MotionTree::avoidAt(const glm::vec3& position) const {
     return avoid;
 }
 
-void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid) {
+float MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid) {
     const motion::MotionLibrary& lib = *m_context.library;
     TreeNode& n = m_pool[index];
     const TreeNode& p = m_pool[n.parent];
@@ -435,18 +437,16 @@ void MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, float
 
     if (n.dead()) {
         n.priority = 0.0f;
-        return;
+        return 0.0f;
     }
-    if (following()) {
-        // Figure 6.6's term while following a command: the way this node adds to its path's
-        // (negative when it walks back), weighted by the path's preferences; summed along a
-        // path it is the way the path has made where it ends. Its parent's way is the way at
-        // this node's start. W_expand (7.6) orders the expansion (expansionKey).
-        n.priority = n.m_path * wayGained(own_position, n.placement.position);
-        return;
-    }
-    n.priority = n.m_path * own_position * temporalFactor(n) *
-                 bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    const float w_expand = n.m_path * own_position * temporalFactor(n) *
+                           bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    // Figure 6.6's term: W_expand, except while following a command, when it is the way this
+    // node adds to its path's (negative when it walks back), weighted by the path's
+    // preferences; summed along a path that is the way the path has made where it ends. Its
+    // parent's way is the way at this node's start. W_expand still orders the expansion.
+    n.priority = following() ? n.m_path * wayGained(own_position, n.placement.position) : w_expand;
+    return w_expand;
 }
 
 float MotionTree::wayGained(float way_at_end, const glm::vec2& start_position) const {
@@ -467,21 +467,11 @@ float MotionTree::temporalFactor(const TreeNode& n) const {
     return 1.0f;
 }
 
-float MotionTree::expansionKey(const TreeNode& n) const {
+float MotionTree::expansionKey(const TreeNode& n, float w_expand) const {
     if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         return -static_cast<float>(n.depth);
     }
-    if (n.dead() || !m_command) {
-        return n.priority;
-    }
-    // W_expand (7.6 / 7.14): the priority, except while following, when the priority is the
-    // way gained and W_expand is made here from the way at the node's end.
-    float w_expand = n.priority;
-    if (following()) {
-        const glm::vec2 end = endPosition(motion::PlacementTransform(n.placement), n.clip);
-        w_expand = n.m_path * positionMatch(*m_command, m_origin, end) * temporalFactor(n);
-    }
-    if (w_expand > 0.0f) {
+    if (w_expand > 0.0f || n.dead() || !m_command) {
         return w_expand;
     }
     // A node that makes no way is expanded as if it had made a little (kNoWayExpansionM).
@@ -489,9 +479,9 @@ float MotionTree::expansionKey(const TreeNode& n) const {
            bloodFactor(m_settings.mu_blood, m_root_health, n.health);
 }
 
-void MotionTree::pushFrontier(NodeIndex index) {
+void MotionTree::pushFrontier(NodeIndex index, float w_expand) {
     const TreeNode& n = m_pool[index];
-    m_frontier.push({expansionKey(n), m_sequence++, index, n.generation});
+    m_frontier.push({expansionKey(n, w_expand), m_sequence++, index, n.generation});
 }
 
 void MotionTree::rescoreAll() {
@@ -527,7 +517,8 @@ void MotionTree::rescoreAll() {
     // The walk below also re-derives the box of node starts (it shrinks after a commit).
     m_starts_min = m_starts_max = root.placement.position;
     if (expandable(root)) {
-        m_frontier.append({expansionKey(root), m_sequence++, m_root, root.generation});
+        m_frontier.append(
+            {expansionKey(root, root.priority), m_sequence++, m_root, root.generation});
     }
     // Pre-order from the root: a node's children are scored together (they share a start)
     // when it is visited, so a parent is always scored before its children; the frontier
@@ -541,7 +532,8 @@ void MotionTree::rescoreAll() {
         if (i != m_root) {
             includeStart(n.placement.position);
             if (expandable(n)) {
-                m_frontier.append({expansionKey(n), m_sequence++, i, n.generation});
+                m_frontier.append({expansionKey(n, work.w_expand[static_cast<std::size_t>(i)]),
+                                   m_sequence++, i, n.generation});
             }
         }
         if (n.first_child == kNoNode) {
@@ -552,7 +544,7 @@ void MotionTree::rescoreAll() {
             TreeNode& child = m_pool[c];
             child.own_hits &= active;
             const glm::vec2 end = endPosition(start, child.clip);
-            scoreNode(c, end, avoidOf(child, end));
+            work.w_expand[static_cast<std::size_t>(c)] = scoreNode(c, end, avoidOf(child, end));
             work.stack.push_back(c);
         }
     }
@@ -618,9 +610,9 @@ void MotionTree::expand(NodeIndex index) {
         }
         last_child = ci;
         const glm::vec2 end = endPosition(start, next);
-        scoreNode(ci, end, avoidAt(avoidPoint(end)));
+        const float w_expand = scoreNode(ci, end, avoidAt(avoidPoint(end)));
         if (expandable(c)) {
-            pushFrontier(ci);
+            pushFrontier(ci, w_expand);
         }
     }
     n.flags |= TreeNode::kExpanded;

@@ -127,8 +127,8 @@ class MotionTree {
     void propagateDoom(NodeIndex index);
     /// Scores a node whose R_Avoid (eq. 7.9) is `avoid`; `end_position` is where its clip
     /// takes the avatar (its successor placement's position, computed by the caller once for
-    /// all siblings' shared start).
-    void scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid);
+    /// all siblings' shared start). Returns its W_expand (7.6 / 7.14), the frontier's order.
+    float scoreNode(NodeIndex index, const glm::vec2& end_position, float avoid);
     /// R_Avoid (eq. 7.9) at a node's position: every tracked rocket and camera.
     float avoidAt(const glm::vec3& position) const;
     /// A node position for the avoid rates (at body height).
@@ -147,7 +147,6 @@ class MotionTree {
                               const motion::Aabb& clip_bound, double start_s,
                               std::uint32_t slots) const;
     void rescoreAll();
-    void rebuildFrontier();
     /// A command and no threat: the command's horizon and aging apply.
     bool following() const { return m_command.has_value() && !dodging(); }
     /// The strategy's temporal term: M_aging (7.5), M_depth (7.12) or 1.
@@ -155,9 +154,10 @@ class MotionTree {
     /// The way a node whose clip ends `way_at_end` metres along the command (M_position)
     /// gains over its start: its share of its path's way (following a command).
     float wayGained(float way_at_end, const glm::vec2& start_position) const;
-    /// The frontier's key: W_expand (7.6 / 7.14), or for breadth-first the negated depth.
-    float expansionKey(const TreeNode& n) const;
-    void pushFrontier(NodeIndex index);
+    /// The frontier's key from a node's W_expand (7.6 / 7.14), or for breadth-first the negated
+    /// depth.
+    float expansionKey(const TreeNode& n, float w_expand) const;
+    void pushFrontier(NodeIndex index, float w_expand);
     void freeSubtree(NodeIndex index);
     void pruneBelowRootChildren();
     NodeIndex chooseChild() const;
