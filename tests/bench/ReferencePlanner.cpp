@@ -270,10 +270,10 @@ void ReferencePlanner::score(Node& n) {
                                                        m_settings.alert_range_m));
     }
     const glm::vec2 avatar = m_root->placement.position;
+    const glm::vec2 origin =
+        m_root->placement.compose(lib.successorPlacement(m_root->clip)).position;
     float position = m_settings.idle_match;
     if (m_command) {
-        const glm::vec2 origin =
-            m_root->placement.compose(lib.successorPlacement(m_root->clip)).position;
         position = planner::positionMatch(*m_command, origin, end.position);
     } else if (glm::distance(avatar, end.position) <= m_settings.still_radius_m) {
         position = 1.0f;
@@ -298,8 +298,6 @@ void ReferencePlanner::score(Node& n) {
     n.priority = n.w_expand;
     if (following()) {
         // The way gained over the node's start (where its parent's clip ends).
-        const glm::vec2 origin =
-            m_root->placement.compose(lib.successorPlacement(m_root->clip)).position;
         n.priority = n.m_path *
                      (position - planner::positionMatch(*m_command, origin, n.placement.position));
     }

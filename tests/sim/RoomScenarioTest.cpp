@@ -1,24 +1,25 @@
 // Room files (sim::RoomScenario): the budget fields, read and checked.
 
+#include "TestPaths.h"
+
 #include "sim/RoomScenario.h"
 
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <fstream>
 #include <string>
 
 using namespace feint;
 
 namespace {
 
+// The shipped room, as a document to change.
 nlohmann::json quietField() {
-    return nlohmann::json::parse(R"({
-      "format": "feint-room", "version": 1, "name": "quiet_field", "scene": "open_field",
-      "avatars": { "count": 4, "spacing_m": 4.0, "health": 100 },
-      "launcher": { "enabled": false },
-      "budget": { "nodes_per_tick": 40 }
-    })");
+    std::ifstream in(FEINT_SCENARIOS_DIR "/rooms/quiet_field.json");
+    REQUIRE(in);
+    return nlohmann::json::parse(in);
 }
 
 }  // namespace
