@@ -153,12 +153,14 @@ class FakeAgonesSdk {
                                      " X\r\nContent-Type: application/json\r\nContent-Length: " +
                                      std::to_string(reply.size()) +
                                      "\r\nConnection: close\r\n\r\n" + reply;
-        (void)!send(fd, response.data(), response.size(), MSG_NOSIGNAL);
+        // Recorded before it is answered: a client that has its answer may be gone, and its
+        // test reading calls(), before this thread would get to it otherwise.
         {
             std::lock_guard<std::mutex> lock(m_mutex);
             m_calls.push_back(call);
         }
         m_cv.notify_all();
+        (void)!send(fd, response.data(), response.size(), MSG_NOSIGNAL);
     }
 
     static std::size_t contentLength(const std::string& head) {
