@@ -86,6 +86,8 @@ class Room {
     /// Thread-safe: the network thread answers pings with it.
     std::int64_t clockMs() const;
     bool running() const { return m_running.load(); }
+    /// The simulation's profile of the last tick (the tick thread's, or a headless caller's).
+    const sim::TickProfile& lastProfile() const { return m_sim->lastProfile(); }
 
   private:
     struct Player {

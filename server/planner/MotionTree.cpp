@@ -23,29 +23,6 @@ int popcount(std::uint32_t v) {
     return static_cast<int>((((v + (v >> 4)) & 0x0F0F0F0Fu) * 0x01010101u) >> 24);
 }
 
-// Traversal stacks and the analysis' per-node values, shared by every tree that runs on a thread
-// (a call uses them and is done with them before it returns), so they cost no memory per node
-// of each avatar's pool.
-struct Scratch {
-    std::vector<NodeIndex> stack;
-    std::vector<NodeIndex> order;
-    std::vector<float> value;     // Figure 6.6 per node
-    std::vector<float> health;    // best leaf health below
-    std::vector<float> avoid;     // that leaf's path minimum avoid rate
-    std::vector<float> w_expand;  // W_expand per node, from its scoring to its frontier entry
-};
-
-Scratch& scratch(std::size_t capacity) {
-    thread_local Scratch work;
-    if (work.value.size() < capacity) {
-        work.value.resize(capacity);
-        work.health.resize(capacity);
-        work.avoid.resize(capacity);
-        work.w_expand.resize(capacity);
-    }
-    return work;
-}
-
 }  // namespace
 
 const motion::PlacementTransform& MotionTree::TransformCache::of(const motion::Placement& p) {
@@ -180,7 +157,7 @@ void MotionTree::setCommand(std::optional<glm::vec2> direction) {
     m_command = direction;
     // A tree grown for another direction is mostly useless for this one, and a full pool would
     // leave no room to explore the new one: when over half full, keep only the root's children.
-    if (changed && m_pool.used() * 2 > m_pool.capacity()) {
+    if (changed && m_pool.used() * 2 > m_pool.limit()) {
         pruneBelowRootChildren();
     }
     rescoreAll();
@@ -264,7 +241,6 @@ void MotionTree::setThreats(const Threats& threats) {
 }
 
 bool MotionTree::trackRocket(const RocketThreat& rocket) {
-    Scratch& work = scratch(m_pool.capacity());
     auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
                                   [](const RocketSlot& s) { return !s.active; });
     if (free_slot == m_rockets.end()) {
@@ -279,11 +255,11 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
     const motion::MotionLibrary& lib = *m_context.library;
     // Every node against the new rocket, siblings together (they share a start), down to the
     // nodes that start after the rocket has ended: nothing below them can meet it.
-    work.stack.clear();
-    work.stack.push_back(m_root);
-    while (!work.stack.empty()) {
-        const TreeNode& n = m_pool[work.stack.back()];
-        work.stack.pop_back();
+    m_stack.clear();
+    m_stack.push_back(m_root);
+    while (!m_stack.empty()) {
+        const TreeNode& n = m_pool[m_stack.back()];
+        m_stack.pop_back();
         if (n.first_child == kNoNode) {
             continue;
         }
@@ -300,7 +276,7 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
                     child.clip, start, 0, lib.clip(child.clip).frameCount());
                 child.own_hits |= predictHits(child.clip, start, bound, start_s, bit);
             }
-            work.stack.push_back(c);
+            m_stack.push_back(c);
         }
     }
     return true;
@@ -485,7 +461,6 @@ void MotionTree::pushFrontier(NodeIndex index, float w_expand) {
 }
 
 void MotionTree::rescoreAll() {
-    Scratch& work = scratch(m_pool.capacity());
     ++m_counters.rescores;
     const std::uint32_t active = m_active.mask;
     // The avoid rates: again from scratch when a camera moved; else each node's own, lowered by
@@ -522,18 +497,17 @@ void MotionTree::rescoreAll() {
     }
     // Pre-order from the root: a node's children are scored together (they share a start)
     // when it is visited, so a parent is always scored before its children; the frontier
-    // takes nodes in visiting order.
-    work.stack.clear();
-    work.stack.push_back(m_root);
-    while (!work.stack.empty()) {
-        const NodeIndex i = work.stack.back();
-        work.stack.pop_back();
+    // takes nodes in visiting order, each with the W_expand it was scored.
+    m_walk.clear();
+    m_walk.push_back({m_root, root.priority});
+    while (!m_walk.empty()) {
+        const auto [i, w_expand] = m_walk.back();
+        m_walk.pop_back();
         TreeNode& n = m_pool[i];
         if (i != m_root) {
             includeStart(n.placement.position);
             if (expandable(n)) {
-                m_frontier.append({expansionKey(n, work.w_expand[static_cast<std::size_t>(i)]),
-                                   m_sequence++, i, n.generation});
+                m_frontier.append({expansionKey(n, w_expand), m_sequence++, i, n.generation});
             }
         }
         if (n.first_child == kNoNode) {
@@ -544,8 +518,8 @@ void MotionTree::rescoreAll() {
             TreeNode& child = m_pool[c];
             child.own_hits &= active;
             const glm::vec2 end = endPosition(start, child.clip);
-            work.w_expand[static_cast<std::size_t>(c)] = scoreNode(c, end, avoidOf(child, end));
-            work.stack.push_back(c);
+            m_walk.push_back({c, scoreNode(c, end, avoidOf(child, end))});
+            ++m_counters.rescored_nodes;
         }
     }
     m_frontier.build();
@@ -559,6 +533,7 @@ void MotionTree::expand(NodeIndex index) {
     const world::ClipVolumes& volumes = *m_context.volumes;
     TreeNode& n = m_pool[index];
     const motion::Clip& clip = lib.clip(n.clip);
+    m_pool.prefetchNext(clip.next.size());
     const motion::Placement next_placement = n.placement.compose(lib.successorPlacement(n.clip));
     const motion::PlacementTransform start(next_placement);  // shared by every successor
     const float t_rel = n.t_rel_s + static_cast<float>(lib.advanceSeconds(n.clip));
@@ -685,78 +660,115 @@ void MotionTree::trackRocketsNowInReach() {
 }
 
 void MotionTree::freeSubtree(NodeIndex index) {
-    Scratch& work = scratch(m_pool.capacity());
-    work.stack.clear();
-    work.stack.push_back(index);
-    while (!work.stack.empty()) {
-        const NodeIndex i = work.stack.back();
-        work.stack.pop_back();
+    m_stack.clear();
+    m_stack.push_back(index);
+    while (!m_stack.empty()) {
+        const NodeIndex i = m_stack.back();
+        m_stack.pop_back();
         for (NodeIndex c = m_pool[i].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            work.stack.push_back(c);
+            m_stack.push_back(c);
         }
         m_pool.release(i);
+        ++m_counters.freed_nodes;
     }
 }
 
-void MotionTree::evaluate() const {
-    Scratch& work = scratch(m_pool.capacity());
-    // Post-order over the tree: children before parents (reverse of a pre-order).
-    work.order.clear();
-    work.stack.clear();
-    work.stack.push_back(m_root);
-    while (!work.stack.empty()) {
-        const NodeIndex i = work.stack.back();
-        work.stack.pop_back();
-        work.order.push_back(i);
-        for (NodeIndex c = m_pool[i].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            work.stack.push_back(c);
-        }
-    }
+void MotionTree::evaluate(TreeChoice& out) const {
     constexpr float kNone = -std::numeric_limits<float>::infinity();
-    TransformCache transforms;  // sibling leaves come one after another and share a start
-    for (auto it = work.order.rbegin(); it != work.order.rend(); ++it) {
-        const NodeIndex i = *it;
-        const TreeNode& n = m_pool[i];
-        const std::size_t k = static_cast<std::size_t>(i);
-        if (n.dead()) {
-            work.value[k] = 0.0f;
-            work.health[k] = kNone;
-            work.avoid[k] = kNone;
+    const std::size_t size = m_pool.highWater();
+    out.value.assign(size, 0.0f);
+    out.health.assign(size, kNone);
+    out.avoid.assign(size, kNone);
+    // Children before parents, without chasing the tree's links through cold memory: one pass
+    // over the pool in slot order (every node in use is in the tree) copies what the analysis
+    // needs into small arrays and sorts the nodes by depth; the deepest are then done first,
+    // each handing its values to its parent. The maxima taken are the same in any order.
+    struct Own {
+        NodeIndex parent;
+        float priority;
+        float leaf_health;  // health at the common horizon, were it a leaf (kNone: not yet known)
+        float min_avoid;
+        std::uint16_t depth;
+        bool live;
+    };
+    std::vector<Own> own(size);
+    std::vector<std::size_t> per_depth;
+    TransformCache transforms;  // sibling leaves lie side by side and share a start
+    // Health at the common horizon: the leaf's own prediction, less the rockets that would
+    // still hit it if the avatar held the leaf's last pose afterwards.
+    const auto leafHealth = [&](const TreeNode& n) {
+        return n.health -
+               m_settings.damage_per_hit * static_cast<float>(popcount(tailHits(n, transforms)));
+    };
+    for (std::size_t i = 0; i < size; ++i) {
+        const TreeNode& n = m_pool[static_cast<NodeIndex>(i)];
+        if ((n.flags & TreeNode::kInUse) == 0) {
             continue;
         }
-        // Figure 6.6: a node's value is its priority plus its best child's value (a path may
-        // end at any node: a child worth less than 0 is not taken).
-        float best_value = 0.0f;
-        // Dodging: the best leaf below, by health then by the path's minimum avoid rate.
-        float best_health = kNone;
-        float best_avoid = kNone;
-        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            const std::size_t ck = static_cast<std::size_t>(c);
-            best_value = std::max(best_value, work.value[ck]);
-            if (work.health[ck] > best_health ||
-                (work.health[ck] == best_health && work.avoid[ck] > best_avoid)) {
-                best_health = work.health[ck];
-                best_avoid = work.avoid[ck];
+        const bool live = !n.dead();
+        own[i] = {n.parent,    n.priority, live && n.first_child == kNoNode ? leafHealth(n) : kNone,
+                  n.min_avoid, n.depth,    live};
+        if (per_depth.size() <= n.depth) {
+            per_depth.resize(n.depth + 1u, 0);
+        }
+        ++per_depth[n.depth];
+    }
+    // Slots by depth, deepest first (a counting sort).
+    std::vector<std::size_t> start(per_depth.size() + 1, 0);
+    for (std::size_t d = per_depth.size(); d-- > 0;) {
+        start[d] = start[d + 1] + per_depth[d];
+    }
+    const std::size_t used = start[0];
+    std::vector<NodeIndex> order(used);
+    std::vector<std::size_t> next(per_depth.size());
+    for (std::size_t d = 0; d < per_depth.size(); ++d) {
+        next[d] = start[d + 1];
+    }
+    for (std::size_t i = 0; i < size; ++i) {
+        if ((m_pool[static_cast<NodeIndex>(i)].flags & TreeNode::kInUse) != 0) {
+            order[next[own[i].depth]++] = static_cast<NodeIndex>(i);
+        }
+    }
+    // Each node's best child so far: Figure 6.6's value (a path may end at any node: a child
+    // worth less than 0 is not taken), and, dodging, the best leaf below by health, then by the
+    // path's minimum avoid rate.
+    std::vector<float> best_value(size, 0.0f);
+    std::vector<float> best_health(size, kNone);
+    std::vector<float> best_avoid(size, kNone);
+    for (const NodeIndex i : order) {
+        const std::size_t k = static_cast<std::size_t>(i);
+        const Own& o = own[k];
+        if (!o.live) {
+            out.value[k] = 0.0f;  // health and avoid stay kNone
+        } else {
+            out.value[k] = o.priority + best_value[k];
+            if (best_health[k] == kNone) {  // a leaf: no live child
+                out.health[k] = o.leaf_health != kNone ? o.leaf_health : leafHealth(m_pool[i]);
+                out.avoid[k] = o.min_avoid;
+            } else {
+                out.health[k] = best_health[k];
+                out.avoid[k] = best_avoid[k];
             }
         }
-        work.value[k] = n.priority + best_value;
-        if (best_health == kNone) {  // a leaf: no live child
-            // Health at the common horizon: the leaf's own prediction, less the rockets that
-            // would still hit it if the avatar held the leaf's last pose afterwards.
-            best_health = n.health - m_settings.damage_per_hit *
-                                         static_cast<float>(popcount(tailHits(n, transforms)));
-            best_avoid = n.min_avoid;
+        if (o.parent == kNoNode) {
+            continue;
         }
-        work.health[k] = best_health;
-        work.avoid[k] = best_avoid;
+        const std::size_t p = static_cast<std::size_t>(o.parent);
+        best_value[p] = std::max(best_value[p], out.value[k]);
+        if (out.health[k] > best_health[p] ||
+            (out.health[k] == best_health[p] && out.avoid[k] > best_avoid[p])) {
+            best_health[p] = out.health[k];
+            best_avoid[p] = out.avoid[k];
+        }
     }
+    out.analysed = static_cast<std::int64_t>(used);
 }
 
-NodeIndex MotionTree::chooseChild() const {
-    Scratch& work = scratch(m_pool.capacity());
+TreeChoice MotionTree::chooseChild() const {
+    TreeChoice choice;
     const TreeNode& root = m_pool[m_root];
     if (root.first_child == kNoNode) {
-        return kNoNode;
+        return choice;
     }
     // Every child is dead: the least bad is a doomed one (it collides only later), else the one
     // that collides latest (then the simplest).
@@ -777,9 +789,10 @@ NodeIndex MotionTree::chooseChild() const {
                 best = c;
             }
         }
-        return best;
+        choice.child = best;
+        return choice;
     }
-    evaluate();
+    evaluate(choice);
     const bool dodge = dodging();
     NodeIndex best = kNoNode;
     float best_a = 0.0f;
@@ -794,9 +807,9 @@ NodeIndex MotionTree::chooseChild() const {
         float b = 0.0f;
         switch (m_settings.analysis) {
             case Analysis::BestPath:
-                a = dodge ? work.health[static_cast<std::size_t>(c)]
-                          : work.value[static_cast<std::size_t>(c)];
-                b = dodge ? work.avoid[static_cast<std::size_t>(c)] : 0.0f;
+                a = dodge ? choice.health[static_cast<std::size_t>(c)]
+                          : choice.value[static_cast<std::size_t>(c)];
+                b = dodge ? choice.avoid[static_cast<std::size_t>(c)] : 0.0f;
 
                 break;
             case Analysis::BestSubtree: {
@@ -806,11 +819,10 @@ NodeIndex MotionTree::chooseChild() const {
                 double priority = 0.0;
                 int leaves = 0;
                 int nodes = 0;
-                work.stack.clear();
-                work.stack.push_back(c);
-                while (!work.stack.empty()) {
-                    const NodeIndex i = work.stack.back();
-                    work.stack.pop_back();
+                std::vector<NodeIndex> stack{c};
+                while (!stack.empty()) {
+                    const NodeIndex i = stack.back();
+                    stack.pop_back();
                     const TreeNode& x = m_pool[i];
                     if (x.dead()) {
                         continue;
@@ -823,7 +835,7 @@ NodeIndex MotionTree::chooseChild() const {
                         if (!m_pool[y].dead()) {
                             leaf = false;
                         }
-                        work.stack.push_back(y);
+                        stack.push_back(y);
                     }
                     if (leaf) {
                         ++leaves;
@@ -854,17 +866,14 @@ NodeIndex MotionTree::chooseChild() const {
             best_latency = latency;
         }
     }
-    return best;
-}
-
-NodeIndex MotionTree::bestChild() const {
-    return chooseChild();
+    choice.child = best;
+    return choice;
 }
 
 std::vector<NodeIndex> MotionTree::bestPath() const {
-    Scratch& work = scratch(m_pool.capacity());
+    const TreeChoice choice = chooseChild();
     std::vector<NodeIndex> path;
-    NodeIndex c = chooseChild();
+    NodeIndex c = choice.child;
     const bool dodge = dodging();
     while (c != kNoNode) {
         path.push_back(c);
@@ -879,10 +888,10 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
                 continue;
             }
             const std::size_t nk = static_cast<std::size_t>(next);
-            const bool better =
-                dodge ? (work.health[yk] > work.health[nk] ||
-                         (work.health[yk] == work.health[nk] && work.avoid[yk] > work.avoid[nk]))
-                      : work.value[yk] > work.value[nk];
+            const bool better = dodge ? (choice.health[yk] > choice.health[nk] ||
+                                         (choice.health[yk] == choice.health[nk] &&
+                                          choice.avoid[yk] > choice.avoid[nk]))
+                                      : choice.value[yk] > choice.value[nk];
             if (better) {
                 next = y;
             }
@@ -893,7 +902,6 @@ std::vector<NodeIndex> MotionTree::bestPath() const {
 }
 
 motion::MotionSegment MotionTree::commit() {
-    Scratch& work = scratch(m_pool.capacity());
     if (m_pool[m_root].first_child == kNoNode) {
         // An empty tree at commit time (no budget yet, or a fresh reset): expand the root now,
         // beyond the budget, so the avatar always has a next clip.
@@ -902,23 +910,51 @@ motion::MotionSegment MotionTree::commit() {
         expand(m_root);
         trackRocketsNowInReach();
     }
-    const NodeIndex chosen = chooseChild();
+    const TreeChoice choice = chooseChild();
+    m_counters.analysed_nodes += choice.analysed;
+    const NodeIndex chosen = choice.child;
     if (m_pool[chosen].dead()) {
         ++m_counters.all_collided_commits;
     }
     const std::size_t before = m_pool.used();
-    // Free the other subtrees and the old root.
-    for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode;) {
-        const NodeIndex next = m_pool[c].next_sibling;
-        if (c != chosen) {
-            freeSubtree(c);
+    // Free every node outside the chosen subtree (the old root and the other subtrees) and
+    // make times and depths relative to the new root, in one pass over the pool in slot order
+    // rather than walks through the tree's links: a node is kept when its parent is, each
+    // node's answer found once, walking up to the nearest node that has one.
+    constexpr std::uint8_t kUnknown = 0;
+    constexpr std::uint8_t kKeep = 1;
+    constexpr std::uint8_t kFree = 2;
+    const std::size_t size = m_pool.highWater();
+    std::vector<std::uint8_t> fate(size, kUnknown);
+    fate[static_cast<std::size_t>(chosen)] = kKeep;
+    fate[static_cast<std::size_t>(m_root)] = kFree;
+    const float delta = m_pool[chosen].t_rel_s;
+    std::int64_t max_depth = 0;
+    for (std::size_t i = 0; i < size; ++i) {
+        TreeNode& n = m_pool[static_cast<NodeIndex>(i)];
+        if ((n.flags & TreeNode::kInUse) == 0) {
+            continue;
         }
-        c = next;
+        m_stack.clear();
+        NodeIndex j = static_cast<NodeIndex>(i);
+        while (fate[static_cast<std::size_t>(j)] == kUnknown) {
+            m_stack.push_back(j);
+            j = m_pool[j].parent;
+        }
+        const std::uint8_t f = fate[static_cast<std::size_t>(j)];
+        for (const NodeIndex k : m_stack) {
+            fate[static_cast<std::size_t>(k)] = f;
+        }
+        if (f == kKeep) {
+            n.t_rel_s -= delta;
+            n.depth = static_cast<std::uint16_t>(n.depth - 1);
+            max_depth = std::max<std::int64_t>(max_depth, n.depth);
+        } else {
+            m_pool.release(static_cast<NodeIndex>(i));
+            ++m_counters.freed_nodes;
+        }
     }
-    m_pool.release(m_root);
-    // Re-root: times and depths become relative to the new root.
     TreeNode& root = m_pool[chosen];
-    const float delta = root.t_rel_s;
     m_root_time_s += delta;
     m_root = chosen;
     m_origin = endPosition(motion::PlacementTransform(root.placement), root.clip);
@@ -926,20 +962,6 @@ motion::MotionSegment MotionTree::commit() {
     root.next_sibling = kNoNode;
     // It plays regardless: as the root it may grow again.
     root.flags &= static_cast<std::uint8_t>(~(TreeNode::kCollided | TreeNode::kDoomed));
-    std::int64_t max_depth = 0;
-    work.stack.clear();
-    work.stack.push_back(chosen);
-    while (!work.stack.empty()) {
-        const NodeIndex i = work.stack.back();
-        work.stack.pop_back();
-        TreeNode& n = m_pool[i];
-        n.t_rel_s -= delta;
-        n.depth = static_cast<std::uint16_t>(n.depth - 1);
-        max_depth = std::max<std::int64_t>(max_depth, n.depth);
-        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            work.stack.push_back(c);
-        }
-    }
     root.t_rel_s = 0.0f;
     root.own_hits = 0;
     root.path_hits = 0;

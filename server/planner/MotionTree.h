@@ -8,6 +8,7 @@
 #include "planner/PlannerSettings.h"
 #include "planner/RocketSegments.h"
 #include "planner/Threats.h"
+#include "planner/TreeChoice.h"
 #include "planner/TreeCounters.h"
 #include "world/NearbyObstacles.h"
 
@@ -17,6 +18,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace feint::planner {
@@ -61,6 +63,10 @@ class MotionTree {
     /// The avatar's health now (after a hit).
     void setHealth(float health);
 
+    /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
+    /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
+    /// again once commits have freed enough.
+    void setNodeLimit(std::size_t nodes) { m_pool.setLimit(nodes); }
     /// Expands frontier nodes while the budget allows. Returns the number of expansions.
     std::int64_t grow(PlanBudget& budget);
 
@@ -78,8 +84,9 @@ class MotionTree {
     double rootTime() const { return m_root_time_s; }
     std::size_t nodeCount() const { return m_pool.used(); }
     const PlannerSettings& settings() const { return m_settings; }
-    /// The root child that commit() would choose now (kNoNode if the root has no child).
-    NodeIndex bestChild() const;
+    /// The root child that commit() would choose now (kNoNode if the root has no child), with
+    /// the analysis' values of every node.
+    TreeChoice chooseChild() const;
     /// The nodes of the path commit() favours, from the root's child down (for the overlay).
     std::vector<NodeIndex> bestPath() const;
 
@@ -160,8 +167,8 @@ class MotionTree {
     void pushFrontier(NodeIndex index, float w_expand);
     void freeSubtree(NodeIndex index);
     void pruneBelowRootChildren();
-    NodeIndex chooseChild() const;
-    void evaluate() const;
+    /// Fills the analysis' values of every node (post-order: children before parents).
+    void evaluate(TreeChoice& out) const;
 
     PlannerContext m_context;
     PlannerSettings m_settings;
@@ -191,6 +198,8 @@ class MotionTree {
     std::vector<motion::Aabb> m_bounds;  ///< scratch: the clip bounds of its successors
     Frontier m_frontier;
     std::uint32_t m_sequence = 0;
+    std::vector<NodeIndex> m_stack;  ///< scratch: the walks that free, re-root and re-check
+    std::vector<std::pair<NodeIndex, float>> m_walk;  ///< scratch: the re-score's (node, W_expand)
     TreeCounters m_counters;
 };
 

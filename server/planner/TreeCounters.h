@@ -13,6 +13,9 @@ struct TreeCounters {
     std::int64_t forced_expansions = 0;     ///< commits that found an empty tree
     std::int64_t all_collided_commits = 0;  ///< commits where every root child collided
     std::int64_t rescores = 0;
+    std::int64_t rescored_nodes = 0;        ///< nodes scored again by re-scores, summed
+    std::int64_t analysed_nodes = 0;        ///< nodes the commit analysis visited, summed
+    std::int64_t freed_nodes = 0;           ///< nodes freed by commits and prunes, summed
     std::int64_t command_prunes = 0;        ///< command changes that cut a full tree back
     std::int64_t rockets_out_of_reach = 0;  ///< rockets left out by reach, summed over calls
     // At the last commit:

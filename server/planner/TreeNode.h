@@ -26,7 +26,7 @@ struct TreeNode {
     std::uint32_t path_hits = 0;  ///< rocket slots predicted to hit on the path to here
     NodeIndex parent = kNoNode;
     NodeIndex first_child = kNoNode;
-    NodeIndex next_sibling = kNoNode;  ///< also links the pool's free list
+    NodeIndex next_sibling = kNoNode;
     std::uint16_t clip = 0;
     std::uint16_t depth = 0;  ///< 0 for the root
     std::uint8_t flags = 0;

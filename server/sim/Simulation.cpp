@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace feint::sim {
 namespace {
@@ -37,7 +38,17 @@ Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& l
       m_volumes(volumes),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
-      m_context{&library, &volumes, &scene} {
+      m_context{&library, &volumes, &scene},
+      m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
+      m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
+    std::size_t successors = 0;
+    for (const motion::Clip& clip : library.clips()) {
+        successors += clip.next.size();
+    }
+    if (!library.clips().empty()) {
+        m_mean_successors =
+            static_cast<double>(successors) / static_cast<double>(library.clips().size());
+    }
     m_agents.reserve(settings.world.max_avatars);
     if (settings.planner_threads > 0) {
         m_pool = std::make_unique<WorkerPool>(settings.planner_threads);
@@ -122,7 +133,6 @@ void Simulation::tick(const std::function<void()>& apply_inputs) {
     if (apply_inputs) {
         apply_inputs();
     }
-    inputPhase();
     m_profile.inputs_s = secondsSince(start);
     start = Clock::now();
     worldPhase();
@@ -135,12 +145,10 @@ void Simulation::tick(const std::function<void()>& apply_inputs) {
     m_profile.publish_s = secondsSince(start);
     ++m_ticks;
     if (m_settings.budget.adaptive) {
-        const double period = 1.0 / m_settings.tick_hz;
-        if (m_profile.total_s() > 0.8 * period) {
-            m_budget_scale = std::max(0.02, m_budget_scale * 0.8);
-        } else if (m_profile.total_s() < 0.5 * period) {
-            m_budget_scale = std::min(1.0, m_budget_scale * 1.05);
-        }
+        m_adaptive.observe(
+            m_profile.plan_s, m_profile.expansions,
+            m_profile.rescored_nodes + m_profile.analysed_nodes + m_profile.freed_nodes,
+            m_profile.commit_visits_expected, m_profile.total_s() - m_profile.plan_s);
     }
 }
 
@@ -151,13 +159,73 @@ void Simulation::runUntil(double t_s) {
     }
 }
 
-void Simulation::inputPhase() {
-    for (Agent& a : m_agents) {
-        if (a.command_dirty) {
-            a.tree->setCommand(a.command);
-            a.command_dirty = false;
+void Simulation::applyCommits(Agent& a) {
+    const auto append = [&](int clip) {
+        if (m_world.appendSegment(a.handle, clip) != world::AppendResult::Appended) {
+            return false;  // cannot happen: the tree only holds successors of its root
+        }
+        ++a.stats.commits;
+        ++a.stats.clips_used[clip];
+        a.stats.clip_sequence.push_back(clip);
+        ++m_profile.commits;
+        return true;
+    };
+    const double dt = 1.0 / m_settings.tick_hz;
+    std::size_t applied = 0;
+    for (; applied < a.prepared.size(); ++applied) {
+        const std::optional<double> due = m_world.nextSegmentTime(a.handle);
+        if (!due || *due > m_world.time() + dt || !append(a.prepared[applied])) {
+            break;
         }
     }
+    a.prepared.erase(a.prepared.begin(), a.prepared.begin() + static_cast<std::ptrdiff_t>(applied));
+    while (a.prepared.empty()) {
+        const std::optional<double> due = m_world.nextSegmentTime(a.handle);
+        if (!due || *due > m_world.time() + dt) {
+            break;
+        }
+        const planner::TreeCounters before = a.tree->counters();
+        updateTree(a);
+        const motion::MotionSegment next = a.tree->commit();
+        const planner::TreeCounters& after = a.tree->counters();
+        m_profile.tick_thread_nodes += (after.analysed_nodes - before.analysed_nodes) +
+                                       (after.rescored_nodes - before.rescored_nodes) +
+                                       (after.freed_nodes - before.freed_nodes);
+        ++m_profile.late_commits;
+        if (!append(next.clip)) {
+            break;
+        }
+    }
+}
+
+void Simulation::updateTree(Agent& a) {
+    if (a.command_dirty) {
+        a.tree->setCommand(a.command);
+        a.command_dirty = false;
+    }
+    if (a.health) {
+        a.tree->setHealth(*a.health);
+        a.health.reset();
+    }
+}
+
+std::optional<double> Simulation::nextChoiceDue(const Agent& a) const {
+    std::optional<double> due = m_world.nextSegmentTime(a.handle);
+    // The world appends a clip at its predecessor's start plus advanceSeconds: the same sums.
+    for (std::size_t i = 0; due && i < a.prepared.size(); ++i) {
+        *due += m_library.advanceSeconds(a.prepared[i]);
+    }
+    return due;
+}
+
+void Simulation::prepareCommits(Agent& a) {
+    std::optional<double> due = nextChoiceDue(a);
+    while (due && *due <= a.prepare_by) {
+        const motion::MotionSegment next = a.tree->commit();
+        a.prepared.push_back(next.clip);
+        *due += m_library.advanceSeconds(next.clip);
+    }
+    a.prepare_by = -1e300;
 }
 
 void Simulation::worldPhase() {
@@ -170,7 +238,7 @@ void Simulation::worldPhase() {
     for (const world::WorldEvent& e : events) {
         if (e.kind == world::WorldEventKind::RocketHit) {
             if (Agent* a = agent(e.avatar)) {
-                a->tree->setHealth(static_cast<float>(e.health_after));
+                a->health = static_cast<float>(e.health_after);
             }
         }
         if (e.kind == world::WorldEventKind::RocketHit ||
@@ -179,23 +247,9 @@ void Simulation::worldPhase() {
             m_rocket_end_s.erase(e.rocket_id);
         }
     }
-    // Commit for every avatar whose clip reaches its blend window before the next tick ends.
+    // Every avatar whose clip reaches its blend window before the next tick ends plays on.
     for (Agent& a : m_agents) {
-        for (;;) {
-            const std::optional<double> due = m_world.nextSegmentTime(a.handle);
-            if (!due || *due > m_world.time() + dt) {
-                break;
-            }
-            const motion::MotionSegment next = a.tree->commit();
-            const world::AppendResult result = m_world.appendSegment(a.handle, next.clip);
-            if (result != world::AppendResult::Appended) {
-                break;  // cannot happen: the tree only holds successors of its root
-            }
-            ++a.stats.commits;
-            ++a.stats.clips_used[next.clip];
-            a.stats.clip_sequence.push_back(next.clip);
-            ++m_profile.commits;
-        }
+        applyCommits(a);
         if (m_settings.count_collisions) {
             motion::PartBoxes boxes{};
             if (m_world.partBoxesAt(a.handle, m_world.time(), boxes)) {
@@ -239,31 +293,70 @@ planner::Threats Simulation::threatsNow() {
 
 void Simulation::planPhase() {
     const planner::Threats threats = threatsNow();
-    const PlanBudgetSettings& b = m_settings.budget;
-    std::int64_t nodes = b.nodes_per_tick;
-    if (b.total_nodes_per_tick > 0 && !m_agents.empty()) {
-        nodes = b.total_nodes_per_tick / static_cast<std::int64_t>(m_agents.size());
+    // Who chooses this tick: everyone whose clip the next world phase must append (due before
+    // its step's end), and early, some of those due soon when many fall due together.
+    const double dt = 1.0 / m_settings.tick_hz;
+    const double must_by = m_world.time() + 2.0 * dt;
+    std::vector<CommitCandidate> candidates;
+    candidates.reserve(m_agents.size());
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        if (const std::optional<double> due = nextChoiceDue(m_agents[i])) {
+            candidates.push_back({i, *due});
+        }
     }
-    nodes = std::max<std::int64_t>(1, static_cast<std::int64_t>(nodes * m_budget_scale));
-    m_profile.nodes_per_avatar = b.nodes_per_second > 0.0 ? 0 : nodes;
+    for (const std::size_t i : m_schedule.chooseNow(std::move(candidates), must_by, dt)) {
+        m_agents[i].prepare_by = std::max(must_by, *nextChoiceDue(m_agents[i]));
+        ++m_profile.prepared_commits;
+        // A commit visits every node once to analyse, and once more to free it or, kept, to
+        // re-score it.
+        m_profile.commit_visits_expected +=
+            2 * static_cast<std::int64_t>(m_agents[i].tree->nodeCount());
+    }
+    const PlanBudgetSettings& b = m_settings.budget;
+    const double avatars = static_cast<double>(m_agents.size());
+    // The budget: each avatar's share of expansions this tick, before the adaptive scale (a
+    // fraction accrues from tick to tick).
+    double share = static_cast<double>(b.nodes_per_tick);
+    if (b.nodes_per_second > 0.0) {
+        share = b.nodes_per_second / m_settings.tick_hz;
+    } else if (b.total_nodes_per_tick > 0 && !m_agents.empty()) {
+        share = static_cast<double>(b.total_nodes_per_tick) / avatars;
+    }
+    if (b.adaptive) {
+        m_budget_scale =
+            m_adaptive.scale(static_cast<std::int64_t>(std::ceil(share * std::max(1.0, avatars))),
+                             static_cast<double>(m_profile.commit_visits_expected));
+    }
+    share *= m_budget_scale;
+    m_profile.nodes_per_avatar = b.nodes_per_second > 0.0 ? 0 : static_cast<std::int64_t>(share);
     m_profile.budget_scale = m_budget_scale;
+    // Memory follows the budget: a tree holds what tree_seconds of its expansions create, at
+    // the share an avatar gets on average (over about two seconds).
+    m_mean_share = m_ticks == 0 ? share : m_mean_share + (share - m_mean_share) / 120.0;
+    std::size_t node_limit = static_cast<std::size_t>(m_settings.planner.node_capacity);
+    if (b.tree_seconds > 0.0 && b.wall_clock_s <= 0.0) {
+        const double wanted =
+            m_mean_share * m_settings.tick_hz * b.tree_seconds * m_mean_successors;
+        node_limit = static_cast<std::size_t>(std::clamp(
+            wanted, static_cast<double>(b.min_tree_nodes), static_cast<double>(node_limit)));
+    }
     // Each tree grows on its own against the read-only world: any thread may take any avatar,
     // and the result does not depend on which (node budgets).
     const auto plan = [&](std::size_t i) {
         Agent& a = m_agents[i];
+        a.tree->setNodeLimit(node_limit);
+        updateTree(a);
         a.tree->setThreats(threats);
-        std::int64_t own = nodes;
-        if (b.nodes_per_second > 0.0) {
-            // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
-            // (six ticks of 1/6 sum to just under 1).
-            a.accrued_nodes += b.nodes_per_second * m_budget_scale / m_settings.tick_hz;
-            own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
-            a.accrued_nodes -= static_cast<double>(own);
-        }
+        // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
+        // (six ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over.
+        a.accrued_nodes += share;
+        const auto own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
+        a.accrued_nodes -= static_cast<double>(own);
         planner::PlanBudget budget = b.wall_clock_s > 0.0
                                          ? planner::PlanBudget::wallClock(b.wall_clock_s)
                                          : planner::PlanBudget::nodes(own);
         a.last_expansions = a.tree->grow(budget);
+        prepareCommits(a);
     };
     if (m_pool) {
         m_pool->run(m_agents.size(), plan);
@@ -276,6 +369,21 @@ void Simulation::planPhase() {
         m_profile.expansions += a.last_expansions;
         m_expansions += a.last_expansions;
     }
+    // The trees' work since the last plan phase (late commits on the tick thread included).
+    std::int64_t rescored = 0;
+    std::int64_t analysed = 0;
+    std::int64_t freed = 0;
+    for (const Agent& a : m_agents) {
+        rescored += a.tree->counters().rescored_nodes;
+        analysed += a.tree->counters().analysed_nodes;
+        freed += a.tree->counters().freed_nodes;
+    }
+    m_profile.rescored_nodes = rescored - m_rescored_total;
+    m_profile.analysed_nodes = analysed - m_analysed_total;
+    m_profile.freed_nodes = freed - m_freed_total;
+    m_rescored_total = rescored;
+    m_analysed_total = analysed;
+    m_freed_total = freed;
 }
 
 void Simulation::publishPhase() {

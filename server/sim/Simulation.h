@@ -1,6 +1,8 @@
 #pragma once
 
 #include "planner/MotionTree.h"
+#include "sim/AdaptiveBudget.h"
+#include "sim/CommitSchedule.h"
 #include "sim/SimulationSettings.h"
 #include "sim/TickProfile.h"
 #include "sim/WorkerPool.h"
@@ -27,12 +29,16 @@ struct AvatarStats {
 
 /// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.
 /// Each tick runs the named phases in order, each timed into the TickProfile:
-///   1. inputs: apply queued commands;
-///   2. world: launchers fire, the world steps (rockets fly and hit), avatars whose clip reaches
-///      its blend window commit their tree's best child;
-///   3. plan: every avatar's tree learns the threats and grows within its budget (the world is
-///      read-only here);
+///   1. inputs: apply queued intents (commands are held for the plan phase);
+///   2. world: launchers fire, the world steps (rockets fly and hit), and every avatar whose clip
+///      reaches its blend window gets the clip its tree chose in the plan phase before: O(1)
+///      per avatar, nothing here touches a tree;
+///   3. plan: on the worker pool, every avatar's tree takes its command, health and threats,
+///      grows within its budget and, when its clip reaches its blend window before the next
+///      world phase is over, chooses and re-roots (the world is read-only here);
 ///   4. publish: the tick's world events are handed over (drainEvents).
+/// A choice is thus made one tick before it plays, with everything known at the end of that
+/// tick's plan phase: a command or hit of the tick it is applied in reaches the clip after.
 class Simulation {
   public:
     /// The scene, library and volumes must outlive the simulation.
@@ -76,7 +82,10 @@ class Simulation {
         world::AvatarHandle handle;
         std::unique_ptr<planner::MotionTree> tree;
         std::optional<glm::vec2> command;
-        bool command_dirty = false;
+        bool command_dirty = false;   ///< the tree has not had `command` yet
+        std::optional<float> health;  ///< a hit's health, for the tree in the plan phase
+        std::vector<int> prepared;    ///< clips chosen in a plan phase, for the world phase
+        double prepare_by = -1e300;   ///< this plan phase chooses the clips due by then
         std::int64_t last_expansions = 0;
         double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;
@@ -86,9 +95,19 @@ class Simulation {
         world::AvatarHandle target;
     };
 
-    void inputPhase();
     void worldPhase();
     void planPhase();
+    /// Hands an avatar's tree its command and health now. Runs on any thread.
+    void updateTree(Agent& a);
+    /// When the avatar's next clip not yet chosen falls due.
+    std::optional<double> nextChoiceDue(const Agent& a) const;
+    /// Chooses into `prepared` the avatar's clips due by `a.prepare_by`, re-rooting its tree on
+    /// each. Runs on any thread.
+    void prepareCommits(Agent& a);
+    /// Appends the avatar's prepared clips that are due before the next tick ends, and chooses
+    /// on the tick thread whatever is due and was not prepared (an avatar that no plan phase
+    /// has seen yet): counted as a late commit.
+    void applyCommits(Agent& a);
     void publishPhase();
     Agent* agent(world::AvatarHandle avatar);
     const Agent* agent(world::AvatarHandle avatar) const;
@@ -107,8 +126,15 @@ class Simulation {
     std::vector<world::WorldEvent> m_events;         // the last tick's, published
     TickProfile m_profile;
     std::int64_t m_expansions = 0;
+    std::int64_t m_rescored_total = 0;  // the trees' work counters at the last plan phase
+    std::int64_t m_analysed_total = 0;
+    std::int64_t m_freed_total = 0;
     std::int64_t m_ticks = 0;
     double m_budget_scale = 1.0;
+    AdaptiveBudget m_adaptive;
+    CommitSchedule m_schedule;
+    double m_mean_successors = 1.0;  // of the library's clips: nodes an expansion creates
+    double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
 };
 

@@ -23,9 +23,21 @@ struct PlanBudgetSettings {
     /// Wall-clock seconds per avatar per tick (as the thesis' "thinking time per frame"); 0 to
     /// use a node budget.
     double wall_clock_s = 0.0;
-    /// Shrink the node budget when a tick runs long (over 80% of its period) and let it grow
-    /// back (under 50%), so the tick rate holds. Off for reproducible runs.
+    /// Scale the node budget each tick from planning's measured cost (AdaptiveBudget), so that
+    /// the plan phase takes `adaptive_plan_share` of the tick period. Off for reproducible runs.
     bool adaptive = false;
+    double adaptive_plan_share = 0.35;
+    /// A tree holds at most the nodes that this many seconds of the budget its avatar receives
+    /// create (expansions times the library's mean successor count), between `min_tree_nodes`
+    /// and the planner's node_capacity: memory follows the budget. 0: the full capacity.
+    /// Node budgets only (a wall-clock budget gets the full capacity).
+    double tree_seconds = 1.0;
+    int min_tree_nodes = 512;
+    /// How many ticks before its clip's blend window an avatar may choose its next clip when
+    /// many fall due together (CommitSchedule), and the fewest choices a tick may make before
+    /// any is made early. An avatar alone always chooses in the tick before it is due.
+    int commit_lead_ticks = 15;
+    int min_commits_per_tick = 8;
 };
 
 /// Settings of a simulation: the world's, the planner's, the tick rate and the budget.

@@ -10,8 +10,17 @@ struct TickProfile {
     double world_s = 0.0;
     double plan_s = 0.0;
     double publish_s = 0.0;
-    std::int64_t expansions = 0;        ///< node expansions in the plan phase, all avatars
-    std::int64_t commits = 0;           ///< segments committed in the world phase
+    std::int64_t expansions = 0;              ///< node expansions in the plan phase, all avatars
+    std::int64_t commits = 0;                 ///< segments committed in the world phase
+    std::int64_t late_commits = 0;            ///< of them, chosen on the tick thread (no plan phase
+                                              ///< had prepared them: a just-added avatar)
+    std::int64_t prepared_commits = 0;        ///< avatars that chose their next clip (plan phase)
+    std::int64_t commit_visits_expected = 0;  ///< nodes those choices were to visit (2 a node)
+    std::int64_t rescored_nodes = 0;          ///< nodes re-scored (plan phase), all trees
+    std::int64_t analysed_nodes = 0;          ///< nodes the commit analyses visited, all trees
+    std::int64_t freed_nodes = 0;             ///< nodes freed by commits, all trees
+    /// Tree nodes visited on the tick thread (late commits): 0 when every commit was prepared.
+    std::int64_t tick_thread_nodes = 0;
     std::int64_t nodes_per_avatar = 0;  ///< the node budget each avatar had (node budgets per
                                         ///< tick; 0 with nodes_per_second)
     double budget_scale = 1.0;          ///< the adaptive budget's factor this tick (1: full budget)

@@ -1,7 +1,10 @@
 // feint-bench-tick: the server's tick with N dodging avatars under random rockets, in process
-// (a real net::Room, its outputs counted instead of sent). Prints tick p50/p99 and per-phase
-// times at 60 Hz for each N, what the adaptive budget did, and the bytes per avatar per second
-// that the segment stream costs every client. A benchmark: it prints, it asserts nothing.
+// (a real net::Room, its outputs counted instead of sent). For each N it prints start-up (the
+// first --startup seconds) and steady state apart: tick p50, p99, p99.9 and max, the plan and
+// world phases' p99, the adaptive budget's scale and the expansions an avatar got, the commits
+// and tree nodes visited per tick, the resident memory per avatar, and the bytes per avatar per
+// second that the segment stream costs every client; with --trace, the adaptive budget second by
+// second. A benchmark: it prints, it asserts nothing.
 
 #include "TestPaths.h"
 
@@ -16,7 +19,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <memory>
 #include <thread>
 #include <vector>
 
@@ -32,24 +39,75 @@ double pct(std::vector<double> v, double p) {
     return v[std::min(v.size() - 1, static_cast<std::size_t>(p * v.size()))];
 }
 
+double maxOf(const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+}
+
+/// Resident memory of this process (bytes), from /proc/self/statm.
+double residentBytes() {
+    std::ifstream statm("/proc/self/statm");
+    double pages = 0.0;
+    double resident = 0.0;
+    statm >> pages >> resident;
+    return resident * 4096.0;
+}
+
+/// What a run of ticks measured, start-up or steady state.
+struct Span {
+    std::vector<double> tick_ms, plan_ms, world_ms, scale, expansions, commits, visits;
+
+    void add(const sim::TickProfile& p, double tick_ms_now, int avatars) {
+        tick_ms.push_back(tick_ms_now);
+        plan_ms.push_back(p.plan_s * 1000.0);
+        world_ms.push_back(p.world_s * 1000.0);
+        scale.push_back(p.budget_scale);
+        expansions.push_back(static_cast<double>(p.expansions) / avatars);
+        commits.push_back(static_cast<double>(p.commits));
+        visits.push_back(static_cast<double>(p.rescored_nodes + p.analysed_nodes + p.freed_nodes));
+    }
+    double mean(const std::vector<double>& v) const {
+        double sum = 0.0;
+        for (double x : v) {
+            sum += x;
+        }
+        return v.empty() ? 0.0 : sum / static_cast<double>(v.size());
+    }
+    void print(const char* what, int n, double rss_per_avatar_kb) const {
+        std::printf(
+            "%7d %-7s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %7.3f %7.3f %8.1f %7.1f %7.0f %8.0f "
+            "%7.0f %8.1f\n",
+            n, what, pct(tick_ms, 0.5), pct(tick_ms, 0.99), pct(tick_ms, 0.999), maxOf(tick_ms),
+            pct(plan_ms, 0.99), pct(world_ms, 0.99), mean(scale), pct(scale, 0.0), mean(expansions),
+            mean(commits), maxOf(commits), mean(visits), pct(visits, 0.99) / 1000.0,
+            rss_per_avatar_kb);
+    }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"feint-bench-tick: tick times and stream bandwidth for crowds of dodging avatars"};
-    std::vector<int> counts{100, 500, 1000};
-    double seconds = 20.0;
+    std::vector<int> counts{100, 1000, 2000, 5000};
+    double seconds = 30.0;
+    double startup_s = 10.0;
     std::int64_t total_nodes = 60000;
     std::size_t threads = std::max(1u, std::thread::hardware_concurrency()) - 1;
     std::string scene_name = "open_field";
+    bool trace = false;
     app.add_option("--avatars", counts, "Crowd sizes to run")->capture_default_str();
     app.add_option("--seconds", seconds, "Simulated seconds per crowd (run in real time)")
-        ->capture_default_str();
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--startup", startup_s, "Seconds reported apart as start-up")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--total-nodes", total_nodes,
-                   "Planning budget per tick, split across avatars (adaptive: shrinks when a "
-                   "tick runs long)")
+                   "Planning budget per tick, split across avatars (adaptive: scaled from the "
+                   "measured cost of planning)")
         ->capture_default_str();
     app.add_option("--planner-threads", threads, "Planner worker threads")->capture_default_str();
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
+    app.add_flag("--trace", trace, "Print the adaptive budget once a second");
     CLI11_PARSE(app, argc, argv);
 
     const motion::MotionLibrary library =
@@ -59,12 +117,13 @@ int main(int argc, char** argv) {
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
     std::printf(
         "tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
-        "nodes/tick (adaptive), %s, %.0f s per run\n",
+        "nodes/tick (adaptive), %s, %.0f s per run of which %.0f s start-up; no client joins, "
+        "so no keyframe is built\n",
         std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
-        scene_name.c_str(), seconds);
-    std::printf("%7s %9s %9s %9s %9s %9s %10s %11s %12s %12s\n", "avatars", "tick_p50", "tick_p99",
-                "plan_p99", "world_p99", "pub_p99", "min_scale", "exp/avatar", "B/avatar/s",
-                "pose B/av");
+        scene_name.c_str(), seconds, startup_s);
+    std::printf("%7s %-7s %8s %8s %8s %8s %8s %8s %7s %7s %8s %7s %7s %8s %7s %8s\n", "avatars",
+                "span", "p50_ms", "p99_ms", "p999_ms", "max_ms", "plan99", "world99", "scale",
+                "min_sc", "exp/av", "commit", "com_max", "visits", "vis99k", "RSS_KB/av");
     for (int n : counts) {
         sim::RoomScenario scenario;
         scenario.name = "bench";
@@ -80,38 +139,56 @@ int main(int argc, char** argv) {
         scenario.simulation.tick_hz = 60.0;
         scenario.simulation.count_collisions = false;
         scenario.simulation.planner_threads = threads;
-        scenario.simulation.planner.node_capacity = 4096;
         scenario.simulation.budget.total_nodes_per_tick = total_nodes;
         scenario.simulation.budget.adaptive = true;
         scenario.simulation.world.max_avatars = static_cast<std::size_t>(n) + 8;
         scenario.simulation.world.max_rockets = static_cast<std::size_t>(n) * 2 + 64;
         std::size_t broadcast_bytes = 0;
-        net::Room room("bench", scenario, scene, library, volumes, 1, nullptr,
-                       [&](std::vector<net::RoomOutput> outs) {
-                           for (const net::RoomOutput& o : outs) {
-                               if (o.session == 0) {
-                                   broadcast_bytes += o.payload->size();
-                               }
-                           }
-                       });
+        const double rss_before = residentBytes();
+        auto room = std::make_unique<net::Room>("bench", scenario, scene, library, volumes, 1,
+                                                nullptr, [&](std::vector<net::RoomOutput> outs) {
+                                                    for (const net::RoomOutput& o : outs) {
+                                                        if (o.session == 0) {
+                                                            broadcast_bytes += o.payload->size();
+                                                        }
+                                                    }
+                                                });
         using Clock = std::chrono::steady_clock;
         const auto period =
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / 60.0));
         const int ticks = static_cast<int>(seconds * 60.0);
-        const int warmup = std::min(ticks / 4, 120);
-        std::vector<double> tick_ms;
+        const int warmup = std::min(ticks - 1, static_cast<int>(startup_s * 60.0));
+        Span startup;
+        Span steady;
         Clock::time_point next = Clock::now();
         std::size_t bytes_at_warmup = 0;
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
-            room.tickOnce();
+            room->tickOnce();
             const double ms =
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
             }
-            if (t >= warmup) {
-                tick_ms.push_back(ms);
+            const sim::TickProfile& p = room->lastProfile();
+            (t < warmup ? startup : steady).add(p, ms, n);
+            if (std::getenv("FEINT_BENCH_SLOW") != nullptr && ms > 10.0) {
+                std::printf(
+                    "  slow tick %d: %.2f ms plan %.2f world %.2f exp %lld prepared %lld "
+                    "rescored %lld analysed %lld freed %lld late %lld\n",
+                    t, ms, p.plan_s * 1e3, p.world_s * 1e3, static_cast<long long>(p.expansions),
+                    static_cast<long long>(p.prepared_commits),
+                    static_cast<long long>(p.rescored_nodes),
+                    static_cast<long long>(p.analysed_nodes), static_cast<long long>(p.freed_nodes),
+                    static_cast<long long>(p.late_commits));
+            }
+            if (trace && t % 60 == 59) {
+                const std::size_t k = steady.tick_ms.empty() ? 0 : steady.tick_ms.size();
+                std::printf(
+                    "  trace %5.1f s: scale %.4f, expansions/avatar %.2f, tick %.2f ms, "
+                    "plan %.2f ms%s\n",
+                    (t + 1) / 60.0, p.budget_scale, static_cast<double>(p.expansions) / n, ms,
+                    p.plan_s * 1000.0, k == 0 ? " (start-up)" : "");
             }
             next += period;
             if (Clock::now() < next) {
@@ -120,16 +197,16 @@ int main(int argc, char** argv) {
                 next = Clock::now();
             }
         }
-        const net::RoomSummary s = room.summary();
+        const double rss_per_avatar_kb = (residentBytes() - rss_before) / n / 1024.0;
         const double measured_s = (ticks - warmup) / 60.0;
         const double bytes_per_avatar_s =
             static_cast<double>(broadcast_bytes - bytes_at_warmup) / measured_s / n;
-        const double pose_bytes = static_cast<double>(protocol::kPoseAvatarBytes);
-        std::printf("%7d %8.2fms %8.2fms %8.2fms %8.2fms %8.2fms %10.3f %11.1f %12.1f %12.0f\n", n,
-                    pct(tick_ms, 0.5), pct(tick_ms, 0.99), s.plan_p99_ms, s.world_p99_ms,
-                    s.publish_p99_ms, s.min_budget_scale,
-                    static_cast<double>(s.expansions) / static_cast<double>(s.ticks) / n,
-                    bytes_per_avatar_s, pose_bytes);
+        startup.print("startup", n, rss_per_avatar_kb);
+        steady.print("steady", n, rss_per_avatar_kb);
+        std::printf(
+            "%7d stream: %.1f B/avatar/s per client (segment events), %.0f B/avatar per "
+            "pose snapshot\n",
+            n, bytes_per_avatar_s, static_cast<double>(protocol::kPoseAvatarBytes));
         std::fflush(stdout);
     }
     return 0;

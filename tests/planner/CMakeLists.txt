@@ -2,6 +2,7 @@ feint_unit_tests(feint_planner_tests
   SOURCES
     FrontierTest.cpp
     MotionTreeTest.cpp
+    NodePoolTest.cpp
     PriorityTermsTest.cpp
     RocketSegmentsTest.cpp
   LIBS feint::planner)

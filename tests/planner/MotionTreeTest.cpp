@@ -33,7 +33,7 @@ motion::MotionSegment standing() {
 
 int countNodes(const MotionTree& tree, const std::function<bool(const TreeNode&)>& pred) {
     int count = 0;
-    for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().capacity()); ++i) {
+    for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().highWater()); ++i) {
         const TreeNode& n = tree.pool()[i];
         if ((n.flags & TreeNode::kInUse) != 0 && pred(n)) {
             ++count;
@@ -57,22 +57,6 @@ const TreeNode& nodeAt(const MotionTree& tree, std::initializer_list<int> clips)
 }
 
 }  // namespace
-
-TEST_CASE("NodePool: fixed capacity, full is reported, reused slots get a new generation") {
-    NodePool pool(3);
-    const NodeIndex a = pool.allocate();
-    const NodeIndex b = pool.allocate();
-    const NodeIndex c = pool.allocate();
-    CHECK(pool.allocate() == kNoNode);
-    CHECK(pool.used() == 3);
-    const std::uint16_t generation = pool[b].generation;
-    pool.release(b);
-    CHECK(pool.available() == 1);
-    const NodeIndex again = pool.allocate();
-    CHECK(again == b);
-    CHECK(pool[again].generation != generation);
-    CHECK(a != c);
-}
 
 TEST_CASE("MotionTree: a node budget is spent exactly and each expansion adds every successor") {
     Fixture f(test::boxScene({}));
@@ -147,7 +131,7 @@ TEST_CASE("MotionTree: following a command, a node's term in Figure 6.6 is the w
         sum += n->priority;
     }
     CHECK(sum == Approx(1.0f - 0.64f));
-    CHECK(tree.pool()[tree.bestChild()].clip == kWalk);
+    CHECK(tree.pool()[tree.chooseChild().child].clip == kWalk);
 }
 
 TEST_CASE("MotionTree: a changed command re-scores the tree before the next commit") {
@@ -254,7 +238,7 @@ TEST_CASE("MotionTree: rockets out of the tree's reach are left out until the tr
     REQUIRE(margin > f.settings.alert_range_m);
     auto minAvoid = [](const MotionTree& tree) {
         float lowest = 1.0f;
-        for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().capacity()); ++i) {
+        for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().highWater()); ++i) {
             const TreeNode& n = tree.pool()[i];
             if ((n.flags & TreeNode::kInUse) != 0 && i != tree.root()) {
                 lowest = std::min(lowest, n.avoid);

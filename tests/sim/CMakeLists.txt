@@ -1,5 +1,8 @@
 feint_unit_tests(feint_sim_tests
   SOURCES
+    AdaptiveBudgetTest.cpp
+    CommitScheduleTest.cpp
+    CrowdTest.cpp
     DodgeTest.cpp
     PilotReversalTest.cpp
     PlanBudgetSettingsTest.cpp

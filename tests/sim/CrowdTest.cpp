@@ -1,0 +1,101 @@
+// A crowd spawned at once, playing the same clips in step: where the tree work of its commits
+// goes, counted (node budgets: deterministic).
+
+#include "SceneFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace feint;
+
+namespace {
+
+struct CrowdRun {
+    test::SceneRun run;
+    std::vector<world::AvatarHandle> avatars;
+
+    CrowdRun(int side, const sim::SimulationSettings& settings) : run("open_field", settings) {
+        const motion::Placement spawn = run.scene.spawnPoints().front().placement;
+        for (int x = 0; x < side; ++x) {
+            for (int z = 0; z < side; ++z) {
+                motion::Placement p = spawn;
+                p.position += glm::vec2(x - side / 2, z - side / 2) * 3.0f;
+                const world::AvatarHandle h = *run.sim.addAvatar(p);
+                avatars.push_back(h);
+                world::RocketLauncherSettings launcher;
+                launcher.pitch_deg = 0.0;
+                launcher.dist_m = 30.0;
+                launcher.speed_mps = 20.0;
+                launcher.max_alive = 1;
+                launcher.min_interval_s = 3.0;
+                launcher.seed = static_cast<std::uint32_t>(1000 + avatars.size());
+                run.sim.addLauncher(launcher, h);
+            }
+        }
+    }
+};
+
+sim::SimulationSettings crowdSettings() {
+    sim::SimulationSettings s;
+    s.count_collisions = false;
+    s.budget.nodes_per_tick = 2;
+    s.world.max_avatars = 512;
+    s.world.max_rockets = 1024;
+    return s;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Crowd: commits are chosen on the plan phase's side, spread, and no tree grows past its "
+    "budget's size") {
+    const sim::SimulationSettings settings = crowdSettings();
+    CrowdRun crowd(16, settings);  // 256 avatars, all standing from t = 0
+    const std::size_t n = crowd.avatars.size();
+    const std::size_t spread = (n + settings.budget.commit_lead_ticks) /
+                               static_cast<std::size_t>(settings.budget.commit_lead_ticks + 1);
+    std::int64_t commits = 0;
+    std::int64_t most_prepared = 0;
+    std::int64_t most_commits = 0;
+    std::int64_t most_analysed = 0;
+    for (int t = 0; t < 600; ++t) {
+        crowd.run.sim.tick();
+        const sim::TickProfile& p = crowd.run.sim.lastProfile();
+        // The world phase applies what the plan phase chose: no tree node is visited there.
+        CHECK(p.late_commits == 0);
+        CHECK(p.tick_thread_nodes == 0);
+        commits += p.commits;
+        most_commits = std::max(most_commits, p.commits);
+        most_prepared = std::max(most_prepared, p.prepared_commits);
+        most_analysed = std::max(most_analysed, p.analysed_nodes);
+    }
+    INFO("commits " << commits << ", most in a tick " << most_commits << ", most prepared "
+                    << most_prepared << ", most nodes analysed " << most_analysed);
+    // In step: the whole crowd falls due in one tick, and is chosen over the ticks before it
+    // (its even share of the window, give or take the few that fell out of step when they
+    // dodged and whose clips the window could not see coming); without the spreading, 256.
+    CHECK(most_commits == static_cast<std::int64_t>(n));
+    CHECK(most_prepared <=
+          static_cast<std::int64_t>(spread) + settings.budget.min_commits_per_tick);
+    // Each tree's memory follows its budget: 2 expansions a tick for tree_seconds.
+    double successors = 0.0;
+    std::size_t most_successors = 0;
+    for (const motion::Clip& clip : test::defaultLibrary().clips()) {
+        successors += static_cast<double>(clip.next.size());
+        most_successors = std::max(most_successors, clip.next.size());
+    }
+    successors /= static_cast<double>(test::defaultLibrary().clips().size());
+    std::size_t largest = 0;
+    for (const world::AvatarHandle h : crowd.avatars) {
+        largest = std::max(largest, crowd.run.sim.tree(h)->pool().highWater());
+    }
+    INFO("largest tree pool " << largest);
+    const double limit = std::max(static_cast<double>(settings.budget.min_tree_nodes),
+                                  2.0 * 60.0 * settings.budget.tree_seconds * successors);
+    CHECK(static_cast<double>(largest) <= limit + static_cast<double>(most_successors));
+    // The commit analysis visits a tree's nodes once: its work in a tick is bounded by the
+    // trees it chose for.
+    CHECK(most_analysed <= most_prepared * static_cast<std::int64_t>(largest));
+}
