@@ -295,6 +295,7 @@ function startRoom(settings) {
     get following() { return following; },
     get libraryLoaded() { return library !== null; },
     serverTime() { return conn.clock.serverMs(performance.now()) / 1000; },
+    cameraPosition() { return [camera.position.x, camera.position.y, camera.position.z]; },
     viewYaw() { return thirdPerson ? thirdPerson.yaw : firstPerson ? firstPerson.yaw : 0; },
     pelvis(id) {
       const p = avatars.pelvis.get(id);
