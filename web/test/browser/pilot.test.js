@@ -1,5 +1,6 @@
-// A pilot steers its avatar with the keys, in a quiet room (open_field_dodge: no launcher),
-// and the page reconnects by itself when the server goes away and comes back on its port.
+// A pilot steers its avatar with the keys, relative to a view the mouse turns, in a quiet room
+// (open_field_dodge: no launcher), and the page reconnects by itself when the server goes away
+// and comes back on its port.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:net';
@@ -76,6 +77,45 @@ test('holding a key commands a direction relative to the view and the avatar goe
   }
 });
 
+test('dragging turns the view, a held W goes along it, the HUD names the avatar and the command', { skip: skip || false }, async () => {
+  const server = await startServer(['--scenario', 'open_field_dodge', '--duration', '300']);
+  try {
+    const page = await newPage(browser);
+    await joinAsPilot(page, server.url);
+    const avatar = await page.evaluate(() => window.feint.avatar);
+    const hudIs = (text, what) => waitFor(page, (t) => document.getElementById('hud-extra').textContent === t, text, what);
+    await hudIs(`avatar #${avatar}, command none`, 'the HUD to name our avatar');
+    const yaw0 = await page.evaluate(() => window.feint.viewYaw());
+    // 600 px at 2.5 mrad/px: about 1.5 rad, so the old forward would barely count along the new.
+    await page.mouse.move(20, 180);
+    await page.mouse.down();
+    await page.mouse.move(620, 180, { steps: 20 });
+    await page.mouse.up();
+    await waitFor(page, (y0) => {
+      const d = window.feint.viewYaw() - y0;
+      return Math.abs(Math.atan2(Math.sin(d), Math.cos(d))) > 1.2;
+    }, yaw0, 'the drag to turn the view');
+    const yaw = await page.evaluate(() => window.feint.viewYaw());
+    const start = await pelvisOf(page);
+    await page.keyboard.down('KeyW');
+    try {
+      await hudIs(`avatar #${avatar}, command forward`, 'the HUD to show the held command');
+      // View yaw y: forward is (sin y, cos y) on (x, z).
+      await waitFor(page, ({ p0, dx, dz }) => {
+        const p = window.feint.pelvis(window.feint.avatar);
+        return (p[0] - p0[0]) * dx + (p[2] - p0[2]) * dz >= 1.5;
+      }, { p0: start, dx: Math.sin(yaw), dz: Math.cos(yaw) }, 'the avatar to go 1.5 m along the turned view', 15000);
+    } finally {
+      await page.keyboard.up('KeyW');
+    }
+    await hudIs(`avatar #${avatar}, command none`, 'the HUD to show the released command');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  } finally {
+    await server.stop();
+  }
+});
+
 test('killing and restarting the server: a banner, then the page rejoins by itself as a pilot', { skip: skip || false }, async () => {
   const port = await freePort();
   let server = await startServer(['--scenario', 'open_field_dodge', '--duration', '300'], { port });
@@ -83,6 +123,7 @@ test('killing and restarting the server: a banner, then the page rejoins by itse
     const page = await newPage(browser);
     await joinAsPilot(page, server.url);
     const avatarBefore = await page.evaluate(() => window.feint.avatar);
+    const sentBefore = await page.evaluate(() => window.feint.stats.commands_sent);
     await server.stop('SIGKILL');
     await waitFor(page, () => window.feint.conn.state === 'reconnecting', undefined, 'the page to notice the loss');
     await page.waitForSelector('#banner:not([hidden])');
@@ -94,6 +135,8 @@ test('killing and restarting the server: a banner, then the page rejoins by itse
     const after = await page.evaluate(() => ({ role: window.feint.conn.welcome.role, avatar: window.feint.avatar }));
     assert.equal(after.role, 'pilot');
     assert.equal(after.avatar, avatarBefore);
+    // On each welcome the pilot tells the server its command (none here) again.
+    await waitFor(page, (n) => window.feint.stats.commands_sent > n, sentBefore, 'the command re-sent after the rejoin');
     assert.equal(await page.isHidden('#banner'), true);
     await page.close();
   } finally {
