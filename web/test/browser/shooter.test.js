@@ -1,17 +1,19 @@
 // A shooter walks with the keys and fires from where it walked to: the page keeps the server's
 // idea of its camera current (a shot more than 1 m from it would be refused), and the HUD counts
-// the shots.
+// the shots. After a reconnect it tells the new server its camera again and can fire at once.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { createServer } from 'node:net';
 import { launchBrowser, missingPrerequisite, newPage, startServer, waitFor } from './harness.js';
 
 const skip = missingPrerequisite();
+const ROOM_ARGS = ['--scenario', 'open_field_dodge', '--seed', '3', '--duration', '300'];
 let server;
 let browser;
 
 before(async () => {
   if (skip) return;
-  server = await startServer(['--scenario', 'open_field_dodge', '--seed', '3', '--duration', '300']);
+  server = await startServer(ROOM_ARGS);
   browser = await launchBrowser();
 });
 
@@ -19,6 +21,21 @@ after(async () => {
   if (browser) await browser.close();
   if (server) await server.stop();
 });
+
+const freePort = () => new Promise((resolve, reject) => {
+  const s = createServer();
+  s.once('error', reject);
+  s.listen(0, '127.0.0.1', () => {
+    const { port } = s.address();
+    s.close(() => resolve(port));
+  });
+});
+
+async function joinAsShooter(page, url) {
+  await page.goto(`${url}?room=open_field_dodge&role=shooter&name=walker`);
+  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded
+    && window.feint.player > 0 && window.feint.stats.frames > 5, undefined, 'the shooter to join');
+}
 
 const acks = (page) => page.evaluate(() => window.feint.stats.accepted + window.feint.stats.refused);
 
@@ -30,9 +47,7 @@ async function fireAndWait(page) {
 
 test('a shooter walks with W and its next shot, from 3 m on, is accepted; the HUD counts both', { skip: skip || false }, async () => {
   const page = await newPage(browser);
-  await page.goto(`${server.url}?room=open_field_dodge&role=shooter&name=walker`);
-  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded
-    && window.feint.player > 0 && window.feint.stats.frames > 5, undefined, 'the shooter to join');
+  await joinAsShooter(page, server.url);
   await fireAndWait(page);
   const start = await page.evaluate(() => window.feint.cameraPosition());
   await page.keyboard.down('KeyW');
@@ -53,4 +68,24 @@ test('a shooter walks with W and its next shot, from 3 m on, is accepted; the HU
   assert.match(await page.textContent('#hud-role'), /^shooter walker \(player \d+\)$/);
   assert.deepEqual(page.errors, []);
   await page.close();
+});
+
+test('after a reconnect the shooter\'s first shot is accepted: the page sent its camera again', { skip: skip || false }, async () => {
+  const port = await freePort();
+  let restarted = await startServer(ROOM_ARGS, { port });
+  try {
+    const page = await newPage(browser);
+    await joinAsShooter(page, restarted.url);
+    await restarted.stop('SIGKILL');
+    await waitFor(page, () => window.feint.conn.state === 'reconnecting', undefined, 'the page to notice the loss');
+    restarted = await startServer(ROOM_ARGS, { port });
+    await waitFor(page, () => window.feint.conn.state === 'joined' && window.feint.conn.joins === 2,
+      undefined, 'the page to rejoin', 30000);
+    await fireAndWait(page);
+    const stats = await page.evaluate(() => window.feint.stats);
+    assert.equal(stats.accepted, 1, `refused: ${stats.last_refusal} ${JSON.stringify(stats.errors)}`);
+    await page.close();
+  } finally {
+    await restarted.stop();
+  }
 });
