@@ -1,22 +1,24 @@
 // The page's entry: the join form (or the room, role and name from the URL), then one room
-// view wired from the modules: net -> room state -> scene/effects/overlay, input -> cameras ->
-// net, and the HUD. One animation loop; the frame delta is clamped; nothing allocated per frame.
+// view wired from the modules: net -> room state -> scene/effects/overlay, input -> the role
+// (roles/: shooter, pilot, spectator, chosen once) -> cameras and net, and the HUD. One
+// animation loop; the frame delta is clamped; nothing allocated per frame.
 
 import { Connection } from './net.js';
 import { RoomState } from './room.js';
 import { MotionLibrary } from './motion.js';
 import { AvatarView, Stage, createRenderer } from './scene.js';
 import { RocketView } from './effects.js';
-import { TreeOverlay, TREE_HZ, MAX_TREE_NODES } from './overlay.js';
+import { TreeOverlay } from './overlay.js';
 import { Input } from './input.js';
-import { FirstPersonCamera, OrbitCamera, ThirdPersonCamera } from './cameras.js';
-import { Hud, hitRateText } from './hud.js';
+import { Hud } from './hud.js';
+import { createShooter } from './roles/shooter.js';
+import { createPilot } from './roles/pilot.js';
+import { createSpectator } from './roles/spectator.js';
 
+/** Each role a visitor may pick on the page, by name, to the factory of its part of the view. */
+const ROLES = Object.freeze({ shooter: createShooter, pilot: createPilot, spectator: createSpectator });
 /** Roles a visitor may pick on the page. */
-export const PAGE_ROLES = ['shooter', 'pilot', 'spectator'];
-const CAM_INTERVAL_MS = 100;      // shooter's camera updates (<= 20 Hz allowed)
-const FIRE_INTERVAL_MS = 100;     // the server's minimum fire interval
-const CMD_VIEW_INTERVAL_MS = 250; // pilot: view-yaw refresh while a command is held
+export const PAGE_ROLES = Object.keys(ROLES);
 const MAX_FRAME_S = 0.1;
 
 const params = new URLSearchParams(location.search);
@@ -63,12 +65,6 @@ function startRoom(settings) {
   const input = new Input(renderer.domElement);
   const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
   const conn = new Connection({ url: wsUrl, ...settings });
-  const role = settings.role;
-  const firstPerson = role === 'shooter' ? new FirstPersonCamera(camera) : null;
-  const thirdPerson = role === 'pilot' ? new ThirdPersonCamera(camera) : null;
-  const orbit = role === 'spectator' ? new OrbitCamera(camera, renderer.domElement) : null;
-  input.wantLock = role === 'shooter';
-  hud.crosshair(role === 'shooter');
 
   let library = null;
   let libraryUrl = '';
@@ -76,12 +72,12 @@ function startRoom(settings) {
   let placed = false;
   let avatarsDirty = true;
   let me = 0;
-  let myAvatar = null;
-  let following = null;
-  const stats = {
-    frames: 0, fps: 0, pose_ms: 0, shots: 0, accepted: 0, refused: 0, hits: 0, ended: 0,
-    last_refusal: '', trees: 0, errors: [], commands_sent: 0, last_command: 'none',
-  };
+  // The page's counters; the role adds its own.
+  const stats = { frames: 0, fps: 0, pose_ms: 0, errors: [] };
+  const role = ROLES[settings.role]({
+    conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay,
+    get player() { return me; },
+  });
 
   async function loadAssets(welcome) {
     if (welcome.library_url !== libraryUrl) {
@@ -94,14 +90,8 @@ function startRoom(settings) {
       sceneUrl = welcome.scene_url;
     }
     if (!placed) {
-      const spot = stage.cameraSpot(0);
-      if (firstPerson) {
-        firstPerson.bounds = stage.doc.bounds;
-        firstPerson.place(spot);
-      }
-      if (orbit) orbit.place(spot);
+      role.place(stage.cameraSpot(0), stage.doc.bounds);
       placed = true;
-      if (firstPerson) sendCam(true);
     }
   }
 
@@ -110,11 +100,8 @@ function startRoom(settings) {
     const w = e.detail;
     me = w.player;
     rockets.player = me;
-    myAvatar = w.avatar ?? null;
     loadAssets(w).catch((err) => stats.errors.push(`assets: ${err.message}`));
-    if (role === 'shooter') sendCam(true);
-    if (role === 'pilot') sendCommand(true);
-    if (role === 'spectator' && following !== null) subscribeTree(following);
+    role.join(w);
   });
   conn.addEventListener('message', (e) => {
     const m = e.detail;
@@ -126,24 +113,12 @@ function startRoom(settings) {
       case 'events':
         room.applyEvents(m);
         break;
-      case 'tree':
-        if (m.avatar === following) {
-          ++stats.trees;
-          hud.tree(m.avatar, overlay.show(m));
-        }
-        break;
-      case 'fire_ack':
-        if (m.accepted) ++stats.accepted;
-        else {
-          ++stats.refused;
-          stats.last_refusal = m.reason ?? '';
-        }
-        break;
       case 'error':
         stats.errors.push(`${m.code}: ${m.message}`);
         if (stats.errors.length > 20) stats.errors.shift();
         break;
       default:
+        role.message(m);
         break;
     }
   });
@@ -154,87 +129,10 @@ function startRoom(settings) {
   room.addEventListener('players', () => {
     avatarsDirty = true;
   });
-  room.addEventListener('end', (e) => {
-    const { end, rocket } = e.detail;
-    if (!rocket || rocket.shooter !== me || me === 0) return;
-    ++stats.ended;
-    if (end.outcome === 'hit') {
-      ++stats.hits;
-      hud.hitMarker();
-    }
-  });
 
-  // Shooter: camera updates and fire requests.
-  let lastCam = -Infinity;
-  let lastFire = -Infinity;
-  const camSent = [NaN, NaN, NaN];
-  function sendCam(force) {
-    const now = performance.now();
-    if (!force && now - lastCam < CAM_INTERVAL_MS) return;
-    const p = firstPerson.position;
-    if (conn.send({ type: 'cam', seq: conn.nextSeq(), position_m: [p.x, p.y, p.z], yaw_rad: firstPerson.yaw, pitch_rad: firstPerson.pitch })) {
-      lastCam = now;
-      camSent[0] = p.x;
-      camSent[1] = p.y;
-      camSent[2] = p.z;
-    }
-  }
-  function fire() {
-    const now = performance.now();
-    if (now - lastFire < FIRE_INTERVAL_MS) return;
-    lastFire = now;
-    const p = firstPerson.position;
-    // The server checks the origin against the camera it knows: tell it where we are first.
-    if (!(Math.hypot(p.x - camSent[0], p.y - camSent[1], p.z - camSent[2]) < 0.05)) sendCam(true);
-    if (conn.send({ type: 'fire', seq: conn.nextSeq(), origin_m: [p.x, p.y, p.z], yaw_rad: firstPerson.yaw, pitch_rad: firstPerson.pitch })) {
-      ++stats.shots;
-    }
-  }
-
-  // Pilot: the held command, relative to the view.
-  let lastCmd = -Infinity;
-  function sendCommand(force) {
-    const now = performance.now();
-    const command = input.command;
-    if (!force && command === stats.last_command && (command === 'none' || now - lastCmd < CMD_VIEW_INTERVAL_MS)) return;
-    if (conn.send({ type: 'cmd', seq: conn.nextSeq(), command, view_yaw_rad: thirdPerson.yaw })) {
-      lastCmd = now;
-      stats.last_command = command;
-      ++stats.commands_sent;
-    }
-  }
-
-  // Spectator: follow an avatar and watch its tree.
-  function subscribeTree(id) {
-    conn.send({ type: 'sub_tree', avatar: id, rate_hz: id === null ? 0 : TREE_HZ, max_nodes: MAX_TREE_NODES });
-  }
-  function follow(id) {
-    if (following !== null && following !== id) {
-      conn.send({ type: 'sub_tree', avatar: following, rate_hz: 0, max_nodes: 1 });
-    }
-    following = id;
-    avatars.selected = id;
-    overlay.hide();
-    hud.tree(null, null);
-    if (id !== null) subscribeTree(id);
-  }
-
-  input.addEventListener('click', (e) => {
-    if (role === 'shooter') fire();
-    if (role === 'spectator') {
-      const rect = renderer.domElement.getBoundingClientRect();
-      const x = ((e.detail.x - rect.left) / rect.width) * 2 - 1;
-      const y = -((e.detail.y - rect.top) / rect.height) * 2 + 1;
-      const id = avatars.pick(camera, x, y);
-      if (id !== null) follow(id);
-    }
-  });
-  input.addEventListener('command', () => {
-    if (role === 'pilot') sendCommand(false);
-  });
-  window.addEventListener('keydown', (e) => {
-    if (e.code === 'Escape' && role === 'spectator') follow(null);
-  });
+  input.addEventListener('click', (e) => role.click(e.detail.x, e.detail.y));
+  input.addEventListener('command', () => role.command());
+  window.addEventListener('keydown', (e) => role.key(e.code));
 
   // HUD text a few times per second.
   let fpsFrames = 0;
@@ -248,10 +146,7 @@ function startRoom(settings) {
       ping_ms: conn.clock.rtt_ms, tick_hz: conn.welcome?.tick_hz, avatars: room.avatars.size,
       players: room.players.size, fps: stats.fps,
     });
-    const who = `${role} ${settings.name ?? ''} (player ${me || '-'})`;
-    if (role === 'shooter') hud.role(who, `shots ${stats.shots}, hits ${stats.hits}, hit rate ${hitRateText(stats.hits, stats.ended)}`);
-    if (role === 'pilot') hud.role(who, `avatar #${myAvatar ?? '-'}, command ${stats.last_command}`);
-    if (role === 'spectator') hud.role(who, following === null ? 'click an avatar to follow it' : `following #${following} (Esc: stop)`);
+    hud.role(`${role.name} ${settings.name ?? ''} (player ${me || '-'})`, role.hudText());
   }, 500);
 
   let last = performance.now();
@@ -264,16 +159,7 @@ function startRoom(settings) {
       avatars.sync(room);
       avatarsDirty = false;
     }
-    if (firstPerson && firstPerson.update(dt, input) && conn.state === 'joined') sendCam(false);
-    if (thirdPerson) {
-      const target = myAvatar !== null ? avatars.pelvis.get(myAvatar) : null;
-      if (thirdPerson.update(dt, input, target) && input.command !== 'none') sendCommand(false);
-      else if (input.command !== 'none') sendCommand(false);
-    }
-    if (orbit) {
-      if (following !== null && !room.avatars.has(following)) follow(null);
-      orbit.update(following !== null ? avatars.pelvis.get(following) : null);
-    }
+    role.update(dt);
     stage.update(timeS);
     if (library) {
       const t0 = performance.now();
@@ -289,19 +175,20 @@ function startRoom(settings) {
 
   // For the browser tests and the figures script: read-only views of the page's state.
   window.feint = {
-    conn, room, stats, avatars, overlay,
+    conn, room, stats, avatars, overlay, role,
     get player() { return me; },
-    get avatar() { return myAvatar; },
-    get following() { return following; },
+    get avatar() { return role.avatar; },
+    get following() { return role.following; },
     get libraryLoaded() { return library !== null; },
     serverTime() { return conn.clock.serverMs(performance.now()) / 1000; },
     cameraPosition() { return [camera.position.x, camera.position.y, camera.position.z]; },
-    viewYaw() { return thirdPerson ? thirdPerson.yaw : firstPerson ? firstPerson.yaw : 0; },
+    viewYaw() { return role.viewYaw(); },
     pelvis(id) {
       const p = avatars.pelvis.get(id);
       return p ? [p.x, p.y, p.z] : null;
     },
-    follow,
+    /** The spectator's follow(id) (undefined for the other roles). */
+    follow: role.follow,
     screenOf(id) {
       const p = avatars.pelvis.get(id);
       if (!p) return null;
