@@ -3,6 +3,7 @@
 // system's Chromium through playwright-core, and measures screenshots.
 
 import { spawn } from 'node:child_process';
+import { createServer } from 'node:net';
 import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
@@ -28,6 +29,18 @@ export function missingPrerequisite() {
   if (!existsSync(SERVER_BIN)) return `no server binary at ${SERVER_BIN} (build it first)`;
   if (!existsSync(CHROMIUM)) return `no Chromium at ${CHROMIUM}`;
   return '';
+}
+
+/** A TCP port free on 127.0.0.1 now (for a server that must come back on the same port). */
+export function freePort() {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const { port } = s.address();
+      s.close(() => resolve(port));
+    });
+  });
 }
 
 /**

@@ -3,8 +3,7 @@
 // and comes back on its port.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:net';
-import { launchBrowser, missingPrerequisite, newPage, screenshot, startServer, waitFor } from './harness.js';
+import { freePort, launchBrowser, missingPrerequisite, newPage, screenshot, startServer, waitFor } from './harness.js';
 
 const skip = missingPrerequisite();
 let browser;
@@ -15,15 +14,6 @@ before(async () => {
 
 after(async () => {
   if (browser) await browser.close();
-});
-
-const freePort = () => new Promise((resolve, reject) => {
-  const s = createServer();
-  s.once('error', reject);
-  s.listen(0, '127.0.0.1', () => {
-    const { port } = s.address();
-    s.close(() => resolve(port));
-  });
 });
 
 const pelvisOf = (page) => page.evaluate(() => window.feint.pelvis(window.feint.avatar));

@@ -3,8 +3,7 @@
 // the shots. After a reconnect it tells the new server its camera again and can fire at once.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:net';
-import { launchBrowser, missingPrerequisite, newPage, startServer, waitFor } from './harness.js';
+import { freePort, launchBrowser, missingPrerequisite, newPage, startServer, waitFor } from './harness.js';
 
 const skip = missingPrerequisite();
 const ROOM_ARGS = ['--scenario', 'open_field_dodge', '--seed', '3', '--duration', '300'];
@@ -20,15 +19,6 @@ before(async () => {
 after(async () => {
   if (browser) await browser.close();
   if (server) await server.stop();
-});
-
-const freePort = () => new Promise((resolve, reject) => {
-  const s = createServer();
-  s.once('error', reject);
-  s.listen(0, '127.0.0.1', () => {
-    const { port } = s.address();
-    s.close(() => resolve(port));
-  });
 });
 
 async function joinAsShooter(page, url) {

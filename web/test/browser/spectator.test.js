@@ -3,8 +3,7 @@
 // port the page subscribes to the followed avatar's tree again by itself.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
-import { createServer } from 'node:net';
-import { launchBrowser, missingPrerequisite, newPage, startServer, waitFor } from './harness.js';
+import { freePort, launchBrowser, missingPrerequisite, newPage, startServer, waitFor } from './harness.js';
 
 const skip = missingPrerequisite();
 const ROOM_ARGS = ['--scenario', 'open_field_dodge', '--seed', '5', '--duration', '300'];
@@ -16,15 +15,6 @@ before(async () => {
 
 after(async () => {
   if (browser) await browser.close();
-});
-
-const freePort = () => new Promise((resolve, reject) => {
-  const s = createServer();
-  s.once('error', reject);
-  s.listen(0, '127.0.0.1', () => {
-    const { port } = s.address();
-    s.close(() => resolve(port));
-  });
 });
 
 // Joins as a spectator and follows the first avatar on screen by clicking it; returns its id.
