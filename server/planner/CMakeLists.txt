@@ -1,6 +1,8 @@
 add_library(feint_planner STATIC
   Frontier.cpp
   MotionTree.cpp
+  MotionTreeAnalysis.cpp
+  MotionTreeCommit.cpp
   NodePool.cpp
   PlanBudget.cpp
   PlannerSettings.cpp
