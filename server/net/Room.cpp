@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 
 namespace feint::net {
 namespace {
@@ -373,22 +374,28 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             return;
         }
         if (std::holds_alternative<protocol::ResetRoom>(m)) {
-            // The removal of every avatar reaches clients as one fresh keyframe.
-            build();
-            m_pending = protocol::Events{};
-            m_pending_segments.clear();
-            const std::string frame = protocol::encode(protocol::ServerMessage(keyframe()));
-            for (const auto& [s, pl] : m_players) {
-                toSession(s, frame);
-            }
-            protocol::OperatorResult r;
-            r.op = "op_reset";
-            r.room = m_name;
-            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            // This runs inside the simulation's tick, which the rebuild replaces: recorded
+            // here, rebuilt by tickOnce once the tick has returned.
+            m_reset_by = session;
             return;
         }
     }
     reject(session, "forbidden", "this message is not for your role", "/type");
+}
+
+void Room::reset(std::uint64_t session) {
+    // The removal of every avatar reaches clients as one fresh keyframe.
+    build();
+    m_pending = protocol::Events{};
+    m_pending_segments.clear();
+    const std::string frame = protocol::encode(protocol::ServerMessage(keyframe()));
+    for (const auto& [s, pl] : m_players) {
+        toSession(s, frame);
+    }
+    protocol::OperatorResult r;
+    r.op = "op_reset";
+    r.room = m_name;
+    toSession(session, protocol::encode(protocol::ServerMessage(r)));
 }
 
 void Room::fire(std::uint64_t session, Player& player, const protocol::FireRequest& request) {
@@ -750,11 +757,25 @@ void Room::tickOnce() {
         inputs.swap(m_inbox);
     }
     m_sim->tick([&] {
-        for (const RoomInput& in : inputs) {
-            applyInput(in);
+        // Inputs after a reset wait for the next tick: they are meant for the new world.
+        std::size_t applied = 0;
+        while (applied < inputs.size() && !m_reset_by) {
+            applyInput(inputs[applied++]);
+        }
+        if (applied < inputs.size()) {
+            std::lock_guard<std::mutex> lock(m_inbox_mutex);
+            m_inbox.insert(
+                m_inbox.begin(),
+                std::make_move_iterator(inputs.begin() + static_cast<std::ptrdiff_t>(applied)),
+                std::make_move_iterator(inputs.end()));
         }
         wanderPhase();
     });
+    if (m_reset_by) {
+        const std::uint64_t by = *m_reset_by;
+        m_reset_by.reset();
+        reset(by);
+    }
     const auto publish_start = std::chrono::steady_clock::now();
     publish();
     sendTrees();

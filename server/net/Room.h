@@ -111,6 +111,8 @@ class Room {
     void join(std::uint64_t session, const protocol::Hello& hello);
     void leave(std::uint64_t session);
     void handleMessage(std::uint64_t session, Player& player, const protocol::ClientMessage& m);
+    /// Rebuilds the world from the scenario (an operator's op_reset); never inside a tick.
+    void reset(std::uint64_t session);
     void fire(std::uint64_t session, Player& player, const protocol::FireRequest& request);
     void reject(std::uint64_t session, const std::string& code, const std::string& message,
                 const std::string& field);
@@ -145,6 +147,7 @@ class Room {
     protocol::Events m_pending;           // this tick's joined/left/spawned/health
     std::vector<protocol::AvatarId> m_pending_segments;  // spawned this tick: first segments
     std::vector<RoomOutput> m_out;
+    std::optional<std::uint64_t> m_reset_by;  // the session whose op_reset waits for the tick's end
 
     std::mutex m_inbox_mutex;
     std::vector<RoomInput> m_inbox;

@@ -1,5 +1,5 @@
 # Integration tests: the real feint-server binary over loopback sockets.
-add_executable(feint_net_tests ServerTest.cpp)
+add_executable(feint_net_tests RoomTest.cpp ServerTest.cpp)
 target_link_libraries(feint_net_tests PRIVATE feint_test_main feint_asio websocketpp::websocketpp
                                               nlohmann_json::nlohmann_json Threads::Threads
                                               feint::warnings)
