@@ -10,27 +10,37 @@
 
 namespace {
 
-// A replay re-creates the recorded run: its seed, scenario and budget come from the recording.
+// A replay re-creates the recorded run: its seed, scenarios (a header line each, one per room)
+// and budget come from the recording.
 bool applyRecordingHeader(feint::net::ServerConfig& config) {
     std::ifstream in(config.replay_file);
-    std::string first;
-    if (!in || !std::getline(in, first)) {
+    std::string line;
+    if (!in) {
         std::cerr << "feint-server: " << config.replay_file << ": cannot be read\n";
         return false;
     }
-    const nlohmann::json h = nlohmann::json::parse(first, nullptr, false);
-    if (h.is_discarded() || h.value("format", "") != "feint-recording" || !h.contains("seed") ||
-        !h.contains("scenario")) {
+    config.scenarios.clear();
+    while (std::getline(in, line)) {
+        const nlohmann::json h = nlohmann::json::parse(line, nullptr, false);
+        if (h.is_discarded() || !h.is_object() || !h.contains("format")) {
+            break;  // the headers come first
+        }
+        if (h.value("format", "") != "feint-recording" || !h.contains("seed") ||
+            !h.contains("scenario")) {
+            break;
+        }
+        config.seed = h["seed"].get<std::uint32_t>();
+        config.scenarios.push_back(h["scenario"].get<std::string>());
+        config.tick_hz = h.value("tick_hz", 0.0);
+        const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});
+        if (nodes > 0) {
+            config.budget_nodes = nodes;
+        }
+    }
+    if (config.scenarios.empty()) {
         std::cerr << "feint-server: " << config.replay_file
                   << ":1: not a feint recording header (format, seed, scenario)\n";
         return false;
-    }
-    config.seed = h["seed"].get<std::uint32_t>();
-    config.scenarios = {h["scenario"].get<std::string>()};
-    config.tick_hz = h.value("tick_hz", 0.0);
-    const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});
-    if (nodes > 0) {
-        config.budget_nodes = nodes;
     }
     return true;
 }

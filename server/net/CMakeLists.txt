@@ -7,6 +7,7 @@ add_library(feint_net STATIC
   AgonesSdk.cpp
   LatencyHistogram.cpp
   Metrics.cpp
+  RecordFile.cpp
   Room.cpp
   Server.cpp
   ServerConfig.cpp

@@ -1,6 +1,7 @@
 #include "net/Server.h"
 
 #include "net/AgonesSdk.h"
+#include "net/RecordFile.h"
 
 #include "motion/MotionLibraryFile.h"
 #include "protocol/JsonCodec.h"
@@ -63,6 +64,7 @@ struct Server::Impl {
     std::unique_ptr<motion::MotionLibrary> library;
     std::unique_ptr<world::ClipVolumes> volumes;
     std::map<std::string, std::unique_ptr<world::Scene>> scenes;
+    std::unique_ptr<RecordFile> record;  // --record; outlives the rooms, whose ticks write to it
     std::map<std::string, std::unique_ptr<Room>> rooms;
     std::vector<std::string> room_order;
     Metrics metrics;
@@ -84,7 +86,6 @@ struct Server::Impl {
     std::size_t max_clients_seen = 0;
     bool stopping = false;
     std::uint16_t port = 0;
-    std::ofstream record;
     Clock::time_point started = Clock::now();
     std::unique_ptr<AgonesSdk> agones;  // set when AGONES_SDK_HTTP_PORT is
 
@@ -128,14 +129,15 @@ struct Server::Impl {
             [this, name](std::vector<RoomOutput> outs) {
                 asio::post(io, [this, name, outs = std::move(outs)]() { deliver(name, outs); });
             });
-        if (record.is_open()) {
+        if (record) {
+            // Called on the room's tick thread: the line goes to the file's one writer.
             room->setInputObserver([this, name](std::int64_t tick, const RoomInput& in) {
                 nlohmann::json line = {{"tick", tick},
                                        {"room", name},
                                        {"session", in.session},
                                        {"kind", static_cast<int>(in.kind)},
                                        {"message", protocol::toMeaning(in.message)}};
-                record << line.dump() << "\n";
+                record->append(line.dump());
             });
         }
         rooms.emplace(name, std::move(room));
@@ -147,10 +149,7 @@ struct Server::Impl {
         library = std::make_unique<motion::MotionLibrary>(motion::loadMotionLibrary(library_path));
         volumes = std::make_unique<world::ClipVolumes>(*library);
         if (!config.record_file.empty()) {
-            record.open(config.record_file);
-            if (!record) {
-                throw std::runtime_error(config.record_file + ": cannot be written");
-            }
+            record = std::make_unique<RecordFile>(config.record_file);
         }
         for (const std::string& s : config.scenarios) {
             sim::RoomScenario scenario =
@@ -159,15 +158,15 @@ struct Server::Impl {
                 throw std::runtime_error("--scenario " + s + ": a room named '" + scenario.name +
                                          "' exists already");
             }
-            if (record.is_open()) {
-                record << nlohmann::json({{"format", "feint-recording"},
-                                          {"version", 1},
-                                          {"seed", config.seed},
-                                          {"scenario", resolveScenario(config.scenarios_dir, s)},
-                                          {"tick_hz", config.tick_hz},
-                                          {"budget_nodes", config.budget_nodes.value_or(0)}})
-                              .dump()
-                       << "\n";
+            if (record) {
+                record->append(
+                    nlohmann::json({{"format", "feint-recording"},
+                                    {"version", 1},
+                                    {"seed", config.seed},
+                                    {"scenario", resolveScenario(config.scenarios_dir, s)},
+                                    {"tick_hz", config.tick_hz},
+                                    {"budget_nodes", config.budget_nodes.value_or(0)}})
+                        .dump());
             }
             addRoom(scenario.name, scenario);
         }
@@ -794,17 +793,16 @@ int Server::run() {
         std::ofstream out(s.config.summary_file);
         out << summary.dump(2) << "\n";
     }
-    if (s.record.is_open()) {
+    if (s.record) {
         for (const std::string& name : s.room_order) {
             const RoomSummary r = s.rooms.at(name)->summary();
-            s.record << nlohmann::json({{"end", true},
-                                        {"room", name},
-                                        {"ticks", r.ticks},
-                                        {"world_hash", r.world_hash}})
-                            .dump()
-                     << "\n";
+            s.record->append(nlohmann::json({{"end", true},
+                                             {"room", name},
+                                             {"ticks", r.ticks},
+                                             {"world_hash", r.world_hash}})
+                                 .dump());
         }
-        s.record.close();
+        s.record->close();
     }
     return 0;
 }
@@ -816,10 +814,11 @@ int Server::replay() {
         std::cerr << "feint-server: " << s.config.replay_file << ": cannot be read\n";
         return 1;
     }
+    // Every room's inputs, in the order its tick applied them (the rooms' lines interleave).
+    std::map<std::string, std::vector<nlohmann::json>> inputs;
+    std::vector<nlohmann::json> ends;
+    bool header = false;
     std::string line;
-    std::vector<nlohmann::json> inputs;
-    nlohmann::json end;
-    nlohmann::json header;
     int line_no = 0;
     while (std::getline(in, line)) {
         ++line_no;
@@ -830,54 +829,64 @@ int Server::replay() {
             return 1;
         }
         if (j.contains("format")) {
-            header = j;
+            header = true;
         } else if (j.contains("end")) {
-            end = j;
+            ends.push_back(std::move(j));
         } else {
-            inputs.push_back(j);
+            inputs[j.value("room", "")].push_back(std::move(j));
         }
     }
-    if (header.is_null() || end.is_null()) {
+    if (!header || ends.empty()) {
         std::cerr << "feint-server: " << s.config.replay_file
                   << ": needs a header line and an end line\n";
         return 1;
     }
-    const std::string room_name = end.value("room", "");
-    if (s.rooms.count(room_name) == 0) {
-        std::cerr << "feint-server: the recording's room '" << room_name
-                  << "' is not the replayed scenario's\n";
-        return 1;
-    }
-    Room& room = *s.rooms.at(room_name);
-    const std::int64_t ticks = end.value("ticks", std::int64_t{0});
-    std::size_t next = 0;
-    for (std::int64_t t = 0; t < ticks; ++t) {
-        while (next < inputs.size() && inputs[next].value("tick", std::int64_t{-1}) == t) {
-            const nlohmann::json& j = inputs[next++];
-            RoomInput ri;
-            ri.kind = static_cast<RoomInput::Kind>(j.value("kind", 0));
-            ri.session = j.value("session", std::uint64_t{0});
-            const protocol::ClientDecodeResult m = protocol::clientMessageFromMeaning(j["message"]);
-            if (const auto* msg = std::get_if<protocol::ClientMessage>(&m)) {
-                ri.message = *msg;
-            }
-            room.post(std::move(ri));
+    nlohmann::json rooms = nlohmann::json::array();
+    bool all_match = true;
+    for (const nlohmann::json& end : ends) {
+        const std::string room_name = end.value("room", "");
+        if (s.rooms.count(room_name) == 0) {
+            std::cerr << "feint-server: the recording's room '" << room_name
+                      << "' is not one of the replayed scenarios'\n";
+            return 1;
         }
-        room.tickOnce();
+        Room& room = *s.rooms.at(room_name);
+        const std::vector<nlohmann::json>& own = inputs[room_name];
+        const std::int64_t ticks = end.value("ticks", std::int64_t{0});
+        std::size_t next = 0;
+        for (std::int64_t t = 0; t < ticks; ++t) {
+            while (next < own.size() && own[next].value("tick", std::int64_t{-1}) == t) {
+                const nlohmann::json& j = own[next++];
+                RoomInput ri;
+                ri.kind = static_cast<RoomInput::Kind>(j.value("kind", 0));
+                ri.session = j.value("session", std::uint64_t{0});
+                const protocol::ClientDecodeResult m =
+                    protocol::clientMessageFromMeaning(j["message"]);
+                if (const auto* msg = std::get_if<protocol::ClientMessage>(&m)) {
+                    ri.message = *msg;
+                }
+                room.post(std::move(ri));
+            }
+            room.tickOnce();
+        }
+        const std::uint64_t hash = room.summary().world_hash;
+        const std::uint64_t expected = end.value("world_hash", std::uint64_t{0});
+        all_match = all_match && hash == expected;
+        rooms.push_back({{"room", room_name},
+                         {"ticks", ticks},
+                         {"inputs", own.size()},
+                         {"world_hash", hash},
+                         {"expected_hash", expected},
+                         {"match", hash == expected}});
     }
-    const std::uint64_t hash = room.summary().world_hash;
-    const std::uint64_t expected = end.value("world_hash", std::uint64_t{0});
-    const nlohmann::json result = {{"format", "feint-replay"},
-                                   {"ticks", ticks},
-                                   {"world_hash", hash},
-                                   {"expected_hash", expected},
-                                   {"match", hash == expected}};
+    const nlohmann::json result = {
+        {"format", "feint-replay"}, {"rooms", rooms}, {"match", all_match}};
     std::cout << result.dump() << std::endl;
     if (!s.config.summary_file.empty()) {
         std::ofstream out(s.config.summary_file);
         out << result.dump(2) << "\n";
     }
-    return hash == expected ? 0 : 1;
+    return all_match ? 0 : 1;
 }
 
 }  // namespace feint::net

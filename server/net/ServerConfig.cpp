@@ -24,7 +24,7 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "Token that operator requests must carry (empty: refuse them all)");
     app.add_option("--record", record_file, "Write the seed and every input with its tick here");
     app.add_option("--replay", replay_file,
-                   "Re-simulate a recording headless and check its final world hash");
+                   "Re-simulate a recording headless and check each room's final world hash");
     app.add_option("--summary", summary_file, "Write a JSON summary here at exit");
     app.add_option("--scenarios-dir", scenarios_dir, "Data folder (motions/, scenes/, rooms/)");
     app.add_option("--web-dir", web_dir, "Folder of the browser client served at /");

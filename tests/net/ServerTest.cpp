@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <thread>
 
 using feint::test::hello;
@@ -339,7 +341,81 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
     REQUIRE(in);
     const json r = json::parse(in);
     CHECK(r["match"] == true);
-    CHECK(r["ticks"].get<int>() > 0);
+    REQUIRE(r["rooms"].size() == 1);
+    CHECK(r["rooms"][0]["ticks"].get<int>() > 0);
+}
+
+TEST_CASE("Server: --record with two rooms busy at once writes whole lines that --replay repeats") {
+    const std::string recording = "server-test-recording-two-rooms.jsonl";
+    std::remove(recording.c_str());
+    const std::vector<std::string> rooms{"quiet_field", "open_field_dodge"};
+    {
+        ServerProcess server({"--scenario", rooms[0], "--scenario", rooms[1], "--planner-threads",
+                              "1", "--record", recording, "--seed", "11", "--max-inputs-per-s",
+                              "1000", "--input-burst", "1000"});
+        std::vector<std::unique_ptr<TestClient>> pilots;
+        for (const std::string& room : rooms) {
+            pilots.push_back(std::make_unique<TestClient>(server.wsUrl()));
+            pilots.back()->send(hello("pilot", room));
+            REQUIRE(pilots.back()->waitType("keyframe"));
+        }
+        // Both rooms' tick threads record inputs in the same moments: interleaved sends.
+        const char* commands[] = {"forward", "left", "back", "right", "none"};
+        for (int seq = 1; seq <= 300; ++seq) {
+            for (auto& pilot : pilots) {
+                pilot->send({{"type", "cmd"}, {"seq", seq}, {"c", commands[seq % 5]}, {"vy", 0}});
+            }
+        }
+        // A ping answered after the last command: the server has read every one of them.
+        for (auto& pilot : pilots) {
+            pilot->send({{"type", "ping"}, {"id", 1}, {"ct", 1}});
+            REQUIRE(pilot->waitType("pong"));
+        }
+        CHECK(server.stop() == 0);
+    }
+    std::ifstream in(recording);
+    REQUIRE(in);
+    std::map<std::string, int> inputs;
+    std::map<std::string, std::int64_t> last_tick;
+    int headers = 0;
+    int ends = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        const json j = json::parse(line, nullptr, false);
+        INFO(line);
+        REQUIRE(j.is_object());
+        if (j.contains("format")) {
+            ++headers;
+        } else if (j.contains("end")) {
+            ++ends;
+        } else {
+            const std::string room = j["room"].get<std::string>();
+            ++inputs[room];
+            // Each room's lines in the order its tick applied them.
+            CHECK(j["tick"].get<std::int64_t>() >= last_tick[room]);
+            last_tick[room] = j["tick"].get<std::int64_t>();
+        }
+    }
+    CHECK(headers == 2);
+    CHECK(ends == 2);
+    for (const std::string& room : rooms) {
+        INFO(room);
+        // The join and the commands that reached the room before it stopped.
+        CHECK(inputs[room] > 100);
+    }
+    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
+                            " --summary server-test-replay-two-rooms.json > /dev/null";
+    CHECK(std::system(cmd.c_str()) == 0);
+    std::ifstream replayed("server-test-replay-two-rooms.json");
+    REQUIRE(replayed);
+    const json r = json::parse(replayed);
+    CHECK(r["match"] == true);
+    REQUIRE(r["rooms"].size() == 2);
+    for (const json& room : r["rooms"]) {
+        INFO(room.dump());
+        CHECK(room["match"] == true);
+        CHECK(room["inputs"].get<int>() == inputs[room["room"].get<std::string>()]);
+    }
 }
 
 TEST_CASE("Server: a client that stops reading is skipped, then closed, and others carry on") {
