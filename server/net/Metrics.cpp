@@ -56,6 +56,13 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                     .Name("feint_errors_total")
                     .Help("Refused client messages and faults, by kind")
                     .Register(*m_registry);
+    m_stale = &BuildCounter()
+                   .Name("feint_stale_inputs_total")
+                   .Help("Inputs ignored for a seq not above the last accepted, by type")
+                   .Register(*m_registry);
+    for (const char* type : {"cmd", "cam"}) {
+        m_stale->Add({{"type", type}});
+    }
     m_slow = &BuildCounter()
                   .Name("feint_slow_client_total")
                   .Help("Slow-consumer actions (skipped, closed)")
@@ -132,6 +139,9 @@ void Metrics::addRocketLaunched(const std::string& source) {
 }
 void Metrics::addError(const std::string& kind) {
     m_errors->Add({{"kind", kind}}).Increment();
+}
+void Metrics::addStaleInput(const std::string& type) {
+    m_stale->Add({{"type", type}}).Increment();
 }
 void Metrics::addSlowClient(const std::string& action) {
     m_slow->Add({{"action", action}}).Increment();

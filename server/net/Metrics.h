@@ -39,6 +39,8 @@ class Metrics {
     void addRocketLaunched(const std::string& source);
     /// A refused message or a fault, by kind (bad_json, unknown_type, rate_limited, ...).
     void addError(const std::string& kind);
+    /// An input ignored for its seq (not above the last accepted of its type): cmd, cam.
+    void addStaleInput(const std::string& type);
     /// A send skipped for a slow client, or a client closed for being too slow.
     void addSlowClient(const std::string& action);
     /// A client fault, by kind: malformed (a frame that does not decode, a binary or oversized
@@ -63,6 +65,7 @@ class Metrics {
     prometheus::Family<prometheus::Counter>* m_rockets = nullptr;
     prometheus::Family<prometheus::Counter>* m_launched = nullptr;
     prometheus::Family<prometheus::Counter>* m_errors = nullptr;
+    prometheus::Family<prometheus::Counter>* m_stale = nullptr;
     prometheus::Family<prometheus::Counter>* m_slow = nullptr;
     prometheus::Family<prometheus::Counter>* m_faults = nullptr;
     prometheus::Gauge* m_clients = nullptr;

@@ -19,6 +19,7 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -55,7 +56,20 @@ struct Session {
     bool behind = false;  // skipped state updates: needs a keyframe when it catches up
     Clock::time_point behind_since{};
     bool server_closed = false;  // the server closed or cut it: its end is no client fault
+    // The seq of the last cmd and cam taken from this connection: older ones are stale.
+    std::optional<std::uint32_t> last_cmd_seq;
+    std::optional<std::uint32_t> last_cam_seq;
 };
+
+/// Whether an input of seq `seq` is newer than the last one taken of its type (which it then
+/// becomes); the first one always is.
+bool takeIfNewer(std::optional<std::uint32_t>& last, std::uint32_t seq) {
+    if (last && seq <= *last) {
+        return false;
+    }
+    last = seq;
+    return true;
+}
 
 }  // namespace
 
@@ -383,6 +397,19 @@ struct Server::Impl {
         if (!s.hello_sent) {
             refuse(s, "not_joined", "send hello first", "/type");
             return;
+        }
+        // A cmd or cam states the latest intent: one overtaken by a newer one is dropped.
+        if (const auto* cmd = std::get_if<protocol::PilotInput>(&m)) {
+            if (!takeIfNewer(s.last_cmd_seq, cmd->seq)) {
+                metrics.addStaleInput("cmd");
+                return;
+            }
+        }
+        if (const auto* cam = std::get_if<protocol::CameraPose>(&m)) {
+            if (!takeIfNewer(s.last_cam_seq, cam->seq)) {
+                metrics.addStaleInput("cam");
+                return;
+            }
         }
         rooms.at(s.room)->post({RoomInput::Kind::Message, s.id, m});
     }

@@ -219,6 +219,51 @@ TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
     CHECK(errorWith(spectator, "forbidden"));
 }
 
+TEST_CASE("Server: a cmd or cam older than the last one taken from the connection is ignored") {
+    const std::string recording = "server-test-recording-stale.jsonl";
+    std::remove(recording.c_str());
+    {
+        ServerProcess server(quiet({"--record", recording}));
+        TestClient pilot(server.wsUrl());
+        TestClient shooter(server.wsUrl());
+        joined(pilot, "pilot");
+        joined(shooter, "shooter");
+        // Reordered on the way: 5 then 3. Only 5 and 6 reach the room.
+        pilot.send({{"type", "cmd"}, {"seq", 5}, {"c", "left"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 3}, {"c", "forward"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 5}, {"c", "back"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 6}, {"c", "right"}, {"vy", 0}});
+        // The camera stays where the newer cam put it: a shot from there is accepted.
+        shooter.send(
+            {{"type", "cam"}, {"seq", 10}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send(
+            {{"type", "cam"}, {"seq", 9}, {"p", {8000, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send(
+            {{"type", "fire"}, {"seq", 11}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        const auto ack = shooter.waitJson([](const json& j) {
+            return j.value("type", "") == "fire_ack" && j.value("seq", -1) == 11;
+        });
+        REQUIRE(ack);
+        CHECK(ack->value("ok", 0) == 1);
+        CHECK(ack->value("why", "") == "");
+        CHECK(metric(server.port(), "feint_stale_inputs_total{type=\"cmd\"}") == 2.0);
+        CHECK(metric(server.port(), "feint_stale_inputs_total{type=\"cam\"}") == 1.0);
+        CHECK_FALSE(pilot.waitType("error", 0.2));
+        CHECK(server.stop() == 0);
+    }
+    std::ifstream in(recording);
+    REQUIRE(in);
+    std::vector<std::string> commands;
+    std::string line;
+    while (std::getline(in, line)) {
+        const json j = json::parse(line);
+        if (j.contains("message") && j["message"].value("type", "") == "cmd") {
+            commands.push_back(j["message"]["command"].get<std::string>());
+        }
+    }
+    CHECK(commands == std::vector<std::string>{"left", "right"});
+}
+
 TEST_CASE("Server: operator requests need the token") {
     ServerProcess server(quiet({"--operator-token", "s3cret"}));
     TestClient intruder(server.wsUrl());
