@@ -2,11 +2,13 @@ feint_unit_tests(feint_protocol_tests
   SOURCES
     FuzzTest.cpp
     PoseCodecTest.cpp
+    ProtocolDocument.cpp
+    ProtocolDocumentTest.cpp
     ProtocolVersionTest.cpp
     SchemaTest.cpp
     VectorsTest.cpp
     VectorFiles.cpp
-  LIBS feint::protocol feint::core)
+  LIBS feint::protocol feint::core nlohmann_json::nlohmann_json)
 
 # The JS codec's tests run on the same vectors. node 20's runner, given a directory, finds the
 # *.test.js files under it and exits non-zero if any test fails.
