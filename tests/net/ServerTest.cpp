@@ -411,10 +411,11 @@ TEST_CASE("Server: --record with two rooms busy at once writes whole lines that 
                 pilot->send({{"type", "cmd"}, {"seq", seq}, {"c", commands[seq % 5]}, {"vy", 0}});
             }
         }
-        // A ping answered after the last command: the server has read every one of them.
+        // A pose subscription after the last command: its first frame comes from a tick that
+        // has applied every command before it.
         for (auto& pilot : pilots) {
-            pilot->send({{"type", "ping"}, {"id", 1}, {"ct", 1}});
-            REQUIRE(pilot->waitType("pong"));
+            pilot->send({{"type", "sub_pose"}, {"hz", 30}});
+            REQUIRE(pilot->waitBinary());
         }
         CHECK(server.stop() == 0);
     }
@@ -445,8 +446,8 @@ TEST_CASE("Server: --record with two rooms busy at once writes whole lines that 
     CHECK(ends == 2);
     for (const std::string& room : rooms) {
         INFO(room);
-        // The join and the commands that reached the room before it stopped.
-        CHECK(inputs[room] > 100);
+        // The join, the 300 commands and the subscription.
+        CHECK(inputs[room] == 302);
     }
     const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
                             " --summary server-test-replay-two-rooms.json > /dev/null";
