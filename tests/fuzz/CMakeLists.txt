@@ -8,7 +8,8 @@ set(FEINT_FUZZ_TARGETS
   FuzzPoseSnapshot feint::protocol
   FuzzScene feint::world
   FuzzMotionLibrary feint::motion
-  FuzzBvh feint::motion)
+  FuzzBvh feint::motion
+  FuzzRoom feint::net)
 
 while(FEINT_FUZZ_TARGETS)
   list(POP_FRONT FEINT_FUZZ_TARGETS target lib)

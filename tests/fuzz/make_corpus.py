@@ -136,6 +136,44 @@ def bvh_seeds():
     write("FuzzBvh", "cmu-shaped.bvh", "\n".join(lines) + "\n")
 
 
+def room_seeds():
+    # FuzzRoom scripts: "<session><json>" a client message, "t<n>" n + 1 ticks, "x<s>" a leave,
+    # "r<s>" a resync (FuzzRoom.cpp). Operators' tokens are not checked by the room.
+    def hello(role, **extra):
+        return json.dumps({"type": "hello", "v": 1, "role": role, "room": "fuzz", **extra})
+
+    op = {"token": "t", "room": "fuzz"}
+    cam = json.dumps({"type": "cam", "seq": 1, "p": [0, 1200, -12000], "yaw": 0, "pitch": 0})
+    def fire(seq):
+        return json.dumps({"type": "fire", "seq": seq, "p": [0, 1200, -12000], "yaw": 0,
+                           "pitch": 0})
+    scripts = {
+        "00-players-of-every-role.txt": [
+            "1" + hello("spectator"), "2" + hello("shooter"), "3" + hello("pilot", a=1),
+            "t2", "2" + cam, "2" + fire(2), "3" + json.dumps(
+                {"type": "cmd", "seq": 1, "c": "forward", "vy": 0}), "t9", "2" + fire(3),
+            "3" + json.dumps({"type": "cmd", "seq": 2, "c": "left", "vy": 15708}), "t9"],
+        "01-operator-fills-spawns-and-resets.txt": [
+            "4" + hello("operator", token="t"), "1" + hello("spectator"),
+            "1" + json.dumps({"type": "sub_tree", "a": 0, "hz": 10, "max": 64}),
+            "1" + json.dumps({"type": "sub_pose", "hz": 30}),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 12}), "t5",
+            "4" + json.dumps({"type": "op_spawn", **op, "p": [3000, 2000], "y": 0}), "t3",
+            "4" + json.dumps({"type": "op_reset", **op}), "t5"],
+        "02-reset-under-fire.txt": [
+            "1" + hello("spectator"), "2" + hello("shooter"), "4" + hello("operator", token="t"),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 20}), "2" + cam, "t3", "2" + fire(2),
+            "t9", "2" + fire(3), "t4", "4" + json.dumps({"type": "op_reset", **op}), "2" + fire(4),
+            "t9"],
+        "03-leave-resync-and-refusals.txt": [
+            "3" + hello("pilot"), "1" + hello("spectator"), "1" + fire(1), "3" + cam,
+            "1" + json.dumps({"type": "op_reset", **op}), "r1", "t1", "x3", "3" + hello("pilot"),
+            "t1", "r1", "t0"],
+    }
+    for name, lines in scripts.items():
+        write("FuzzRoom", name, "\n".join(lines) + "\n")
+
+
 def json_dictionary():
     words = set()
 
@@ -180,10 +218,11 @@ def json_dictionary():
 
 if __name__ == "__main__":
     for target in ("FuzzClientMessage", "FuzzServerMessage", "FuzzPoseSnapshot", "FuzzScene",
-                   "FuzzMotionLibrary", "FuzzBvh"):
+                   "FuzzMotionLibrary", "FuzzBvh", "FuzzRoom"):
         shutil.rmtree(CORPUS / target, ignore_errors=True)
     protocol_seeds()
     scene_seeds()
     motion_seeds()
     bvh_seeds()
+    room_seeds()
     json_dictionary()

@@ -16,7 +16,7 @@ cd "$(dirname "$0")/../.."
 
 seconds=${1:-60}
 shift || true
-all=(FuzzClientMessage FuzzServerMessage FuzzPoseSnapshot FuzzScene FuzzMotionLibrary FuzzBvh)
+all=(FuzzClientMessage FuzzServerMessage FuzzPoseSnapshot FuzzScene FuzzMotionLibrary FuzzBvh FuzzRoom)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all[@]}")
 parallel=${FEINT_FUZZ_PARALLEL:-1}
