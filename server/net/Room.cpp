@@ -5,6 +5,7 @@
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 #include "protocol/ProtocolVersion.h"
+#include "sim/CommandDirection.h"
 #include "world/AvatarCollision.h"
 
 #include <algorithm>
@@ -22,22 +23,26 @@ glm::vec3 directionOf(float yaw, float pitch) {
     return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
 }
 
+/// The world direction of a wire command relative to a view heading; none for "none".
 std::optional<glm::vec2> commandDirection(protocol::Command command, float view_yaw) {
-    const glm::vec2 forward{std::sin(view_yaw), std::cos(view_yaw)};
-    const glm::vec2 left{std::cos(view_yaw), -std::sin(view_yaw)};
-    switch (command) {
-        case protocol::Command::None:
-            return std::nullopt;
-        case protocol::Command::Forward:
-            return forward;
-        case protocol::Command::Back:
-            return -forward;
-        case protocol::Command::Left:
-            return left;
-        case protocol::Command::Right:
-            return -left;
+    // The wire's names are the scene commands' names, with "none" added.
+    const std::optional<world::Command> c =
+        world::commandFromName(protocol::kCommandNames[static_cast<std::size_t>(command)]);
+    if (!c) {
+        return std::nullopt;
     }
-    return std::nullopt;
+    return sim::commandDirection(*c, {std::sin(view_yaw), std::cos(view_yaw)});
+}
+
+/// A rocket as players learn of it: where it is at `now_s`, its velocity, its life left.
+protocol::RocketLaunched launchedMessage(const world::Rocket& r, double now_s) {
+    protocol::RocketLaunched l;
+    l.rocket = r.id;
+    l.shooter = r.shooter > 0 ? static_cast<protocol::PlayerId>(r.shooter) : 0;
+    l.position_m = r.positionAt(now_s);
+    l.velocity_mps = r.velocity;
+    l.life_ms = static_cast<int>(std::llround((r.expiryTime() - now_s) * 1000.0));
+    return l;
 }
 
 const char* outcomeName(world::WorldEventKind kind) {
@@ -225,13 +230,9 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     p.name = hello.name.value_or("player " + std::to_string(p.id));
     std::optional<protocol::AvatarId> avatar_id;
     if (p.role == protocol::Role::Pilot) {
-        auto piloted = [&](world::AvatarHandle h) {
-            return std::any_of(m_players.begin(), m_players.end(),
-                               [&](const auto& kv) { return kv.second.avatar == h; });
-        };
         if (hello.avatar && *hello.avatar < m_avatar_by_id.size() &&
             m_sim->world().avatar(m_avatar_by_id[*hello.avatar]) != nullptr &&
-            !piloted(m_avatar_by_id[*hello.avatar])) {
+            pilotOf(m_avatar_by_id[*hello.avatar]) == nullptr) {
             avatar_id = *hello.avatar;
         } else if (hello.avatar) {
             reject(session, "avatar_unavailable", "that avatar does not exist or has a pilot",
@@ -239,7 +240,7 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
         }
         for (std::size_t i = 0; !avatar_id && i < m_avatar_by_id.size(); ++i) {
             if (m_sim->world().avatar(m_avatar_by_id[i]) != nullptr &&
-                !piloted(m_avatar_by_id[i])) {
+                pilotOf(m_avatar_by_id[i]) == nullptr) {
                 avatar_id = static_cast<protocol::AvatarId>(i);
             }
         }
@@ -271,6 +272,15 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
         std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(keyframe())));
     out.joined = true;
     m_out.push_back(std::move(out));
+}
+
+const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
+    for (const auto& [session, player] : m_players) {
+        if (player.avatar == avatar) {
+            return &player;
+        }
+    }
+    return nullptr;
 }
 
 void Room::leave(std::uint64_t session) {
@@ -469,10 +479,8 @@ protocol::Keyframe Room::keyframe() const {
         }
         const auto id = static_cast<protocol::AvatarId>(i);
         std::optional<protocol::PlayerId> pilot;
-        for (const auto& [s, p] : m_players) {
-            if (p.avatar == m_avatar_by_id[i]) {
-                pilot = p.id;
-            }
+        if (const Player* p = pilotOf(m_avatar_by_id[i])) {
+            pilot = p->id;
         }
         k.avatars.push_back({id, static_cast<float>(a->health), pilot});
         for (const motion::MotionSegment& seg : a->segments) {
@@ -480,14 +488,7 @@ protocol::Keyframe Room::keyframe() const {
         }
     }
     for (const world::RocketHandle h : w.rockets()) {
-        const world::Rocket* r = w.rocket(h);
-        protocol::RocketLaunched l;
-        l.rocket = r->id;
-        l.shooter = r->shooter > 0 ? static_cast<protocol::PlayerId>(r->shooter) : 0;
-        l.position_m = r->positionAt(w.time());
-        l.velocity_mps = r->velocity;
-        l.life_ms = static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
-        k.rockets.push_back(l);
+        k.rockets.push_back(launchedMessage(*w.rocket(h), w.time()));
     }
     for (const auto& [s, p] : m_players) {
         k.players.push_back({p.id, p.role, p.name});
@@ -545,14 +546,12 @@ void Room::publish() {
         switch (e.kind) {
             case world::WorldEventKind::RocketLaunched: {
                 protocol::RocketLaunched l;
-                l.rocket = e.rocket_id;
-                l.shooter = e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
-                l.position_m = e.position;
                 if (const world::Rocket* r = w.rocket(e.rocket)) {
-                    l.position_m = r->positionAt(w.time());
-                    l.velocity_mps = r->velocity;
-                    l.life_ms =
-                        static_cast<int>(std::llround((r->expiryTime() - w.time()) * 1000.0));
+                    l = launchedMessage(*r, w.time());
+                } else {  // ended within its launch tick: where it started
+                    l.rocket = e.rocket_id;
+                    l.shooter = e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
+                    l.position_m = e.position;
                 }
                 ev.launched.push_back(l);
                 ++m_summary.rockets_launched;
@@ -678,8 +677,7 @@ void Room::wanderPhase() {
             continue;
         }
         const world::AvatarHandle h = m_avatar_by_id[i];
-        const bool piloted = std::any_of(m_players.begin(), m_players.end(),
-                                         [&](const auto& kv) { return kv.second.avatar == h; });
+        const bool piloted = pilotOf(h) != nullptr;
         // Staggered: the first change of each avatar comes at a random moment.
         const double first = m_wander_next_s[i] < 0.0
                                  ? std::uniform_real_distribution<double>(

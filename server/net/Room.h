@@ -110,6 +110,8 @@ class Room {
     void applyInput(const RoomInput& input);
     void join(std::uint64_t session, const protocol::Hello& hello);
     void leave(std::uint64_t session);
+    /// The player who pilots an avatar, or nullptr.
+    const Player* pilotOf(world::AvatarHandle avatar) const;
     void handleMessage(std::uint64_t session, Player& player, const protocol::ClientMessage& m);
     /// Rebuilds the world from the scenario (an operator's op_reset); never inside a tick.
     void reset(std::uint64_t session);

@@ -1,5 +1,6 @@
 #include "sim/Simulation.h"
 
+#include "sim/CommandDirection.h"
 #include "world/Scene.h"
 
 #include <algorithm>
@@ -12,20 +13,6 @@ using Clock = std::chrono::steady_clock;
 
 double secondsSince(Clock::time_point start) {
     return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-glm::vec2 commandDirection(world::Command command, const glm::vec2& forward) {
-    switch (command) {
-        case world::Command::Forward:
-            return forward;
-        case world::Command::Back:
-            return -forward;
-        case world::Command::Left:
-            return {forward.y, -forward.x};
-        case world::Command::Right:
-            return {-forward.y, forward.x};
-    }
-    return forward;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 feint_unit_tests(feint_sim_tests
   SOURCES
+    CommandDirectionTest.cpp
     DodgeTest.cpp
     PilotReversalTest.cpp
     PlanBudgetSettingsTest.cpp
