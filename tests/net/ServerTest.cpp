@@ -12,6 +12,8 @@
 
 #include <chrono>
 #include <fstream>
+#include <map>
+#include <memory>
 #include <thread>
 
 using feint::test::hello;
@@ -217,6 +219,51 @@ TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
     CHECK(errorWith(spectator, "forbidden"));
 }
 
+TEST_CASE("Server: a cmd or cam older than the last one taken from the connection is ignored") {
+    const std::string recording = "server-test-recording-stale.jsonl";
+    std::remove(recording.c_str());
+    {
+        ServerProcess server(quiet({"--record", recording}));
+        TestClient pilot(server.wsUrl());
+        TestClient shooter(server.wsUrl());
+        joined(pilot, "pilot");
+        joined(shooter, "shooter");
+        // Reordered on the way: 5 then 3. Only 5 and 6 reach the room.
+        pilot.send({{"type", "cmd"}, {"seq", 5}, {"c", "left"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 3}, {"c", "forward"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 5}, {"c", "back"}, {"vy", 0}});
+        pilot.send({{"type", "cmd"}, {"seq", 6}, {"c", "right"}, {"vy", 0}});
+        // The camera stays where the newer cam put it: a shot from there is accepted.
+        shooter.send(
+            {{"type", "cam"}, {"seq", 10}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send(
+            {{"type", "cam"}, {"seq", 9}, {"p", {8000, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        shooter.send(
+            {{"type", "fire"}, {"seq", 11}, {"p", {0, 1700, -10000}}, {"yaw", 0}, {"pitch", 0}});
+        const auto ack = shooter.waitJson([](const json& j) {
+            return j.value("type", "") == "fire_ack" && j.value("seq", -1) == 11;
+        });
+        REQUIRE(ack);
+        CHECK(ack->value("ok", 0) == 1);
+        CHECK(ack->value("why", "") == "");
+        CHECK(metric(server.port(), "feint_stale_inputs_total{type=\"cmd\"}") == 2.0);
+        CHECK(metric(server.port(), "feint_stale_inputs_total{type=\"cam\"}") == 1.0);
+        CHECK_FALSE(pilot.waitType("error", 0.2));
+        CHECK(server.stop() == 0);
+    }
+    std::ifstream in(recording);
+    REQUIRE(in);
+    std::vector<std::string> commands;
+    std::string line;
+    while (std::getline(in, line)) {
+        const json j = json::parse(line);
+        if (j.contains("message") && j["message"].value("type", "") == "cmd") {
+            commands.push_back(j["message"]["command"].get<std::string>());
+        }
+    }
+    CHECK(commands == std::vector<std::string>{"left", "right"});
+}
+
 TEST_CASE("Server: operator requests need the token") {
     ServerProcess server(quiet({"--operator-token", "s3cret"}));
     TestClient intruder(server.wsUrl());
@@ -339,7 +386,82 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
     REQUIRE(in);
     const json r = json::parse(in);
     CHECK(r["match"] == true);
-    CHECK(r["ticks"].get<int>() > 0);
+    REQUIRE(r["rooms"].size() == 1);
+    CHECK(r["rooms"][0]["ticks"].get<int>() > 0);
+}
+
+TEST_CASE("Server: --record with two rooms busy at once writes whole lines that --replay repeats") {
+    const std::string recording = "server-test-recording-two-rooms.jsonl";
+    std::remove(recording.c_str());
+    const std::vector<std::string> rooms{"quiet_field", "open_field_dodge"};
+    {
+        ServerProcess server({"--scenario", rooms[0], "--scenario", rooms[1], "--planner-threads",
+                              "1", "--record", recording, "--seed", "11", "--max-inputs-per-s",
+                              "1000", "--input-burst", "1000"});
+        std::vector<std::unique_ptr<TestClient>> pilots;
+        for (const std::string& room : rooms) {
+            pilots.push_back(std::make_unique<TestClient>(server.wsUrl()));
+            pilots.back()->send(hello("pilot", room));
+            REQUIRE(pilots.back()->waitType("keyframe"));
+        }
+        // Both rooms' tick threads record inputs in the same moments: interleaved sends.
+        const char* commands[] = {"forward", "left", "back", "right", "none"};
+        for (int seq = 1; seq <= 300; ++seq) {
+            for (auto& pilot : pilots) {
+                pilot->send({{"type", "cmd"}, {"seq", seq}, {"c", commands[seq % 5]}, {"vy", 0}});
+            }
+        }
+        // A pose subscription after the last command: its first frame comes from a tick that
+        // has applied every command before it.
+        for (auto& pilot : pilots) {
+            pilot->send({{"type", "sub_pose"}, {"hz", 30}});
+            REQUIRE(pilot->waitBinary());
+        }
+        CHECK(server.stop() == 0);
+    }
+    std::ifstream in(recording);
+    REQUIRE(in);
+    std::map<std::string, int> inputs;
+    std::map<std::string, std::int64_t> last_tick;
+    int headers = 0;
+    int ends = 0;
+    std::string line;
+    while (std::getline(in, line)) {
+        const json j = json::parse(line, nullptr, false);
+        INFO(line);
+        REQUIRE(j.is_object());
+        if (j.contains("format")) {
+            ++headers;
+        } else if (j.contains("end")) {
+            ++ends;
+        } else {
+            const std::string room = j["room"].get<std::string>();
+            ++inputs[room];
+            // Each room's lines in the order its tick applied them.
+            CHECK(j["tick"].get<std::int64_t>() >= last_tick[room]);
+            last_tick[room] = j["tick"].get<std::int64_t>();
+        }
+    }
+    CHECK(headers == 2);
+    CHECK(ends == 2);
+    for (const std::string& room : rooms) {
+        INFO(room);
+        // The join, the 300 commands and the subscription.
+        CHECK(inputs[room] == 302);
+    }
+    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
+                            " --summary server-test-replay-two-rooms.json > /dev/null";
+    CHECK(std::system(cmd.c_str()) == 0);
+    std::ifstream replayed("server-test-replay-two-rooms.json");
+    REQUIRE(replayed);
+    const json r = json::parse(replayed);
+    CHECK(r["match"] == true);
+    REQUIRE(r["rooms"].size() == 2);
+    for (const json& room : r["rooms"]) {
+        INFO(room.dump());
+        CHECK(room["match"] == true);
+        CHECK(room["inputs"].get<int>() == inputs[room["room"].get<std::string>()]);
+    }
 }
 
 TEST_CASE("Server: a client that stops reading is skipped, then closed, and others carry on") {
