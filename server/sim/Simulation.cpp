@@ -22,7 +22,6 @@ Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& l
                        const world::ClipVolumes& volumes, SimulationSettings settings)
     : m_scene(scene),
       m_library(library),
-      m_volumes(volumes),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
       m_context{&library, &volumes, &scene},

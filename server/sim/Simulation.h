@@ -116,7 +116,6 @@ class Simulation {
     const world::Scene& m_scene;
     const motion::MotionLibrary& m_library;
     // Unread since the planner context holds the volumes (clang: an unused private field).
-    [[maybe_unused]] const world::ClipVolumes& m_volumes;
     SimulationSettings m_settings;
     world::World m_world;
     planner::PlannerContext m_context;

@@ -56,7 +56,7 @@ std::optional<RocketHandle> RocketLauncher::update(World& world, AvatarHandle ta
     const double flight_s = m_settings.dist_m / m_settings.speed_mps;
     const double lifetime = m_settings.lifetime_s > 0.0 ? m_settings.lifetime_s : 2.0 * flight_s;
     const std::optional<RocketHandle> h =
-        world.launchRocket(a->origin, a->velocity, lifetime, m_settings.shooter);
+        world.launchRocket(a->origin, a->velocity, lifetime, m_settings.shooter, target);
     if (h) {
         m_last_launch_s = world.time();
         ++m_launched;

@@ -181,7 +181,8 @@ std::optional<glm::vec3> World::partCenterAt(AvatarHandle handle, motion::BodyPa
 }
 
 std::optional<RocketHandle> World::launchRocket(const glm::vec3& origin, const glm::vec3& velocity,
-                                                double lifetime_s, int shooter) {
+                                                double lifetime_s, int shooter,
+                                                std::optional<AvatarHandle> target) {
     const bool finite = std::isfinite(origin.x) && std::isfinite(origin.y) &&
                         std::isfinite(origin.z) && std::isfinite(velocity.x) &&
                         std::isfinite(velocity.y) && std::isfinite(velocity.z) &&
@@ -196,6 +197,7 @@ std::optional<RocketHandle> World::launchRocket(const glm::vec3& origin, const g
     r.launch_time_s = m_time;
     r.lifetime_s = lifetime_s;
     r.shooter = shooter;
+    r.target = target;
     const std::optional<RocketHandle> h = m_rockets.insert(r);
     if (h) {
         ++m_next_rocket_id;
@@ -260,6 +262,9 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                 best.contact = *c;
             }
             for (const AvatarHandle ah : avatars) {
+                if (m_settings.rockets_hit_only_their_target && r.target && *r.target != ah) {
+                    continue;
+                }
                 // Frames only: the world plays each segment unblended, clamped at its end.
                 const Avatar& av = *m_avatars.get(ah);
                 std::size_t i = 0;

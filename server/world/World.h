@@ -22,6 +22,9 @@ struct WorldSettings {
     std::size_t max_rockets = 1024;  ///< rocket slots (fixed at construction)
     double initial_health = 100.0;   ///< health of a new avatar
     double damage_per_hit = 10.0;    ///< health a rocket hit takes
+    /// A rocket aimed at an avatar (by a launcher) passes through every other avatar, as if it
+    /// were alone: for measuring a crowd's dodging against a lone avatar's (feint-bench-tick).
+    bool rockets_hit_only_their_target = false;
 };
 
 /// Why appendSegment refused.
@@ -85,7 +88,8 @@ class World {
     /// Launches a rocket now; nullopt when the rocket slots are full or the numbers are not
     /// finite (lifetime must be positive).
     std::optional<RocketHandle> launchRocket(const glm::vec3& origin, const glm::vec3& velocity,
-                                             double lifetime_s, int shooter);
+                                             double lifetime_s, int shooter,
+                                             std::optional<AvatarHandle> target = std::nullopt);
     /// The rocket of a handle, or nullptr once it ended.
     const Rocket* rocket(RocketHandle rocket) const { return m_rockets.get(rocket); }
     /// Every live rocket, in slot order.

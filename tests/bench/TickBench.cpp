@@ -83,6 +83,86 @@ struct Span {
     }
 };
 
+/// A room of dodging avatars under Figure 6.23's random rockets (pitch 0, 30 m, 20 m/s); as in
+/// every room, its launchers share one cap of `max_alive` rockets in flight.
+sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_alive,
+                              double interval_s, std::size_t threads) {
+    sim::RoomScenario scenario;
+    scenario.name = "bench";
+    scenario.scene = scene;
+    scenario.avatar_count = avatars;
+    scenario.avatar_spacing_m = 3.0;
+    scenario.launcher_enabled = true;
+    scenario.launcher.pitch_deg = 0.0;
+    scenario.launcher.dist_m = 30.0;
+    scenario.launcher.speed_mps = 20.0;
+    scenario.launcher.max_alive = max_alive;
+    scenario.launcher.min_interval_s = interval_s;
+    scenario.simulation.tick_hz = 60.0;
+    scenario.simulation.count_collisions = false;
+    scenario.simulation.planner_threads = threads;
+    scenario.simulation.world.max_avatars = static_cast<std::size_t>(avatars) + 8;
+    scenario.simulation.world.max_rockets =
+        static_cast<std::size_t>(avatars) * static_cast<std::size_t>(max_alive + 1) + 64;
+    return scenario;
+}
+
+/// Rockets that hit and rockets that ended, over a room's run.
+struct Hits {
+    std::int64_t hit = 0;
+    std::int64_t ended = 0;
+    double rate() const { return ended == 0 ? 0.0 : 100.0 * hit / ended; }
+};
+
+/// Figure 6.23's random rockets, at most 5 of each avatar's in flight, at a crowd of `side` x
+/// `side` avatars 3 m apart in the open field, run unpaced for `seconds` of simulated time at a
+/// fixed budget of expansions per avatar per second (deterministic); its rockets tallied.
+Hits dodgeRun(int side, double nodes_per_second, double seconds, std::uint32_t seed,
+              bool only_target, std::size_t threads, const world::Scene& scene,
+              const motion::MotionLibrary& library, const world::ClipVolumes& volumes) {
+    sim::SimulationSettings settings;
+    settings.tick_hz = 60.0;
+    settings.count_collisions = false;
+    settings.planner_threads = threads;
+    settings.budget.nodes_per_second = nodes_per_second;
+    settings.world.max_avatars = static_cast<std::size_t>(side * side) + 8;
+    settings.world.max_rockets = static_cast<std::size_t>(side * side) * 6 + 64;
+    settings.world.rockets_hit_only_their_target = only_target;
+    sim::Simulation sim(scene, library, volumes, settings);
+    const motion::Placement spawn = scene.spawnPoints().front().placement;
+    int k = 0;
+    for (int x = 0; x < side; ++x) {
+        for (int z = 0; z < side; ++z) {
+            motion::Placement p = spawn;
+            p.position += glm::vec2(x - side / 2, z - side / 2) * 3.0f;
+            const world::AvatarHandle h = *sim.addAvatar(p);
+            world::RocketLauncherSettings launcher;
+            launcher.pitch_deg = 0.0;
+            launcher.dist_m = 30.0;
+            launcher.speed_mps = 20.0;
+            launcher.max_alive = 5;
+            launcher.seed = seed * 1000003u + static_cast<std::uint32_t>(k);
+            launcher.shooter = -2 - k;  // its own cap of 5
+            sim.addLauncher(launcher, h);
+            ++k;
+        }
+    }
+    Hits hits;
+    while (sim.world().time() < seconds) {
+        sim.tick();
+        for (const world::WorldEvent& e : sim.events()) {
+            if (e.kind == world::WorldEventKind::RocketHit) {
+                ++hits.hit;
+                ++hits.ended;
+            } else if (e.kind == world::WorldEventKind::RocketExploded ||
+                       e.kind == world::WorldEventKind::RocketExpired) {
+                ++hits.ended;
+            }
+        }
+    }
+    return hits;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -94,6 +174,11 @@ int main(int argc, char** argv) {
     std::size_t threads = std::max(1u, std::thread::hardware_concurrency()) - 1;
     std::string scene_name = "open_field";
     bool trace = false;
+    int max_alive = 1;
+    double interval_s = 3.0;
+    double quality_seconds = 0.0;
+    double quality_budget = 60.0;
+    int quality_singles = 100;
     app.add_option("--avatars", counts, "Crowd sizes to run")->capture_default_str();
     app.add_option("--seconds", seconds, "Simulated seconds per crowd (run in real time)")
         ->capture_default_str()
@@ -108,6 +193,25 @@ int main(int argc, char** argv) {
     app.add_option("--planner-threads", threads, "Planner worker threads")->capture_default_str();
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
     app.add_flag("--trace", trace, "Print the adaptive budget once a second");
+    app.add_option("--max-alive", max_alive, "Rockets each avatar's launcher keeps flying at most")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 32));
+    app.add_option("--interval", interval_s, "Seconds between a launcher's rockets at least")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--quality-seconds", quality_seconds,
+                   "Also compare each crowd's hit rate with single avatars' under Figure 6.23's "
+                   "rockets (at most 5 alive each), this many simulated seconds each, unpaced")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
+    app.add_option("--quality-budget", quality_budget,
+                   "Expansions per avatar per second in the quality comparison")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--quality-singles", quality_singles,
+                   "Single-avatar runs (seeds) in the quality comparison")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
     CLI11_PARSE(app, argc, argv);
 
     const motion::MotionLibrary library =
@@ -125,24 +229,9 @@ int main(int argc, char** argv) {
                 "span", "p50_ms", "p99_ms", "p999_ms", "max_ms", "plan99", "world99", "scale",
                 "min_sc", "exp/av", "commit", "com_max", "visits", "vis99k", "RSS_KB/av");
     for (int n : counts) {
-        sim::RoomScenario scenario;
-        scenario.name = "bench";
-        scenario.scene = scene_name;
-        scenario.avatar_count = n;
-        scenario.avatar_spacing_m = 3.0;
-        scenario.launcher_enabled = true;
-        scenario.launcher.pitch_deg = 0.0;
-        scenario.launcher.dist_m = 30.0;
-        scenario.launcher.speed_mps = 20.0;
-        scenario.launcher.max_alive = 1;
-        scenario.launcher.min_interval_s = 3.0;
-        scenario.simulation.tick_hz = 60.0;
-        scenario.simulation.count_collisions = false;
-        scenario.simulation.planner_threads = threads;
+        sim::RoomScenario scenario = dodgingRoom(scene_name, n, max_alive, interval_s, threads);
         scenario.simulation.budget.total_nodes_per_tick = total_nodes;
         scenario.simulation.budget.adaptive = true;
-        scenario.simulation.world.max_avatars = static_cast<std::size_t>(n) + 8;
-        scenario.simulation.world.max_rockets = static_cast<std::size_t>(n) * 2 + 64;
         std::size_t broadcast_bytes = 0;
         const double rss_before = residentBytes();
         auto room = std::make_unique<net::Room>("bench", scenario, scene, library, volumes, 1,
@@ -208,6 +297,36 @@ int main(int argc, char** argv) {
             "pose snapshot\n",
             n, bytes_per_avatar_s, static_cast<double>(protocol::kPoseAvatarBytes));
         std::fflush(stdout);
+        room.reset();
+        if (quality_seconds > 0.0) {
+            const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
+            const Hits in_crowd = dodgeRun(side, quality_budget, quality_seconds, 1, false, threads,
+                                           scene, library, volumes);
+            const Hits apart = dodgeRun(side, quality_budget, quality_seconds, 1, true, threads,
+                                        scene, library, volumes);
+            Hits alone;
+            for (int k = 0; k < quality_singles; ++k) {
+                const Hits h = dodgeRun(1, quality_budget, quality_seconds,
+                                        static_cast<std::uint32_t>(100 + k), false, 0, scene,
+                                        library, volumes);
+                alone.hit += h.hit;
+                alone.ended += h.ended;
+            }
+            std::printf(
+                "%7d quality at %.0f expansions/avatar/s, Figure 6.23 rockets (at most 5 "
+                "alive each), %d avatars 3 m apart:\n",
+                n, quality_budget, side * side);
+            std::printf("%7d   crowd, rockets hit whoever they meet: %.1f%% (%lld of %lld)\n", n,
+                        in_crowd.rate(), static_cast<long long>(in_crowd.hit),
+                        static_cast<long long>(in_crowd.ended));
+            std::printf("%7d   crowd, rockets hit only their target: %.1f%% (%lld of %lld)\n", n,
+                        apart.rate(), static_cast<long long>(apart.hit),
+                        static_cast<long long>(apart.ended));
+            std::printf("%7d   alone (%d runs of %.0f s): %.1f%% (%lld of %lld)\n", n,
+                        quality_singles, quality_seconds, alone.rate(),
+                        static_cast<long long>(alone.hit), static_cast<long long>(alone.ended));
+            std::fflush(stdout);
+        }
     }
     return 0;
 }
