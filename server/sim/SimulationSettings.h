@@ -26,12 +26,12 @@ struct PlanBudgetSettings {
     /// Scale the node budget each tick from planning's measured cost (AdaptiveBudget), so that
     /// the plan phase takes `adaptive_plan_share` of the tick period. Off for reproducible runs.
     bool adaptive = false;
-    double adaptive_plan_share = 0.35;
+    double adaptive_plan_share = 0.3;
     /// A tree holds at most the nodes that this many seconds of the budget its avatar receives
     /// create (expansions times the library's mean successor count), between `min_tree_nodes`
     /// and the planner's node_capacity: memory follows the budget. 0: the full capacity.
     /// Node budgets only (a wall-clock budget gets the full capacity).
-    double tree_seconds = 1.0;
+    double tree_seconds = 0.5;
     int min_tree_nodes = 512;
     /// How many ticks before its clip's blend window an avatar may choose its next clip when
     /// many fall due together (CommitSchedule), and the fewest choices a tick may make before

@@ -120,14 +120,15 @@ class Server:
 class Bot:
     """One feint-bot load process."""
 
-    def __init__(self, bin_dir, out_dir, url, spec, seed, index, duration_s):
+    def __init__(self, bin_dir, out_dir, url, spec, seed, index, duration_s, cpus=None):
         name, connections, mix, ramp, extra = spec
         self.name = "%s-%d" % (name, index)
         self.connections = connections
         self.report_path = os.path.join(out_dir, "bot-%s.json" % self.name)
         self.err = open(os.path.join(out_dir, "bot-%s.log" % self.name), "w")
+        pin = ["taskset", "-c", cpus] if cpus else []
         self.proc = subprocess.Popen(
-            [os.path.join(bin_dir, "feint-bot"), "load", "--url", url, "--room", ROOM,
+            pin + [os.path.join(bin_dir, "feint-bot"), "load", "--url", url, "--room", ROOM,
              "--connections", str(connections), "--mix", mix, "--ramp", str(ramp),
              "--duration", str(duration_s), "--seed", str(seed), "--name", self.name,
              "--progress", "30", "--drain-max", "30", "--out", self.report_path, *extra],
@@ -301,15 +302,16 @@ def fault_round(k, server, sampler, bots, ctx, failures):
 
 
 class Bots:
-    def __init__(self, bin_dir, out_dir, url, seed, duration_s):
+    def __init__(self, bin_dir, out_dir, url, seed, duration_s, cpus=None):
         self.args = (bin_dir, out_dir, url)
         self.seed = seed
         self.duration_s = duration_s
+        self.cpus = cpus
         self.all = []
 
     def spawn(self, spec):
         b = Bot(*self.args, spec, self.seed * 1000 + len(self.all), len(self.all),
-                self.duration_s)
+                self.duration_s, self.cpus)
         self.all.append(b)
         return b
 
@@ -391,6 +393,8 @@ def main():
     ap.add_argument("--minutes", type=float, default=2.0)
     ap.add_argument("--out", help="directory for the logs, reports and soak-report.json")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--bot-cpus", help="hold the bot processes to these CPUs (taskset -c LIST), "
+                    "so that the server's tick rate is not the bots' to decide")
     args = ap.parse_args()
     out_dir = args.out or tempfile.mkdtemp(prefix="soak-")
     os.makedirs(out_dir, exist_ok=True)
@@ -416,7 +420,7 @@ def main():
     auditor = Auditor(HOST, server.port, ROOM)
     if not auditor.joined.wait(60) or auditor.failure:
         sys.exit("soak: the auditor did not join: %s" % auditor.failure)
-    bots = Bots(args.bin_dir, out_dir, server.url, args.seed, total_s + 3600.0)
+    bots = Bots(args.bin_dir, out_dir, server.url, args.seed, total_s + 3600.0, args.bot_cpus)
     for spec in HEALTHY:
         bots.spawn(spec)
     ctx = {"expected": {}, "storm": bots.spawn(STORM), "victims": bots.spawn(VICTIMS)}
