@@ -693,7 +693,14 @@ struct Server::Impl {
         if (shutdown_timer) {
             shutdown_timer->cancel();
         }
-        for (auto& [hdl, s] : sessions) {
+        // Terminating a connection runs its close handler at once, which takes it out of
+        // `sessions`: the handles are copied first.
+        std::vector<Hdl> open;
+        open.reserve(sessions.size());
+        for (const auto& entry : sessions) {
+            open.push_back(entry.first);
+        }
+        for (const Hdl& hdl : open) {
             std::error_code ec;
             WsServer::connection_ptr con = ws.get_con_from_hdl(hdl, ec);
             if (!ec && con) {

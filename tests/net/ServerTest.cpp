@@ -361,6 +361,31 @@ TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0
     CHECK(room["rockets_in_flight"] == 1);
 }
 
+TEST_CASE(
+    "Server: SIGTERM with clients that never answer the close cuts them after a second "
+    "and exits 0") {
+    const std::string summary = "server-test-summary-silent.json";
+    std::remove(summary.c_str());
+    ServerProcess server(quiet({"--summary", summary}));
+    // Joined spectators that read nothing more, so they can neither hear the 1001 nor answer
+    // it: the server gives up on them together after a second and cuts them all at once.
+    std::vector<std::unique_ptr<feint::test::SlowReader>> silent;
+    for (int i = 0; i < 12; ++i) {
+        silent.push_back(std::make_unique<feint::test::SlowReader>(server.port()));
+        REQUIRE(silent.back()->open());
+        silent.back()->sendText(hello("spectator", "quiet_field").dump());
+    }
+    TestClient polite(server.wsUrl());
+    joined(polite, "spectator");
+    REQUIRE(metricWhen(server.port(), kClients, [](double v) { return v >= 13.0; }) >= 13.0);
+    double took = 0.0;
+    CHECK(server.stop(&took) == 0);
+    CHECK(took < 2.5);
+    CHECK(polite.waitClosed() == 1001);
+    std::ifstream in(summary);
+    CHECK(in);
+}
+
 TEST_CASE("Server: --record then --replay re-simulates to the same world hash") {
     const std::string recording = "server-test-recording.jsonl";
     std::remove(recording.c_str());
