@@ -615,6 +615,10 @@ void Room::sendTrees() {
             continue;
         }
         player.next_tree_s = now + 1.0 / player.tree_rate_hz;
+        if (player.tree_avatar >= m_avatar_by_id.size()) {
+            player.tree_rate_hz = 0;  // the avatar is gone with a reset: the subscription ends
+            continue;
+        }
         const planner::MotionTree* tree = m_sim->tree(m_avatar_by_id[player.tree_avatar]);
         if (tree == nullptr) {
             continue;

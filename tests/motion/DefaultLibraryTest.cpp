@@ -103,7 +103,8 @@ TEST_CASE("Default library: the motion graph of Figure 6.1 at 30 fps") {
     CHECK(lib.clip(17).inverse_of == 3);
     CHECK(lib.clip(18).inverse_of == 1);
     // Complex motions are preferred less than walking, the acrobatics least; crawling forward,
-    // a plain gait, above getting down to it and up from it (server/planner/README.md, Scene D).
+    // a plain gait, above getting down to it and up from it (Scene D in
+    // server/planner/decisions/002-horizons-idling-reaction-latency.md).
     CHECK(lib.clip(2).preference > lib.clip(19).preference);
     CHECK(lib.clip(2).preference > lib.clip(11).preference);
     CHECK(lib.clip(11).preference > lib.clip(10).preference);

@@ -80,7 +80,7 @@ TEST_CASE("Dodging: goal+depth keeps the hit rate at or under 20% over 120 s") {
 // expansions a second (one every tenth tick). With Feint's common horizon the same budget
 // dodges alike in both orders, and from 12 expansions a second on every order ties with
 // either analysis: dodging is decided at the root's children and their children
-// (server/planner/README.md, "Breadth-first vs goal+depth").
+// (server/planner/decisions/002-horizons-idling-reaction-latency.md).
 TEST_CASE("Dodging: breadth-first dodges worse than goal+depth over seeded repeats") {
     const auto rate = [](planner::Strategy strategy, bool common_horizon) {
         int hits = 0;
