@@ -177,10 +177,11 @@ void MotionTree::setHealth(float health) {
     rescoreAll();
 }
 
-void MotionTree::setThreats(const Threats& threats) {
-    bool changed = false;
-    // Rockets that ended: free their slots (their bits are cleared by the re-score).
-    for (RocketSlot& slot : m_rockets) {
+MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) const {
+    ThreatChanges changes;
+    // Rockets that ended.
+    for (std::size_t k = 0; k < m_rockets.size(); ++k) {
+        const RocketSlot& slot = m_rockets[k];
         if (!slot.active) {
             continue;
         }
@@ -188,39 +189,66 @@ void MotionTree::setThreats(const Threats& threats) {
             std::any_of(threats.rockets.begin(), threats.rockets.end(),
                         [&](const RocketThreat& r) { return r.id == slot.rocket.id; });
         if (!alive) {
-            m_removed.add(slot.rocket.origin, slot.end);
-            m_added_slots &= ~(1u << static_cast<unsigned>(&slot - m_rockets.data()));
-            slot.active = false;
-            changed = true;
+            changes.ended_slots |= 1u << static_cast<unsigned>(k);
         }
     }
-    if (changed) {
-        refreshActive();
-    }
-    // New rockets within reach: take a slot and check every node against them.
-    m_out_of_reach.clear();
+    // New rockets, within reach or not.
     for (const RocketThreat& rocket : threats.rockets) {
         const bool known =
             std::any_of(m_rockets.begin(), m_rockets.end(),
                         [&](const RocketSlot& s) { return s.active && s.rocket.id == rocket.id; });
-        if (known) {
-            continue;
+        if (!known) {
+            (withinReach(rocket) ? changes.taken : changes.out_of_reach).push_back(&rocket);
         }
-        if (!withinReach(rocket)) {
-            ++m_counters.rockets_out_of_reach;
-            m_out_of_reach.push_back(rocket);
-            continue;
-        }
-        changed = trackRocket(rocket) || changed;
     }
-    // Cameras move every tick; re-score only when one moved noticeably.
+    // Cameras move every tick; they count only when one moved noticeably.
     bool cameras_same = threats.cameras.size() == m_cameras.size();
     for (std::size_t i = 0; cameras_same && i < m_cameras.size(); ++i) {
         cameras_same = glm::distance(threats.cameras[i].position, m_cameras[i].position) < 0.05f &&
                        glm::distance(glm::normalize(threats.cameras[i].view),
                                      glm::normalize(m_cameras[i].view)) < 0.01f;
     }
-    if (!cameras_same) {
+    changes.cameras_moved = !cameras_same;
+    return changes;
+}
+
+std::int64_t MotionTree::threatWork(const Threats& threats) const {
+    const ThreatChanges changes = threatChanges(threats);
+    if (!changes.any()) {
+        return 0;
+    }
+    const auto nodes = static_cast<std::int64_t>(m_pool.used());
+    return nodes * (1 + static_cast<std::int64_t>(changes.taken.size()));
+}
+
+void MotionTree::setThreats(const Threats& threats) {
+    const ThreatChanges changes = threatChanges(threats);
+    bool changed = false;
+    // Rockets that ended: free their slots (their bits are cleared by the re-score).
+    for (std::size_t k = 0; k < m_rockets.size(); ++k) {
+        if ((changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
+            continue;
+        }
+        RocketSlot& slot = m_rockets[k];
+        m_removed.add(slot.rocket.origin, slot.end);
+        m_added_slots &= ~(1u << static_cast<unsigned>(k));
+        slot.active = false;
+        changed = true;
+    }
+    if (changed) {
+        refreshActive();
+    }
+    // New rockets within reach: take a slot and check every node against them; the others
+    // wait until the tree spreads to them.
+    m_out_of_reach.clear();
+    m_counters.rockets_out_of_reach += static_cast<std::int64_t>(changes.out_of_reach.size());
+    for (const RocketThreat* rocket : changes.out_of_reach) {
+        m_out_of_reach.push_back(*rocket);
+    }
+    for (const RocketThreat* rocket : changes.taken) {
+        changed = trackRocket(*rocket) || changed;
+    }
+    if (changes.cameras_moved) {
         m_cameras = threats.cameras;
         m_cameras_changed = true;
         changed = true;

@@ -56,6 +56,12 @@ class MotionTree {
     /// and at the end of `grow` whenever the tree spread, so no commit misses one; a tracked
     /// rocket is kept until it ends.
     void setThreats(const Threats& threats);
+    /// What setThreats(threats) would cost now, in tree nodes walked: the tree once for every
+    /// rocket it would take (each node checked against it) and once more for the re-score, if
+    /// anything changed (a rocket ended or is taken, a camera moved); 0 when nothing did. A
+    /// crowd's tick spreads this work (sim::Simulation): a tree whose threats are not updated
+    /// in a tick does not grow in it either.
+    std::int64_t threatWork(const Threats& threats) const;
     /// Metres around a node's start (on the ground) within which its body parts and its
     /// position for the avoid rates lie, plus alert_range_m: the largest distance of any frame's
     /// ground from frame 0, plus the largest horizontal extent of a clip's bound, plus D_max.
@@ -124,6 +130,16 @@ class MotionTree {
     /// Takes a slot for a rocket and checks every node against it; false when no slot is free.
     bool trackRocket(const RocketThreat& rocket);
     void includeStart(const glm::vec2& position);
+    /// What setThreats would change: the slots of rockets that ended, the rockets it would take
+    /// (within reach, not tracked yet) and whether a camera moved noticeably.
+    struct ThreatChanges {
+        std::uint32_t ended_slots = 0;
+        std::vector<const RocketThreat*> taken;
+        std::vector<const RocketThreat*> out_of_reach;
+        bool cameras_moved = false;
+        bool any() const { return ended_slots != 0 || !taken.empty() || cameras_moved; }
+    };
+    ThreatChanges threatChanges(const Threats& threats) const;
     /// Tracks the rockets left out by setThreats that the spread tree now reaches.
     void trackRocketsNowInReach();
     void updateDodging();

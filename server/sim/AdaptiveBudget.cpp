@@ -1,6 +1,7 @@
 #include "sim/AdaptiveBudget.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace feint::sim {
 
@@ -47,6 +48,15 @@ void AdaptiveBudget::observe(double plan_s, std::int64_t expansions, std::int64_
         }
     }
     ++m_ticks;
+}
+
+double AdaptiveBudget::threatAllowance(double commit_visits) const {
+    if (m_ticks < kWarmupTicks) {
+        return std::numeric_limits<double>::infinity();
+    }
+    const double time_s = 0.5 * (m_plan_share * m_period_s - m_other_s - fixedSeconds()) -
+                          commit_visits * secondsPerVisit();
+    return std::max(0.0, time_s / secondsPerVisit());
 }
 
 double AdaptiveBudget::scale(std::int64_t full_expansions, double commit_visits) const {

@@ -37,6 +37,12 @@ class AdaptiveBudget {
     /// kWarmupExpansions.
     double scale(std::int64_t full_expansions, double commit_visits) const;
 
+    /// Nodes the trees may walk a tick to take new threats (each a walk per rocket taken and a
+    /// re-score), after the commits' `commit_visits`: half of what the plan phase's share leaves
+    /// after its fixed part, the rest being kept for growth. Unbounded until the model has seen
+    /// a few ticks.
+    double threatAllowance(double commit_visits) const;
+
     double fixedSeconds() const { return m_theta[0]; }
     double secondsPerExpansion() const { return m_theta[1] / kScale; }
     double secondsPerVisit() const { return m_theta[2] / kScale; }

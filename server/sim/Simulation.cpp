@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
+#include <limits>
 
 namespace feint::sim {
 namespace {
@@ -327,30 +329,76 @@ void Simulation::planPhase() {
             wanted, static_cast<double>(b.min_tree_nodes), static_cast<double>(node_limit)));
     }
     // Each tree grows on its own against the read-only world: any thread may take any avatar,
-    // and the result does not depend on which (node budgets).
-    const auto plan = [&](std::size_t i) {
+    // and the result does not depend on which (node budgets). First every tree takes its
+    // command and health and tells what taking the threats would cost it.
+    const auto run = [&](const std::function<void(std::size_t)>& body) {
+        if (m_pool) {
+            m_pool->run(m_agents.size(), body);
+        } else {
+            for (std::size_t i = 0; i < m_agents.size(); ++i) {
+                body(i);
+            }
+        }
+    };
+    run([&](std::size_t i) {
         Agent& a = m_agents[i];
         a.tree->setNodeLimit(node_limit);
         updateTree(a);
-        a.tree->setThreats(threats);
-        // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
-        // (six ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over.
-        a.accrued_nodes += share;
-        const auto own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
-        a.accrued_nodes -= static_cast<double>(own);
-        planner::PlanBudget budget = b.wall_clock_s > 0.0
-                                         ? planner::PlanBudget::wallClock(b.wall_clock_s)
-                                         : planner::PlanBudget::nodes(own);
-        a.last_expansions = a.tree->grow(budget);
-        prepareCommits(a);
-    };
-    if (m_pool) {
-        m_pool->run(m_agents.size(), plan);
-    } else {
-        for (std::size_t i = 0; i < m_agents.size(); ++i) {
-            plan(i);
+        a.threat_work = a.tree->threatWork(threats);
+    });
+    // Then the threats' work is bounded (adaptive budgets): a tick takes the trees whose clip
+    // it chooses and those with nothing to redo, then the others, those that waited longest
+    // first, while the allowance lasts. A tree left out neither takes the threats nor grows
+    // this tick: nothing is planned on a stale score, and it is first in line the next tick.
+    double allowance = std::numeric_limits<double>::infinity();
+    if (b.threat_nodes_per_tick > 0) {
+        allowance = static_cast<double>(b.threat_nodes_per_tick);
+    } else if (b.adaptive) {
+        allowance =
+            m_adaptive.threatAllowance(static_cast<double>(m_profile.commit_visits_expected));
+    }
+    std::vector<std::size_t> waiting;
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        Agent& a = m_agents[i];
+        a.threats_now = a.threat_work == 0 || a.prepare_by > -1e300;
+        if (!a.threats_now) {
+            waiting.push_back(i);
         }
     }
+    std::stable_sort(waiting.begin(), waiting.end(), [&](std::size_t x, std::size_t y) {
+        return m_agents[x].waited_ticks > m_agents[y].waited_ticks;
+    });
+    double spent = 0.0;
+    for (const std::size_t i : waiting) {
+        Agent& a = m_agents[i];
+        if (spent + static_cast<double>(a.threat_work) <= allowance || spent == 0.0) {
+            spent += static_cast<double>(a.threat_work);
+            a.threats_now = true;
+            ++m_profile.threat_trees;
+        } else {
+            ++a.waited_ticks;
+            ++m_profile.threats_deferred;
+        }
+    }
+    m_profile.threat_nodes = spent;
+    run([&](std::size_t i) {
+        Agent& a = m_agents[i];
+        a.last_expansions = 0;
+        if (a.threats_now) {
+            a.waited_ticks = 0;
+            a.tree->setThreats(threats);
+            // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
+            // (six ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over.
+            a.accrued_nodes += share;
+            const auto own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
+            a.accrued_nodes -= static_cast<double>(own);
+            planner::PlanBudget budget = b.wall_clock_s > 0.0
+                                             ? planner::PlanBudget::wallClock(b.wall_clock_s)
+                                             : planner::PlanBudget::nodes(own);
+            a.last_expansions = a.tree->grow(budget);
+        }
+        prepareCommits(a);
+    });
     for (const Agent& a : m_agents) {
         m_profile.expansions += a.last_expansions;
         m_expansions += a.last_expansions;

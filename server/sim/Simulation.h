@@ -35,7 +35,9 @@ struct AvatarStats {
 ///      per avatar, nothing here touches a tree;
 ///   3. plan: on the worker pool, every avatar's tree takes its command, health and threats,
 ///      grows within its budget and, when its clip reaches its blend window before the next
-///      world phase is over, chooses and re-roots (the world is read-only here);
+///      world phase is over, chooses and re-roots (the world is read-only here); with an
+///      adaptive budget the threats' work is bounded a tick, and a tree left out neither takes
+///      them nor grows until its turn (it always does in the tick it chooses);
 ///   4. publish: the tick's world events are handed over (drainEvents).
 /// A choice is thus made one tick before it plays, with everything known at the end of that
 /// tick's plan phase: a command or hit of the tick it is applied in reaches the clip after.
@@ -82,10 +84,13 @@ class Simulation {
         world::AvatarHandle handle;
         std::unique_ptr<planner::MotionTree> tree;
         std::optional<glm::vec2> command;
-        bool command_dirty = false;   ///< the tree has not had `command` yet
-        std::optional<float> health;  ///< a hit's health, for the tree in the plan phase
-        std::vector<int> prepared;    ///< clips chosen in a plan phase, for the world phase
-        double prepare_by = -1e300;   ///< this plan phase chooses the clips due by then
+        bool command_dirty = false;    ///< the tree has not had `command` yet
+        std::optional<float> health;   ///< a hit's health, for the tree in the plan phase
+        std::vector<int> prepared;     ///< clips chosen in a plan phase, for the world phase
+        double prepare_by = -1e300;    ///< this plan phase chooses the clips due by then
+        std::int64_t threat_work = 0;  ///< what taking this tick's threats costs its tree
+        bool threats_now = true;       ///< its tree takes the threats and grows this tick
+        int waited_ticks = 0;          ///< ticks its threats' work has waited
         std::int64_t last_expansions = 0;
         double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;

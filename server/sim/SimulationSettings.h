@@ -37,6 +37,10 @@ struct PlanBudgetSettings {
     /// many fall due together (CommitSchedule), and the fewest choices a tick may make before
     /// any is made early. An avatar alone always chooses in the tick before it is due.
     int commit_lead_ticks = 15;
+    /// Tree nodes a tick may walk to take new threats, all avatars (MotionTree::threatWork); 0:
+    /// with an adaptive budget what its model allows, else unbounded. A tree left out neither
+    /// takes them nor grows until its turn; one that chooses its clip in the tick never waits.
+    std::int64_t threat_nodes_per_tick = 0;
     int min_commits_per_tick = 8;
 };
 

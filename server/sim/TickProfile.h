@@ -16,9 +16,12 @@ struct TickProfile {
                                               ///< had prepared them: a just-added avatar)
     std::int64_t prepared_commits = 0;        ///< avatars that chose their next clip (plan phase)
     std::int64_t commit_visits_expected = 0;  ///< nodes those choices were to visit (2 a node)
-    std::int64_t rescored_nodes = 0;          ///< nodes re-scored (plan phase), all trees
-    std::int64_t analysed_nodes = 0;          ///< nodes the commit analyses visited, all trees
-    std::int64_t freed_nodes = 0;             ///< nodes freed by commits, all trees
+    double threat_nodes = 0.0;          ///< tree nodes the threats' work that waited took this tick
+    std::int64_t threat_trees = 0;      ///< trees whose threats' work waited its turn and took it
+    std::int64_t threats_deferred = 0;  ///< trees whose threats' work waited for a later tick
+    std::int64_t rescored_nodes = 0;    ///< nodes re-scored (plan phase), all trees
+    std::int64_t analysed_nodes = 0;    ///< nodes the commit analyses visited, all trees
+    std::int64_t freed_nodes = 0;       ///< nodes freed by commits, all trees
     /// Tree nodes visited on the tick thread (late commits): 0 when every commit was prepared.
     std::int64_t tick_thread_nodes = 0;
     std::int64_t nodes_per_avatar = 0;  ///< the node budget each avatar had (node budgets per

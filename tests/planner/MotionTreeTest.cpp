@@ -348,3 +348,27 @@ TEST_CASE("PlannerSettings: the horizon, idle and dodge-analysis fields load and
     CHECK_THROWS_WITH(plannerSettingsFromJson(nlohmann::json::parse(R"({"idle_match": 2})")),
                       Catch::Contains("idle_match"));
 }
+
+TEST_CASE("MotionTree: threatWork is what setThreats walks: nothing when nothing changes") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(20);
+    tree.grow(budget);
+    const auto nodes = static_cast<std::int64_t>(tree.nodeCount());
+    const float margin = tree.reachMarginM();
+    Threats none;
+    CHECK(tree.threatWork(none) == 0);
+    // One rocket across the tree, one far to the side: a walk for the one taken, one re-score.
+    Threats two;
+    two.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    two.rockets.push_back({2, {margin + 12.0f, 1.2f, -10.0f}, {0.0f, 0.0f, 10.0f}, 0.0, 3.0});
+    CHECK(tree.threatWork(two) == 2 * nodes);
+    tree.setThreats(two);
+    // Taken and left out: the same threats again change nothing.
+    CHECK(tree.threatWork(two) == 0);
+    // The taken one ends: a re-score.
+    Threats far;
+    far.rockets.push_back(two.rockets[1]);
+    CHECK(tree.threatWork(far) == nodes);
+}

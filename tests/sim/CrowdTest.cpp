@@ -16,7 +16,8 @@ struct CrowdRun {
     test::SceneRun run;
     std::vector<world::AvatarHandle> avatars;
 
-    CrowdRun(int side, const sim::SimulationSettings& settings) : run("open_field", settings) {
+    CrowdRun(int side, const sim::SimulationSettings& settings, bool own_caps = false)
+        : run("open_field", settings) {
         const motion::Placement spawn = run.scene.spawnPoints().front().placement;
         for (int x = 0; x < side; ++x) {
             for (int z = 0; z < side; ++z) {
@@ -31,6 +32,9 @@ struct CrowdRun {
                 launcher.max_alive = 1;
                 launcher.min_interval_s = 3.0;
                 launcher.seed = static_cast<std::uint32_t>(1000 + avatars.size());
+                if (own_caps) {
+                    launcher.shooter = -2 - static_cast<int>(avatars.size());  // a cap each
+                }
                 run.sim.addLauncher(launcher, h);
             }
         }
@@ -98,4 +102,33 @@ TEST_CASE(
     // The commit analysis visits a tree's nodes once: its work in a tick is bounded by the
     // trees it chose for.
     CHECK(most_analysed <= most_prepared * static_cast<std::int64_t>(largest));
+}
+
+TEST_CASE("Crowd: the threats' work of a tick is bounded, and every tree gets its turn") {
+    sim::SimulationSettings settings = crowdSettings();
+    settings.budget.threat_nodes_per_tick = 4000;
+    std::vector<int> clips[2];
+    for (int threads = 0; threads < 2; ++threads) {
+        settings.planner_threads = static_cast<std::size_t>(threads);
+        CrowdRun crowd(10, settings, true);  // 100 avatars, each under its own rockets
+        std::int64_t deferred = 0;
+        for (int t = 0; t < 600; ++t) {
+            crowd.run.sim.tick();
+            const sim::TickProfile& p = crowd.run.sim.lastProfile();
+            // Within the bound, or one tree whose work alone is larger.
+            CHECK((p.threat_nodes <= 4000.0 || p.threat_trees == 1));
+            CHECK(p.late_commits == 0);
+            deferred += p.threats_deferred;
+        }
+        CHECK(deferred > 0);  // the bound was met and did bind
+        for (const world::AvatarHandle h : crowd.avatars) {
+            const sim::AvatarStats* stats = crowd.run.sim.stats(h);
+            clips[threads].insert(clips[threads].end(), stats->clip_sequence.begin(),
+                                  stats->clip_sequence.end());
+            // Nobody starves: every avatar kept choosing its clips.
+            CHECK(stats->commits >= 5);
+        }
+    }
+    // The bound decides by node counts: the same clips with or without workers.
+    CHECK(clips[0] == clips[1]);
 }
