@@ -314,6 +314,11 @@ void Simulation::planPhase() {
         m_budget_scale =
             m_adaptive.scale(static_cast<std::int64_t>(std::ceil(share * std::max(1.0, avatars))),
                              static_cast<double>(m_profile.commit_visits_expected));
+        if (share > 0.0) {
+            m_budget_scale =
+                std::min(1.0, std::max(m_budget_scale, b.adaptive_min_nodes_per_second /
+                                                           (share * m_settings.tick_hz)));
+        }
     }
     share *= m_budget_scale;
     m_profile.nodes_per_avatar = b.nodes_per_second > 0.0 ? 0 : static_cast<std::int64_t>(share);

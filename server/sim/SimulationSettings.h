@@ -27,6 +27,9 @@ struct PlanBudgetSettings {
     /// the plan phase takes `adaptive_plan_share` of the tick period. Off for reproducible runs.
     bool adaptive = false;
     double adaptive_plan_share = 0.3;
+    /// The adaptive budget never gives an avatar fewer expansions than this a second: what
+    /// dodging needs (dodge hit rates hold from 6 a second up; tests/sim/DodgeTest.cpp).
+    double adaptive_min_nodes_per_second = 6.0;
     /// A tree holds at most the nodes that this many seconds of the budget its avatar receives
     /// create (expansions times the library's mean successor count), between `min_tree_nodes`
     /// and the planner's node_capacity: memory follows the budget. 0: the full capacity.
