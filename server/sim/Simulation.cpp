@@ -311,9 +311,13 @@ void Simulation::planPhase() {
         share = static_cast<double>(b.total_nodes_per_tick) / avatars;
     }
     if (b.adaptive) {
+        const double last_scale = m_budget_scale;
         m_budget_scale =
             m_adaptive.scale(static_cast<std::int64_t>(std::ceil(share * std::max(1.0, avatars))),
                              static_cast<double>(m_profile.commit_visits_expected));
+        // It rises by at most a tenth a tick (a model still learning would overshoot, and trees
+        // grown past what the budget keeps would hold their memory), and falls at once.
+        m_budget_scale = std::min(m_budget_scale, last_scale * 1.1 + 1e-4);
         if (share > 0.0) {
             m_budget_scale =
                 std::min(1.0, std::max(m_budget_scale, b.adaptive_min_nodes_per_second /

@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
         ->capture_default_str();
     app.add_option("--planner-threads", threads, "Planner worker threads")->capture_default_str();
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
-    app.add_flag("--trace", trace, "Print the adaptive budget once a second");
+    app.add_flag("--trace", trace, "Print the adaptive budget and the tick, second by second");
     app.add_option("--max-alive", max_alive, "Rockets each avatar's launcher keeps flying at most")
         ->capture_default_str()
         ->check(CLI::Range(1, 32));
@@ -249,6 +249,7 @@ int main(int argc, char** argv) {
         const int warmup = std::min(ticks - 1, static_cast<int>(startup_s * 60.0));
         Span startup;
         Span steady;
+        Span second;  // the last second, for --trace
         Clock::time_point next = Clock::now();
         std::size_t bytes_at_warmup = 0;
         for (int t = 0; t < ticks; ++t) {
@@ -271,13 +272,16 @@ int main(int argc, char** argv) {
                     static_cast<long long>(p.analysed_nodes), static_cast<long long>(p.freed_nodes),
                     static_cast<long long>(p.late_commits));
             }
+            second.add(p, ms, n);
             if (trace && t % 60 == 59) {
-                const std::size_t k = steady.tick_ms.empty() ? 0 : steady.tick_ms.size();
                 std::printf(
-                    "  trace %5.1f s: scale %.4f, expansions/avatar %.2f, tick %.2f ms, "
-                    "plan %.2f ms%s\n",
-                    (t + 1) / 60.0, p.budget_scale, static_cast<double>(p.expansions) / n, ms,
-                    p.plan_s * 1000.0, k == 0 ? " (start-up)" : "");
+                    "  trace %5.1f s%s: scale mean %.4f (min %.4f, max %.4f), "
+                    "expansions/avatar/tick %.2f, tick p50 %.2f ms, max %.2f ms, "
+                    "plan max %.2f ms\n",
+                    (t + 1) / 60.0, t < warmup ? " (start-up)" : "", second.mean(second.scale),
+                    pct(second.scale, 0.0), maxOf(second.scale), second.mean(second.expansions),
+                    pct(second.tick_ms, 0.5), maxOf(second.tick_ms), maxOf(second.plan_ms));
+                second = Span{};
             }
             next += period;
             if (Clock::now() < next) {
