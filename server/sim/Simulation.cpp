@@ -287,13 +287,15 @@ void Simulation::planPhase() {
     const double must_by = m_world.time() + 2.0 * dt;
     std::vector<CommitCandidate> candidates;
     candidates.reserve(m_agents.size());
+    std::vector<double> due_by_agent(m_agents.size(), 0.0);
     for (std::size_t i = 0; i < m_agents.size(); ++i) {
         if (const std::optional<double> due = nextChoiceDue(m_agents[i])) {
             candidates.push_back({i, *due});
+            due_by_agent[i] = *due;
         }
     }
     for (const std::size_t i : m_schedule.chooseNow(std::move(candidates), must_by, dt)) {
-        m_agents[i].prepare_by = std::max(must_by, *nextChoiceDue(m_agents[i]));
+        m_agents[i].prepare_by = std::max(must_by, due_by_agent[i]);
         ++m_profile.prepared_commits;
         // A commit visits every node once to analyse, and once more to free it or, kept, to
         // re-score it.

@@ -33,7 +33,7 @@ constexpr int kMaxLines = 64;
 constexpr int kMaxTicks = 240;
 
 /// Loaded once: the data every room of every input shares.
-struct Shared {
+struct Fixture {
     motion::MotionLibrary library =
         motion::loadMotionLibrary(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
     world::ClipVolumes volumes{library};
@@ -73,8 +73,8 @@ void checkFrames(const std::vector<net::RoomOutput>& outs) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-    static const Shared shared;
-    net::Room room("fuzz", shared.scenario, shared.scene, shared.library, shared.volumes, 1,
+    static const Fixture fixture;
+    net::Room room("fuzz", fixture.scenario, fixture.scene, fixture.library, fixture.volumes, 1,
                    nullptr, [](std::vector<net::RoomOutput> outs) { checkFrames(outs); });
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     // As the server admits them: one hello per session, nothing from a session that left.

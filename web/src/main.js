@@ -179,7 +179,7 @@ function startRoom(settings) {
     get player() { return me; },
     get avatar() { return role.avatar; },
     get following() { return role.following; },
-    get libraryLoaded() { return library !== null; },
+    get motionsLoaded() { return library !== null; },
     serverTime() { return conn.clock.serverMs(performance.now()) / 1000; },
     cameraPosition() { return [camera.position.x, camera.position.y, camera.position.z]; },
     viewYaw() { return role.viewYaw(); },

@@ -21,7 +21,7 @@ after(async () => {
   if (server) await server.stop();
 });
 
-const joined = (page) => waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded,
+const joined = (page) => waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.motionsLoaded,
   undefined, 'the page to join its room');
 
 test('the join form lists the rooms and its link drops you into the room', { skip: skip || false }, async () => {

@@ -20,7 +20,7 @@ const pelvisOf = (page) => page.evaluate(() => window.feint.pelvis(window.feint.
 
 async function joinAsPilot(page, url) {
   await page.goto(`${url}?room=open_field_dodge&role=pilot&name=driver`);
-  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded
+  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.motionsLoaded
     && window.feint.avatar !== null && window.feint.stats.frames > 5, undefined, 'the pilot to join with an avatar');
 }
 

@@ -23,7 +23,7 @@ after(async () => {
 
 async function joinAsShooter(page, url) {
   await page.goto(`${url}?room=open_field_dodge&role=shooter&name=walker`);
-  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded
+  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.motionsLoaded
     && window.feint.player > 0 && window.feint.stats.frames > 5, undefined, 'the shooter to join');
 }
 

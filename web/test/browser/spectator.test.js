@@ -20,7 +20,7 @@ after(async () => {
 // Joins as a spectator and follows the first avatar on screen by clicking it; returns its id.
 async function joinAndFollow(page, url) {
   await page.goto(`${url}?room=open_field_dodge&role=spectator&name=watcher`);
-  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.libraryLoaded
+  await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.motionsLoaded
     && window.feint.room.avatars.size > 0 && window.feint.stats.frames > 5, undefined, 'the spectator to join');
   await waitFor(page, (text) => document.getElementById('hud-extra').textContent === text,
     'click an avatar to follow it', 'the HUD to ask for a click');

@@ -65,7 +65,7 @@ async function fill(page, n) {
 async function browserFigure(browser, server, n, seconds) {
   const page = await newPage(browser);
   await page.goto(`${server.url}?room=${ROOM}&role=spectator&name=figures`);
-  await waitFor(page, () => window.feint && window.feint.libraryLoaded && window.feint.conn.state === 'joined',
+  await waitFor(page, () => window.feint && window.feint.motionsLoaded && window.feint.conn.state === 'joined',
     undefined, 'the page to join');
   const before = await page.evaluate(() => window.feint.room.avatars.size);
   const ok = await fill(page, n);
@@ -91,7 +91,7 @@ console.log(`node: posing 1000 avatars (segment blend + forward kinematics): ${n
 async function pagePoseFigure(browser, server, count, frames) {
   const page = await newPage(browser);
   await page.goto(`${server.url}?room=${ROOM}&role=spectator&name=figures`);
-  await waitFor(page, () => window.feint && window.feint.libraryLoaded, undefined, 'the page to load');
+  await waitFor(page, () => window.feint && window.feint.motionsLoaded, undefined, 'the page to load');
   const ms = await page.evaluate(async ({ count, frames }) => {
     const THREE = await import('three');
     const { AvatarView } = await import('./src/scene.js');
