@@ -18,4 +18,8 @@ void addImportBvhCommand(CLI::App& app);
 /// `feint-motion pose-vectors --out FILE`: the shared pose vectors (MotionPoseVectorsCommand.cpp).
 void addPoseVectorsCommand(CLI::App& app);
 
+/// `feint-motion graph [--graph thesis|exits] [--json]`: the motion graph the avatars play
+/// (MotionGraphCommand.cpp).
+void addGraphCommand(CLI::App& app);
+
 }  // namespace feint::app

@@ -133,6 +133,7 @@ int main(int argc, char** argv) {
     feint::app::addSummaryCommand(app);
     feint::app::addImportBvhCommand(app);
     feint::app::addPoseVectorsCommand(app);
+    feint::app::addGraphCommand(app);
     CLI11_PARSE(app, argc, argv);
     return 0;
 }

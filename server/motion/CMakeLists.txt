@@ -10,6 +10,7 @@ add_library(feint_motion STATIC
   ClipAnalysis.cpp
   ForwardKinematics.cpp
   MotionLibrary.cpp
+  MotionGraph.cpp
   MotionLibraryFile.cpp
   PlacedPose.cpp
   PoseVectors.cpp

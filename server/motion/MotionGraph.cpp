@@ -1,0 +1,256 @@
+#include "motion/MotionGraph.h"
+
+#include "motion/ForwardKinematics.h"
+#include "motion/MotionLibraryFile.h"
+#include "motion/PlacedPose.h"
+
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <utility>
+#include <stdexcept>
+
+namespace feint::motion {
+namespace {
+
+constexpr float kDegreesPerRadian = 57.29578f;
+
+/// The joints of every frame of a clip, in the clip's frame.
+using ClipJoints = std::vector<std::array<glm::vec3, kBodyPartCount>>;
+
+ClipJoints clipJoints(const Clip& clip, const Skeleton& skeleton) {
+    ClipJoints out;
+    out.reserve(clip.frames.size());
+    for (const Pose& pose : clip.frames) {
+        const PartTransforms t = forwardKinematics(skeleton, pose);
+        std::array<glm::vec3, kBodyPartCount> joints{};
+        for (std::size_t p = 0; p < kBodyPartCount; ++p) {
+            joints[p] = t[p].position;
+        }
+        out.push_back(joints);
+    }
+    return out;
+}
+
+/// A point of a clip's frame expressed in a ground placement's frame (+X left, +Z forward).
+glm::vec3 onGround(const Placement& ground, const glm::vec3& p) {
+    const glm::vec2 d{p.x - ground.position.x, p.z - ground.position.y};
+    return {glm::dot(d, ground.left()), p.y, glm::dot(d, ground.forward())};
+}
+
+/// The pose-distance terms of blending from frame x of clip A into frame y of clip B.
+struct WindowGap {
+    float joint_m = 0.0f;
+    float root_m = 0.0f;
+    float turn_deg = 0.0f;
+};
+
+WindowGap windowGap(const Clip& a, const ClipJoints& ja, int x, const Clip& b,
+                    const ClipJoints& jb, int y, int n) {
+    WindowGap gap;
+    const Placement& ga = a.ground[static_cast<std::size_t>(x)];
+    const Placement& gb = b.ground[static_cast<std::size_t>(y)];
+    for (int k = 0; k < n; ++k) {
+        const auto& pa = ja[static_cast<std::size_t>(x + k)];
+        const auto& pb = jb[static_cast<std::size_t>(y + k)];
+        for (std::size_t p = 0; p < kBodyPartCount; ++p) {
+            gap.joint_m =
+                std::max(gap.joint_m, glm::distance(onGround(ga, pa[p]), onGround(gb, pb[p])));
+        }
+    }
+    const Pose& fa = a.frames[static_cast<std::size_t>(x)];
+    const Pose& fb = b.frames[static_cast<std::size_t>(y)];
+    gap.root_m = glm::distance(onGround(ga, fa.root), onGround(gb, fb.root));
+    const glm::quat qa = yawRotation(-ga.yaw) * fa.rotations[0];
+    const glm::quat qb = yawRotation(-gb.yaw) * fb.rotations[0];
+    const float dot = std::min(1.0f, std::fabs(glm::dot(qa, qb)));
+    gap.turn_deg = 2.0f * std::acos(dot) * kDegreesPerRadian;
+    return gap;
+}
+
+/// Frames 0 = c_0 < c_1 < ... < c_k = last, evenly spaced at most `spacing` apart.
+std::vector<int> evenCuts(int last, int spacing) {
+    const int count = std::max(1, (last + spacing - 1) / spacing);
+    std::vector<int> cuts;
+    for (int i = 0; i <= count; ++i) {
+        const int c = static_cast<int>(std::lround(static_cast<double>(i) * last / count));
+        if (cuts.empty() || c > cuts.back()) {
+            cuts.push_back(c);
+        }
+    }
+    return cuts;
+}
+
+}  // namespace
+
+MotionGraphKind parseMotionGraphKind(const std::string& name) {
+    if (name == "thesis") {
+        return MotionGraphKind::Thesis;
+    }
+    if (name == "exits") {
+        return MotionGraphKind::Exits;
+    }
+    throw std::invalid_argument("unknown motion graph '" + name + "' (thesis or exits)");
+}
+
+const char* motionGraphKindName(MotionGraphKind kind) {
+    return kind == MotionGraphKind::Thesis ? "thesis" : "exits";
+}
+
+MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings& settings)
+    : m_settings(settings), m_source(std::make_shared<const MotionLibrary>(source)) {
+    if (settings.exit_spacing_frames < 1) {
+        throw MotionLibraryError("motion graph: exit_spacing_frames must be 1 or more");
+    }
+    if (!(settings.max_joint_gap_m >= 0.0f) || !std::isfinite(settings.max_joint_gap_m)) {
+        throw MotionLibraryError("motion graph: max_joint_gap_m must be a number of 0 or more");
+    }
+    const MotionLibrary& lib = *m_source;
+    const int n = lib.blendFrames();
+    const int count = static_cast<int>(lib.clips().size());
+    const bool exits = settings.kind == MotionGraphKind::Exits;
+
+    // The cuts of every clip: where pieces start and end.
+    std::vector<std::vector<int>> cuts(static_cast<std::size_t>(count));
+    std::vector<ClipJoints> joints;
+    for (int c = 1; c <= count; ++c) {
+        const int last = lib.advanceFrames(c);
+        cuts[static_cast<std::size_t>(c - 1)] =
+            exits ? evenCuts(last, settings.exit_spacing_frames) : std::vector<int>{0, last};
+        joints.push_back(clipJoints(lib.clip(c), lib.skeleton()));
+    }
+    // Pieces, clip by clip: from each cut to the next.
+    for (int c = 1; c <= count; ++c) {
+        const std::vector<int>& cc = cuts[static_cast<std::size_t>(c - 1)];
+        m_first_piece.push_back(static_cast<int>(m_pieces.size()) + 1);
+        for (std::size_t i = 0; i + 1 < cc.size(); ++i) {
+            m_pieces.push_back({c, cc[i], cc[i + 1]});
+        }
+    }
+    // A piece entering a clip at any frame: up to the clip's next cut (made when first used).
+    std::map<std::pair<int, int>, int> entry_piece;
+    for (int p = 0; p < static_cast<int>(m_pieces.size()); ++p) {
+        entry_piece[{m_pieces[static_cast<std::size_t>(p)].clip,
+                     m_pieces[static_cast<std::size_t>(p)].first_frame}] = p + 1;
+    }
+    const auto pieceEntering = [&](int clip, int frame) {
+        const auto it = entry_piece.find({clip, frame});
+        if (it != entry_piece.end()) {
+            return it->second;
+        }
+        const std::vector<int>& cc = cuts[static_cast<std::size_t>(clip - 1)];
+        const int exit = *std::upper_bound(cc.begin(), cc.end(), frame);
+        m_pieces.push_back({clip, frame, exit});
+        const int id = static_cast<int>(m_pieces.size());
+        entry_piece[{clip, frame}] = id;
+        return id;
+    };
+    const auto gapOf = [&](int a, int x, int b, int y) {
+        return windowGap(lib.clip(a), joints[static_cast<std::size_t>(a - 1)], x, lib.clip(b),
+                         joints[static_cast<std::size_t>(b - 1)], y, n);
+    };
+    // Transitions at each exit (clip, cut): the authored ones at each clip's end, then (exits)
+    // at every cut into the closest frame of each other clip, when close enough.
+    std::map<std::pair<int, int>, std::vector<int>> exit_next;
+    for (int a = 1; a <= count; ++a) {
+        const int x = cuts[static_cast<std::size_t>(a - 1)].back();
+        for (int b : lib.clip(a).next) {
+            const WindowGap g = gapOf(a, x, b, 0);
+            m_transitions.push_back({a, x, b, 0, true, g.joint_m, g.root_m, g.turn_deg});
+            exit_next[{a, x}].push_back(m_first_piece[static_cast<std::size_t>(b - 1)]);
+        }
+    }
+    if (exits) {
+        for (int a = 1; a <= count; ++a) {
+            const std::vector<int>& ca = cuts[static_cast<std::size_t>(a - 1)];
+            for (std::size_t i = 1; i < ca.size(); ++i) {
+                const int x = ca[i];
+                std::vector<int>& next = exit_next[{a, x}];
+                for (int b = 1; b <= count; ++b) {
+                    if (b == a) {
+                        continue;
+                    }
+                    int best_y = -1;
+                    WindowGap best;
+                    for (int y = 0; y < lib.advanceFrames(b); ++y) {
+                        const WindowGap g = gapOf(a, x, b, y);
+                        if (best_y < 0 || g.joint_m < best.joint_m) {
+                            best = g;
+                            best_y = y;
+                        }
+                    }
+                    if (best_y < 0 || best.joint_m > settings.max_joint_gap_m) {
+                        continue;
+                    }
+                    const int target = pieceEntering(b, best_y);
+                    if (std::find(next.begin(), next.end(), target) != next.end()) {
+                        continue;  // authored already
+                    }
+                    next.push_back(target);
+                    m_transitions.push_back(
+                        {a, x, b, best_y, false, best.joint_m, best.root_m, best.turn_deg});
+                }
+            }
+        }
+    }
+    // The pieces as clips.
+    std::vector<Clip> clips;
+    for (std::size_t p = 0; p < m_pieces.size(); ++p) {
+        const PieceSource& s = m_pieces[p];
+        const Clip& src = lib.clip(s.clip);
+        Clip piece;
+        piece.id = static_cast<int>(p) + 1;
+        piece.name = exits ? src.name + " [" + std::to_string(s.first_frame) + "-" +
+                                 std::to_string(s.exit_frame) + "]"
+                           : src.name;
+        if (s.exit_frame < lib.advanceFrames(s.clip)) {
+            piece.next.push_back(entry_piece.at({s.clip, s.exit_frame}));  // the clip goes on
+        }
+        for (int q : exit_next[{s.clip, s.exit_frame}]) {
+            piece.next.push_back(q);
+        }
+        const float share = static_cast<float>(s.exit_frame - s.first_frame) /
+                            static_cast<float>(std::max(1, lib.advanceFrames(s.clip)));
+        piece.preference = std::pow(src.preference, share);
+        const auto first = src.frames.begin() + s.first_frame;
+        piece.frames = rebasedFrames(std::vector<Pose>(first, first + (s.exit_frame -
+                                                                       s.first_frame + n)));
+        clips.push_back(std::move(piece));
+    }
+    if (!exits) {
+        // The pieces are the clips: play the source itself, numbers and all.
+        m_library = m_source;
+        m_document = motionLibraryToJson(lib, "the motion library").dump();
+        return;
+    }
+    // Through the document and back, so that the server plays exactly the numbers clients get.
+    const MotionLibrary built(lib.fps(), n, std::move(clips));
+    const nlohmann::json doc =
+        motionLibraryToJson(built, std::string("motion graph '") +
+                                       motionGraphKindName(settings.kind) + "' of the library");
+    m_document = doc.dump();
+    m_library = std::make_shared<const MotionLibrary>(parseMotionLibrary(doc, "motion graph"));
+}
+
+bool MotionGraph::continues(int piece, int next) const {
+    const PieceSource& a = this->piece(piece);
+    const PieceSource& b = this->piece(next);
+    return a.clip == b.clip && b.first_frame == a.exit_frame;
+}
+
+std::vector<int> MotionGraph::exits(int source_clip) const {
+    std::vector<int> out;
+    for (const PieceSource& p : m_pieces) {
+        if (p.clip == source_clip && std::find(out.begin(), out.end(), p.exit_frame) == out.end()) {
+            out.push_back(p.exit_frame);
+        }
+    }
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace feint::motion
