@@ -112,16 +112,16 @@ void addGraphCommand(CLI::App& app) {
             std::printf("graph %s: %zu pieces, exits at most %d frames apart\n",
                         options->kind.c_str(), graph.library().clips().size(),
                         options->settings.exit_spacing_frames);
-            std::printf("%-10s %6s %12s %11s %11s\n", "kind", "count", "joint_gap_m",
-                        "root_gap_m", "turn_gap_deg");
+            std::printf("%-10s %6s %12s %11s %11s\n", "kind", "count", "joint_gap_m", "root_gap_m",
+                        "turn_gap_deg");
             for (const auto& [name, g] : {std::pair{"authored", authored}, {"found", found}}) {
-                std::printf("%-10s %6d %12.3f %11.3f %11.1f\n", name, g.count, g.joint_m,
-                            g.root_m, g.turn_deg);
+                std::printf("%-10s %6d %12.3f %11.3f %11.1f\n", name, g.count, g.joint_m, g.root_m,
+                            g.turn_deg);
             }
             for (const auto& c : clips) {
                 std::printf("%3d %-33s found %3d  exits %s\n", c["id"].get<int>(),
-                            c["name"].get<std::string>().c_str(),
-                            c["transitions_found"].get<int>(), c["exits"].dump().c_str());
+                            c["name"].get<std::string>().c_str(), c["transitions_found"].get<int>(),
+                            c["exits"].dump().c_str());
             }
         } catch (const std::exception& e) {
             std::cerr << "feint-motion: " << e.what() << "\n";

@@ -32,6 +32,13 @@ bool applyRecordingHeader(feint::net::ServerConfig& config) {
         config.seed = h["seed"].get<std::uint32_t>();
         config.scenarios.push_back(h["scenario"].get<std::string>());
         config.tick_hz = h.value("tick_hz", 0.0);
+        // Recordings made before graphs were a setting played the thesis' graph.
+        config.motion_graph = h.value("motion_graph", std::string("thesis"));
+        if (config.motion_graph != "thesis" && config.motion_graph != "exits") {
+            std::cerr << "feint-server: " << config.replay_file << ": motion_graph '"
+                      << config.motion_graph << "' is neither thesis nor exits\n";
+            return false;
+        }
         const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});
         if (nodes > 0) {
             config.budget_nodes = nodes;

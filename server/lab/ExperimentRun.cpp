@@ -52,7 +52,7 @@ nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint&
                              [](const auto& a, const auto& b) { return a.second > b.second; });
             for (const auto& [clip, n] : used) {
                 const std::string name =
-                    data.library.hasClip(clip) ? data.library.clip(clip).name : "?";
+                    data.graph.source().hasClip(clip) ? data.graph.source().clip(clip).name : "?";
                 clips[std::to_string(clip) + " " + name] = n;
             }
             row["clips_used"] = clips;
@@ -243,6 +243,7 @@ nlohmann::ordered_json runExperiment(const ExperimentSpec& spec, const LabData& 
     if (!options.command.empty()) {
         out["command"] = options.command;
     }
+    out["motion_graph"] = motion::motionGraphKindName(data.graph.settings().kind);
     out["settings"] = spec.document;
     nlohmann::ordered_json rows = nlohmann::ordered_json::array();
     RunTally all;

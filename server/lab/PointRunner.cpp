@@ -118,7 +118,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
     if (scene.spawnPoints().empty()) {
         throw std::invalid_argument("scene '" + p.scene + "' has no spawn point");
     }
-    sim::Simulation sim(scene, data.library, data.volumes, settingsFor(spec, p));
+    sim::Simulation sim(scene, data.graph, data.volumes, settingsFor(spec, p));
     const std::optional<world::AvatarHandle> spawned =
         sim.addAvatar(scene.spawnPoints().front().placement);
     if (!spawned) {

@@ -2,7 +2,7 @@
 
 #include "lab/ExperimentSpec.h"
 #include "lab/RunTally.h"
-#include "motion/MotionLibrary.h"
+#include "motion/MotionGraph.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
 
@@ -14,8 +14,8 @@ namespace feint::lab {
 
 /// What every run reads and nobody changes: the motion library, its volumes and the scenes.
 struct LabData {
-    const motion::MotionLibrary& library;
-    const world::ClipVolumes& volumes;
+    const motion::MotionGraph& graph;   ///< what the avatars play (source() is the library)
+    const world::ClipVolumes& volumes;  ///< of the graph's library
     std::map<std::string, world::Scene> scenes;  ///< by name
 };
 

@@ -27,18 +27,23 @@ namespace {
 // The library, its volumes and every scene the experiments (and the calibration) need.
 struct LoadedData {
     std::unique_ptr<motion::MotionLibrary> library;
+    std::unique_ptr<motion::MotionGraph> graph;
     std::unique_ptr<world::ClipVolumes> volumes;
     std::unique_ptr<LabData> data;
 };
 
 std::unique_ptr<LoadedData> loadData(const std::string& scenarios,
                                      const std::vector<const ExperimentSpec*>& specs,
-                                     const std::vector<std::string>& files) {
+                                     const std::vector<std::string>& files,
+                                     motion::MotionGraphKind graph_kind) {
     auto d = std::make_unique<LoadedData>();
     d->library = std::make_unique<motion::MotionLibrary>(
         motion::loadMotionLibrary(scenarios + "/motions/default.json"));
-    d->volumes = std::make_unique<world::ClipVolumes>(*d->library);
-    d->data = std::make_unique<LabData>(LabData{*d->library, *d->volumes, {}});
+    motion::MotionGraphSettings graph_settings;
+    graph_settings.kind = graph_kind;
+    d->graph = std::make_unique<motion::MotionGraph>(*d->library, graph_settings);
+    d->volumes = std::make_unique<world::ClipVolumes>(d->graph->library());
+    d->data = std::make_unique<LabData>(LabData{*d->graph, *d->volumes, {}});
     const auto need = [&](const std::string& name, const std::string& where) {
         if (d->data->scenes.count(name) != 0) {
             return;
@@ -91,7 +96,10 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
         for (const ExperimentSpec& s : specs) {
             pointers.push_back(&s);
         }
-        const std::unique_ptr<LoadedData> data = loadData(scenariosFor(args), pointers, args.files);
+        const motion::MotionGraphKind graph_kind = motion::parseMotionGraphKind(args.motion_graph);
+        const std::unique_ptr<LoadedData> data =
+            loadData(scenariosFor(args), pointers, args.files, graph_kind);
+        const std::string suffix = graph_kind == motion::MotionGraphKind::Exits ? ".exits" : "";
         fs::create_directories(args.out_dir);
         RunOptions options;
         options.quick = args.quick;
@@ -108,8 +116,8 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
         }
         for (const ExperimentSpec& spec : specs) {
             const nlohmann::ordered_json result = runExperiment(spec, *data->data, options);
-            const fs::path json_path = fs::path(args.out_dir) / (spec.name + ".json");
-            const fs::path csv_path = fs::path(args.out_dir) / (spec.name + ".csv");
+            const fs::path json_path = fs::path(args.out_dir) / (spec.name + suffix + ".json");
+            const fs::path csv_path = fs::path(args.out_dir) / (spec.name + suffix + ".csv");
             std::ofstream(json_path) << result.dump(2) << "\n";
             std::ofstream(csv_path) << resultCsv(result);
             if (!std::ofstream(json_path, std::ios::app) ||
@@ -158,7 +166,8 @@ int listExperiments(const std::string& dir, std::ostream& out, std::ostream& err
 
 int runCalibrate(const std::string& scenarios_dir, std::ostream& out, std::ostream& err) {
     try {
-        const std::unique_ptr<LoadedData> data = loadData(scenarios_dir, {}, {});
+        const std::unique_ptr<LoadedData> data =
+            loadData(scenarios_dir, {}, {}, motion::MotionGraphKind::Thesis);
         const Calibration c = calibrate(*data->data);
         out << c.toJson().dump(2) << "\n";
         return 0;
@@ -185,6 +194,11 @@ void addExperimentCommands(CLI::App& app) {
     run->add_option("--scenarios", args->scenarios_dir,
                     "Scenarios folder (default: the experiment folder's parent)");
     run->add_flag("--quiet", args->quiet, "No progress lines on stderr");
+    run->add_option("--motion-graph", args->motion_graph,
+                    "Motion graph: thesis (clips left at their ends; NAME.json) or exits "
+                    "(transitions inside clips; NAME.exits.json)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"thesis", "exits"}));
     run->callback([args]() {
         std::string command = "feint-lab run";
         for (const std::string& f : args->files) {
@@ -197,6 +211,9 @@ void addExperimentCommands(CLI::App& app) {
             command += " --seed " + std::to_string(*args->seed);
         }
         command += " --jobs " + std::to_string(args->jobs);
+        if (args->motion_graph != "thesis") {
+            command += " --motion-graph " + args->motion_graph;
+        }
         const int code = runExperiments(*args, command, std::cout, std::cerr);
         if (code != 0) {
             throw CLI::RuntimeError(code);

@@ -21,9 +21,12 @@ struct RunArguments {
     int jobs = 1;
     std::string scenarios_dir;  ///< empty: the experiment file's folder's parent
     bool quiet = false;         ///< no progress lines
+    /// The motion graph the avatars play: thesis (results NAME.json) or exits (NAME.exits.json).
+    std::string motion_graph = "thesis";
 };
 
-/// Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each; prints a summary line
+/// Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each (NAME.exits.* with the
+/// exits graph); prints a summary line
 /// per experiment to out, progress and errors to err. Every file is validated (and its scenes
 /// loaded) before any runs. Returns the exit code: 0, or 1 on any error.
 int runExperiments(const RunArguments& args, const std::string& command_line, std::ostream& out,

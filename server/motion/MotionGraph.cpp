@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <utility>
 #include <stdexcept>
+#include <utility>
 
 namespace feint::motion {
 namespace {
@@ -49,8 +49,8 @@ struct WindowGap {
     float turn_deg = 0.0f;
 };
 
-WindowGap windowGap(const Clip& a, const ClipJoints& ja, int x, const Clip& b,
-                    const ClipJoints& jb, int y, int n) {
+WindowGap windowGap(const Clip& a, const ClipJoints& ja, int x, const Clip& b, const ClipJoints& jb,
+                    int y, int n) {
     WindowGap gap;
     const Placement& ga = a.ground[static_cast<std::size_t>(x)];
     const Placement& gb = b.ground[static_cast<std::size_t>(y)];
@@ -217,23 +217,26 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
                             static_cast<float>(std::max(1, lib.advanceFrames(s.clip)));
         piece.preference = std::pow(src.preference, share);
         const auto first = src.frames.begin() + s.first_frame;
-        piece.frames = rebasedFrames(std::vector<Pose>(first, first + (s.exit_frame -
-                                                                       s.first_frame + n)));
+        piece.frames =
+            rebasedFrames(std::vector<Pose>(first, first + (s.exit_frame - s.first_frame + n)));
         clips.push_back(std::move(piece));
     }
     if (!exits) {
         // The pieces are the clips: play the source itself, numbers and all.
         m_library = m_source;
-        m_document = motionLibraryToJson(lib, "the motion library").dump();
         return;
     }
     // Through the document and back, so that the server plays exactly the numbers clients get.
     const MotionLibrary built(lib.fps(), n, std::move(clips));
-    const nlohmann::json doc =
-        motionLibraryToJson(built, std::string("motion graph '") +
-                                       motionGraphKindName(settings.kind) + "' of the library");
-    m_document = doc.dump();
+    const nlohmann::json doc = motionLibraryToJson(built, "motion graph");
     m_library = std::make_shared<const MotionLibrary>(parseMotionLibrary(doc, "motion graph"));
+}
+
+std::string MotionGraph::document() const {
+    return motionLibraryToJson(*m_library, std::string("motion graph '") +
+                                               motionGraphKindName(m_settings.kind) +
+                                               "' of the library")
+        .dump();
 }
 
 bool MotionGraph::continues(int piece, int next) const {

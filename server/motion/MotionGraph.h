@@ -49,10 +49,10 @@ struct GraphTransition {
     int from_frame = 0;
     int to_clip = 0;
     int to_frame = 0;
-    bool authored = false;       ///< one of the source library's own (a clip's `next`)
-    float joint_gap_m = 0.0f;    ///< largest joint distance over the blend window (metres)
-    float root_gap_m = 0.0f;     ///< root distance at the window's first frame (metres)
-    float turn_gap_deg = 0.0f;   ///< root heading difference there (degrees, absolute)
+    bool authored = false;      ///< one of the source library's own (a clip's `next`)
+    float joint_gap_m = 0.0f;   ///< largest joint distance over the blend window (metres)
+    float root_gap_m = 0.0f;    ///< root distance at the window's first frame (metres)
+    float turn_gap_deg = 0.0f;  ///< root heading difference there (degrees, absolute)
 };
 
 /// The motion graph the avatars play: a library whose clips are *pieces* of the source
@@ -87,7 +87,7 @@ class MotionGraph {
     /// The exits of a source clip: the frames at which its successors may start.
     std::vector<int> exits(int source_clip) const;
     /// The library's document (motionLibraryToJson), as clients receive it.
-    const std::string& document() const { return m_document; }
+    std::string document() const;
 
   private:
     MotionGraphSettings m_settings;
@@ -96,7 +96,6 @@ class MotionGraph {
     std::vector<PieceSource> m_pieces;
     std::vector<int> m_first_piece;
     std::vector<GraphTransition> m_transitions;
-    std::string m_document;
 };
 
 }  // namespace feint::motion

@@ -59,12 +59,13 @@ const char* outcomeName(world::WorldEventKind kind) {
 }  // namespace
 
 Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& scene,
-           const motion::MotionLibrary& library, const world::ClipVolumes& volumes,
-           std::uint32_t seed, Metrics* metrics, Deliver deliver)
+           const motion::MotionGraph& graph, const world::ClipVolumes& volumes, std::uint32_t seed,
+           Metrics* metrics, Deliver deliver)
     : m_name(std::move(name)),
       m_scenario(std::move(scenario)),
       m_scene(scene),
-      m_library(library),
+      m_graph(graph),
+      m_library(graph.library()),
       m_volumes(volumes),
       m_seed(seed),
       m_metrics(metrics),
@@ -79,7 +80,7 @@ Room::~Room() {
 }
 
 void Room::build() {
-    m_sim = std::make_unique<sim::Simulation>(m_scene, m_library, m_volumes, m_scenario.simulation);
+    m_sim = std::make_unique<sim::Simulation>(m_scene, m_graph, m_volumes, m_scenario.simulation);
     m_avatar_by_id.clear();
     m_wander_next_s.clear();
     m_fill_next = 0;
@@ -100,7 +101,8 @@ void Room::build() {
                     motion::Placement p = spawn.placement;
                     p.position +=
                         glm::vec2(dx, dz) * static_cast<float>(m_scenario.avatar_spacing_m);
-                    if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+                    if (world::firstCollidingFrame(m_scene, m_volumes,
+                                                   m_graph.firstPiece(kStandClip), p, 0.0, 0, 1)) {
                         continue;
                     }
                     const bool near_other = std::any_of(
@@ -259,7 +261,7 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     w.avatar = avatar_id;
     w.server_time_ms = nowMs();
     w.tick_hz = static_cast<int>(std::lround(m_scenario.simulation.tick_hz));
-    w.library_url = "/motions/default.json";
+    w.library_url = "/motions/graph.json";
     w.scene_url = "/scenes/" + m_scene.name() + ".json";
     w.bounds_min_m = {m_scene.bounds().min.x, 0.0f, m_scene.bounds().min.y};
     w.bounds_max_m = {m_scene.bounds().max.x, 10.0f, m_scene.bounds().max.y};
@@ -358,7 +360,8 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
                 const float a = static_cast<float>(i) * 2.39996f;  // golden-angle spiral
                 const float d = 1.5f * std::sqrt(static_cast<float>(i + 1));
                 p.position += glm::vec2(std::cos(a), std::sin(a)) * d;
-                if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+                if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(kStandClip),
+                                               p, 0.0, 0, 1)) {
                     continue;
                 }
                 if (const auto id = spawnAvatar(p)) {
@@ -373,7 +376,8 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             r.op = "op_spawn";
             r.room = m_name;
             const motion::Placement p{spawn->placement.position_m, spawn->placement.yaw_rad};
-            if (world::firstCollidingFrame(m_scene, m_volumes, kStandClip, p, 0.0, 0, 1)) {
+            if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(kStandClip), p,
+                                           0.0, 0, 1)) {
                 reject(session, "blocked", "an obstacle stands there", "/placement");
                 return;
             }

@@ -55,10 +55,10 @@ class Room {
   public:
     using Deliver = std::function<void(std::vector<RoomOutput>)>;
 
-    /// `scene` and the library and volumes must outlive the room.
+    /// `scene`, the motion graph and the volumes (of the graph's library) must outlive the room.
     Room(std::string name, sim::RoomScenario scenario, const world::Scene& scene,
-         const motion::MotionLibrary& library, const world::ClipVolumes& volumes,
-         std::uint32_t seed, Metrics* metrics, Deliver deliver);
+         const motion::MotionGraph& graph, const world::ClipVolumes& volumes, std::uint32_t seed,
+         Metrics* metrics, Deliver deliver);
     ~Room();
 
     const std::string& name() const { return m_name; }
@@ -135,7 +135,8 @@ class Room {
     std::string m_name;
     sim::RoomScenario m_scenario;
     const world::Scene& m_scene;
-    const motion::MotionLibrary& m_library;
+    const motion::MotionGraph& m_graph;
+    const motion::MotionLibrary& m_library;  // the graph's pieces
     const world::ClipVolumes& m_volumes;
     std::uint32_t m_seed;
     Metrics* m_metrics;

@@ -76,7 +76,9 @@ bool takeIfNewer(std::optional<std::uint32_t>& last, std::uint32_t seq) {
 struct Server::Impl {
     ServerConfig config;
     std::unique_ptr<motion::MotionLibrary> library;
-    std::unique_ptr<world::ClipVolumes> volumes;
+    std::unique_ptr<motion::MotionGraph> graph;   // of the library: what avatars play
+    std::string graph_document;                   // served at /motions/graph.json
+    std::unique_ptr<world::ClipVolumes> volumes;  // of the graph's library
     std::map<std::string, std::unique_ptr<world::Scene>> scenes;
     std::unique_ptr<RecordFile> record;  // --record; outlives the rooms, whose ticks write to it
     std::map<std::string, std::unique_ptr<Room>> rooms;
@@ -139,7 +141,7 @@ struct Server::Impl {
             config.planner_threads > 0 ? config.planner_threads : sim::WorkerPool::defaultThreads();
         const world::Scene& s = scene(scenario.scene);
         auto room = std::make_unique<Room>(
-            name, std::move(scenario), s, *library, *volumes, config.seed, &metrics,
+            name, std::move(scenario), s, *graph, *volumes, config.seed, &metrics,
             [this, name](std::vector<RoomOutput> outs) {
                 asio::post(io, [this, name, outs = std::move(outs)]() { deliver(name, outs); });
             });
@@ -161,7 +163,11 @@ struct Server::Impl {
     void load() {
         library_path = config.scenarios_dir + "/motions/default.json";
         library = std::make_unique<motion::MotionLibrary>(motion::loadMotionLibrary(library_path));
-        volumes = std::make_unique<world::ClipVolumes>(*library);
+        motion::MotionGraphSettings graph_settings;
+        graph_settings.kind = motion::parseMotionGraphKind(config.motion_graph);
+        graph = std::make_unique<motion::MotionGraph>(*library, graph_settings);
+        graph_document = graph->document();
+        volumes = std::make_unique<world::ClipVolumes>(graph->library());
         if (!config.record_file.empty()) {
             record = std::make_unique<RecordFile>(config.record_file);
         }
@@ -179,6 +185,7 @@ struct Server::Impl {
                                     {"seed", config.seed},
                                     {"scenario", resolveScenario(config.scenarios_dir, s)},
                                     {"tick_hz", config.tick_hz},
+                                    {"motion_graph", config.motion_graph},
                                     {"budget_nodes", config.budget_nodes.value_or(0)}})
                         .dump());
             }
@@ -469,6 +476,10 @@ struct Server::Impl {
                                 {"tick_hz", rooms.at(name)->scenario().simulation.tick_hz}});
             }
             reply(websocketpp::http::status_code::ok, list.dump(), "application/json");
+            return;
+        }
+        if (path == "/motions/graph.json") {
+            reply(websocketpp::http::status_code::ok, graph_document, "application/json");
             return;
         }
         if (path == "/motions/default.json") {

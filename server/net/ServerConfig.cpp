@@ -20,6 +20,11 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "Fixed node budget per avatar per tick (deterministic; turns the adaptive "
                    "budget off)")
         ->check(CLI::Range(static_cast<std::int64_t>(1), static_cast<std::int64_t>(1000000)));
+    app.add_option("--motion-graph", motion_graph,
+                   "Motion graph the avatars play: exits (transitions inside clips) or thesis "
+                   "(clips left only at their ends, as in the thesis)")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"exits", "thesis"}));
     app.add_option("--operator-token", operator_token,
                    "Token that operator requests must carry (empty: refuse them all)");
     app.add_option("--record", record_file, "Write the seed and every input with its tick here");

@@ -20,9 +20,23 @@ double secondsSince(Clock::time_point start) {
 
 }  // namespace
 
+Simulation::Simulation(const world::Scene& scene, const motion::MotionGraph& graph,
+                       const world::ClipVolumes& volumes, SimulationSettings settings)
+    : Simulation(scene, nullptr, &graph, graph.library(), volumes, std::move(settings)) {}
+
 Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
                        const world::ClipVolumes& volumes, SimulationSettings settings)
+    : Simulation(scene,
+                 std::make_shared<const motion::MotionGraph>(
+                     library, motion::MotionGraphSettings{motion::MotionGraphKind::Thesis}),
+                 nullptr, library, volumes, std::move(settings)) {}
+
+Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::MotionGraph> owned,
+                       const motion::MotionGraph* graph, const motion::MotionLibrary& library,
+                       const world::ClipVolumes& volumes, SimulationSettings settings)
     : m_scene(scene),
+      m_owned_graph(std::move(owned)),
+      m_graph(graph != nullptr ? *graph : *m_owned_graph),
       m_library(library),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
@@ -45,7 +59,11 @@ Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& l
 
 std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement& placement,
                                                          int clip) {
-    const std::optional<world::AvatarHandle> handle = m_world.spawnAvatar(placement, clip);
+    if (clip < 1 || clip > static_cast<int>(m_graph.source().clips().size())) {
+        return std::nullopt;
+    }
+    const std::optional<world::AvatarHandle> handle =
+        m_world.spawnAvatar(placement, m_graph.firstPiece(clip));
     if (!handle) {
         return std::nullopt;
     }
@@ -149,12 +167,16 @@ void Simulation::runUntil(double t_s) {
 
 void Simulation::applyCommits(Agent& a) {
     const auto append = [&](int clip) {
+        const int last = m_world.avatar(a.handle)->segments.back().clip;
         if (m_world.appendSegment(a.handle, clip) != world::AppendResult::Appended) {
             return false;  // cannot happen: the tree only holds successors of its root
         }
         ++a.stats.commits;
-        ++a.stats.clips_used[clip];
-        a.stats.clip_sequence.push_back(clip);
+        if (!m_graph.continues(last, clip)) {
+            const int source = m_graph.piece(clip).clip;
+            ++a.stats.clips_used[source];
+            a.stats.clip_sequence.push_back(source);
+        }
         ++m_profile.commits;
         return true;
     };

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "motion/MotionGraph.h"
 #include "planner/MotionTree.h"
 #include "sim/AdaptiveBudget.h"
 #include "sim/CommitSchedule.h"
@@ -23,8 +24,8 @@ namespace feint::sim {
 struct AvatarStats {
     std::int64_t collision_ticks = 0;  ///< ticks whose played frame overlapped an obstacle
     std::int64_t commits = 0;
-    std::map<int, std::int64_t> clips_used;  ///< clip id -> times committed
-    std::vector<int> clip_sequence;          ///< every committed clip, in order
+    std::map<int, std::int64_t> clips_used;  ///< source clip id -> times started
+    std::vector<int> clip_sequence;          ///< every source clip started, in order
 };
 
 /// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.
@@ -43,12 +44,17 @@ struct AvatarStats {
 /// tick's plan phase: a command or hit of the tick it is applied in reaches the clip after.
 class Simulation {
   public:
-    /// The scene, library and volumes must outlive the simulation.
+    /// Avatars play the pieces of a motion graph; the scene, graph and volumes (of the graph's
+    /// library) must outlive the simulation.
+    Simulation(const world::Scene& scene, const motion::MotionGraph& graph,
+               const world::ClipVolumes& volumes, SimulationSettings settings);
+    /// Avatars play the thesis' graph of a library (its clips); the scene, library and volumes
+    /// must outlive the simulation.
     Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
                const world::ClipVolumes& volumes, SimulationSettings settings);
 
-    /// A planning avatar standing at a placement (playing `clip`, by default Stand); nullopt
-    /// when the world is full.
+    /// A planning avatar standing at a placement (playing the source clip `clip` from its
+    /// start, by default Stand); nullopt when the world is full.
     std::optional<world::AvatarHandle> addAvatar(const motion::Placement& placement, int clip = 13);
     /// Queues a command for an avatar (applied in the next tick's input phase); none to stop
     /// steering. The command is a direction in the scene (world::Command).
@@ -118,8 +124,15 @@ class Simulation {
     const Agent* agent(world::AvatarHandle avatar) const;
     planner::Threats threatsNow();
 
+    /// `graph` null: the owned one.
+    Simulation(const world::Scene& scene, std::shared_ptr<const motion::MotionGraph> owned,
+               const motion::MotionGraph* graph, const motion::MotionLibrary& library,
+               const world::ClipVolumes& volumes, SimulationSettings settings);
+
     const world::Scene& m_scene;
-    const motion::MotionLibrary& m_library;
+    std::shared_ptr<const motion::MotionGraph> m_owned_graph;  // the thesis' graph of a library
+    const motion::MotionGraph& m_graph;
+    const motion::MotionLibrary& m_library;  // the graph's pieces
     // Unread since the planner context holds the volumes (clang: an unused private field).
     SimulationSettings m_settings;
     world::World m_world;

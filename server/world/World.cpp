@@ -333,7 +333,10 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
 void World::dropFinishedSegments() {
     for (const AvatarHandle h : m_avatars.handles()) {
         Avatar& a = *m_avatars.get(h);
-        while (a.segments.size() > 1 && a.segments[1].start_time_s <= m_time) {
+        // The one before the segment playing stays while the two blend: poses sampled from the
+        // world (and keyframes) blend as every client does.
+        const double blend_s = m_library.blendFrames() / static_cast<double>(m_library.fps());
+        while (a.segments.size() > 1 && a.segments[1].start_time_s + blend_s <= m_time) {
             a.segments.pop_front();
         }
     }

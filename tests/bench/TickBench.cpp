@@ -119,7 +119,7 @@ struct Hits {
 /// fixed budget of expansions per avatar per second (deterministic); its rockets tallied.
 Hits dodgeRun(int side, double nodes_per_second, double seconds, std::uint32_t seed,
               bool only_target, std::size_t threads, const world::Scene& scene,
-              const motion::MotionLibrary& library, const world::ClipVolumes& volumes) {
+              const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
     sim::SimulationSettings settings;
     settings.tick_hz = 60.0;
     settings.count_collisions = false;
@@ -128,7 +128,7 @@ Hits dodgeRun(int side, double nodes_per_second, double seconds, std::uint32_t s
     settings.world.max_avatars = static_cast<std::size_t>(side * side) + 8;
     settings.world.max_rockets = static_cast<std::size_t>(side * side) * 6 + 64;
     settings.world.rockets_hit_only_their_target = only_target;
-    sim::Simulation sim(scene, library, volumes, settings);
+    sim::Simulation sim(scene, graph, volumes, settings);
     const motion::Placement spawn = scene.spawnPoints().front().placement;
     int k = 0;
     for (int x = 0; x < side; ++x) {
@@ -212,19 +212,27 @@ int main(int argc, char** argv) {
                    "Single-avatar runs (seeds) in the quality comparison")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    std::string graph_kind = "exits";
+    app.add_option("--motion-graph", graph_kind, "Motion graph: exits or thesis")
+        ->capture_default_str()
+        ->check(CLI::IsMember({"exits", "thesis"}));
     CLI11_PARSE(app, argc, argv);
 
     const motion::MotionLibrary library =
         motion::loadMotionLibrary(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
-    const world::ClipVolumes volumes(library);
+    motion::MotionGraphSettings graph_settings;
+    graph_settings.kind = motion::parseMotionGraphKind(graph_kind);
+    const motion::MotionGraph graph(library, graph_settings);
+    const world::ClipVolumes volumes(graph.library());
     const world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
     std::printf(
         "tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
-        "nodes/tick (adaptive), %s, %.0f s per run of which %.0f s start-up; no client joins, "
+        "nodes/tick (adaptive), motion graph %s, %s, %.0f s per run of which %.0f s start-up; no "
+        "client joins, "
         "so no keyframe is built\n",
         std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
-        scene_name.c_str(), seconds, startup_s);
+        graph_kind.c_str(), scene_name.c_str(), seconds, startup_s);
     std::printf("%7s %-7s %8s %8s %8s %8s %8s %8s %7s %7s %8s %7s %7s %8s %7s %8s\n", "avatars",
                 "span", "p50_ms", "p99_ms", "p999_ms", "max_ms", "plan99", "world99", "scale",
                 "min_sc", "exp/av", "commit", "com_max", "visits", "vis99k", "RSS_KB/av");
@@ -234,7 +242,7 @@ int main(int argc, char** argv) {
         scenario.simulation.budget.adaptive = true;
         std::size_t broadcast_bytes = 0;
         const double rss_before = residentBytes();
-        auto room = std::make_unique<net::Room>("bench", scenario, scene, library, volumes, 1,
+        auto room = std::make_unique<net::Room>("bench", scenario, scene, graph, volumes, 1,
                                                 nullptr, [&](std::vector<net::RoomOutput> outs) {
                                                     for (const net::RoomOutput& o : outs) {
                                                         if (o.session == 0) {
@@ -305,14 +313,14 @@ int main(int argc, char** argv) {
         if (quality_seconds > 0.0) {
             const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
             const Hits in_crowd = dodgeRun(side, quality_budget, quality_seconds, 1, false, threads,
-                                           scene, library, volumes);
+                                           scene, graph, volumes);
             const Hits apart = dodgeRun(side, quality_budget, quality_seconds, 1, true, threads,
-                                        scene, library, volumes);
+                                        scene, graph, volumes);
             Hits alone;
             for (int k = 0; k < quality_singles; ++k) {
-                const Hits h = dodgeRun(1, quality_budget, quality_seconds,
-                                        static_cast<std::uint32_t>(100 + k), false, 0, scene,
-                                        library, volumes);
+                const Hits h =
+                    dodgeRun(1, quality_budget, quality_seconds,
+                             static_cast<std::uint32_t>(100 + k), false, 0, scene, graph, volumes);
                 alone.hit += h.hit;
                 alone.ended += h.ended;
             }

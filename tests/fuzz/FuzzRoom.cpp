@@ -36,7 +36,8 @@ constexpr int kMaxTicks = 240;
 struct Fixture {
     motion::MotionLibrary library =
         motion::loadMotionLibrary(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
-    world::ClipVolumes volumes{library};
+    motion::MotionGraph graph{library, motion::MotionGraphSettings{}};
+    world::ClipVolumes volumes{graph.library()};
     world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
     sim::RoomScenario scenario = [] {
@@ -74,7 +75,7 @@ void checkFrames(const std::vector<net::RoomOutput>& outs) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const Fixture fixture;
-    net::Room room("fuzz", fixture.scenario, fixture.scene, fixture.library, fixture.volumes, 1,
+    net::Room room("fuzz", fixture.scenario, fixture.scene, fixture.graph, fixture.volumes, 1,
                    nullptr, [](std::vector<net::RoomOutput> outs) { checkFrames(outs); });
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     // As the server admits them: one hello per session, nothing from a session that left.

@@ -79,6 +79,12 @@ TEST_CASE("Server: HTTP routes on the WebSocket's port") {
     const auto library = httpGet(server.port(), "/motions/default.json");
     CHECK(library.status == 200);
     CHECK(json::parse(library.body)["clips"].size() == 22);
+    // What avatars play: the pieces of the exits graph, a library clients parse as any other.
+    const auto graph = httpGet(server.port(), "/motions/graph.json");
+    CHECK(graph.status == 200);
+    const json pieces = json::parse(graph.body);
+    CHECK(pieces["clips"].size() > 22);
+    CHECK(pieces["clips"][0]["name"] == "Stop to Walk [0-6]");
     CHECK(json::parse(httpGet(server.port(), "/scenes/open_field.json").body)["name"] ==
           "open_field");
     CHECK(httpGet(server.port(), "/protocol/codec.js").status == 200);
@@ -97,7 +103,7 @@ TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refus
     const json w = joined(c, "spectator");
     CHECK(w["v"] == 1);
     CHECK(w["room"] == "quiet_field");
-    CHECK(w["lib"] == "/motions/default.json");
+    CHECK(w["lib"] == "/motions/graph.json");
     const auto key = c.waitType("keyframe");
     CHECK((*key)["avatars"].size() == 4);
     CHECK((*key)["seg"].size() >= 4);
