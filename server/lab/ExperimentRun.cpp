@@ -19,6 +19,17 @@ double round6(double v) {
     return std::round(v * 1e6) / 1e6;
 }
 
+/// Quantiles of response times given in seconds, in milliseconds.
+nlohmann::ordered_json quantilesJson(const std::vector<double>& seconds) {
+    nlohmann::ordered_json j;
+    j["p50"] = round6(1000.0 * nearestRank(seconds, 0.5));
+    j["p90"] = round6(1000.0 * nearestRank(seconds, 0.9));
+    j["p99"] = round6(1000.0 * nearestRank(seconds, 0.99));
+    j["max"] = round6(1000.0 * nearestRank(seconds, 1.0));
+    j["n"] = static_cast<std::int64_t>(seconds.size());
+    return j;
+}
+
 nlohmann::ordered_json estimateJson(const Estimate& e, bool with_sd = true) {
     nlohmann::ordered_json j;
     j["mean"] = round6(e.mean);
@@ -28,6 +39,20 @@ nlohmann::ordered_json estimateJson(const Estimate& e, bool with_sd = true) {
     j["ci95"] = {round6(e.lo), round6(e.hi)};
     j["n"] = e.n;
     return j;
+}
+
+/// How often each clip started, most used first, as "ID NAME": count.
+nlohmann::ordered_json clipsUsedJson(const RunTally& t, const LabData& data) {
+    nlohmann::ordered_json clips = nlohmann::ordered_json::object();
+    std::vector<std::pair<int, std::int64_t>> used(t.clips_used.begin(), t.clips_used.end());
+    std::stable_sort(used.begin(), used.end(),
+                     [](const auto& a, const auto& b) { return a.second > b.second; });
+    for (const auto& [clip, n] : used) {
+        const std::string name =
+            data.graph.source().hasClip(clip) ? data.graph.source().clip(clip).name : "?";
+        clips[std::to_string(clip) + " " + name] = n;
+    }
+    return clips;
 }
 
 nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint& p,
@@ -45,17 +70,7 @@ nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint&
             row["collisions"] = t.collision_ticks;
             row["beyond_m"] = estimateJson(t.beyond_m.estimate(), false);
             row["time_s"] = round6(t.sim_s);
-            nlohmann::ordered_json clips = nlohmann::ordered_json::object();
-            std::vector<std::pair<int, std::int64_t>> used(t.clips_used.begin(),
-                                                           t.clips_used.end());
-            std::stable_sort(used.begin(), used.end(),
-                             [](const auto& a, const auto& b) { return a.second > b.second; });
-            for (const auto& [clip, n] : used) {
-                const std::string name =
-                    data.graph.source().hasClip(clip) ? data.graph.source().clip(clip).name : "?";
-                clips[std::to_string(clip) + " " + name] = n;
-            }
-            row["clips_used"] = clips;
+            row["clips_used"] = clipsUsedJson(t, data);
             break;
         }
         case ExperimentKind::Maze:
@@ -81,6 +96,18 @@ nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint&
             row["simulated_s"] = round6(t.sim_s);
             break;
         }
+        case ExperimentKind::Response: {
+            std::vector<double> all = t.reversal_s;
+            all.insert(all.end(), t.turn_s.begin(), t.turn_s.end());
+            row["response_p50_ms"] = round6(1000.0 * nearestRank(all, 0.5));
+            row["response_p99_ms"] = round6(1000.0 * nearestRank(all, 0.99));
+            row["reversal_ms"] = quantilesJson(t.reversal_s);
+            row["turn_ms"] = quantilesJson(t.turn_s);
+            row["clips_used"] = clipsUsedJson(t, data);
+            row["runs"] = t.runs;
+            row["simulated_s"] = round6(t.sim_s);
+            break;
+        }
     }
     row["expansions_per_tick"] =
         round6(t.sim_s > 0.0 ? t.expansions / (t.sim_s * spec.budget.tick_hz) : 0.0);
@@ -93,6 +120,8 @@ std::string defaultMetric(ExperimentKind kind) {
             return "beyond_m";
         case ExperimentKind::Maze:
             return "remaining_nodes";
+        case ExperimentKind::Response:
+            return "response_p50_ms";
         default:
             return "hit_rate";
     }

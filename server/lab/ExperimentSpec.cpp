@@ -24,6 +24,9 @@ ExperimentKind kindFromName(const std::string& name) {
     if (name == "shooter") {
         return ExperimentKind::Shooter;
     }
+    if (name == "response") {
+        return ExperimentKind::Response;
+    }
     return ExperimentKind::RandomRockets;  // the schema allows nothing else
 }
 
@@ -50,6 +53,8 @@ std::string experimentKindName(ExperimentKind kind) {
             return "random_rockets";
         case ExperimentKind::Shooter:
             return "shooter";
+        case ExperimentKind::Response:
+            return "response";
     }
     return "random_rockets";
 }

@@ -22,7 +22,8 @@ enum class ExperimentKind {
     Scenes,         ///< 6.2.2: command forward through one scene per point
     Maze,           ///< 6.2.3: the route follower through the maze; remaining nodes
     RandomRockets,  ///< 6.3.3-6.3.5: Figure 6.23's launcher; hit rate
-    Shooter         ///< 6.3.2: the scripted shooter; hit rate
+    Shooter,        ///< 6.3.2: the scripted shooter; hit rate
+    Response        ///< a pilot's new directions: command to the first clip serving it
 };
 
 /// How a thesis budget in milliseconds per frame becomes the planner's budget per tick.

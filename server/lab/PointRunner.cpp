@@ -1,5 +1,6 @@
 #include "lab/PointRunner.h"
 
+#include "lab/PilotProbe.h"
 #include "lab/Shooter.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
@@ -202,6 +203,21 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
                 tallyTick(sim, avatar, seen_commits, t);
             }
             t.blocked_shots = shooter.blocked();
+            break;
+        }
+        case ExperimentKind::Response: {
+            PilotProbe::Settings s;
+            s.seed = seed;
+            const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
+            PilotProbe probe(s, data.graph, scene.forward(), centre);
+            while (sim.world().time() < duration_s) {
+                probe.beforeTick(sim, avatar);
+                sim.tick();
+                probe.afterTick(sim, avatar);
+                tallyTick(sim, avatar, seen_commits, t);
+            }
+            t.reversal_s = probe.reversals();
+            t.turn_s = probe.turns();
             break;
         }
     }

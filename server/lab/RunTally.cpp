@@ -21,6 +21,8 @@ void RunTally::merge(const RunTally& o) {
     for (const auto& [clip, n] : o.clips_used) {
         clips_used[clip] += n;
     }
+    reversal_s.insert(reversal_s.end(), o.reversal_s.begin(), o.reversal_s.end());
+    turn_s.insert(turn_s.end(), o.turn_s.begin(), o.turn_s.end());
 }
 
 }  // namespace feint::lab

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <vector>
 
 namespace feint::lab {
 
@@ -28,6 +29,10 @@ struct RunTally {
     SampleSums beyond_m;               ///< scenes: how far past the obstacles' far edge (metres)
     SampleSums time_to_pass_s;         ///< runs that passed: when (seconds)
     std::map<int, std::int64_t> clips_used;  ///< clip id -> commits
+    // A pilot's new directions (response): seconds from each command to the first frame of a
+    // clip that serves it, in the order given.
+    std::vector<double> reversal_s;  ///< the direction reversed
+    std::vector<double> turn_s;      ///< a quarter turn
 
     /// Rockets that ended (hit, exploded or expired); still flying at the end do not count.
     std::int64_t ended() const { return hits + exploded + expired; }

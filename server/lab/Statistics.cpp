@@ -8,6 +8,16 @@ namespace {
 constexpr double kZ95 = 1.959963984540054;
 }
 
+double nearestRank(std::vector<double> samples, double q) {
+    if (samples.empty()) {
+        return 0.0;
+    }
+    std::sort(samples.begin(), samples.end());
+    const auto n = static_cast<double>(samples.size());
+    const auto rank = static_cast<std::size_t>(std::max(1.0, std::ceil(q * n)));
+    return samples[std::min(rank, samples.size()) - 1];
+}
+
 Estimate proportion(std::int64_t k, std::int64_t n) {
     Estimate e;
     e.n = n;

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 namespace feint::lab {
 
@@ -16,6 +17,9 @@ struct Estimate {
 
 /// The proportion k / n with its 95% Wilson score interval (n = 0: all zero).
 Estimate proportion(std::int64_t k, std::int64_t n);
+
+/// The nearest-rank quantile q (0..1) of samples (none: 0).
+double nearestRank(std::vector<double> samples, double q);
 
 /// Running sums of samples (no storage): mean, standard deviation, 95% interval of the mean.
 class SampleSums {

@@ -131,7 +131,9 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
             m_pieces.push_back({c, cc[i], cc[i + 1]});
         }
     }
-    // A piece entering a clip at any frame: up to the clip's next cut (made when first used).
+    // A piece entering a clip at any frame: up to the first cut at least half the spacing on
+    // (made when first used), so that no piece is much shorter than the others.
+    const int min_piece = std::max(1, settings.exit_spacing_frames / 2);
     std::map<std::pair<int, int>, int> entry_piece;
     for (int p = 0; p < static_cast<int>(m_pieces.size()); ++p) {
         entry_piece[{m_pieces[static_cast<std::size_t>(p)].clip,
@@ -143,7 +145,7 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
             return it->second;
         }
         const std::vector<int>& cc = cuts[static_cast<std::size_t>(clip - 1)];
-        const int exit = *std::upper_bound(cc.begin(), cc.end(), frame);
+        const int exit = *std::lower_bound(cc.begin(), cc.end(), frame + min_piece);
         m_pieces.push_back({clip, frame, exit});
         const int id = static_cast<int>(m_pieces.size());
         entry_piece[{clip, frame}] = id;
@@ -176,7 +178,7 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
                     }
                     int best_y = -1;
                     WindowGap best;
-                    for (int y = 0; y < lib.advanceFrames(b); ++y) {
+                    for (int y = 0; y + min_piece <= lib.advanceFrames(b); ++y) {
                         const WindowGap g = gapOf(a, x, b, y);
                         if (best_y < 0 || g.joint_m < best.joint_m) {
                             best = g;
@@ -207,9 +209,12 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
         piece.name = exits ? src.name + " [" + std::to_string(s.first_frame) + "-" +
                                  std::to_string(s.exit_frame) + "]"
                            : src.name;
-        if (s.exit_frame < lib.advanceFrames(s.clip)) {
+        const bool last = s.exit_frame == lib.advanceFrames(s.clip);
+        if (!last) {
             piece.next.push_back(entry_piece.at({s.clip, s.exit_frame}));  // the clip goes on
         }
+        // The authored transitions come first at a clip's end (made first above).
+        m_core.push_back(last ? static_cast<int>(src.next.size()) : 1);
         for (int q : exit_next[{s.clip, s.exit_frame}]) {
             piece.next.push_back(q);
         }

@@ -82,6 +82,9 @@ class MotionGraph {
     }
     /// Whether `next` goes on with the clip of `piece` (no transition: the same clip plays on).
     bool continues(int piece, int next) const;
+    /// How many of a piece's successors (the first ones of its `next`) are the clip going on
+    /// and the source library's own transitions; the others are transitions found inside clips.
+    int coreSuccessors(int id) const { return m_core[static_cast<std::size_t>(id - 1)]; }
     /// Every transition between clips (going on with a clip is none), the authored first.
     const std::vector<GraphTransition>& transitions() const { return m_transitions; }
     /// The exits of a source clip: the frames at which its successors may start.
@@ -95,6 +98,7 @@ class MotionGraph {
     std::shared_ptr<const MotionLibrary> m_library;
     std::vector<PieceSource> m_pieces;
     std::vector<int> m_first_piece;
+    std::vector<int> m_core;
     std::vector<GraphTransition> m_transitions;
 };
 

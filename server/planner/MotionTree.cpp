@@ -1,5 +1,6 @@
 #include "planner/MotionTree.h"
 
+#include "motion/MotionGraph.h"
 #include "motion/MotionLibrary.h"
 #include "planner/Popcount.h"
 #include "planner/PriorityTerms.h"
@@ -42,6 +43,8 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
         body = std::max({body, -b.min.x, b.max.x, -b.min.z, b.max.z});
     }
     m_margin_m = step + body + settings.alert_range_m;
+    m_exits = context.graph != nullptr &&
+              context.graph->settings().kind == motion::MotionGraphKind::Exits;
 }
 
 void MotionTree::includeStart(const glm::vec2& position) {
@@ -150,6 +153,7 @@ void MotionTree::setCommand(std::optional<glm::vec2> direction) {
     // leave no room to explore the new one: when over half full, keep only the root's children.
     if (changed && m_pool.used() * 2 > m_pool.limit()) {
         pruneBelowRootChildren();
+        ++m_counters.command_prunes;
     }
     rescoreAll();
 }
@@ -166,7 +170,6 @@ void MotionTree::pruneBelowRootChildren() {
         child.first_child = kNoNode;
         child.flags &= static_cast<std::uint8_t>(~(TreeNode::kExpanded | TreeNode::kDoomed));
     }
-    ++m_counters.command_prunes;
 }
 
 void MotionTree::setHealth(float health) {
@@ -415,7 +418,9 @@ float MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, floa
         : glm::distance(m_pool[root].placement.position, end_position) <= m_settings.still_radius_m
             ? 1.0f
             : m_settings.idle_match;
-    const float mu = lib.clip(n.clip).preference;
+    const float mu = lib.clip(n.clip).preference * ((n.flags & TreeNode::kFoundTransition) != 0
+                                                        ? m_settings.found_transition_preference
+                                                        : 1.0f);
 
     n.avoid = avoid;
     n.min_avoid = std::min(parent_min_avoid, avoid);
@@ -466,12 +471,18 @@ float MotionTree::expansionKey(const TreeNode& n, float w_expand) const {
     if (m_settings.strategy(dodging()) == Strategy::BreadthFirst) {
         return -static_cast<float>(n.depth);
     }
-    if (w_expand > 0.0f || n.dead() || !m_command) {
+    if (n.dead() || !m_command) {
         return w_expand;
     }
-    // A node that makes no way is expanded as if it had made a little (kNoWayExpansionM).
-    return kNoWayExpansionM * n.m_path * temporalFactor(n) *
-           bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    // A node that makes no way is expanded as if it had made a little (kNoWayExpansionM); with
+    // exits inside clips, so is one that makes less: a start from standing makes centimetres
+    // in its first piece, and would otherwise wait behind every piece that stands still.
+    const float little = kNoWayExpansionM * n.m_path * temporalFactor(n) *
+                         bloodFactor(m_settings.mu_blood, m_root_health, n.health);
+    if (w_expand > 0.0f && !m_exits) {
+        return w_expand;
+    }
+    return std::max(w_expand, little);
 }
 
 void MotionTree::pushFrontier(NodeIndex index, float w_expand) {
@@ -547,12 +558,24 @@ void MotionTree::rescoreAll() {
     m_cameras_changed = false;
 }
 
+std::size_t MotionTree::successorsOf(const TreeNode& n) const {
+    const std::size_t all = m_context.library->clip(n.clip).next.size();
+    if (m_context.graph == nullptr) {
+        return all;
+    }
+    const float t_rel = n.t_rel_s + static_cast<float>(m_context.library->advanceSeconds(n.clip));
+    return t_rel < m_settings.exits_horizon_s
+               ? all
+               : static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
+}
+
 void MotionTree::expand(NodeIndex index) {
     const motion::MotionLibrary& lib = *m_context.library;
     const world::ClipVolumes& volumes = *m_context.volumes;
     TreeNode& n = m_pool[index];
     const motion::Clip& clip = lib.clip(n.clip);
-    m_pool.prefetchNext(clip.next.size());
+    const std::size_t successors = successorsOf(n);
+    m_pool.prefetchNext(successors);
     const motion::Placement next_placement = n.placement.compose(lib.successorPlacement(n.clip));
     const motion::PlacementTransform start(next_placement);  // shared by every successor
     const float t_rel = n.t_rel_s + static_cast<float>(lib.advanceSeconds(n.clip));
@@ -561,7 +584,8 @@ void MotionTree::expand(NodeIndex index) {
     // One broadphase query for all successors, over the union of their bounds.
     m_bounds.clear();
     motion::Aabb region = motion::Aabb::empty();
-    for (int next : clip.next) {
+    for (std::size_t k = 0; k < successors; ++k) {
+        const int next = clip.next[k];
         m_bounds.push_back(volumes.clipBox(next, start, 0, lib.clip(next).frameCount()));
         region.merge(m_bounds.back());
     }
@@ -577,7 +601,7 @@ void MotionTree::expand(NodeIndex index) {
         }
     }
     NodeIndex last_child = kNoNode;
-    for (std::size_t k = 0; k < clip.next.size(); ++k) {
+    for (std::size_t k = 0; k < successors; ++k) {
         const int next = clip.next[k];
         const NodeIndex ci = m_pool.allocate();
         TreeNode& c = m_pool[ci];
@@ -586,6 +610,10 @@ void MotionTree::expand(NodeIndex index) {
         c.depth = static_cast<std::uint16_t>(n.depth + 1);
         c.t_rel_s = t_rel;
         c.placement = next_placement;
+        if (m_context.graph != nullptr &&
+            k >= static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip))) {
+            c.flags |= TreeNode::kFoundTransition;
+        }
         const int frames = lib.clip(next).frameCount();
         const std::optional<int> hit =
             all_clear ? std::nullopt
@@ -636,6 +664,7 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
     std::int64_t done = 0;
     const glm::vec2 box_min = m_starts_min;
     const glm::vec2 box_max = m_starts_max;
+    bool pruned = false;
     while (!m_frontier.empty() && budget.allowsAnother()) {
         const FrontierEntry top = m_frontier.top();
         const TreeNode& n = m_pool[top.index];
@@ -643,9 +672,17 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
             m_frontier.pop();
             continue;
         }
-        if (m_pool.available() < m_context.library->clip(n.clip).next.size()) {
+        if (m_pool.available() < successorsOf(n)) {
             ++m_counters.pool_full;
-            break;
+            if (!m_settings.prune_when_full || !m_exits || pruned) {
+                break;
+            }
+            // Start again from the root's children, scored as things stand now.
+            pruneBelowRootChildren();
+            ++m_counters.full_prunes;
+            rescoreAll();
+            pruned = true;
+            continue;
         }
         m_frontier.pop();
         expand(top.index);

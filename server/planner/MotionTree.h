@@ -146,6 +146,9 @@ class MotionTree {
     /// Rebuilds m_active from the slots.
     void refreshActive();
     bool expandable(const TreeNode& n) const;
+    /// How many of a node's successors (the first ones of its clip's `next`) it expands into:
+    /// all, or beyond PlannerSettings::exits_horizon_s of a graph's pieces only the core ones.
+    std::size_t successorsOf(const TreeNode& n) const;
     void expand(NodeIndex index);
     void propagateDoom(NodeIndex index);
     /// Scores a node whose R_Avoid (eq. 7.9) is `avoid`; `end_position` is where its clip
@@ -196,6 +199,7 @@ class MotionTree {
     /// measures the way a node makes.
     glm::vec2 m_origin{0.0f};
     float m_margin_m = 0.0f;       ///< see reachMarginM()
+    bool m_exits = false;          ///< the library holds the pieces of an exits graph
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
     std::vector<RocketThreat> m_out_of_reach;  ///< live rockets left out by the last setThreats

@@ -1,8 +1,9 @@
 #pragma once
 
 namespace feint::motion {
+class MotionGraph;
 class MotionLibrary;
-}
+}  // namespace feint::motion
 namespace feint::world {
 class Scene;
 class ClipVolumes;
@@ -16,6 +17,9 @@ struct PlannerContext {
     const motion::MotionLibrary* library = nullptr;
     const world::ClipVolumes* volumes = nullptr;
     const world::Scene* scene = nullptr;
+    /// The graph whose pieces `library` holds, if any: its transitions found inside clips are
+    /// branched on only near the root (PlannerSettings::exits_horizon_s).
+    const motion::MotionGraph* graph = nullptr;
 };
 
 }  // namespace feint::planner

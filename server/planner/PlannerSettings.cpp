@@ -128,6 +128,10 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.mu_blood = number(v, key, 0.0f, 1.0f);
         } else if (key == "alert_range_m") {
             s.alert_range_m = number(v, key, 0.01f, 100.0f);
+        } else if (key == "exits_horizon_s") {
+            s.exits_horizon_s = number(v, key, 0.0f, 60.0f);
+        } else if (key == "found_transition_preference") {
+            s.found_transition_preference = number(v, key, 0.0f, 1.0f);
         } else if (key == "damage_per_hit") {
             s.damage_per_hit = number(v, key, 0.0f, 1000.0f);
         } else if (key == "body_height_m") {
@@ -135,14 +139,15 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
         } else if (key == "still_radius_m") {
             s.still_radius_m = number(v, key, 0.0f, 10.0f);
         } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging" ||
-                   key == "filter_threats_by_reach") {
+                   key == "filter_threats_by_reach" || key == "prune_when_full") {
             if (!v.is_boolean()) {
                 throw std::invalid_argument("planner field '" + key + "': expected a boolean");
             }
             bool& field = key == "common_horizon" ? s.common_horizon
                           : key == "prefer_short_clips_when_dodging"
                               ? s.prefer_short_clips_when_dodging
-                              : s.filter_threats_by_reach;
+                          : key == "filter_threats_by_reach" ? s.filter_threats_by_reach
+                                                             : s.prune_when_full;
             field = v.get<bool>();
         } else {
             throw std::invalid_argument("planner settings: unknown field '" + key + "'");

@@ -44,6 +44,16 @@ struct PlannerSettings {
     /// M_position is the way a node makes (positionMatch), counted once per node. A tree with
     /// neither a command nor a threat (an idle avatar) plans to horizon_s with mu_aging.
     float command_horizon_s = 8.0f;
+    /// With a motion graph of exits inside clips (PlannerContext::graph): a node starting this
+    /// many seconds or more after the root takes only its clip going on and the clips' own
+    /// transitions (the thesis' graph); those found inside clips branch the tree nearer the
+    /// root, where they make the avatar quick to answer. Five exits a second, each with
+    /// several transitions, would otherwise spread a small budget too thin to see far ahead.
+    float exits_horizon_s = 1.0f;
+    /// A factor on mu_motion of a node reached by a transition found inside a clip: each such
+    /// transition costs a path as a less preferred clip would, so the avatar leaves a clip early
+    /// where that gains something (a rocket dodged, a command answered), not for nothing.
+    float found_transition_preference = 0.9f;
     float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
     float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
     float mu_depth = 0.5f;            ///< eq. 7.12, per second
@@ -69,6 +79,12 @@ struct PlannerSettings {
     /// MotionTree::setThreats); false: every live rocket (up to 32). Either way the scores are
     /// the same; the filter only spares the work for rockets that cannot matter.
     bool filter_threats_by_reach = true;
+    /// With a motion graph of exits inside clips: a tree whose pool is full frees everything
+    /// below the root's children and grows again from there (TreeCounters::full_prunes). Else,
+    /// and with the thesis' graph, it stops growing until commits free nodes. A full tree whose
+    /// path ahead has no branches frees nothing at a commit, and would follow that path blind:
+    /// with exits inside clips most pieces have one successor.
+    bool prune_when_full = true;
 
     /// What a tree in a given state plans with: dodging (any threat), following a command (a
     /// command and no threat), or idle (neither).

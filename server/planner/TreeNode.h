@@ -38,6 +38,9 @@ struct TreeNode {
     static constexpr std::uint8_t kInUse = 4;
     /// Every child is dead: whatever follows this clip collides, so it is as dead as they are.
     static constexpr std::uint8_t kDoomed = 8;
+    /// Reached by a transition found inside a clip (MotionGraph), not the clip going on or one
+    /// of the clips' own: its preference is lowered by found_transition_preference.
+    static constexpr std::uint8_t kFoundTransition = 16;
 
     bool collided() const { return (flags & kCollided) != 0; }
     bool doomed() const { return (flags & kDoomed) != 0; }

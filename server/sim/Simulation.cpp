@@ -40,7 +40,7 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_library(library),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
-      m_context{&library, &volumes, &scene},
+      m_context{&library, &volumes, &scene, &m_graph},
       m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
     std::size_t successors = 0;
@@ -51,6 +51,15 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
         m_mean_successors =
             static_cast<double>(successors) / static_cast<double>(library.clips().size());
     }
+    // Shorter pieces than clips: a tree needs that many more nodes to see as far ahead.
+    const auto meanAdvance = [](const motion::MotionLibrary& lib) {
+        double sum = 0.0;
+        for (const motion::Clip& clip : lib.clips()) {
+            sum += lib.advanceSeconds(clip.id);
+        }
+        return sum / static_cast<double>(std::max<std::size_t>(1, lib.clips().size()));
+    };
+    m_nodes_per_clip = std::max(1.0, meanAdvance(m_graph.source()) / meanAdvance(m_library));
     m_agents.reserve(settings.world.max_avatars);
     if (settings.planner_threads > 0) {
         m_pool = std::make_unique<WorkerPool>(settings.planner_threads);
@@ -356,8 +365,8 @@ void Simulation::planPhase() {
     m_mean_share = m_ticks == 0 ? share : m_mean_share + (share - m_mean_share) / 120.0;
     std::size_t node_limit = static_cast<std::size_t>(m_settings.planner.node_capacity);
     if (b.tree_seconds > 0.0 && b.wall_clock_s <= 0.0) {
-        const double wanted =
-            m_mean_share * m_settings.tick_hz * b.tree_seconds * m_mean_successors;
+        const double wanted = m_mean_share * m_settings.tick_hz * b.tree_seconds *
+                              m_mean_successors * m_nodes_per_clip;
         node_limit = static_cast<std::size_t>(std::clamp(
             wanted, static_cast<double>(b.min_tree_nodes), static_cast<double>(node_limit)));
     }

@@ -152,6 +152,7 @@ class Simulation {
     AdaptiveBudget m_adaptive;
     CommitSchedule m_schedule;
     double m_mean_successors = 1.0;  // of the library's clips: nodes an expansion creates
+    double m_nodes_per_clip = 1.0;   // the source clips' mean advance over the pieces'
     double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
 };

@@ -122,8 +122,13 @@ TEST_CASE("World: segments follow at the blend window, placed at the successor p
     CHECK(s[1].placement.position.x == Approx(expected.position.x));
     CHECK(s[1].placement.position.y == Approx(expected.position.y));
     CHECK(s[1].placement.yaw == Approx(expected.yaw));
-    // Once the first segment's successor has started, the first is dropped.
+    // The first stays while its successor blends in (n frames), then it is dropped.
+    const double blend_s = lib.blendFrames() / static_cast<double>(lib.fps());
     while (world.time() < s[1].start_time_s + 0.01) {
+        world.step(1.0 / 60.0);
+    }
+    CHECK(world.avatar(a)->segments.size() == 2);
+    while (world.time() < s[1].start_time_s + blend_s + 0.01) {
         world.step(1.0 / 60.0);
     }
     CHECK(world.avatar(a)->segments.size() == 1);
@@ -236,6 +241,7 @@ TEST_CASE("World: the same seed and inputs give the same hash, side by side and 
     runScenario(2025u, 900, &c);
     CHECK(a.back() != c.back());
     // Golden: recorded on the release build; the asan build must agree. Changing the world's
-    // rules, the arena, the synthetic library or the launcher changes it on purpose.
-    CHECK(a.back() == 0x38c805424717e422ull);
+    // rules, the arena, the synthetic library or the launcher changes it on purpose (last: the
+    // segment before the one playing is kept, and hashed, through the blend).
+    CHECK(a.back() == 0x097585423668faa3ull);
 }
