@@ -180,6 +180,11 @@ function startRoom(settings) {
     get avatar() { return role.avatar; },
     get following() { return role.following; },
     get motionsLoaded() { return library !== null; },
+    /** Draw calls of the last frame rendered. */
+    get drawCalls() { return renderer.info.render.calls; },
+    /** Avatars drawn in the last frame, and of those the ones posed in it. */
+    get avatarsDrawn() { return avatars.drawn; },
+    get avatarsPosed() { return avatars.posed; },
     serverTime() { return conn.clock.serverMs(performance.now()) / 1000; },
     cameraPosition() { return [camera.position.x, camera.position.y, camera.position.z]; },
     viewYaw() { return role.viewYaw(); },

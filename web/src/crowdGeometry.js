@@ -1,0 +1,104 @@
+// The crowd's geometry: a template of one avatar (its 16 boxes, its health bar's two quads or
+// its label's character cells), each vertex tagged with its part, repeated for every slot of
+// the crowd with the slot's avatar index per vertex, so that one draw covers the whole crowd.
+// The templates are plain typed arrays; crowdGeometry() turns one into a BufferGeometry.
+
+import * as THREE from 'three';
+import { PART_COUNT, STANDARD_SKELETON } from './skeleton.js';
+
+/**
+ * One avatar's 16 boxes in the frame of each part's joint (box centre + half size baked in),
+ * 8 corners a box (the material shades flat, so faces need no vertices of their own):
+ * {positions: 3 per vertex, parts: the part per vertex, indices: triangles, outward CCW}.
+ */
+export function figureTemplate(skeleton = STANDARD_SKELETON) {
+  const positions = new Float32Array(PART_COUNT * 8 * 3);
+  const parts = new Float32Array(PART_COUNT * 8);
+  const indices = [];
+  for (let p = 0; p < PART_COUNT; ++p) {
+    const { box_center: c, box_half: h } = skeleton[p];
+    for (let k = 0; k < 8; ++k) {
+      const v = 8 * p + k;
+      positions[3 * v] = c[0] + (k & 1 ? h[0] : -h[0]);
+      positions[3 * v + 1] = c[1] + (k & 2 ? h[1] : -h[1]);
+      positions[3 * v + 2] = c[2] + (k & 4 ? h[2] : -h[2]);
+      parts[v] = p;
+    }
+    // Each face: axis a, sign s; the corners go round the other two axes (b, c) so that
+    // e_b x e_c = e_a faces outward, reversed on the negative side.
+    for (let a = 0; a < 3; ++a) {
+      const b = (a + 1) % 3;
+      const cc = (a + 2) % 3;
+      for (const s of [1, 0]) {
+        const corner = (u, w) => 8 * p + ((s << a) | (u << b) | (w << cc));
+        const quad = [corner(0, 0), corner(1, 0), corner(1, 1), corner(0, 1)];
+        if (!s) quad.reverse();
+        indices.push(quad[0], quad[1], quad[2], quad[0], quad[2], quad[3]);
+      }
+    }
+  }
+  return { positions, parts, indices: Uint16Array.from(indices) };
+}
+
+/** One avatar's health bar: a background quad (part 0) and a fill quad (part 1), 1 x 0.08. */
+export function barTemplate() {
+  const positions = new Float32Array(8 * 3);
+  const parts = new Float32Array(8);
+  const indices = [];
+  for (let q = 0; q < 2; ++q) {
+    for (let k = 0; k < 4; ++k) {
+      const v = 4 * q + k;
+      positions[3 * v] = k & 1 ? 0.5 : -0.5;
+      positions[3 * v + 1] = k & 2 ? 0.04 : -0.04;
+      parts[v] = q;
+    }
+    indices.push(4 * q, 4 * q + 1, 4 * q + 3, 4 * q, 4 * q + 3, 4 * q + 2);
+  }
+  return { positions, parts, indices: Uint16Array.from(indices) };
+}
+
+/** One avatar's label: `cells` character quads, corners (0..1, 0..1), part = the cell index. */
+export function labelTemplate(cells) {
+  const positions = new Float32Array(cells * 4 * 3);
+  const parts = new Float32Array(cells * 4);
+  const indices = [];
+  for (let q = 0; q < cells; ++q) {
+    for (let k = 0; k < 4; ++k) {
+      const v = 4 * q + k;
+      positions[3 * v] = k & 1;
+      positions[3 * v + 1] = (k & 2) >> 1;
+      parts[v] = q;
+    }
+    indices.push(4 * q, 4 * q + 1, 4 * q + 3, 4 * q, 4 * q + 3, 4 * q + 2);
+  }
+  return { positions, parts, indices: Uint16Array.from(indices) };
+}
+
+/**
+ * The template repeated for `slots` avatars: attributes position, crowdPart and crowdAvatar
+ * (the slot), one index buffer; the draw range starts empty (the caller sets it to the count).
+ */
+export function crowdGeometry(template, slots) {
+  const vertices = template.parts.length;
+  const positions = new Float32Array(slots * vertices * 3);
+  const parts = new Float32Array(slots * vertices);
+  const avatars = new Float32Array(slots * vertices);
+  const per = template.indices.length;
+  const indices = slots * vertices > 65535 ? new Uint32Array(slots * per) : new Uint16Array(slots * per);
+  for (let s = 0; s < slots; ++s) {
+    positions.set(template.positions, s * vertices * 3);
+    parts.set(template.parts, s * vertices);
+    avatars.fill(s, s * vertices, (s + 1) * vertices);
+    for (let i = 0; i < per; ++i) indices[s * per + i] = s * vertices + template.indices[i];
+  }
+  const geometry = new THREE.BufferGeometry();
+  geometry.setAttribute('position', new THREE.BufferAttribute(positions, 3));
+  geometry.setAttribute('crowdPart', new THREE.BufferAttribute(parts, 1));
+  geometry.setAttribute('crowdAvatar', new THREE.BufferAttribute(avatars, 1));
+  geometry.setIndex(new THREE.BufferAttribute(indices, 1));
+  geometry.setDrawRange(0, 0);
+  return geometry;
+}
+
+/** Indices drawn per avatar of a template. */
+export const indicesPerAvatar = (template) => template.indices.length;

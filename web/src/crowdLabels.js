@@ -1,0 +1,152 @@
+// Every avatar's name label in one draw: a glyph atlas (printable ASCII, drawn once into a
+// canvas), each slot's text as glyph codes in a small byte texture (written when the names
+// change, not per frame), and one mesh of LABEL_CELLS character quads per slot, placed above
+// the head read from the pose texture, facing the camera, shown within LABEL_RANGE_M.
+
+import * as THREE from 'three';
+import { crowdGeometry, indicesPerAvatar, labelTemplate } from './crowdGeometry.js';
+import { POSE_FETCH_GLSL } from './crowdMesh.js';
+import { FLAGS_TEXEL } from './poseBuffer.js';
+
+/** Characters a label shows (longer texts are cut). */
+export const LABEL_CELLS = 16;
+/** Labels of avatars farther than this from the camera are not drawn. */
+export const LABEL_RANGE_M = 35;
+const FIRST_GLYPH = 32;
+const GLYPHS = 95;  // ' ' .. '~'
+const ATLAS_COLUMNS = 16;
+const ATLAS_ROWS = Math.ceil(GLYPHS / ATLAS_COLUMNS);
+const CELL_PX = [24, 48];
+const CELL_M = [0.085, 0.17];
+const CODES_WIDTH = 1024;  // texels (4 codes each) per row of the code texture
+
+/**
+ * The glyph codes of a label text, centred in LABEL_CELLS cells, into out (from offset):
+ * printable ASCII as is, any other character as '?', blank cells 0.
+ */
+export function labelCodes(text, out, offset = 0) {
+  const shown = text.length > LABEL_CELLS ? text.slice(0, LABEL_CELLS) : text;
+  const start = Math.floor((LABEL_CELLS - shown.length) / 2);
+  out.fill(0, offset, offset + LABEL_CELLS);
+  for (let i = 0; i < shown.length; ++i) {
+    const c = shown.charCodeAt(i);
+    out[offset + start + i] = c > FIRST_GLYPH && c < FIRST_GLYPH + GLYPHS ? c : c === FIRST_GLYPH ? 0 : 63;
+  }
+  return out;
+}
+
+function glyphAtlas() {
+  const canvas = document.createElement('canvas');
+  canvas.width = ATLAS_COLUMNS * CELL_PX[0];
+  canvas.height = ATLAS_ROWS * CELL_PX[1];
+  const g = canvas.getContext('2d');
+  g.font = 'bold 38px monospace';
+  g.textAlign = 'center';
+  g.textBaseline = 'middle';
+  g.lineWidth = 6;
+  g.strokeStyle = 'rgba(0,0,0,0.7)';
+  g.fillStyle = '#ffffff';
+  for (let k = 0; k < GLYPHS; ++k) {
+    const x = (k % ATLAS_COLUMNS + 0.5) * CELL_PX[0];
+    const y = (Math.floor(k / ATLAS_COLUMNS) + 0.5) * CELL_PX[1];
+    const ch = String.fromCharCode(FIRST_GLYPH + k);
+    g.strokeText(ch, x, y);
+    g.fillText(ch, x, y);
+  }
+  const texture = new THREE.CanvasTexture(canvas);
+  texture.colorSpace = THREE.SRGBColorSpace;
+  texture.generateMipmaps = false;
+  texture.minFilter = THREE.LinearFilter;
+  return texture;
+}
+
+const VERTEX = /* glsl */`
+${POSE_FETCH_GLSL}
+uniform highp usampler2D labelCodes;
+varying vec2 vUv;
+void main() {
+  int slot = int(crowdAvatar + 0.5);
+  int cell = int(crowdPart + 0.5);
+  int i = slot * ${LABEL_CELLS / 4} + cell / 4;
+  int w = textureSize(labelCodes, 0).x;
+  uvec4 codes = texelFetch(labelCodes, ivec2(i % w, i / w), 0);
+  int code = int(codes[cell % 4]);
+  vec3 anchor = crowdTexel(slot, 6).xyz + vec3(0.0, 0.75, 0.0);
+  vec4 mvPosition = viewMatrix * vec4(anchor, 1.0);
+  mvPosition.x += (float(cell) - ${LABEL_CELLS / 2}.0 + position.x) * ${CELL_M[0]};
+  mvPosition.y += (position.y - 0.5) * ${CELL_M[1]};
+  gl_Position = projectionMatrix * mvPosition;
+  int glyph = code - ${FIRST_GLYPH};
+  vUv = vec2((float(glyph % ${ATLAS_COLUMNS}) + position.x) / ${ATLAS_COLUMNS}.0,
+             1.0 - (float(glyph / ${ATLAS_COLUMNS}) + 1.0 - position.y) / ${ATLAS_ROWS}.0);
+  if (code == 0 || crowdTexel(slot, ${FLAGS_TEXEL}).x < 0.5
+      || distance(anchor, cameraPosition) >= ${LABEL_RANGE_M}.0) {
+    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+  }
+}
+`;
+
+const FRAGMENT = /* glsl */`
+uniform sampler2D atlas;
+varying vec2 vUv;
+void main() {
+  gl_FragColor = texture2D(atlas, vUv);
+  if (gl_FragColor.a < 0.02) discard;
+  #include <colorspace_fragment>
+}
+`;
+
+const LABEL = labelTemplate(LABEL_CELLS);
+
+/** The crowd's name labels, slot by slot as the PoseBuffer numbers them. */
+export class CrowdLabels {
+  constructor(scene, poseUniform) {
+    this.m_capacity = 0;
+    this.m_codes = null;
+    this.m_codesUniform = { value: null };
+    this.m_mesh = new THREE.Mesh(new THREE.BufferGeometry(), new THREE.ShaderMaterial({
+      uniforms: { crowdPose: poseUniform, labelCodes: this.m_codesUniform, atlas: { value: glyphAtlas() } },
+      vertexShader: VERTEX,
+      fragmentShader: FRAGMENT,
+      transparent: true,
+      depthWrite: false,
+    }));
+    this.m_mesh.frustumCulled = false;
+    this.m_mesh.visible = false;
+    this.m_mesh.renderOrder = 1;
+    scene.add(this.m_mesh);
+    /** Glyph codes, LABEL_CELLS per slot (write with labelCodes, then call written()). */
+    this.codes = new Uint8Array(0);
+  }
+
+  /** Holds `capacity` slots (the PoseBuffer's capacity); keeps the codes written so far. */
+  fit(capacity) {
+    if (capacity === this.m_capacity) return;
+    const rows = Math.ceil((capacity * LABEL_CELLS) / 4 / CODES_WIDTH);
+    const codes = new Uint8Array(rows * CODES_WIDTH * 4);
+    codes.set(this.codes.subarray(0, Math.min(codes.length, this.codes.length)));
+    this.codes = codes;
+    this.m_codes?.dispose();
+    this.m_codes = new THREE.DataTexture(codes, CODES_WIDTH, rows, THREE.RGBAIntegerFormat, THREE.UnsignedByteType);
+    this.m_codes.internalFormat = 'RGBA8UI';
+    this.m_codes.minFilter = THREE.NearestFilter;
+    this.m_codes.magFilter = THREE.NearestFilter;
+    this.m_codes.generateMipmaps = false;
+    this.m_codes.needsUpdate = true;
+    this.m_codesUniform.value = this.m_codes;
+    this.m_mesh.geometry.dispose();
+    this.m_mesh.geometry = crowdGeometry(LABEL, capacity);
+    this.m_capacity = capacity;
+  }
+
+  /** Uploads the codes after they were written. */
+  written() {
+    if (this.m_codes) this.m_codes.needsUpdate = true;
+  }
+
+  /** Draws the first `count` slots. */
+  update(count) {
+    this.m_mesh.geometry.setDrawRange(0, count * indicesPerAvatar(LABEL));
+    this.m_mesh.visible = count > 0;
+  }
+}

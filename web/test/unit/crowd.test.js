@@ -1,0 +1,134 @@
+// The crowd's pure parts: the merged figure geometry (src/crowdGeometry.js), the pose buffer's
+// slots and texel layout (src/poseBuffer.js), the far-posing rule (src/poseRate.js) and the
+// label glyph codes (src/crowdLabels.js).
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { barTemplate, crowdGeometry, figureTemplate, labelTemplate } from '../../src/crowdGeometry.js';
+import {
+  CAPACITY_CHUNK, FLAGS_TEXEL, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
+} from '../../src/poseBuffer.js';
+import { EVERY_2ND_FRAME_WITHIN_M, EVERY_FRAME_WITHIN_M, isPoseDue, poseInterval } from '../../src/poseRate.js';
+import { LABEL_CELLS, labelCodes } from '../../src/crowdLabels.js';
+import { PART_COUNT, STANDARD_SKELETON } from '../../src/skeleton.js';
+
+test('the figure template holds 16 boxes of their skeleton size, every triangle facing outward', () => {
+  const t = figureTemplate();
+  assert.equal(t.parts.length, PART_COUNT * 8);
+  assert.equal(t.indices.length, PART_COUNT * 36);
+  for (let p = 0; p < PART_COUNT; ++p) {
+    const { box_center: c, box_half: h } = STANDARD_SKELETON[p];
+    for (let k = 0; k < 8; ++k) {
+      const v = 8 * p + k;
+      assert.equal(t.parts[v], p);
+      for (let axis = 0; axis < 3; ++axis) {
+        assert.ok(Math.abs(Math.abs(t.positions[3 * v + axis] - c[axis]) - h[axis]) < 1e-6);
+      }
+    }
+  }
+  const at = (i) => [t.positions[3 * i], t.positions[3 * i + 1], t.positions[3 * i + 2]];
+  for (let f = 0; f < t.indices.length; f += 3) {
+    const [a, b, c] = [at(t.indices[f]), at(t.indices[f + 1]), at(t.indices[f + 2])];
+    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    const w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    const box = STANDARD_SKELETON[t.parts[t.indices[f]]];
+    const out = [a[0] - box.box_center[0], a[1] - box.box_center[1], a[2] - box.box_center[2]];
+    assert.ok(n[0] * out[0] + n[1] * out[1] + n[2] * out[2] > 0, `triangle ${f / 3} faces inward`);
+    assert.ok(t.parts[t.indices[f]] === t.parts[t.indices[f + 1]] && t.parts[t.indices[f]] === t.parts[t.indices[f + 2]]);
+  }
+});
+
+test('the crowd geometry repeats a template per slot, each copy tagged with its slot', () => {
+  for (const template of [figureTemplate(), barTemplate(), labelTemplate(LABEL_CELLS)]) {
+    const slots = 3;
+    const g = crowdGeometry(template, slots);
+    const vertices = template.parts.length;
+    assert.equal(g.getAttribute('position').count, slots * vertices);
+    assert.equal(g.index.count, slots * template.indices.length);
+    assert.deepEqual(g.drawRange, { start: 0, count: 0 });
+    const avatar = g.getAttribute('crowdAvatar').array;
+    const part = g.getAttribute('crowdPart').array;
+    for (let i = 0; i < g.index.count; ++i) {
+      const v = g.index.array[i];
+      const s = Math.floor(i / template.indices.length);
+      assert.equal(avatar[v], s);
+      assert.equal(part[v], template.parts[template.indices[i % template.indices.length]]);
+    }
+  }
+  // Past 65535 vertices the index is 32-bit.
+  assert.ok(crowdGeometry(figureTemplate(), 1024).index.array instanceof Uint32Array);
+});
+
+const positions = (base) => Float64Array.from({ length: 3 * PART_COUNT }, (_, i) => base + i);
+const rotations = (base) => Float64Array.from({ length: 4 * PART_COUNT }, (_, i) => base + i / 100);
+
+test('pose buffer: slots are dense, grow in chunks and keep their data when the last moves in', () => {
+  const b = new PoseBuffer();
+  assert.equal(b.add(7), 0);
+  assert.equal(b.add(9), 1);
+  assert.equal(b.add(7), 0);
+  assert.equal(b.capacity, CAPACITY_CHUNK);
+  assert.equal(b.rows, Math.ceil((CAPACITY_CHUNK * TEXELS_PER_AVATAR) / TEXTURE_WIDTH));
+  assert.equal(b.texels.length, 4 * TEXTURE_WIDTH * b.rows);
+  assert.equal(b.drawn(1), false);
+  b.writePose(1, positions(100), rotations(5), 12);
+  b.writeLook(1, 0.1, 0.2, 0.3, 1.5);
+  assert.equal(b.drawn(1), true);
+  const texel = (slot, t) => Array.from(b.texels.subarray(4 * (slot * TEXELS_PER_AVATAR + t), 4 * (slot * TEXELS_PER_AVATAR + t) + 4));
+  assert.deepEqual(texel(1, 2 * 3), [109, 110, 111, 1]);  // part 3's joint
+  assert.deepEqual(texel(1, 2 * 3 + 1), [5.12, 5.13, 5.14, 5.15].map(Math.fround));
+  assert.deepEqual(texel(1, SHIRT_TEXEL), [0.1, 0.2, 0.3, 1].map(Math.fround));
+  assert.deepEqual(texel(1, FLAGS_TEXEL), [1, 0, 0, 0]);
+  b.remove(7);
+  assert.equal(b.count, 1);
+  assert.equal(b.slotOf.get(9), 0);
+  assert.equal(b.slotOf.has(7), false);
+  assert.equal(b.drawn(0), true);
+  assert.deepEqual(texel(0, 2 * 3), [109, 110, 111, 1]);
+  assert.deepEqual(Array.from(b.pelvis.subarray(0, 3)), [100, 101, 102]);
+  assert.equal(b.posedFrame[0], 12);
+  assert.deepEqual(b.joint(0, 3, [0, 0, 0]), [109, 110, 111]);
+  // A new avatar in a reused slot starts blank and never posed.
+  assert.equal(b.add(11), 1);
+  assert.equal(b.drawn(1), false);
+  assert.equal(b.posedFrame[1], -1);
+  for (let id = 100; id < 100 + CAPACITY_CHUNK; ++id) b.add(id);
+  assert.equal(b.capacity, 2 * CAPACITY_CHUNK);
+  assert.deepEqual(texel(0, 2 * 3), [109, 110, 111, 1]);
+});
+
+test('far avatars are posed every 2nd or 4th frame, staggered so each frame takes its share', () => {
+  assert.equal(poseInterval(0), 1);
+  assert.equal(poseInterval(NaN), 1);
+  assert.equal(poseInterval(EVERY_FRAME_WITHIN_M - 0.01), 1);
+  assert.equal(poseInterval(EVERY_FRAME_WITHIN_M), 2);
+  assert.equal(poseInterval(EVERY_2ND_FRAME_WITHIN_M - 0.01), 2);
+  assert.equal(poseInterval(EVERY_2ND_FRAME_WITHIN_M), 4);
+  assert.equal(poseInterval(1e6), 4);
+  for (const interval of [1, 2, 4]) {
+    for (let slot = 0; slot < 8; ++slot) {
+      let due = 0;
+      for (let frame = 0; frame < 16; ++frame) if (isPoseDue(frame, slot, interval)) ++due;
+      assert.equal(due, 16 / interval);
+    }
+    for (let frame = 0; frame < 8; ++frame) {
+      let due = 0;
+      for (let slot = 0; slot < 64; ++slot) if (isPoseDue(frame, slot, interval)) ++due;
+      assert.equal(due, 64 / interval);
+    }
+  }
+});
+
+test('label codes: centred ASCII, other characters as ?, blanks 0, cut to the cells', () => {
+  const out = new Uint8Array(2 * LABEL_CELLS).fill(9);
+  labelCodes('ab #1', out, LABEL_CELLS);
+  assert.deepEqual(Array.from(out.subarray(0, LABEL_CELLS)), new Array(LABEL_CELLS).fill(9));
+  const start = Math.floor((LABEL_CELLS - 5) / 2);
+  const expected = new Array(LABEL_CELLS).fill(0);
+  expected.splice(start, 5, 97, 98, 0, 35, 49);
+  assert.deepEqual(Array.from(out.subarray(LABEL_CELLS)), expected);
+  labelCodes('é', out);
+  assert.equal(out[Math.floor((LABEL_CELLS - 1) / 2)], 63);
+  labelCodes('x'.repeat(40), out);
+  assert.deepEqual(Array.from(out.subarray(0, LABEL_CELLS)), new Array(LABEL_CELLS).fill(120));
+});
