@@ -41,12 +41,16 @@ export class RoomState extends EventTarget {
     return a;
   }
 
+  // Segments of an avatar not known yet (its spawn was in a message the page could not
+  // decode) add it; returns whether they did, so that the set's change is announced.
   addSegments(timeMs, segments) {
+    const known = this.avatars.size;
     for (const s of segments) {
       const a = this.avatar(s.avatar);
       a.track.add(s.clip, (timeMs + s.start_offset_ms) / 1000, s.x_m, s.z_m, s.yaw_rad, s.blend_frames);
       a.track.prune(timeMs / 1000);
     }
+    return this.avatars.size !== known;
   }
 
   launch(timeMs, r) {
@@ -90,7 +94,7 @@ export class RoomState extends EventTarget {
       a.max_health = Math.max(a.max_health, s.health);
       a.pilot = s.pilot;
     }
-    this.addSegments(e.time_ms, e.segments);
+    const added = this.addSegments(e.time_ms, e.segments);
     for (const r of e.launched) this.launch(e.time_ms, r);
     for (const end of e.ended) {
       const rocket = this.rockets.get(end.rocket) ?? null;
@@ -108,7 +112,7 @@ export class RoomState extends EventTarget {
       for (const a of this.avatars.values()) if (a.pilot === id) a.pilot = undefined;
     }
     ++this.updates;
-    if (e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
+    if (added || e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
       this.dispatchEvent(new Event('avatars'));
       this.dispatchEvent(new Event('players'));
     }

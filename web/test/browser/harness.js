@@ -126,6 +126,47 @@ export async function waitFor(page, fn, arg, what, timeoutMs = 15000) {
   }
 }
 
+/** Avatars an operator fill adds at a time (see operatorFill). */
+export const FILL_STEP = 250;
+
+/**
+ * Fills a room to n avatars through an operator connection opened from the page (the server
+ * started with --operator-token token), FILL_STEP avatars at a time, each step once the page
+ * holds the avatars of the one before: the server announces a fill's avatars in one events
+ * message, with one segment each, and a message of more than 1024 segments breaks the
+ * protocol's limit, so the page would drop it whole. Resolves with the avatars spawned.
+ */
+export async function operatorFill(page, room, token, n) {
+  const spawned = [];
+  let target = await page.evaluate(() => window.feint.room.avatars.size);
+  while (target < n) {
+    target = Math.min(n, target + FILL_STEP);
+    const ok = await page.evaluate(async ({ n, token, room }) => new Promise((resolve, reject) => {
+      const ws = new WebSocket(`ws://${location.host}/ws`);
+      const timer = setTimeout(() => reject(new Error('no op_ok within 20 s')), 20000);
+      ws.onopen = () => ws.send(JSON.stringify({ type: 'hello', v: 1, role: 'operator', room, token }));
+      ws.onmessage = (e) => {
+        const m = JSON.parse(e.data);
+        if (m.type === 'welcome') ws.send(JSON.stringify({ type: 'op_fill', token, room, n }));
+        if (m.type === 'op_ok') {
+          clearTimeout(timer);
+          ws.close();
+          resolve(m);
+        }
+        if (m.type === 'error') {
+          clearTimeout(timer);
+          reject(new Error(`${m.code}: ${m.msg}`));
+        }
+      };
+    }), { n: target, token, room });
+    spawned.push(...(ok.a ?? []));
+    if (!ok.a?.length) break;  // the scene has no room for more
+    await waitFor(page, (ids) => ids.every((id) => window.feint.room.avatars.has(id)), ok.a,
+      `the page to hold the ${ok.a.length} avatars of a fill`, 30000);
+  }
+  return spawned;
+}
+
 /** Saves a screenshot under the artefacts folder; returns the PNG bytes. */
 export async function screenshot(page, name) {
   mkdirSync(ARTIFACTS_DIR, { recursive: true });
