@@ -1,5 +1,5 @@
 // The crowd's geometry: a template of one avatar (its 16 boxes, its health bar's two quads or
-// its label's character cells), each vertex tagged with its part, repeated for every slot of
+// its label's quad), each vertex tagged with its part, repeated for every slot of
 // the crowd with the slot's avatar index per vertex, so that one draw covers the whole crowd.
 // The templates are plain typed arrays; crowdGeometry() turns one into a BufferGeometry.
 
@@ -57,21 +57,10 @@ export function barTemplate() {
   return { positions, parts, indices: Uint16Array.from(indices) };
 }
 
-/** One avatar's label: `cells` character quads, corners (0..1, 0..1), part = the cell index. */
-export function labelTemplate(cells) {
-  const positions = new Float32Array(cells * 4 * 3);
-  const parts = new Float32Array(cells * 4);
-  const indices = [];
-  for (let q = 0; q < cells; ++q) {
-    for (let k = 0; k < 4; ++k) {
-      const v = 4 * q + k;
-      positions[3 * v] = k & 1;
-      positions[3 * v + 1] = (k & 2) >> 1;
-      parts[v] = q;
-    }
-    indices.push(4 * q, 4 * q + 1, 4 * q + 3, 4 * q, 4 * q + 3, 4 * q + 2);
-  }
-  return { positions, parts, indices: Uint16Array.from(indices) };
+/** One avatar's label: one quad, corners (0..1, 0..1) (the fragment shader draws the glyphs). */
+export function labelTemplate() {
+  const positions = Float32Array.of(0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0);
+  return { positions, parts: new Float32Array(4), indices: Uint16Array.of(0, 1, 3, 0, 3, 2) };
 }
 
 /**

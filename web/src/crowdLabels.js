@@ -1,12 +1,12 @@
 // Every avatar's name label in one draw: a glyph atlas (printable ASCII, drawn once into a
 // canvas), each slot's text as glyph codes in a small byte texture (written when the names
-// change, not per frame), and one mesh of LABEL_CELLS character quads per slot, placed above
-// the head read from the pose texture, facing the camera, shown within LABEL_RANGE_M.
+// change, not per frame), and one mesh of a quad per slot, placed above the head read from the
+// pose texture, facing the camera, shown within LABEL_RANGE_M; the fragment shader picks each
+// of its LABEL_CELLS cells' glyph.
 
 import * as THREE from 'three';
 import { crowdGeometry, indicesPerAvatar, labelTemplate } from './crowdGeometry.js';
 import { POSE_FETCH_GLSL } from './crowdMesh.js';
-import { FLAGS_TEXEL } from './poseBuffer.js';
 
 /** Characters a label shows (longer texts are cut). */
 export const LABEL_CELLS = 16;
@@ -60,43 +60,46 @@ function glyphAtlas() {
   return texture;
 }
 
+// A quad of LABEL_CELLS cells above the head (the head's joint + 0.75 m), facing the camera.
 const VERTEX = /* glsl */`
 ${POSE_FETCH_GLSL}
-uniform highp usampler2D labelCodes;
-varying vec2 vUv;
+varying vec2 vCell;
+flat varying int vSlot;
 void main() {
   int slot = int(crowdAvatar + 0.5);
-  int cell = int(crowdPart + 0.5);
-  int i = slot * ${LABEL_CELLS / 4} + cell / 4;
-  int w = textureSize(labelCodes, 0).x;
-  uvec4 codes = texelFetch(labelCodes, ivec2(i % w, i / w), 0);
-  int code = int(codes[cell % 4]);
-  vec3 anchor = crowdTexel(slot, 6).xyz + vec3(0.0, 0.75, 0.0);
+  vec4 head = crowdTexel(slot, 6);
+  vec3 anchor = head.xyz + vec3(0.0, 0.75, 0.0);
   vec4 mvPosition = viewMatrix * vec4(anchor, 1.0);
-  mvPosition.x += (float(cell) - ${LABEL_CELLS / 2}.0 + position.x) * ${CELL_M[0]};
-  mvPosition.y += (position.y - 0.5) * ${CELL_M[1]};
+  mvPosition.xy += (position.xy - 0.5) * vec2(${LABEL_CELLS}.0 * ${CELL_M[0]}, ${CELL_M[1]});
   gl_Position = projectionMatrix * mvPosition;
-  int glyph = code - ${FIRST_GLYPH};
-  vUv = vec2((float(glyph % ${ATLAS_COLUMNS}) + position.x) / ${ATLAS_COLUMNS}.0,
-             1.0 - (float(glyph / ${ATLAS_COLUMNS}) + 1.0 - position.y) / ${ATLAS_ROWS}.0);
-  if (code == 0 || crowdTexel(slot, ${FLAGS_TEXEL}).x < 0.5
-      || distance(anchor, cameraPosition) >= ${LABEL_RANGE_M}.0) {
-    gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
-  }
+  vCell = position.xy * vec2(${LABEL_CELLS}.0, 1.0);
+  vSlot = slot;
+  if (head.w < 0.5 || distance(anchor, cameraPosition) >= ${LABEL_RANGE_M}.0) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 }
 `;
 
+// Each cell shows the glyph of its code (0: blank) from the atlas.
 const FRAGMENT = /* glsl */`
 uniform sampler2D atlas;
-varying vec2 vUv;
+uniform highp usampler2D labelCodes;
+varying vec2 vCell;
+flat varying int vSlot;
 void main() {
-  gl_FragColor = texture2D(atlas, vUv);
+  int cell = clamp(int(vCell.x), 0, ${LABEL_CELLS - 1});
+  int i = vSlot * ${LABEL_CELLS / 4} + cell / 4;
+  int w = textureSize(labelCodes, 0).x;
+  int code = int(texelFetch(labelCodes, ivec2(i % w, i / w), 0)[cell % 4]);
+  if (code == 0) discard;
+  int glyph = code - ${FIRST_GLYPH};
+  vec2 uv = vec2((float(glyph % ${ATLAS_COLUMNS}) + fract(vCell.x)) / ${ATLAS_COLUMNS}.0,
+                 1.0 - (float(glyph / ${ATLAS_COLUMNS}) + 1.0 - vCell.y) / ${ATLAS_ROWS}.0);
+  gl_FragColor = texture2D(atlas, uv);
   if (gl_FragColor.a < 0.02) discard;
   #include <colorspace_fragment>
 }
 `;
 
-const LABEL = labelTemplate(LABEL_CELLS);
+const LABEL = labelTemplate();
 
 /** The crowd's name labels, slot by slot as the PoseBuffer numbers them. */
 export class CrowdLabels {

@@ -5,7 +5,7 @@
 
 import * as THREE from 'three';
 import { barTemplate, crowdGeometry, figureTemplate, indicesPerAvatar } from './crowdGeometry.js';
-import { FLAGS_TEXEL, SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
+import { SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
 
 /** GLSL: the pose texture and reading an avatar's texels (slot, texel) from it. */
 export const POSE_FETCH_GLSL = /* glsl */`
@@ -35,10 +35,9 @@ int crowdP = int(crowdPart + 0.5);
 vec4 crowdJoint = crowdTexel(crowdSlot, 2 * crowdP);
 vec4 crowdQ = crowdTexel(crowdSlot, 2 * crowdP + 1);
 vec3 transformed = crowdJoint.xyz + crowdRotate(crowdQ, position);
-vec4 crowdShirt = crowdTexel(crowdSlot, ${SHIRT_TEXEL});
 vCrowdColour = crowdP == 3 || crowdP == 6 || crowdP == 9 ? crowdSkin
-  : crowdP >= 10 ? crowdTrousers : crowdShirt.rgb;
-bool crowdHidden = crowdTexel(crowdSlot, ${FLAGS_TEXEL}).x < 0.5;
+  : crowdP >= 10 ? crowdTrousers : crowdTexel(crowdSlot, ${SHIRT_TEXEL}).rgb;
+bool crowdHidden = crowdJoint.w < 0.5;
 `;
 
 // The bar above the head (the head's joint + 0.45 m), facing the camera: the background 0.8 m
@@ -59,7 +58,7 @@ if (crowdPart < 0.5) {
 vec4 mvPosition = viewMatrix * vec4(crowdHead.xyz + vec3(0.0, 0.45, 0.0), 1.0);
 mvPosition.xyz += crowdLocal;
 gl_Position = projectionMatrix * mvPosition;
-if (crowdTexel(crowdSlot, ${FLAGS_TEXEL}).x < 0.5) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
+if (crowdHead.w < 0.5) gl_Position = vec4(0.0, 0.0, 2.0, 1.0);
 `;
 
 // THREE.Color.setHSL and the sRGB transfer function, for the bar's fill colour.

@@ -1,17 +1,18 @@
 // The crowd's pose as structure-of-arrays typed arrays, one slot per avatar: what the crowd
 // mesh's vertex shader reads (every part's world joint position and rotation, the shirt colour,
-// the health, whether the slot is drawn), laid out as RGBA float texels, plus the pelvis and
+// the health), laid out as RGBA float texels, plus the pelvis and
 // head positions and the frame each slot was last posed in. Slots are dense: removing one
 // moves the last into its place. Writing allocates nothing; only growing does, in chunks.
 
 import { PART_COUNT } from './skeleton.js';
 
-/** Texels (4 floats each) per avatar: 2 per part (joint position, rotation), shirt, flags. */
-export const TEXELS_PER_AVATAR = 2 * PART_COUNT + 2;
+/**
+ * Texels (4 floats each) per avatar: 2 per part (joint position x, y, z and w = 1 once posed:
+ * the slot is drawn; rotation quaternion x, y, z, w), then the shirt.
+ */
+export const TEXELS_PER_AVATAR = 2 * PART_COUNT + 1;
 /** Texel of an avatar's shirt colour (linear r, g, b) and health fraction (a). */
 export const SHIRT_TEXEL = 2 * PART_COUNT;
-/** Texel of an avatar's flags: x = 1 when drawn. */
-export const FLAGS_TEXEL = 2 * PART_COUNT + 1;
 /** Width of the pose texture in texels; avatars run on from row to row. */
 export const TEXTURE_WIDTH = 1024;
 /** Slots are added this many at a time. */
@@ -97,7 +98,6 @@ export class PoseBuffer {
       t[o + 4] = rotations[4 * p]; t[o + 5] = rotations[4 * p + 1];
       t[o + 6] = rotations[4 * p + 2]; t[o + 7] = rotations[4 * p + 3];
     }
-    t[slot * FLOATS + 4 * FLAGS_TEXEL] = 1;
     this.pelvis[3 * slot] = positions[0];
     this.pelvis[3 * slot + 1] = positions[1];
     this.pelvis[3 * slot + 2] = positions[2];
@@ -115,7 +115,7 @@ export class PoseBuffer {
 
   /** Whether a slot is drawn (it has been posed). */
   drawn(slot) {
-    return this.texels[slot * FLOATS + 4 * FLAGS_TEXEL] === 1;
+    return this.texels[slot * FLOATS + 3] === 1;
   }
 
   /** Part p's joint position of a slot into out [x, y, z]. */

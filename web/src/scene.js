@@ -184,7 +184,8 @@ export class AvatarView {
       if (slot === undefined) continue;
       const p = 3 * slot;
       const never = poses.posedFrame[slot] < 0;
-      const d = Math.hypot(poses.pelvis[p] - cx, poses.pelvis[p + 1] - cy, poses.pelvis[p + 2] - cz);
+      const dx = poses.pelvis[p] - cx, dy = poses.pelvis[p + 1] - cy, dz = poses.pelvis[p + 2] - cz;
+      const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
       if ((never || isPoseDue(frame, slot, poseInterval(d))) && a.track.poseAt(library, timeS, this.m_pose)) {
         forwardKinematics(this.m_pose, pos, this.m_rotations);
         poses.writePose(slot, pos, this.m_rotations, frame);

@@ -1,11 +1,15 @@
 // Prints the client's figures (never asserted): frames per second in headless Chromium at
-// 640x360 with 50 and 200 avatars (an operator fill), and the JS time per frame to pose 1000
-// avatars, both in node (the motion module alone) and in the page (posing + instance upload).
+// 640x360 with 50, 200 and 1000 avatars (operator fills), with the draw calls of a frame and the
+// avatars drawn, and the JS time per frame to pose 1000 avatars, both in node (the motion module
+// alone, every avatar every frame) and in the page (the AvatarView: posing by the far-posing
+// rule, pose texture written).
 // Run: node test/figures/measure.js   (after building feint-server)
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
 import { MotionLibrary, SegmentTrack, createPose, forwardKinematics } from '../../src/motion.js';
-import { launchBrowser, newPage, REPO_DIR, screenshot, startServer, waitFor } from '../browser/harness.js';
+import {
+  launchBrowser, newPage, operatorFill, REPO_DIR, screenshot, startServer, waitFor,
+} from '../browser/harness.js';
 
 const TOKEN = 'figures-token';
 // The open field: room for 1000 avatars at the spawn spiral (the arena's 40 m x 40 m is not).
@@ -41,58 +45,62 @@ function nodePoseFigure(count, frames) {
   return (performance.now() - t0) / frames;
 }
 
-async function fill(page, n) {
-  return page.evaluate(async ({ n, token, room }) => new Promise((resolve, reject) => {
-    const ws = new WebSocket(`ws://${location.host}/ws`);
-    const timer = setTimeout(() => reject(new Error('no op_ok')), 20000);
-    ws.onopen = () => ws.send(JSON.stringify({ type: 'hello', v: 1, role: 'operator', room, token }));
-    ws.onmessage = (e) => {
-      const m = JSON.parse(e.data);
-      if (m.type === 'welcome') ws.send(JSON.stringify({ type: 'op_fill', token, room, n }));
-      if (m.type === 'op_ok') {
-        clearTimeout(timer);
-        ws.close();
-        resolve(m);
-      }
-      if (m.type === 'error') {
-        clearTimeout(timer);
-        reject(new Error(`${m.code}: ${m.msg}`));
-      }
+// Counts the page's WebGL draws of each frame: calls, and the draws SwiftShader runs for them
+// (one per instance of an instanced call).
+function countDraws() {
+  const c = { calls: 0, draws: 0, frame: { calls: 0, draws: 0 } };
+  window.glDraws = c;
+  const P = WebGL2RenderingContext.prototype;
+  for (const [name, instances] of [['drawArrays', -1], ['drawElements', -1], ['drawArraysInstanced', 3], ['drawElementsInstanced', 4]]) {
+    const f = P[name];
+    P[name] = function draw(...args) {
+      c.calls += 1;
+      c.draws += instances < 0 ? 1 : args[instances];
+      return f.apply(this, args);
     };
-  }), { n, token: TOKEN, room: ROOM });
+  }
+  const tick = () => {
+    c.frame = { calls: c.calls, draws: c.draws };
+    c.calls = 0;
+    c.draws = 0;
+    requestAnimationFrame(tick);
+  };
+  requestAnimationFrame(tick);
 }
 
 async function browserFigure(browser, server, n, seconds) {
   const page = await newPage(browser);
+  await page.addInitScript(countDraws);
   await page.goto(`${server.url}?room=${ROOM}&role=spectator&name=figures`);
   await waitFor(page, () => window.feint && window.feint.motionsLoaded && window.feint.conn.state === 'joined',
     undefined, 'the page to join');
-  const before = await page.evaluate(() => window.feint.room.avatars.size);
-  const ok = await fill(page, n);
-  const expected = before + (ok.a ? ok.a.length : 0);
-  await waitFor(page, (k) => window.feint.room.avatars.size >= k, Math.min(n, expected), `${n} avatars`, 30000);
-  await page.waitForTimeout(2000);
+  await operatorFill(page, ROOM, TOKEN, n);
+  await waitFor(page, (k) => window.feint.room.avatars.size >= k, n, `${n} avatars`, 30000);
+  await page.waitForTimeout(2000);  // let the frame rate settle after the fill
   const a = await page.evaluate(() => ({ frames: window.feint.stats.frames, t: performance.now() }));
   await page.waitForTimeout(seconds * 1000);
   const b = await page.evaluate(() => ({
     frames: window.feint.stats.frames, t: performance.now(), pose_ms: window.feint.stats.pose_ms,
-    avatars: window.feint.room.avatars.size,
+    avatars: window.feint.room.avatars.size, drawn: window.feint.avatarsDrawn, gl: window.glDraws.frame,
   }));
   await screenshot(page, `figures-${n}-avatars`);
   await page.close();
-  return { avatars: b.avatars, fps: (1000 * (b.frames - a.frames)) / (b.t - a.t), pose_ms: b.pose_ms };
+  return {
+    avatars: b.avatars, fps: (1000 * (b.frames - a.frames)) / (b.t - a.t), pose_ms: b.pose_ms, gl: b.gl, drawn: b.drawn,
+  };
 }
 
 const nodeMs = nodePoseFigure(1000, 100);
 console.log(`node: posing 1000 avatars (segment blend + forward kinematics): ${nodeMs.toFixed(2)} ms per frame`);
 
-// In the page: the client's own AvatarView posing 1000 avatars of synthetic segment streams
-// (the server's fill stops short of 1000), boxes, bars and labels included, rendering aside.
+// In the page: the client's own AvatarView posing 1000 avatars of synthetic segment streams,
+// placed as the server's fill places them (a golden-angle spiral from the centre), seen from
+// the room's first camera spot (0, 1.7, 30) as a spectator first sees them; rendering aside.
 async function pagePoseFigure(browser, server, count, frames) {
   const page = await newPage(browser);
   await page.goto(`${server.url}?room=${ROOM}&role=spectator&name=figures`);
   await waitFor(page, () => window.feint && window.feint.motionsLoaded, undefined, 'the page to load');
-  const ms = await page.evaluate(async ({ count, frames }) => {
+  const r = await page.evaluate(async ({ count, frames }) => {
     const THREE = await import('three');
     const { AvatarView } = await import('./src/scene.js');
     const { RoomState } = await import('./src/room.js');
@@ -104,22 +112,31 @@ async function pagePoseFigure(browser, server, count, frames) {
     for (let i = 0; i < count; ++i) {
       const a = ids[i % ids.length];
       const b = ids[(i * 7 + 3) % ids.length];
-      segments.push({ avatar: i, clip: a, start_offset_ms: 0, x_m: i % 40, z_m: Math.floor(i / 40), yaw_rad: 0.1 * i });
+      const d = 1.5 * Math.sqrt(i + 1);
+      const x = d * Math.cos(i * 2.39996);
+      const z = d * Math.sin(i * 2.39996);
+      segments.push({ avatar: i, clip: a, start_offset_ms: 0, x_m: x, z_m: z, yaw_rad: 0.1 * i });
       segments.push({ avatar: i, clip: b, start_offset_ms: Math.round(1000 * library.advanceSeconds(a)),
-        x_m: i % 40, z_m: Math.floor(i / 40) + 0.5, yaw_rad: 0.1 * i });
+        x_m: x, z_m: z + 0.5, yaw_rad: 0.1 * i });
     }
     room.applyKeyframe({ time_ms: 0, avatars: segments.filter((_, k) => k % 2 === 0).map((s) => ({ avatar: s.avatar, health: 100 })),
       segments, rockets: [], players: [] });
     const view = new AvatarView(new THREE.Scene());
     const camera = new THREE.PerspectiveCamera();
+    camera.position.set(0, 1.7, 30);
+    camera.lookAt(0, 1, 0);
     view.sync(room);
     for (let f = 0; f < 20; ++f) view.update(room, library, 0.2 + f / 60, camera);
+    let posed = 0;
     const t0 = performance.now();
-    for (let f = 0; f < frames; ++f) view.update(room, library, 0.2 + f / 60, camera);
-    return (performance.now() - t0) / frames;
+    for (let f = 0; f < frames; ++f) {
+      view.update(room, library, 0.2 + f / 60, camera);
+      posed += view.posed ?? count;
+    }
+    return { ms: (performance.now() - t0) / frames, posed: posed / frames };
   }, { count, frames });
   await page.close();
-  return ms;
+  return r;
 }
 
 // A fresh server per crowd size: the fill's spawn spiral starts from the centre every time.
@@ -129,12 +146,14 @@ try {
     const server = await startServer(['--scenario', ROOM, '--operator-token', TOKEN, '--duration', '600']);
     try {
       if (n === 1000) {
-        const ms = await pagePoseFigure(browser, server, 1000, 60);
-        console.log(`chromium: AvatarView posing 1000 avatars (pose, FK, 16 box + 2 bar instances each): ${ms.toFixed(2)} ms per frame`);
+        const p = await pagePoseFigure(browser, server, 1000, 120);
+        console.log(`chromium: AvatarView posing 1000 avatars: ${p.ms.toFixed(2)} ms per frame ` +
+          `(${p.posed.toFixed(0)} posed per frame on average)`);
       }
       const r = await browserFigure(browser, server, n, 5);
-      console.log(`chromium 640x360, ${r.avatars} avatars (fill to ${n}): ${r.fps.toFixed(1)} frames/s, ` +
-        `JS posing + instance upload ${r.pose_ms.toFixed(2)} ms per frame`);
+      console.log(`chromium 640x360, ${r.avatars} avatars (fill to ${n}, ${r.drawn ?? '?'} drawn): ` +
+        `${r.fps.toFixed(1)} frames/s, ${r.gl.calls} WebGL draw calls a frame (${r.gl.draws} draws in SwiftShader), ` +
+        `JS posing ${r.pose_ms.toFixed(2)} ms per frame`);
     } finally {
       await server.stop();
     }

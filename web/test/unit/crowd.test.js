@@ -5,9 +5,9 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { barTemplate, crowdGeometry, figureTemplate, labelTemplate } from '../../src/crowdGeometry.js';
 import {
-  CAPACITY_CHUNK, FLAGS_TEXEL, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
+  CAPACITY_CHUNK, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
 } from '../../src/poseBuffer.js';
-import { EVERY_2ND_FRAME_WITHIN_M, EVERY_FRAME_WITHIN_M, isPoseDue, poseInterval } from '../../src/poseRate.js';
+import { EVERY_FRAME_WITHIN_M, MAX_POSE_INTERVAL, isPoseDue, poseInterval } from '../../src/poseRate.js';
 import { LABEL_CELLS, labelCodes } from '../../src/crowdLabels.js';
 import { PART_COUNT, STANDARD_SKELETON } from '../../src/skeleton.js';
 
@@ -39,7 +39,7 @@ test('the figure template holds 16 boxes of their skeleton size, every triangle 
 });
 
 test('the crowd geometry repeats a template per slot, each copy tagged with its slot', () => {
-  for (const template of [figureTemplate(), barTemplate(), labelTemplate(LABEL_CELLS)]) {
+  for (const template of [figureTemplate(), barTemplate(), labelTemplate()]) {
     const slots = 3;
     const g = crowdGeometry(template, slots);
     const vertices = template.parts.length;
@@ -78,7 +78,6 @@ test('pose buffer: slots are dense, grow in chunks and keep their data when the 
   assert.deepEqual(texel(1, 2 * 3), [109, 110, 111, 1]);  // part 3's joint
   assert.deepEqual(texel(1, 2 * 3 + 1), [5.12, 5.13, 5.14, 5.15].map(Math.fround));
   assert.deepEqual(texel(1, SHIRT_TEXEL), [0.1, 0.2, 0.3, 1].map(Math.fround));
-  assert.deepEqual(texel(1, FLAGS_TEXEL), [1, 0, 0, 0]);
   b.remove(7);
   assert.equal(b.count, 1);
   assert.equal(b.slotOf.get(9), 0);
@@ -97,15 +96,17 @@ test('pose buffer: slots are dense, grow in chunks and keep their data when the 
   assert.deepEqual(texel(0, 2 * 3), [109, 110, 111, 1]);
 });
 
-test('far avatars are posed every 2nd or 4th frame, staggered so each frame takes its share', () => {
+test('far avatars are posed less often, the interval doubling with the distance, staggered by slot', () => {
+  const near = EVERY_FRAME_WITHIN_M;
   assert.equal(poseInterval(0), 1);
   assert.equal(poseInterval(NaN), 1);
-  assert.equal(poseInterval(EVERY_FRAME_WITHIN_M - 0.01), 1);
-  assert.equal(poseInterval(EVERY_FRAME_WITHIN_M), 2);
-  assert.equal(poseInterval(EVERY_2ND_FRAME_WITHIN_M - 0.01), 2);
-  assert.equal(poseInterval(EVERY_2ND_FRAME_WITHIN_M), 4);
-  assert.equal(poseInterval(1e6), 4);
-  for (const interval of [1, 2, 4]) {
+  assert.equal(poseInterval(near - 0.01), 1);
+  assert.equal(poseInterval(near), 2);
+  assert.equal(poseInterval(2 * near - 0.01), 2);
+  assert.equal(poseInterval(2 * near), 4);
+  assert.equal(poseInterval(4 * near), MAX_POSE_INTERVAL);
+  assert.equal(poseInterval(1e6), MAX_POSE_INTERVAL);
+  for (const interval of [1, 2, 4, 8]) {
     for (let slot = 0; slot < 8; ++slot) {
       let due = 0;
       for (let frame = 0; frame < 16; ++frame) if (isPoseDue(frame, slot, interval)) ++due;
