@@ -18,7 +18,7 @@ const ATLAS_COLUMNS = 16;
 const ATLAS_ROWS = Math.ceil(GLYPHS / ATLAS_COLUMNS);
 const CELL_PX = [24, 48];
 const CELL_M = [0.085, 0.17];
-const CODES_WIDTH = 1024;  // texels (4 codes each) per row of the code texture
+const LABELS_PER_ROW = 256;  // of the code texture (a power of 2): 4 texels of 4 codes each
 
 /**
  * The glyph codes of a label text, centred in LABEL_CELLS cells, into out (from offset):
@@ -86,9 +86,8 @@ varying vec2 vCell;
 flat varying int vSlot;
 void main() {
   int cell = clamp(int(vCell.x), 0, ${LABEL_CELLS - 1});
-  int i = vSlot * ${LABEL_CELLS / 4} + cell / 4;
-  int w = textureSize(labelCodes, 0).x;
-  int code = int(texelFetch(labelCodes, ivec2(i % w, i / w), 0)[cell % 4]);
+  ivec2 at = ivec2((vSlot & ${LABELS_PER_ROW - 1}) * ${LABEL_CELLS / 4} + (cell >> 2), vSlot >> ${Math.log2(LABELS_PER_ROW)});
+  int code = int(texelFetch(labelCodes, at, 0)[cell & 3]);
   if (code == 0) discard;
   int glyph = code - ${FIRST_GLYPH};
   vec2 uv = vec2((float(glyph % ${ATLAS_COLUMNS}) + fract(vCell.x)) / ${ATLAS_COLUMNS}.0,
@@ -125,12 +124,12 @@ export class CrowdLabels {
   /** Holds `capacity` slots (the PoseBuffer's capacity); keeps the codes written so far. */
   fit(capacity) {
     if (capacity === this.m_capacity) return;
-    const rows = Math.ceil((capacity * LABEL_CELLS) / 4 / CODES_WIDTH);
-    const codes = new Uint8Array(rows * CODES_WIDTH * 4);
+    const rows = Math.ceil(capacity / LABELS_PER_ROW);
+    const codes = new Uint8Array(rows * LABELS_PER_ROW * LABEL_CELLS);
     codes.set(this.codes.subarray(0, Math.min(codes.length, this.codes.length)));
     this.codes = codes;
     this.m_codes?.dispose();
-    this.m_codes = new THREE.DataTexture(codes, CODES_WIDTH, rows, THREE.RGBAIntegerFormat, THREE.UnsignedByteType);
+    this.m_codes = new THREE.DataTexture(codes, (LABELS_PER_ROW * LABEL_CELLS) / 4, rows, THREE.RGBAIntegerFormat, THREE.UnsignedByteType);
     this.m_codes.internalFormat = 'RGBA8UI';
     this.m_codes.minFilter = THREE.NearestFilter;
     this.m_codes.magFilter = THREE.NearestFilter;

@@ -5,7 +5,7 @@
 
 import * as THREE from 'three';
 import { barTemplate, crowdGeometry, figureTemplate, indicesPerAvatar } from './crowdGeometry.js';
-import { SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
+import { AVATARS_PER_ROW, SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
 
 /** GLSL: the pose texture and reading an avatar's texels (slot, texel) from it. */
 export const POSE_FETCH_GLSL = /* glsl */`
@@ -13,9 +13,8 @@ uniform highp sampler2D crowdPose;
 attribute float crowdPart;
 attribute float crowdAvatar;
 vec4 crowdTexel(int slot, int texel) {
-  int i = slot * ${TEXELS_PER_AVATAR} + texel;
-  int w = textureSize(crowdPose, 0).x;
-  return texelFetch(crowdPose, ivec2(i % w, i / w), 0);
+  ivec2 at = ivec2((slot & ${AVATARS_PER_ROW - 1}) * ${TEXELS_PER_AVATAR} + texel, slot >> ${Math.log2(AVATARS_PER_ROW)});
+  return texelFetch(crowdPose, at, 0);
 }
 vec3 crowdRotate(vec4 q, vec3 v) {
   vec3 t = 2.0 * cross(q.xyz, v);

@@ -13,9 +13,14 @@ import { PART_COUNT } from './skeleton.js';
 export const TEXELS_PER_AVATAR = 2 * PART_COUNT + 1;
 /** Texel of an avatar's shirt colour (linear r, g, b) and health fraction (a). */
 export const SHIRT_TEXEL = 2 * PART_COUNT;
-/** Width of the pose texture in texels; avatars run on from row to row. */
-export const TEXTURE_WIDTH = 1024;
-/** Slots are added this many at a time. */
+/**
+ * Avatars in a row of the pose texture: a power of 2, so that a shader finds an avatar's texels
+ * with a mask and a shift (integer division is slow in a software renderer's vertex shader).
+ */
+export const AVATARS_PER_ROW = 32;
+/** Width of the pose texture in texels. */
+export const TEXTURE_WIDTH = AVATARS_PER_ROW * TEXELS_PER_AVATAR;
+/** Slots are added this many at a time (a multiple of AVATARS_PER_ROW). */
 export const CAPACITY_CHUNK = 256;
 
 const FLOATS = 4 * TEXELS_PER_AVATAR;
@@ -27,7 +32,7 @@ export class PoseBuffer {
     this.capacity = 0;
     /** Slots in use (0 .. count-1). */
     this.count = 0;
-    /** Texel data: TEXELS_PER_AVATAR RGBA texels per slot, TEXTURE_WIDTH texels per row. */
+    /** Texel data: TEXELS_PER_AVATAR RGBA texels per slot, AVATARS_PER_ROW slots per row. */
     this.texels = new Float32Array(0);
     /** Rows of the texel data. */
     this.rows = 0;
@@ -45,7 +50,7 @@ export class PoseBuffer {
   reserve(n) {
     if (n <= this.capacity) return false;
     const capacity = Math.ceil(n / CAPACITY_CHUNK) * CAPACITY_CHUNK;
-    const rows = Math.ceil((capacity * TEXELS_PER_AVATAR) / TEXTURE_WIDTH);
+    const rows = capacity / AVATARS_PER_ROW;
     const texels = new Float32Array(rows * TEXTURE_WIDTH * 4);
     texels.set(this.texels.subarray(0, Math.min(this.texels.length, texels.length)));
     const pelvis = new Float32Array(3 * capacity);

@@ -5,7 +5,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { barTemplate, crowdGeometry, figureTemplate, labelTemplate } from '../../src/crowdGeometry.js';
 import {
-  CAPACITY_CHUNK, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
+  AVATARS_PER_ROW, CAPACITY_CHUNK, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
 } from '../../src/poseBuffer.js';
 import { EVERY_FRAME_WITHIN_M, MAX_POSE_INTERVAL, isPoseDue, poseInterval } from '../../src/poseRate.js';
 import { LABEL_CELLS, labelCodes } from '../../src/crowdLabels.js';
@@ -68,7 +68,8 @@ test('pose buffer: slots are dense, grow in chunks and keep their data when the 
   assert.equal(b.add(9), 1);
   assert.equal(b.add(7), 0);
   assert.equal(b.capacity, CAPACITY_CHUNK);
-  assert.equal(b.rows, Math.ceil((CAPACITY_CHUNK * TEXELS_PER_AVATAR) / TEXTURE_WIDTH));
+  assert.equal(b.rows * AVATARS_PER_ROW, CAPACITY_CHUNK);
+  assert.equal(TEXTURE_WIDTH, AVATARS_PER_ROW * TEXELS_PER_AVATAR);
   assert.equal(b.texels.length, 4 * TEXTURE_WIDTH * b.rows);
   assert.equal(b.drawn(1), false);
   b.writePose(1, positions(100), rotations(5), 12);
