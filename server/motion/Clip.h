@@ -14,11 +14,15 @@ namespace feint::motion {
 /// identity (standing at the origin, facing +Z), so a clip instance is placed in the world by
 /// one Placement.
 struct Clip {
-    int id = 0;                     ///< the thesis' number, 1..22
-    std::string name;               ///< the thesis' name
-    std::vector<int> next;          ///< ids of the clips that may follow (Figure 6.1)
-    float preference = 1.0f;        ///< mu_motion in [0, 1]: lower for more complex motions
-    int inverse_of = 0;             ///< non-zero: this clip is that clip played backwards
+    int id = 0;               ///< the thesis' number, 1..22
+    std::string name;         ///< the thesis' name
+    std::vector<int> next;    ///< ids of the clips that may follow (Figure 6.1)
+    float preference = 1.0f;  ///< mu_motion in [0, 1]: lower for more complex motions
+    int inverse_of = 0;       ///< non-zero: this clip is that clip played backwards
+    /// Non-zero: the successor that goes on with the same motion (a motion graph's piece that
+    /// continues this one's source clip, frame for frame), one of `next`. A stream may leave
+    /// it out: a segment of this clip with no successor sent is followed by that one.
+    int goes_on = 0;
     std::vector<Pose> frames;       ///< one pose per frame, in the clip's own frame
     std::vector<Placement> ground;  ///< derived: groundOf(frames[i]) for every frame
 

@@ -211,7 +211,8 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
                            : src.name;
         const bool last = s.exit_frame == lib.advanceFrames(s.clip);
         if (!last) {
-            piece.next.push_back(entry_piece.at({s.clip, s.exit_frame}));  // the clip goes on
+            piece.goes_on = entry_piece.at({s.clip, s.exit_frame});  // the clip goes on
+            piece.next.push_back(piece.goes_on);
         }
         // The authored transitions come first at a clip's end (made first above).
         m_core.push_back(last ? static_cast<int>(src.next.size()) : 1);

@@ -2,6 +2,7 @@
 
 #include "motion/PlacedPose.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -67,6 +68,10 @@ MotionLibrary::MotionLibrary(float fps, int blend_frames, std::vector<Clip> clip
             if (n < 1 || n > count) {
                 fail(clip, "next", "unknown successor id " + std::to_string(n));
             }
+        }
+        if (clip.goes_on != 0 &&
+            std::find(clip.next.begin(), clip.next.end(), clip.goes_on) == clip.next.end()) {
+            fail(clip, "goes_on", "must be one of 'next'");
         }
     }
     // Inverse clips take their source's frames, backwards; their own frame count must match.

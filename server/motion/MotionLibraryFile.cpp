@@ -101,6 +101,7 @@ MotionLibrary parseMotionLibrary(const nlohmann::json& document, const std::stri
         clip.next = c["next"].get<std::vector<int>>();
         clip.preference = c["preference"].get<float>();
         clip.inverse_of = c.value("inverse_of", 0);
+        clip.goes_on = c.value("goes_on", 0);
         const std::size_t declared = c["frames"].get<std::size_t>();
         if (c.contains("poses")) {
             const nlohmann::json& poses = c["poses"];
@@ -152,6 +153,9 @@ nlohmann::json motionLibraryToJson(const MotionLibrary& library, const std::stri
                             {"frames", clip.frameCount()},
                             {"next", clip.next},
                             {"preference", rounded(clip.preference)}};
+        if (clip.goes_on != 0) {
+            c["goes_on"] = clip.goes_on;
+        }
         if (clip.inverse_of != 0) {
             c["inverse_of"] = clip.inverse_of;
         } else {
