@@ -25,7 +25,10 @@ Pose segmentPose(const MotionLibrary& library, const MotionSegment& current,
     }
     const Pose cur = placedSample(library, current, time_s);
     const double n = library.blendFrames();
-    if (previous == nullptr || f >= n) {
+    // A clip going on plays the same frames as the one before: nothing to blend (and blending
+    // would hold the previous piece's last frame for the blend's final part of a frame).
+    if (previous == nullptr || f >= n ||
+        (library.hasClip(previous->clip) && library.clip(previous->clip).goes_on == current.clip)) {
         return cur;
     }
     const Pose prv = placedSample(library, *previous, time_s);

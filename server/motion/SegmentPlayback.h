@@ -13,7 +13,7 @@ namespace feint::motion {
 ///   f   = (time_s - current.start_time_s) * fps          frames into the current clip
 ///   if previous and f < 0: the previous segment alone, at its own frame
 ///   cur = placePose(current.placement, sampleClip(current clip, f))
-///   if previous and f < n:
+///   if previous and f < n and current.clip is not previous clip's goes_on:
 ///       fp  = (time_s - previous.start_time_s) * fps      frames into the previous clip
 ///       prv = placePose(previous.placement, sampleClip(previous clip, fp))
 ///       return blendPoses(prv, cur, f / n)                root lerped, rotations slerped

@@ -4,6 +4,7 @@ feint_unit_tests(feint_motion_tests
     BvhParserTest.cpp
     ClipAnalysisTest.cpp
     DefaultLibraryTest.cpp
+    MotionGraphTest.cpp
     MotionLibraryFileTest.cpp
     SegmentPlaybackTest.cpp
     PlacementTest.cpp

@@ -172,7 +172,12 @@ export class MotionLibrary {
       if (typeof c !== 'object' || c === null || c.id !== i + 1) {
         fail(`${origin}: clips[${i}], field 'id': expected ${i + 1} (ids run 1..N in order)`);
       }
-      const clip = { id: c.id, name: String(c.name), next: c.next, inverse_of: c.inverse_of ?? 0, frames: [] };
+      const clip = {
+        id: c.id, name: String(c.name), next: c.next, inverse_of: c.inverse_of ?? 0, goes_on: c.goes_on ?? 0, frames: [],
+      };
+      if (clip.goes_on !== 0 && !(Array.isArray(c.next) && c.next.includes(clip.goes_on))) {
+        fail(`${where(clip, 'goes_on')}: must be one of 'next'`);
+      }
       if (clip.inverse_of === 0) {
         if (!Array.isArray(c.poses)) fail(`${where(clip, 'poses')}: missing`);
         c.poses.forEach((a, f) => {
@@ -208,6 +213,7 @@ export class MotionLibrary {
         id: clip.id,
         name: clip.name,
         next: clip.next,
+        goesOn: clip.goes_on,
         frames: clip.frames,
         frameCount: clip.frames.length,
         successor: ground,  // where the next clip's frame 0 stands, in this clip's frame
@@ -255,7 +261,9 @@ export function segmentPose(library, current, previous, timeS, out) {
   if (previous && f < 0) return placedSample(library, previous, timeS, out);
   placedSample(library, current, timeS, scratchCurrent);
   const n = current.blend_frames ?? library.blendFrames;
-  if (!previous || f >= n) return copyPose(scratchCurrent, out);
+  // A clip going on (the previous clip's goes_on) plays the same frames: nothing to blend.
+  const goesOn = previous && library.clips.get(previous.clip)?.goesOn === current.clip;
+  if (!previous || f >= n || goesOn) return copyPose(scratchCurrent, out);
   placedSample(library, previous, timeS, scratchPrevious);
   return blendPoses(scratchPrevious, scratchCurrent, Math.fround(f / n), out);
 }

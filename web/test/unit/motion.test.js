@@ -182,3 +182,30 @@ test('a library document with a bad clip is refused with the clip and field name
   assert.throws(() => new MotionLibrary(doc, 'bad.json'),
     /bad\.json: clip 2 \(Walk forward 1\), field 'poses\[3\]'/);
 });
+
+test('segmentPose: a clip going on (its predecessor names it in goes_on) is not blended', () => {
+  const doc = JSON.parse(readFileSync(libraryPath, 'utf8'));
+  // Clip 2 names clip 3, one of its successors, as the one going on with it.
+  doc.clips[1].goes_on = 3;
+  const goingOn = new MotionLibrary(doc, 'default.json with goes_on');
+  const first = { clip: 2, start_time_s: 10, x_m: 1, z_m: -2, yaw_rad: 0.7 };
+  const s = goingOn.clips.get(2).successor;
+  const next = {
+    clip: 3,
+    start_time_s: 10 + goingOn.advanceSeconds(2),
+    x_m: 1 + Math.cos(0.7) * s[0] + Math.sin(0.7) * s[1],
+    z_m: -2 - Math.sin(0.7) * s[0] + Math.cos(0.7) * s[1],
+    yaw_rad: wrapAngle(0.7 + s[2]),
+  };
+  const mid = next.start_time_s + goingOn.blendFrames / 2 / goingOn.fps;
+  const withPrevious = createPose();
+  const alone = createPose();
+  segmentPose(goingOn, next, first, mid, withPrevious);
+  segmentPose(goingOn, next, null, mid, alone);
+  assert.deepEqual(Array.from(withPrevious), Array.from(alone));
+  // Without goes_on the same pair blends.
+  segmentPose(library, next, first, mid, withPrevious);
+  assert.notDeepEqual(Array.from(withPrevious), Array.from(alone));
+  doc.clips[1].goes_on = 13;  // not one of clip 2's next
+  assert.throws(() => new MotionLibrary(doc, 'bad'), /goes_on/);
+});

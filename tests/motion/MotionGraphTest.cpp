@@ -1,0 +1,149 @@
+#include "DefaultLibraryFixture.h"
+
+#include "motion/ForwardKinematics.h"
+#include "motion/MotionGraph.h"
+#include "motion/PlacedPose.h"
+#include "motion/SegmentPlayback.h"
+
+#include <catch2/catch.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+using namespace feint::motion;
+using feint::motion::test::defaultLibrary;
+
+namespace {
+
+const MotionGraph& exitsGraph() {
+    static const MotionGraph graph(defaultLibrary(), MotionGraphSettings{});
+    return graph;
+}
+
+/// The largest distance between the joints of two world poses (metres).
+float jointGap(const Pose& a, const Pose& b) {
+    const PartTransforms ta = forwardKinematics(Skeleton::standard(), a);
+    const PartTransforms tb = forwardKinematics(Skeleton::standard(), b);
+    float gap = 0.0f;
+    for (std::size_t p = 0; p < kBodyPartCount; ++p) {
+        gap = std::max(gap, glm::distance(ta[p].position, tb[p].position));
+    }
+    return gap;
+}
+
+}  // namespace
+
+TEST_CASE("MotionGraph: the thesis' graph is the library itself") {
+    const MotionLibrary& lib = defaultLibrary();
+    const MotionGraph graph(lib, MotionGraphSettings{MotionGraphKind::Thesis});
+    REQUIRE(graph.library().clips().size() == lib.clips().size());
+    for (const Clip& clip : lib.clips()) {
+        const Clip& piece = graph.library().clip(clip.id);
+        CHECK(piece.next == clip.next);
+        CHECK(piece.preference == clip.preference);
+        CHECK(piece.frameCount() == clip.frameCount());
+        CHECK(graph.firstPiece(clip.id) == clip.id);
+        CHECK(graph.piece(clip.id).exit_frame == lib.advanceFrames(clip.id));
+        CHECK(graph.coreSuccessors(clip.id) == static_cast<int>(clip.next.size()));
+        for (int n : clip.next) {
+            CHECK_FALSE(graph.continues(clip.id, n));
+        }
+    }
+    CHECK(std::all_of(graph.transitions().begin(), graph.transitions().end(),
+                      [](const GraphTransition& t) { return t.authored; }));
+}
+
+TEST_CASE(
+    "MotionGraph: every clip has exits at most the spacing apart, and keeps its own "
+    "transitions at its end") {
+    const MotionLibrary& lib = defaultLibrary();
+    const MotionGraph& graph = exitsGraph();
+    const int spacing = graph.settings().exit_spacing_frames;
+    for (const Clip& clip : lib.clips()) {
+        const std::vector<int> exits = graph.exits(clip.id);
+        REQUIRE(!exits.empty());
+        CHECK(exits.back() == lib.advanceFrames(clip.id));
+        CHECK(exits.front() <= spacing);
+        for (std::size_t i = 1; i < exits.size(); ++i) {
+            CHECK(exits[i] - exits[i - 1] <= spacing);
+        }
+        // Played through, the clip ends in the last of its pieces from frame 0; that piece
+        // leads to the first piece of each of the clip's own successors.
+        int p = graph.firstPiece(clip.id);
+        while (graph.library().clip(p).goes_on != 0) {
+            p = graph.library().clip(p).goes_on;
+        }
+        CHECK(graph.piece(p).exit_frame == lib.advanceFrames(clip.id));
+        const std::vector<int>& next = graph.library().clip(p).next;
+        for (int n : clip.next) {
+            CHECK(std::find(next.begin(), next.end(), graph.firstPiece(n)) != next.end());
+        }
+    }
+}
+
+TEST_CASE("MotionGraph: transitions found inside clips stay within the stated gap") {
+    const MotionGraph& graph = exitsGraph();
+    int found = 0;
+    for (const GraphTransition& t : graph.transitions()) {
+        if (t.authored) {
+            continue;
+        }
+        ++found;
+        CHECK(t.joint_gap_m <= graph.settings().max_joint_gap_m);
+        CHECK(t.from_clip != t.to_clip);
+    }
+    CHECK(found > 100);
+    // A stricter threshold finds fewer; none keeps only the authored ones.
+    MotionGraphSettings strict;
+    strict.max_joint_gap_m = 0.05f;
+    const MotionGraph fewer(defaultLibrary(), strict);
+    CHECK(fewer.transitions().size() < graph.transitions().size());
+}
+
+TEST_CASE("MotionGraph: a clip played piece by piece is the clip itself") {
+    const MotionLibrary& lib = defaultLibrary();
+    const MotionGraph& graph = exitsGraph();
+    const MotionLibrary& pieces = graph.library();
+    for (const int clip : {1, 3, 8, 11, 21}) {
+        const MotionSegment whole{clip, 0.0, Placement{{1.0f, -2.0f}, 0.7f}};
+        std::vector<MotionSegment> played{{graph.firstPiece(clip), 0.0, whole.placement}};
+        while (pieces.clip(played.back().clip).goes_on != 0) {
+            played.push_back(
+                followingSegment(pieces, played.back(), pieces.clip(played.back().clip).goes_on));
+        }
+        double preference = 1.0;
+        for (const MotionSegment& s : played) {
+            preference *= pieces.clip(s.clip).preference;
+        }
+        CHECK(preference == Approx(lib.clip(clip).preference).epsilon(1e-4));
+        const double end_s = lib.advanceSeconds(clip);
+        for (double t = 0.0; t < end_s; t += 0.5 / lib.fps()) {
+            std::size_t cur = 0;
+            while (cur + 1 < played.size() && played[cur + 1].start_time_s <= t + 1e-9) {
+                ++cur;
+            }
+            const Pose expected = segmentPose(lib, whole, nullptr, t);
+            const Pose got =
+                segmentPose(pieces, played[cur], cur > 0 ? &played[cur - 1] : nullptr, t);
+            INFO("clip " << clip << " at " << t << " s");
+            CHECK(jointGap(expected, got) < 1e-4f);
+        }
+    }
+}
+
+TEST_CASE("MotionGraph: the same library and settings give the same pieces") {
+    const MotionGraph again(defaultLibrary(), MotionGraphSettings{});
+    CHECK(again.document() == exitsGraph().document());
+    CHECK(again.transitions().size() == exitsGraph().transitions().size());
+}
+
+TEST_CASE("MotionGraph: settings out of range are refused by name") {
+    MotionGraphSettings s;
+    s.exit_spacing_frames = 0;
+    CHECK_THROWS_WITH(MotionGraph(defaultLibrary(), s), Catch::Contains("exit_spacing_frames"));
+    s = MotionGraphSettings{};
+    s.max_joint_gap_m = std::nanf("");
+    CHECK_THROWS_WITH(MotionGraph(defaultLibrary(), s), Catch::Contains("max_joint_gap_m"));
+    CHECK_THROWS_WITH(parseMotionGraphKind("kovar"), Catch::Contains("kovar"));
+}
