@@ -2,17 +2,15 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+
 namespace feint::lab {
 namespace {
 
-/// The walking cycles of the thesis' graph (Figure 6.1): forward (Walk forward 1 and 2) and
-/// backward (their inverses, 16 and 17); 0 for any other clip.
-int walkingCycle(int source_clip) {
-    if (source_clip == 2 || source_clip == 3) {
-        return 1;
-    }
-    return source_clip == 16 || source_clip == 17 ? -1 : 0;
-}
+/// Walking on: at least this fast (m/s; the library walks at 0.95)...
+constexpr float kWalkingSpeedMps = 0.7f;
+/// ...and within this angle of the direction (cosine of 15 degrees).
+constexpr float kWalkingCos = 0.966f;
 
 }  // namespace
 
@@ -32,13 +30,25 @@ void PilotProbe::beforeTick(sim::Simulation& sim, world::AvatarHandle avatar) {
         sim.setCommandDirection(avatar, m_direction);
         return;
     }
-    if (m_state == State::Settling && m_walking_since >= 0.0 &&
-        now - m_walking_since >= m_settings.steady_s) {
-        std::uniform_real_distribution<double> wait(0.0, m_settings.max_wait_s);
-        m_command_s = now + wait(m_rng);
-        m_state = State::Waiting;
+    // Where the avatar stands now, kept for steady_s: it walks on when the way made over that
+    // time is along the direction, at the walking speed.
+    const glm::vec2 here = sim.placementOf(avatar)->position;
+    m_track.push_back({now, here});
+    while (m_track.size() > 2 && m_track[1].first <= now - m_settings.steady_s) {
+        m_track.pop_front();
+    }
+    if (m_state == State::Settling && now - m_track.front().first >= m_settings.steady_s - 1e-9) {
+        const glm::vec2 velocity =
+            (here - m_track.front().second) / static_cast<float>(now - m_track.front().first);
+        if (glm::length(velocity) >= kWalkingSpeedMps &&
+            glm::dot(velocity, m_direction) >= kWalkingCos * glm::length(velocity)) {
+            std::uniform_real_distribution<double> wait(0.0, m_settings.max_wait_s);
+            m_command_s = now + wait(m_rng);
+            m_state = State::Waiting;
+        }
     }
     if (m_state == State::Waiting && now >= m_command_s) {
+        m_old_direction = m_direction;
         if (m_round % 2 == 0) {
             m_direction = -m_direction;
         } else {
@@ -57,6 +67,8 @@ void PilotProbe::beforeTick(sim::Simulation& sim, world::AvatarHandle avatar) {
 }
 
 void PilotProbe::afterTick(sim::Simulation& sim, world::AvatarHandle avatar) {
+    const motion::MotionLibrary& source = m_graph.source();
+    const world::Avatar* a = sim.world().avatar(avatar);
     for (const world::WorldEvent& e : sim.events()) {
         if (e.kind != world::WorldEventKind::SegmentAppended || e.avatar != avatar) {
             continue;
@@ -66,13 +78,30 @@ void PilotProbe::afterTick(sim::Simulation& sim, world::AvatarHandle avatar) {
         if (goes_on) {
             continue;  // the same clip plays on: nothing new starts
         }
-        const int cycle = walkingCycle(m_graph.piece(e.clip).clip);
-        if (cycle == 0 || cycle != m_cycle) {
-            if (m_state == State::Measuring) {
-                record(e.time_s - m_command_s);
-            }
-            m_cycle = cycle;
-            m_walking_since = cycle == 0 ? -1.0 : e.time_s;
+        // How the clip started here moves the avatar, from the frame it enters at to its end
+        // (as authored, whichever exit the avatar then takes): its mean velocity on the ground.
+        const motion::PieceSource& piece = m_graph.piece(e.clip);
+        const motion::Clip& clip = source.clip(piece.clip);
+        const motion::Placement& entry = clip.ground[static_cast<std::size_t>(piece.first_frame)];
+        const int last = source.advanceFrames(piece.clip);
+        const motion::Placement rel = entry.relativeOf(clip.ground[static_cast<std::size_t>(last)]);
+        const float seconds =
+            static_cast<float>(std::max(1, last - piece.first_frame)) / source.fps();
+        const auto segment = std::find_if(a->segments.begin(), a->segments.end(),
+                                          [&](const motion::MotionSegment& s) {
+                                              return s.clip == e.clip && s.start_time_s == e.time_s;
+                                          });
+        if (segment == a->segments.end()) {
+            continue;
+        }
+        const glm::vec3 moved = segment->placement.rotate({rel.position.x, 0.0f, rel.position.y});
+        const glm::vec2 velocity = glm::vec2(moved.x, moved.z) / seconds;
+        const auto walksOn = [&](const glm::vec2& direction) {
+            return glm::length(velocity) >= kWalkingSpeedMps &&
+                   glm::dot(velocity, direction) >= kWalkingCos * glm::length(velocity);
+        };
+        if (m_state == State::Measuring && !walksOn(m_old_direction)) {
+            record(e.time_s - m_command_s);
         }
     }
 }
@@ -81,6 +110,7 @@ void PilotProbe::record(double seconds) {
     (m_round % 2 == 0 ? m_reversals : m_turns).push_back(seconds);
     ++m_round;
     m_state = State::Settling;
+    m_track.clear();
 }
 
 }  // namespace feint::lab

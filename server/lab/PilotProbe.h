@@ -6,19 +6,24 @@
 #include <glm/vec2.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace feint::lab {
 
 /// A pilot measuring how soon the avatar answers a new direction, the way an outside client
-/// measures it. It steers in a direction until the avatar has started nothing but one walking
-/// cycle (forward, or backward: the inverse clips) for `steady_s`; then, after a seeded wait
-/// of up to `max_wait_s` (so that commands fall anywhere in the cycle), gives a new direction:
-/// by turns the reverse, and a quarter turn (toward the field's centre). The response is the
-/// time from the command to the first frame of a clip that is not of that cycle, which serves
-/// neither; a command unanswered after `timeout_s` counts as that. Then it walks the new way
-/// until steady again.
+/// measures it. It steers in a direction until the avatar walks on: over the last `steady_s`
+/// it made its way at 0.7 m/s or more, within 15 degrees of the direction (whichever clips it
+/// played: with exits inside clips a walk passes through the walking frames of other clips, or
+/// goes backwards). Then, after a
+/// seeded wait of up to `max_wait_s` (so that commands fall anywhere in the stride), it gives
+/// a new direction: by turns the reverse, and a quarter turn (toward the field's centre). The
+/// response is the time from the command to the first frame of the first clip started that
+/// does not walk on the old way (its motion from the frame it is entered at to its end slows,
+/// turns or steps aside: it serves the command; a clip going on starts nothing); a command
+/// unanswered after `timeout_s` counts as that. Then it walks the new way until steady again.
 class PilotProbe {
   public:
     struct Settings {
@@ -54,11 +59,11 @@ class PilotProbe {
     std::mt19937 m_rng;
     State m_state = State::Settling;
     bool m_started = false;
-    int m_last_piece = 0;
-    int m_cycle = 0;                ///< the walking cycle playing: 1 forward, -1 backward, 0 none
-    double m_walking_since = -1.0;  ///< since when it plays, or < 0
-    double m_command_s = 0.0;       ///< when the next (or measured) command is given
-    int m_round = 0;                ///< even: reversal, odd: quarter turn
+    int m_last_piece = 0;             ///< the last segment's clip (a piece of the graph)
+    glm::vec2 m_old_direction{0.0f};  ///< the direction before the measured command
+    std::deque<std::pair<double, glm::vec2>> m_track;  ///< (time, ground position), steady_s
+    double m_command_s = 0.0;  ///< when the next (or measured) command is given
+    int m_round = 0;           ///< even: reversal, odd: quarter turn
     std::vector<double> m_reversals;
     std::vector<double> m_turns;
 };

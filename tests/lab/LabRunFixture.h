@@ -19,19 +19,21 @@ inline std::string experimentFile(const std::string& name) {
     return std::string(FEINT_SCENARIOS_DIR) + "/experiments/" + name + ".json";
 }
 
-/// Runs `feint-lab run FILE --quick --jobs N --out TMP/TAG` and returns the result document;
-/// throws when the program fails.
-inline nlohmann::json runQuick(const std::string& name, int jobs = 2, const std::string& tag = "") {
+/// Runs `feint-lab run FILE --quick --jobs N --motion-graph GRAPH --out TMP/TAG` and returns
+/// the result document; throws when the program fails.
+inline nlohmann::json runQuick(const std::string& name, int jobs = 2, const std::string& tag = "",
+                               const std::string& graph = "thesis") {
     const std::filesystem::path out = std::filesystem::temp_directory_path() / "feint-lab-trends" /
-                                      (name + tag + "-j" + std::to_string(jobs));
+                                      (name + tag + "-" + graph + "-j" + std::to_string(jobs));
     std::filesystem::remove_all(out);
     const std::string command = std::string("\"") + FEINT_BIN_DIR + "/feint-lab\" run \"" +
                                 experimentFile(name) + "\" --quick --quiet --jobs " +
-                                std::to_string(jobs) + " --out \"" + out.string() + "\" >/dev/null";
+                                std::to_string(jobs) + " --motion-graph " + graph + " --out \"" +
+                                out.string() + "\" >/dev/null";
     if (std::system(command.c_str()) != 0) {
         throw std::runtime_error("failed: " + command);
     }
-    std::ifstream in(out / (name + ".json"));
+    std::ifstream in(out / (name + (graph == "thesis" ? "" : "." + graph) + ".json"));
     if (!in) {
         throw std::runtime_error("no result for " + name);
     }

@@ -152,6 +152,34 @@ TEST_CASE("Lab trend 6.25 D: the hit rate falls with launch distance") {
     CHECK(pooled(r, "dist_m", 5).rate() >= pooled(r, "dist_m", 10).rate());
 }
 
+TEST_CASE("Lab, both graphs: from 10 m the exits graph dodges what the thesis' graph cannot") {
+    // A rocket from 10 m at 20 m/s arrives in half a second: an avatar that can leave the clip
+    // it plays within 0.2 s gets out of the way; one that waits for the clip's end is hit.
+    const nlohmann::json thesis = feint::test::runQuick("fig6_25d");
+    const nlohmann::json exits = feint::test::runQuick("fig6_25d", 2, "", "exits");
+    CHECK(exits["motion_graph"] == "exits");
+    INFO("thesis " << rates(thesis, "dist_m") << "\nexits " << rates(exits, "dist_m"));
+    const Rate t10 = pooled(thesis, "dist_m", 10);
+    const Rate e10 = pooled(exits, "dist_m", 10);
+    CHECK(e10.n >= 100);
+    CHECK(e10.hi < t10.lo);
+}
+
+TEST_CASE("Lab: the response experiment measures reversals and quarter turns on both graphs") {
+    for (const std::string graph : {"thesis", "exits"}) {
+        const nlohmann::json r = feint::test::runQuick("response", 2, "", graph);
+        INFO(graph << ": " << r["rows"].dump());
+        for (const auto& row : r["rows"]) {
+            CHECK(row["reversal_ms"]["n"].get<int>() >= 3);
+            CHECK(row["turn_ms"]["n"].get<int>() >= 3);
+            // Nothing answers before it is asked, and nothing waited for the timeout (10 s).
+            CHECK(row["reversal_ms"]["max"].get<double>() < 10000.0);
+            CHECK(row["turn_ms"]["max"].get<double>() < 10000.0);
+            CHECK(row["response_p50_ms"].get<double>() > 0.0);
+        }
+    }
+}
+
 TEST_CASE("Lab trend 6.27 (a): looking only at the root's children is clearly worst") {
     const nlohmann::json r = feint::test::runQuick("fig6_27a");
     INFO(rates(r, "analysis"));
