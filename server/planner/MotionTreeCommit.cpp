@@ -16,9 +16,17 @@ motion::MotionSegment MotionTree::commit() {
         expand(m_root);
         trackRocketsNowInReach();
     }
-    const TreeChoice choice = chooseChild();
-    m_counters.analysed_nodes += choice.analysed;
-    const NodeIndex chosen = choice.child;
+    // A root with one child (a piece whose clip only goes on) has nothing to choose: no
+    // analysis. Else the analysis picks.
+    const NodeIndex first = m_pool[m_root].first_child;
+    NodeIndex chosen = first;
+    if (m_pool[first].next_sibling != kNoNode) {
+        const TreeChoice choice = chooseChild();
+        m_counters.analysed_nodes += choice.analysed;
+        chosen = choice.child;
+    } else {
+        ++m_counters.single_child_commits;
+    }
     if (m_pool[chosen].dead()) {
         ++m_counters.all_collided_commits;
     }

@@ -15,6 +15,7 @@ struct TreeCounters {
     std::int64_t rescores = 0;
     std::int64_t rescored_nodes = 0;        ///< nodes scored again by re-scores, summed
     std::int64_t analysed_nodes = 0;        ///< nodes the commit analysis visited, summed
+    std::int64_t single_child_commits = 0;  ///< commits with one root child: no analysis
     std::int64_t freed_nodes = 0;           ///< nodes freed by commits and prunes, summed
     std::int64_t command_prunes = 0;        ///< command changes that cut a full tree back
     std::int64_t full_prunes = 0;           ///< full pools cut back to the root's children
