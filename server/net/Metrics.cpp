@@ -36,6 +36,11 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                      .Name("feint_planner_commits_total")
                      .Help("Motion segments committed")
                      .Register(*m_registry);
+    m_loops = &BuildCounter()
+                   .Name("feint_planner_loops_total")
+                   .Help("Avatars caught alternating between two opposite clips under one "
+                         "command for 3 s or more (each loop once; the tree then breaks it)")
+                   .Register(*m_registry);
     m_ticks = &BuildCounter().Name("feint_ticks_total").Help("Ticks run").Register(*m_registry);
     m_budget_scale = &BuildGauge()
                           .Name("feint_planner_budget_scale")
@@ -106,6 +111,7 @@ void Metrics::recordTick(const std::string& room, const sim::TickProfile& p) {
     m_tick->Add({{"room", room}}, secondsBuckets()).Observe(p.total_s());
     m_expansions->Add({{"room", room}}).Increment(static_cast<double>(p.expansions));
     m_commits->Add({{"room", room}}).Increment(static_cast<double>(p.commits));
+    m_loops->Add({{"room", room}}).Increment(static_cast<double>(p.loops));
     m_ticks->Add({{"room", room}}).Increment();
     m_budget_scale->Add({{"room", room}}).Set(p.budget_scale);
 }

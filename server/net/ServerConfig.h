@@ -22,7 +22,7 @@ struct ServerConfig {
     std::optional<std::int64_t>
         budget_nodes;                    ///< fixed node budget per avatar per tick (deterministic)
     std::string operator_token;          ///< empty: operator requests are refused
-    std::string motion_graph = "exits";  ///< thesis: clips left only at their ends
+    std::string motion_graph = "thesis";  ///< exits: transitions inside clips too
     std::string record_file;
     std::string replay_file;
     std::string summary_file;

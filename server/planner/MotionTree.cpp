@@ -149,6 +149,7 @@ void MotionTree::setCommand(std::optional<glm::vec2> direction) {
     }
     const bool changed = m_command.has_value() || direction.has_value();
     m_command = direction;
+    m_loop = {0, 0};
     // A tree grown for another direction is mostly useless for this one, and a full pool would
     // leave no room to explore the new one: when over half full, keep only the root's children.
     if (changed && m_pool.used() * 2 > m_pool.limit()) {
@@ -170,6 +171,12 @@ void MotionTree::pruneBelowRootChildren() {
         child.first_child = kNoNode;
         child.flags &= static_cast<std::uint8_t>(~(TreeNode::kExpanded | TreeNode::kDoomed));
     }
+}
+
+void MotionTree::breakLoop(int source_a, int source_b) {
+    m_loop = {source_a, source_b};
+    ++m_counters.loops_broken;
+    rescoreAll();
 }
 
 void MotionTree::setHealth(float health) {
@@ -418,9 +425,15 @@ float MotionTree::scoreNode(NodeIndex index, const glm::vec2& end_position, floa
         : glm::distance(m_pool[root].placement.position, end_position) <= m_settings.still_radius_m
             ? 1.0f
             : m_settings.idle_match;
-    const float mu = lib.clip(n.clip).preference * ((n.flags & TreeNode::kFoundTransition) != 0
-                                                        ? m_settings.found_transition_preference
-                                                        : 1.0f);
+    float mu = lib.clip(n.clip).preference * ((n.flags & TreeNode::kFoundTransition) != 0
+                                                  ? m_settings.found_transition_preference
+                                                  : 1.0f);
+    if (m_loop.first != 0) {
+        const int source = m_context.graph ? m_context.graph->piece(n.clip).clip : n.clip;
+        if (source == m_loop.first || source == m_loop.second) {
+            mu *= m_settings.loop_preference;
+        }
+    }
 
     n.avoid = avoid;
     n.min_avoid = std::min(parent_min_avoid, avoid);

@@ -68,6 +68,10 @@ class MotionTree {
     float reachMarginM() const { return m_margin_m; }
     /// The avatar's health now (after a hit).
     void setHealth(float health);
+    /// The avatar loops between two opposite source clips under its command (sim::DitherWatch):
+    /// until the command changes, every node of either clip has its mu multiplied by
+    /// loop_preference, so the tree takes a third way (counted in TreeCounters::loops_broken).
+    void breakLoop(int source_a, int source_b);
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
     /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
@@ -204,6 +208,7 @@ class MotionTree {
     glm::vec2 m_starts_max{0.0f};
     std::vector<RocketThreat> m_out_of_reach;  ///< live rockets left out by the last setThreats
     std::optional<glm::vec2> m_command;
+    std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};

@@ -132,6 +132,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.exits_horizon_s = number(v, key, 0.0f, 60.0f);
         } else if (key == "found_transition_preference") {
             s.found_transition_preference = number(v, key, 0.0f, 1.0f);
+        } else if (key == "loop_preference") {
+            s.loop_preference = number(v, key, 0.0f, 1.0f);
         } else if (key == "damage_per_hit") {
             s.damage_per_hit = number(v, key, 0.0f, 1000.0f);
         } else if (key == "body_height_m") {

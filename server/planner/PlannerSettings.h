@@ -54,6 +54,9 @@ struct PlannerSettings {
     /// transition costs a path as a less preferred clip would, so the avatar leaves a clip early
     /// where that gains something (a rocket dodged, a command answered), not for nothing.
     float found_transition_preference = 0.9f;
+    /// A factor on mu_motion of both clips of a loop the avatar is caught in under one command
+    /// (MotionTree::breakLoop), until the command changes.
+    float loop_preference = 0.5f;
     float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
     float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
     float mu_depth = 0.5f;            ///< eq. 7.12, per second

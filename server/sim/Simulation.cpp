@@ -81,6 +81,7 @@ std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement
     a.tree = std::make_unique<planner::MotionTree>(m_context, m_settings.planner);
     const world::Avatar* avatar = m_world.avatar(*handle);
     a.tree->reset(avatar->segments.back(), static_cast<float>(avatar->health));
+    a.dither.emplace(m_graph.source());
     m_agents.push_back(std::move(a));
     return handle;
 }
@@ -94,6 +95,12 @@ void Simulation::setCommand(world::AvatarHandle avatar, std::optional<world::Com
 void Simulation::setCommandDirection(world::AvatarHandle avatar,
                                      std::optional<glm::vec2> direction) {
     if (Agent* a = agent(avatar)) {
+        const bool same = direction.has_value() == a->command.has_value() &&
+                          (!direction || glm::distance(*direction, *a->command) < 1e-3f);
+        if (!same && a->dither) {
+            a->dither->commandChanged();
+            a->loop.reset();
+        }
         a->command = direction;
         a->command_dirty = true;
     }
@@ -185,6 +192,14 @@ void Simulation::applyCommits(Agent& a) {
             const int source = m_graph.piece(clip).clip;
             ++a.stats.clips_used[source];
             a.stats.clip_sequence.push_back(source);
+            const double start = m_world.avatar(a.handle)->segments.back().start_time_s;
+            if (a.command && a.dither) {
+                if (const auto loop = a.dither->started(source, start)) {
+                    ++a.stats.loops;
+                    ++m_profile.loops;
+                    a.loop = loop;
+                }
+            }
         }
         ++m_profile.commits;
         return true;
@@ -225,6 +240,10 @@ void Simulation::updateTree(Agent& a) {
     if (a.health) {
         a.tree->setHealth(*a.health);
         a.health.reset();
+    }
+    if (a.loop) {
+        a.tree->breakLoop(a.loop->first, a.loop->second);
+        a.loop.reset();
     }
 }
 

@@ -4,6 +4,7 @@
 #include "planner/MotionTree.h"
 #include "sim/AdaptiveBudget.h"
 #include "sim/CommitSchedule.h"
+#include "sim/DitherWatch.h"
 #include "sim/SimulationSettings.h"
 #include "sim/TickProfile.h"
 #include "sim/WorkerPool.h"
@@ -26,6 +27,7 @@ struct AvatarStats {
     std::int64_t commits = 0;
     std::map<int, std::int64_t> clips_used;  ///< source clip id -> times started
     std::vector<int> clip_sequence;          ///< every source clip started, in order
+    std::int64_t loops = 0;  ///< loops between two opposite clips under one command (DitherWatch)
 };
 
 /// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.
@@ -100,6 +102,8 @@ class Simulation {
         std::int64_t last_expansions = 0;
         double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;
+        std::optional<DitherWatch> dither;
+        std::optional<std::pair<int, int>> loop;  ///< a loop for the tree to break
     };
     struct Launcher {
         world::RocketLauncher launcher;

@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
                    "Single-avatar runs (seeds) in the quality comparison")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    std::string graph_kind = "exits";
+    std::string graph_kind = "thesis";
     app.add_option("--motion-graph", graph_kind, "Motion graph: exits or thesis")
         ->capture_default_str()
         ->check(CLI::IsMember({"exits", "thesis"}));

@@ -72,7 +72,7 @@ const std::string kClients = "\nfeint_clients";  // unlabelled: the sample line,
 }  // namespace
 
 TEST_CASE("Server: HTTP routes on the WebSocket's port") {
-    ServerProcess server(quiet());
+    ServerProcess server(quiet({"--motion-graph", "exits"}));
     CHECK(httpGet(server.port(), "/healthz").status == 200);
     const auto ready = httpGet(server.port(), "/readyz");
     CHECK((ready.status == 200 || ready.status == 503));

@@ -4,10 +4,12 @@ feint_unit_tests(feint_sim_tests
     CommandDirectionTest.cpp
     CommitScheduleTest.cpp
     CrowdTest.cpp
+    DitherWatchTest.cpp
     DodgeTest.cpp
     PilotReversalTest.cpp
     PlanBudgetSettingsTest.cpp
     RoomScenarioTest.cpp
+    RouteFollowerTest.cpp
     SceneTraversalTest.cpp
     WorkerPoolTest.cpp
   LIBS feint::sim feint::motion)
