@@ -211,6 +211,40 @@ MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) cons
             (withinReach(rocket) ? changes.taken : changes.out_of_reach).push_back(&rocket);
         }
     }
+    // More rockets within reach than slots free: track the nearest, giving up the farthest
+    // tracked ones for nearer newcomers (a crowd's sky is full of rockets aimed at others).
+    const int active = popcount(m_active.mask & ~changes.ended_slots);
+    if (active + static_cast<int>(changes.taken.size()) > kMaxRocketSlots) {
+        struct Ranked {
+            float approach;
+            int slot;  ///< tracked: its slot; a newcomer: -1
+            const RocketThreat* rocket;
+        };
+        std::vector<Ranked> ranked;
+        for (int k = 0; k < kMaxRocketSlots; ++k) {
+            const RocketSlot& s = m_rockets[static_cast<std::size_t>(k)];
+            if (s.active && (changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
+                ranked.push_back({approach(s.rocket), k, &s.rocket});
+            }
+        }
+        for (const RocketThreat* r : changes.taken) {
+            ranked.push_back({approach(*r), -1, r});
+        }
+        std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+            return a.approach < b.approach || (a.approach == b.approach && a.slot > b.slot);
+        });
+        changes.taken.clear();
+        for (std::size_t i = 0; i < ranked.size(); ++i) {
+            const bool kept = i < static_cast<std::size_t>(kMaxRocketSlots);
+            if (ranked[i].slot >= 0 && !kept) {
+                changes.evicted_slots |= 1u << static_cast<unsigned>(ranked[i].slot);
+            } else if (ranked[i].slot < 0 && kept) {
+                changes.taken.push_back(ranked[i].rocket);
+            } else if (ranked[i].slot < 0) {
+                ++changes.passed_over;
+            }
+        }
+    }
     // Cameras move every tick; they count only when one moved noticeably.
     bool cameras_same = threats.cameras.size() == m_cameras.size();
     for (std::size_t i = 0; cameras_same && i < m_cameras.size(); ++i) {
@@ -220,6 +254,15 @@ MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) cons
     }
     changes.cameras_moved = !cameras_same;
     return changes;
+}
+
+float MotionTree::approach(const RocketThreat& rocket) const {
+    const glm::vec3 p = avoidPoint(m_pool[m_root].placement.position);
+    const glm::vec3 a = rocket.origin;
+    const glm::vec3 ab = rocket.positionAt(rocket.end_time_s) - a;
+    const float len2 = glm::dot(ab, ab);
+    const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+    return glm::distance(p, a + t * ab);
 }
 
 std::int64_t MotionTree::threatWork(const Threats& threats) const {
@@ -234,9 +277,13 @@ std::int64_t MotionTree::threatWork(const Threats& threats) const {
 void MotionTree::setThreats(const Threats& threats) {
     const ThreatChanges changes = threatChanges(threats);
     bool changed = false;
-    // Rockets that ended: free their slots (their bits are cleared by the re-score).
+    // Rockets that ended, or given up for nearer ones: free their slots (their bits are
+    // cleared by the re-score).
+    m_counters.rockets_evicted += popcount(changes.evicted_slots);
+    m_counters.rockets_passed_over += changes.passed_over;
     for (std::size_t k = 0; k < m_rockets.size(); ++k) {
-        if ((changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
+        if (((changes.ended_slots | changes.evicted_slots) & (1u << static_cast<unsigned>(k))) ==
+            0) {
             continue;
         }
         RocketSlot& slot = m_rockets[k];

@@ -138,11 +138,19 @@ class MotionTree {
     /// (within reach, not tracked yet) and whether a camera moved noticeably.
     struct ThreatChanges {
         std::uint32_t ended_slots = 0;
+        /// Slots given up for nearer rockets: more live rockets within reach than slots, the
+        /// tree tracks the kMaxRocketSlots whose flights come nearest its root.
+        std::uint32_t evicted_slots = 0;
         std::vector<const RocketThreat*> taken;
         std::vector<const RocketThreat*> out_of_reach;
+        std::int64_t passed_over = 0;  ///< within reach, but farther than every tracked one
         bool cameras_moved = false;
-        bool any() const { return ended_slots != 0 || !taken.empty() || cameras_moved; }
+        bool any() const {
+            return ended_slots != 0 || evicted_slots != 0 || !taken.empty() || cameras_moved;
+        }
     };
+    /// How near a rocket's flight (launch to predicted end) comes to the root's start (metres).
+    float approach(const RocketThreat& rocket) const;
     ThreatChanges threatChanges(const Threats& threats) const;
     /// Tracks the rockets left out by setThreats that the spread tree now reaches.
     void trackRocketsNowInReach();

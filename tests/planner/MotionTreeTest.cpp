@@ -372,3 +372,42 @@ TEST_CASE("MotionTree: threatWork is what setThreats walks: nothing when nothing
     far.rockets.push_back(two.rockets[1]);
     CHECK(tree.threatWork(far) == nodes);
 }
+
+TEST_CASE("MotionTree: with more rockets in reach than slots, the nearest are tracked") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget grow = PlanBudget::nodes(50);
+    tree.grow(grow);
+    // 32 rockets crossing 6 m ahead fill the slots; 8 more then cross the avatar's own spot.
+    Threats sky;
+    for (std::uint32_t k = 0; k < 32; ++k) {
+        sky.rockets.push_back({k + 1,
+                               {-10.0f, 1.2f, 6.0f + 0.01f * static_cast<float>(k)},
+                               {10.0f, 0.0f, 0.0f},
+                               0.0,
+                               3.0});
+    }
+    tree.setThreats(sky);
+    CHECK(tree.counters().rockets_evicted == 0);
+    for (std::uint32_t k = 0; k < 8; ++k) {
+        sky.rockets.push_back({100 + k,
+                               {-10.0f, 1.2f, 0.01f * static_cast<float>(k)},
+                               {10.0f, 0.0f, 0.0f},
+                               0.0,
+                               3.0});
+    }
+    CHECK(tree.threatWork(sky) > 0);
+    tree.setThreats(sky);
+    // The eight through the avatar's spot took the slots of the eight farthest ahead.
+    CHECK(tree.counters().rockets_evicted == 8);
+    CHECK(tree.counters().rockets_passed_over == 0);
+    // Whatever stands still is predicted hit: the near rockets are in its score.
+    CHECK(countNodes(tree, [](const TreeNode& n) { return n.clip == kStand && n.own_hits != 0; }) >
+          0);
+    // Nothing changes now: the farthest ones are passed over, not taken again.
+    CHECK(tree.threatWork(sky) == 0);
+    tree.setThreats(sky);
+    CHECK(tree.counters().rockets_evicted == 8);
+    CHECK(tree.counters().rockets_passed_over == 8);
+}
