@@ -36,6 +36,11 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                      .Name("feint_planner_commits_total")
                      .Help("Motion segments committed")
                      .Register(*m_registry);
+    m_overlaps = &BuildCounter()
+                      .Name("feint_avatar_overlap_ticks_total")
+                      .Help("Avatar-ticks in which a part box of one avatar overlapped another's "
+                            "(interpenetration)")
+                      .Register(*m_registry);
     m_loops = &BuildCounter()
                    .Name("feint_planner_loops_total")
                    .Help("Avatars caught alternating between two opposite clips under one "
@@ -112,6 +117,7 @@ void Metrics::recordTick(const std::string& room, const sim::TickProfile& p) {
     m_expansions->Add({{"room", room}}).Increment(static_cast<double>(p.expansions));
     m_commits->Add({{"room", room}}).Increment(static_cast<double>(p.commits));
     m_loops->Add({{"room", room}}).Increment(static_cast<double>(p.loops));
+    m_overlaps->Add({{"room", room}}).Increment(static_cast<double>(p.overlap_ticks));
     m_ticks->Add({{"room", room}}).Increment();
     m_budget_scale->Add({{"room", room}}).Set(p.budget_scale);
 }

@@ -1,4 +1,4 @@
-add_library(feint_sim STATIC AdaptiveBudget.cpp CommandDirection.cpp CommitSchedule.cpp DitherWatch.cpp RoomScenario.cpp
+add_library(feint_sim STATIC AdaptiveBudget.cpp AvatarOverlaps.cpp CommandDirection.cpp CommitSchedule.cpp DitherWatch.cpp RoomScenario.cpp
   RouteFollower.cpp Simulation.cpp WorkerPool.cpp)
 find_package(Threads REQUIRED)
 add_library(feint::sim ALIAS feint_sim)

@@ -301,6 +301,19 @@ void Simulation::worldPhase() {
             }
         }
     }
+    if (m_settings.count_overlaps && m_agents.size() > 1) {
+        m_handles.clear();
+        for (const Agent& a : m_agents) {
+            m_handles.push_back(a.handle);
+        }
+        m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
+        for (std::size_t i = 0; i < m_agents.size(); ++i) {
+            if (m_overlapping[i]) {
+                ++m_agents[i].stats.overlap_ticks;
+                ++m_profile.overlap_ticks;
+            }
+        }
+    }
     for (world::WorldEvent& e : m_world.drainEvents()) {
         events.push_back(std::move(e));
     }

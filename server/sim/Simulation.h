@@ -3,6 +3,7 @@
 #include "motion/MotionGraph.h"
 #include "planner/MotionTree.h"
 #include "sim/AdaptiveBudget.h"
+#include "sim/AvatarOverlaps.h"
 #include "sim/CommitSchedule.h"
 #include "sim/DitherWatch.h"
 #include "sim/SimulationSettings.h"
@@ -24,6 +25,7 @@ namespace feint::sim {
 /// Ground truth about one avatar over a run.
 struct AvatarStats {
     std::int64_t collision_ticks = 0;  ///< ticks whose played frame overlapped an obstacle
+    std::int64_t overlap_ticks = 0;    ///< ticks whose played frame overlapped another avatar
     std::int64_t commits = 0;
     std::map<int, std::int64_t> clips_used;  ///< source clip id -> times started
     std::vector<int> clip_sequence;          ///< every source clip started, in order
@@ -159,6 +161,9 @@ class Simulation {
     double m_nodes_per_clip = 1.0;   // the source clips' mean advance over the pieces'
     double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
+    AvatarOverlaps m_overlaps;
+    std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
+    std::vector<bool> m_overlapping;              // scratch: AvatarOverlaps' answer
 };
 
 }  // namespace feint::sim

@@ -56,6 +56,9 @@ struct SimulationSettings {
     /// Check every avatar's played frame against the scene each tick and count collisions
     /// (ground truth for tests and the lab; costs 16 box queries per avatar per tick).
     bool count_collisions = true;
+    /// Count, each tick, the avatars whose played frame has a part box overlapping another
+    /// avatar's (AvatarOverlaps; ground truth of interpenetration).
+    bool count_overlaps = true;
     /// Planner worker threads besides the tick's own (0: plan on the tick's thread).
     std::size_t planner_threads = 0;
 };

@@ -1,6 +1,7 @@
 feint_unit_tests(feint_sim_tests
   SOURCES
     AdaptiveBudgetTest.cpp
+    AvatarOverlapsTest.cpp
     CommandDirectionTest.cpp
     CommitScheduleTest.cpp
     CrowdTest.cpp
