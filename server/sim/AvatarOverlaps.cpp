@@ -2,7 +2,9 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace feint::sim {
 namespace {
@@ -23,18 +25,23 @@ void AvatarOverlaps::find(const world::World& world,
     m_roots.assign(n, glm::vec2(0.0f));
     m_boxes.resize(n);
     m_have_boxes.assign(n, false);
+    const auto cellOf = [](const glm::vec2& p) {
+        return std::pair<int, int>{static_cast<int>(std::floor(p.x / kCellM)),
+                                   static_cast<int>(std::floor(p.y / kCellM))};
+    };
     for (std::size_t i = 0; i < n; ++i) {
         const std::optional<world::MotionSample> s = world.sampleMotion(avatars[i], t_s);
         if (!s) {
             continue;
         }
         const motion::Clip& clip = world.library().clip(s->segment.clip);
-        m_roots[i] = s->segment.placement.compose(clip.ground[static_cast<std::size_t>(s->frame)])
-                         .position;
-        const int cx = static_cast<int>(std::floor(m_roots[i].x / kCellM));
-        const int cz = static_cast<int>(std::floor(m_roots[i].y / kCellM));
-        m_cells[cellKey(cx, cz)].push_back(i);
+        m_roots[i] =
+            s->segment.placement.compose(clip.ground[static_cast<std::size_t>(s->frame)]).position;
+        const auto [cx, cz] = cellOf(m_roots[i]);
+        m_cells.push_back({cellKey(cx, cz), i});
     }
+    // Sorted by cell: a cell's avatars are one run, found by binary search (no map to build).
+    std::sort(m_cells.begin(), m_cells.end());
     const auto boxesOf = [&](std::size_t i) -> const motion::PartBoxes& {
         if (!m_have_boxes[i]) {
             world.partBoxesAt(avatars[i], t_s, m_boxes[i]);
@@ -42,16 +49,15 @@ void AvatarOverlaps::find(const world::World& world,
         }
         return m_boxes[i];
     };
-    for (std::size_t i = 0; i < n; ++i) {
-        const int cx = static_cast<int>(std::floor(m_roots[i].x / kCellM));
-        const int cz = static_cast<int>(std::floor(m_roots[i].y / kCellM));
+    for (const auto& [key, i] : m_cells) {
+        const auto [cx, cz] = cellOf(m_roots[i]);
         for (int dx = -1; dx <= 1; ++dx) {
             for (int dz = -1; dz <= 1; ++dz) {
-                const auto it = m_cells.find(cellKey(cx + dx, cz + dz));
-                if (it == m_cells.end()) {
-                    continue;
-                }
-                for (const std::size_t j : it->second) {
+                const std::int64_t k = cellKey(cx + dx, cz + dz);
+                auto it = std::lower_bound(m_cells.begin(), m_cells.end(),
+                                           std::pair<std::int64_t, std::size_t>{k, 0});
+                for (; it != m_cells.end() && it->first == k; ++it) {
+                    const std::size_t j = it->second;
                     // Each pair once (j > i), and only roots near enough to touch.
                     if (j <= i || glm::distance(m_roots[i], m_roots[j]) > kReachM) {
                         continue;

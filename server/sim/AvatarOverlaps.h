@@ -3,7 +3,7 @@
 #include "world/World.h"
 
 #include <cstdint>
-#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace feint::sim {
@@ -27,7 +27,7 @@ class AvatarOverlaps {
     std::int64_t pairsTested() const { return m_pairs; }
 
   private:
-    std::unordered_map<std::int64_t, std::vector<std::size_t>> m_cells;
+    std::vector<std::pair<std::int64_t, std::size_t>> m_cells;  ///< (cell, avatar), sorted
     std::vector<glm::vec2> m_roots;
     std::vector<motion::PartBoxes> m_boxes;
     std::vector<bool> m_have_boxes;

@@ -31,7 +31,7 @@ TEST_CASE("DitherWatch: opposite clips are read off their motion") {
     const sim::DitherWatch watch(library());
     CHECK(watch.opposite(kSidewayLeft, kSidewayRight));
     CHECK(watch.opposite(kTurnLeft, kTurnRight));
-    CHECK(watch.opposite(8, 9));  // walk left 45, walk right 45
+    CHECK(watch.opposite(8, 9));                  // walk left 45, walk right 45
     CHECK_FALSE(watch.opposite(kWalk1, kWalk2));  // the walking cycle goes one way
     CHECK_FALSE(watch.opposite(kSidewayLeft, kSidewayLeft));
     CHECK_FALSE(watch.opposite(kSidewayLeft, 999));
