@@ -38,13 +38,15 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                      .Register(*m_registry);
     m_overlaps = &BuildCounter()
                       .Name("feint_avatar_overlap_ticks_total")
-                      .Help("Avatar-ticks in which a part box of one avatar overlapped another's "
-                            "(interpenetration)")
+                      .Help(
+                          "Avatar-ticks in which a part box of one avatar overlapped another's "
+                          "(interpenetration)")
                       .Register(*m_registry);
     m_loops = &BuildCounter()
                    .Name("feint_planner_loops_total")
-                   .Help("Avatars caught alternating between two opposite clips under one "
-                         "command for 3 s or more (each loop once; the tree then breaks it)")
+                   .Help(
+                       "Avatars caught alternating between two opposite clips under one "
+                       "command for 3 s or more (each loop once; the tree then breaks it)")
                    .Register(*m_registry);
     m_ticks = &BuildCounter().Name("feint_ticks_total").Help("Ticks run").Register(*m_registry);
     m_budget_scale = &BuildGauge()

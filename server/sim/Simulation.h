@@ -163,7 +163,7 @@ class Simulation {
     std::unique_ptr<WorkerPool> m_pool;
     AvatarOverlaps m_overlaps;
     std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
-    std::vector<bool> m_overlapping;              // scratch: AvatarOverlaps' answer
+    std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
 };
 
 }  // namespace feint::sim

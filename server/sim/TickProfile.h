@@ -10,8 +10,8 @@ struct TickProfile {
     double world_s = 0.0;
     double plan_s = 0.0;
     double publish_s = 0.0;
-    std::int64_t expansions = 0;              ///< node expansions in the plan phase, all avatars
-    std::int64_t commits = 0;                 ///< segments committed in the world phase
+    std::int64_t expansions = 0;     ///< node expansions in the plan phase, all avatars
+    std::int64_t commits = 0;        ///< segments committed in the world phase
     std::int64_t overlap_ticks = 0;  ///< avatars whose played frame overlapped another's
     std::int64_t loops = 0;  ///< avatars caught looping between two opposite clips (DitherWatch)
     std::int64_t late_commits = 0;            ///< of them, chosen on the tick thread (no plan phase
