@@ -5,6 +5,7 @@
 #include "planner/Popcount.h"
 #include "planner/PriorityTerms.h"
 #include "world/AvatarCollision.h"
+#include "world/AvatarGrid.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
 #include "world/SegmentHitsBox.h"
@@ -660,6 +661,11 @@ void MotionTree::expand(NodeIndex index) {
             rockets |= 1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(k)]);
         }
     }
+    double longest_s = 0.0;
+    for (std::size_t k = 0; k < successors; ++k) {
+        longest_s = std::max(longest_s, lib.advanceSeconds(clip.next[k]));
+    }
+    gatherNeighbours(next_placement.position, start_s, longest_s);
     NodeIndex last_child = kNoNode;
     for (std::size_t k = 0; k < successors; ++k) {
         const int next = clip.next[k];
@@ -675,10 +681,13 @@ void MotionTree::expand(NodeIndex index) {
             c.flags |= TreeNode::kFoundTransition;
         }
         const int frames = lib.clip(next).frameCount();
-        const std::optional<int> hit =
-            all_clear ? std::nullopt
-                      : world::firstCollidingFrame(*m_context.scene, volumes, m_near, next, start,
-                                                   start_s, 0, frames);
+        std::optional<int> hit = all_clear
+                                     ? std::nullopt
+                                     : world::firstCollidingFrame(*m_context.scene, volumes, m_near,
+                                                                  next, start, start_s, 0, frames);
+        if (!hit && !m_neighbours.empty()) {
+            hit = firstAvatarContact(next, start, start_s);
+        }
         if (hit) {
             c.flags |= TreeNode::kCollided;
             c.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
@@ -699,6 +708,81 @@ void MotionTree::expand(NodeIndex index) {
     }
     n.flags |= TreeNode::kExpanded;
     propagateDoom(index);
+}
+
+void MotionTree::gatherNeighbours(const glm::vec2& start, double start_s, double duration_s) {
+    m_neighbours.clear();
+    if (!m_settings.avoid_avatars || m_context.world == nullptr || m_context.avatars == nullptr) {
+        return;
+    }
+    const world::AvatarGrid& grid = *m_context.avatars;
+    const double ahead_s = start_s - grid.time();
+    if (ahead_s > m_settings.avoid_avatars_horizon_s) {
+        return;
+    }
+    // Parts of both reach 1.2 m from their roots; each may walk on (1.5 m/s at most) until
+    // the last frame checked.
+    constexpr float kReachM = 2.4f;
+    constexpr float kSpeedMps = 1.5f;
+    const double until_s =
+        std::min(ahead_s + duration_s, double{m_settings.avoid_avatars_horizon_s});
+    const float radius = kReachM + 2.0f * kSpeedMps * static_cast<float>(std::max(0.0, until_s));
+    grid.forEachNear(start, radius, [&](std::size_t i) {
+        if (grid.avatar(i) != m_self) {
+            m_neighbours.push_back(grid.avatar(i));
+        }
+    });
+    m_neighbour_boxes.clear();
+    m_neighbour_known.clear();
+}
+
+std::optional<int> MotionTree::firstAvatarContact(int clip,
+                                                  const motion::PlacementTransform& placement,
+                                                  double start_s) {
+    const motion::MotionLibrary& lib = *m_context.library;
+    const world::ClipVolumes& volumes = *m_context.volumes;
+    const world::World& world = *m_context.world;
+    const int frames = lib.clip(clip).frameCount();
+    const double dt = 1.0 / lib.fps();
+    const double horizon_s = m_context.avatars->time() + m_settings.avoid_avatars_horizon_s;
+    const std::size_t count = m_neighbours.size();
+    for (int f = 0; f < frames; ++f) {
+        const double t = start_s + f * dt;
+        if (t > horizon_s) {
+            break;
+        }
+        const motion::Aabb frame_box = volumes.frameBox(clip, f, placement);
+        const std::size_t needed = static_cast<std::size_t>(f + 1) * count;
+        if (m_neighbour_boxes.size() < needed) {
+            m_neighbour_boxes.resize(needed);
+            m_neighbour_known.resize(needed, 0);
+        }
+        for (std::size_t k = 0; k < count; ++k) {
+            // Siblings share the start: a neighbour's boxes at a frame's time serve them all.
+            const std::size_t slot = static_cast<std::size_t>(f) * count + k;
+            if (m_neighbour_known[slot] == 0) {
+                world.partBoxesAt(m_neighbours[k], t, m_neighbour_boxes[slot]);
+                m_neighbour_known[slot] = 1;
+            }
+            const motion::PartBoxes& other = m_neighbour_boxes[slot];
+            motion::Aabb bound = motion::Aabb::empty();
+            for (const motion::Aabb& b : other) {
+                bound.merge(b);
+            }
+            if (!frame_box.overlaps(bound)) {
+                continue;
+            }
+            for (std::size_t part = 0; part < motion::kBodyPartCount; ++part) {
+                const motion::Aabb mine = volumes.partBox(clip, f, part, placement);
+                for (const motion::Aabb& b : other) {
+                    if (mine.overlaps(b)) {
+                        return f;
+                    }
+                }
+            }
+        }
+    }
+    return std::nullopt;
 }
 
 void MotionTree::propagateDoom(NodeIndex index) {

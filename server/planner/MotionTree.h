@@ -1,5 +1,6 @@
 #pragma once
 
+#include "motion/ForwardKinematics.h"
 #include "motion/MotionSegment.h"
 #include "planner/Frontier.h"
 #include "planner/NodePool.h"
@@ -11,6 +12,7 @@
 #include "planner/TreeChoice.h"
 #include "planner/TreeCounters.h"
 #include "world/NearbyObstacles.h"
+#include "world/WorldEvent.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -72,6 +74,8 @@ class MotionTree {
     /// until the command changes, every node of either clip has its mu multiplied by
     /// loop_preference, so the tree takes a third way (counted in TreeCounters::loops_broken).
     void breakLoop(int source_a, int source_b);
+    /// The avatar this tree plans for: not an obstacle to itself (PlannerSettings::avoid_avatars).
+    void setSelf(world::AvatarHandle self) { m_self = self; }
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
     /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
@@ -163,6 +167,13 @@ class MotionTree {
     std::size_t successorsOf(const TreeNode& n) const;
     void expand(NodeIndex index);
     void propagateDoom(NodeIndex index);
+    /// The neighbours (other avatars near `start` now) whose committed motion a node starting
+    /// at start_s could meet, into m_neighbours; none when avoidance is off or out of horizon.
+    void gatherNeighbours(const glm::vec2& start, double start_s, double duration_s);
+    /// The first frame of a clip instance at which a part box overlaps a gathered neighbour's
+    /// (at that frame's time), within the avoidance horizon; nullopt when clear.
+    std::optional<int> firstAvatarContact(int clip, const motion::PlacementTransform& placement,
+                                          double start_s);
     /// Scores a node whose R_Avoid (eq. 7.9) is `avoid`; `end_position` is where its clip
     /// takes the avatar (its successor placement's position, computed by the caller once for
     /// all siblings' shared start). Returns its W_expand (7.6 / 7.14), the frontier's order.
@@ -217,6 +228,11 @@ class MotionTree {
     std::vector<RocketThreat> m_out_of_reach;  ///< live rockets left out by the last setThreats
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
+    world::AvatarHandle m_self;
+    std::vector<world::AvatarHandle> m_neighbours;  ///< scratch: gatherNeighbours' answer
+    /// scratch: the neighbours' part boxes by (neighbour, frame) for one expansion's start
+    std::vector<motion::PartBoxes> m_neighbour_boxes;
+    std::vector<std::uint8_t> m_neighbour_known;
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};

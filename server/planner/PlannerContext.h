@@ -5,8 +5,10 @@ class MotionGraph;
 class MotionLibrary;
 }  // namespace feint::motion
 namespace feint::world {
-class Scene;
+class AvatarGrid;
 class ClipVolumes;
+class Scene;
+class World;
 }  // namespace feint::world
 
 namespace feint::planner {
@@ -20,6 +22,11 @@ struct PlannerContext {
     /// The graph whose pieces `library` holds, if any: its transitions found inside clips are
     /// branched on only near the root (PlannerSettings::exits_horizon_s).
     const motion::MotionGraph* graph = nullptr;
+    /// The world and where its avatars stand this tick (PlannerSettings::avoid_avatars): the
+    /// other avatars' committed motion is an obstacle to a tree's nodes. Read-only while trees
+    /// grow.
+    const world::World* world = nullptr;
+    const world::AvatarGrid* avatars = nullptr;
 };
 
 }  // namespace feint::planner

@@ -134,6 +134,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.found_transition_preference = number(v, key, 0.0f, 1.0f);
         } else if (key == "loop_preference") {
             s.loop_preference = number(v, key, 0.0f, 1.0f);
+        } else if (key == "avoid_avatars_horizon_s") {
+            s.avoid_avatars_horizon_s = number(v, key, 0.0f, 60.0f);
         } else if (key == "damage_per_hit") {
             s.damage_per_hit = number(v, key, 0.0f, 1000.0f);
         } else if (key == "body_height_m") {
@@ -141,7 +143,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
         } else if (key == "still_radius_m") {
             s.still_radius_m = number(v, key, 0.0f, 10.0f);
         } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging" ||
-                   key == "filter_threats_by_reach" || key == "prune_when_full") {
+                   key == "filter_threats_by_reach" || key == "prune_when_full" ||
+                   key == "avoid_avatars") {
             if (!v.is_boolean()) {
                 throw std::invalid_argument("planner field '" + key + "': expected a boolean");
             }
@@ -149,7 +152,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
                           : key == "prefer_short_clips_when_dodging"
                               ? s.prefer_short_clips_when_dodging
                           : key == "filter_threats_by_reach" ? s.filter_threats_by_reach
-                                                             : s.prune_when_full;
+                          : key == "prune_when_full"         ? s.prune_when_full
+                                                             : s.avoid_avatars;
             field = v.get<bool>();
         } else {
             throw std::invalid_argument("planner settings: unknown field '" + key + "'");

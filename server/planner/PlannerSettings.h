@@ -57,6 +57,12 @@ struct PlannerSettings {
     /// A factor on mu_motion of both clips of a loop the avatar is caught in under one command
     /// (MotionTree::breakLoop), until the command changes.
     float loop_preference = 0.5f;
+    /// The other avatars are obstacles (PlannerContext::world): a node whose part boxes overlap
+    /// a neighbour's, as the neighbour's committed motion places them at each frame's time
+    /// (past its queue, its last clip played on), collides. Only frames within
+    /// avoid_avatars_horizon_s of now are checked: further ahead a neighbour's motion is a guess.
+    bool avoid_avatars = false;
+    float avoid_avatars_horizon_s = 2.0f;
     float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
     float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
     float mu_depth = 0.5f;            ///< eq. 7.12, per second

@@ -40,7 +40,7 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_library(library),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
-      m_context{&library, &volumes, &scene, &m_graph},
+      m_context{&library, &volumes, &scene, &m_graph, &m_world, &m_overlaps.grid()},
       m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
     std::size_t successors = 0;
@@ -82,6 +82,7 @@ std::optional<world::AvatarHandle> Simulation::addAvatar(const motion::Placement
     const world::Avatar* avatar = m_world.avatar(*handle);
     a.tree->reset(avatar->segments.back(), static_cast<float>(avatar->health));
     a.dither.emplace(m_graph.source());
+    a.tree->setSelf(*handle);
     m_agents.push_back(std::move(a));
     return handle;
 }
@@ -301,14 +302,16 @@ void Simulation::worldPhase() {
             }
         }
     }
-    if (m_settings.count_overlaps && m_agents.size() > 1) {
+    // Where every avatar stands now: counted for overlaps, and the trees' neighbours when they
+    // avoid each other (the grid is read in the plan phase).
+    if ((m_settings.count_overlaps || m_settings.planner.avoid_avatars) && m_agents.size() > 1) {
         m_handles.clear();
         for (const Agent& a : m_agents) {
             m_handles.push_back(a.handle);
         }
         m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
         for (std::size_t i = 0; i < m_agents.size(); ++i) {
-            if (m_overlapping[i]) {
+            if (m_settings.count_overlaps && m_overlapping[i]) {
                 ++m_agents[i].stats.overlap_ticks;
                 ++m_profile.overlap_ticks;
             }
