@@ -9,7 +9,7 @@ export const CLIENT_LIMITS = Object.freeze({ maxFrameBytes: 4096, maxNesting: 16
 export const SERVER_LIMITS = Object.freeze({ maxFrameBytes: 1 << 20, maxNesting: 16 });
 
 /** The protocol versions this codec speaks, newest first. */
-export const SUPPORTED_VERSIONS = Object.freeze([1]);
+export const SUPPORTED_VERSIONS = Object.freeze([2, 1]);
 
 /** The highest version in both lists, or null. */
 export function negotiateVersion(offered, supported = SUPPORTED_VERSIONS) {
@@ -208,6 +208,12 @@ const SEMANTIC = {
         if (extra) fail('bad_value', 'only a hit has an avatar, part and damage', `/end/${i}/${extra}`);
       }
     });
+  },
+  keyframe(m) {
+    if ((m.part === undefined) !== (m.parts === undefined)) {
+      fail('missing_field', 'a split keyframe gives both part and parts', m.part === undefined ? '/part' : '/parts');
+    }
+    if (m.part !== undefined && m.part >= m.parts) fail('bad_value', 'part must be less than parts', '/part');
   },
   tree(m) {
     if (m.nodes.length > m.total_nodes) fail('bad_value', 'more nodes than total_nodes', '/total');

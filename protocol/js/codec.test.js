@@ -28,7 +28,8 @@ for (const [file, decode] of [['client.json', decodeClientMessage], ['server.jso
 test('negotiateVersion picks the highest common version', () => {
   assert.equal(negotiateVersion([1]), 1);
   assert.equal(negotiateVersion([3, 1, 2], [1, 2]), 2);
-  assert.equal(negotiateVersion([2, 3]), null);
+  assert.equal(negotiateVersion([1, 2]), 2);
+  assert.equal(negotiateVersion([3, 4]), null);
 });
 
 // Seeded mutations of valid frames: the decoder answers, never throws, and whatever decodes

@@ -124,7 +124,7 @@ export const CLIENT_MESSAGES = {
   sub_tree: [int('a', 'avatar', 0, MAX_ID16), int('hz', 'rate_hz', 0, 10), int('max', 'max_nodes', 1, 512)],
   op_create: [str('token', 'token', TOKEN), str('room', 'room', ROOM), str('scene', 'scene', SCENE)],
   op_reset: [str('token', 'token', TOKEN), str('room', 'room', ROOM)],
-  op_fill: [str('token', 'token', TOKEN), str('room', 'room', ROOM), int('n', 'avatar_count', 0, 1000)],
+  op_fill: [str('token', 'token', TOKEN), str('room', 'room', ROOM), int('n', 'avatar_count', 0, 10000)],
   op_spawn: [
     str('token', 'token', TOKEN),
     str('room', 'room', ROOM),
@@ -166,6 +166,8 @@ export const SERVER_MESSAGES = {
     list('seg', 'segments', SEGMENT, 4096, true),
     list('rockets', 'rockets', ROCKET, 4096),
     list('players', 'players', PLAYER, 1024),
+    optInt('part', 'part', 0, 65534),
+    optInt('parts', 'parts', 2, 65535),
   ],
   error: [
     str('code', 'code', CODE),

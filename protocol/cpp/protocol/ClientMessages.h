@@ -93,7 +93,7 @@ struct FillRoom {
     static constexpr std::string_view kType = "op_fill";
     std::string token;     ///< the operator token
     std::string room;      ///< room name
-    int avatar_count = 0;  ///< target number of avatars, 0..1000
+    int avatar_count = 0;  ///< target number of avatars, 0..10000
 };
 
 /// Operator: spawns one avatar at a given ground transform.

@@ -5,8 +5,11 @@
 
 namespace feint::protocol {
 
-/// The protocol version this codec speaks.
-inline constexpr int kProtocolVersion = 1;
+/// The newest protocol version this codec speaks (2: predictable segments left out of events,
+/// split keyframes; 1: every segment sent).
+inline constexpr int kProtocolVersion = 2;
+/// The format version of binary pose frames (byte 2 of a frame); unchanged by version 2.
+inline constexpr int kPoseFrameVersion = 1;
 
 /// Every version this codec speaks, newest first.
 std::vector<int> supportedVersions();

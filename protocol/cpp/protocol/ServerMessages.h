@@ -4,6 +4,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -36,6 +37,15 @@ struct Pong {
     std::int64_t client_time_ms = 0;  ///< the ping's client time, echoed (milliseconds)
     std::int64_t server_time_ms = 0;  ///< room clock when answered (milliseconds)
 };
+
+/// The longest lists of one message (longer ones are refused as `out_of_range`): a server
+/// splits what does not fit into several messages (protocol/README.md).
+inline constexpr std::size_t kMaxEventPlayers = 256;       ///< events `join`, `left`
+inline constexpr std::size_t kMaxEventList = 1024;         ///< every other events list
+inline constexpr std::size_t kMaxKeyframeAvatars = 1024;   ///< keyframe `avatars`
+inline constexpr std::size_t kMaxKeyframeSegments = 4096;  ///< keyframe `seg`
+inline constexpr std::size_t kMaxKeyframeRockets = 4096;   ///< keyframe `rockets`
+inline constexpr std::size_t kMaxKeyframePlayers = 1024;   ///< keyframe `players`
 
 /// One committed motion segment (clip instance) of an avatar.
 struct SegmentEvent {
@@ -100,7 +110,10 @@ struct Events {
     std::vector<PlayerId> left;            ///< players who left
 };
 
-/// The whole state for a client that joins (or resynchronises): sent right after Welcome.
+/// The whole state for a client that joins (or resynchronises): sent right after Welcome. A
+/// state larger than one message's lists is split into `parts` keyframes of the same time, sent
+/// one after the other: part 0 replaces the client's state, the others add to it, and the state
+/// is whole with part parts - 1. An avatar's segments are in the part that lists the avatar.
 struct Keyframe {
     static constexpr std::string_view kType = "keyframe";
     std::int64_t time_ms = 0;             ///< room clock (milliseconds)
@@ -108,6 +121,8 @@ struct Keyframe {
     std::vector<SegmentEvent> segments;   ///< every avatar's playing and queued segments
     std::vector<RocketLaunched> rockets;  ///< live rockets, as of time_ms
     std::vector<PlayerJoined> players;    ///< players in the room
+    std::optional<int> part;              ///< split: this part's index (0-based); none: whole
+    std::optional<int> parts;             ///< split: how many parts (2 or more); none: whole
 };
 
 /// A refused request or a broken frame.

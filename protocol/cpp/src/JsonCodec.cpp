@@ -68,6 +68,17 @@ std::optional<ProtocolError> semanticCheck(const Events& m) {
     return std::nullopt;
 }
 
+std::optional<ProtocolError> semanticCheck(const Keyframe& m) {
+    if (m.part.has_value() != m.parts.has_value()) {
+        return ProtocolError{"missing_field", "a split keyframe gives both part and parts",
+                             m.part ? "/parts" : "/part"};
+    }
+    if (m.part && *m.part >= *m.parts) {
+        return ProtocolError{"bad_value", "part must be less than parts", "/part"};
+    }
+    return std::nullopt;
+}
+
 std::optional<ProtocolError> semanticCheck(const TreeDebug& m) {
     if (m.nodes.size() > static_cast<std::size_t>(m.total_nodes)) {
         return ProtocolError{"bad_value", "more nodes than total_nodes", "/total"};

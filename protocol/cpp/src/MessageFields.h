@@ -82,7 +82,7 @@ FEINT_FIELDS(ResetRoom) {
 FEINT_FIELDS(FillRoom) {
     v.string("token", "token", m.token, kTokenRule);
     v.string("room", "room", m.room, kRoomRule);
-    v.integer("n", "avatar_count", m.avatar_count, 0, 1000);
+    v.integer("n", "avatar_count", m.avatar_count, 0, 10000);
 }
 
 FEINT_FIELDS(SpawnAvatar) {
@@ -165,22 +165,24 @@ FEINT_FIELDS(PlayerJoined) {
 
 FEINT_FIELDS(Events) {
     v.integer("t", "time_ms", m.time_ms, 0, kMaxU32);
-    v.structList("join", "joined", m.joined, 256, false);
-    v.structList("spawn", "spawned", m.spawned, 1024, false);
-    v.structList("seg", "segments", m.segments, 1024, true);
-    v.structList("launch", "launched", m.launched, 1024, false);
-    v.structList("end", "ended", m.ended, 1024, false);
-    v.structList("hp", "health", m.health, 1024, false);
-    v.intList("rm", "removed", m.removed, 0, kMaxId16, 1024);
-    v.intList("left", "left", m.left, 1, kMaxId16, 256);
+    v.structList("join", "joined", m.joined, kMaxEventPlayers, false);
+    v.structList("spawn", "spawned", m.spawned, kMaxEventList, false);
+    v.structList("seg", "segments", m.segments, kMaxEventList, true);
+    v.structList("launch", "launched", m.launched, kMaxEventList, false);
+    v.structList("end", "ended", m.ended, kMaxEventList, false);
+    v.structList("hp", "health", m.health, kMaxEventList, false);
+    v.intList("rm", "removed", m.removed, 0, kMaxId16, kMaxEventList);
+    v.intList("left", "left", m.left, 1, kMaxId16, kMaxEventPlayers);
 }
 
 FEINT_FIELDS(Keyframe) {
     v.integer("t", "time_ms", m.time_ms, 0, kMaxU32);
-    v.structList("avatars", "avatars", m.avatars, 1024, false);
-    v.structList("seg", "segments", m.segments, 4096, true);
-    v.structList("rockets", "rockets", m.rockets, 4096, false);
-    v.structList("players", "players", m.players, 1024, false);
+    v.structList("avatars", "avatars", m.avatars, kMaxKeyframeAvatars, false);
+    v.structList("seg", "segments", m.segments, kMaxKeyframeSegments, true);
+    v.structList("rockets", "rockets", m.rockets, kMaxKeyframeRockets, false);
+    v.structList("players", "players", m.players, kMaxKeyframePlayers, false);
+    v.optInteger("part", "part", m.part, 0, 65534);
+    v.optInteger("parts", "parts", m.parts, 2, 65535);
 }
 
 FEINT_FIELDS(ErrorMessage) {

@@ -80,7 +80,7 @@ PoseDecodeResult decode(std::string_view in, const DecodeLimits& limits) {
     if (static_cast<std::uint8_t>(in[1]) != kKindPose) {
         return ProtocolError{"bad_binary", "not a pose snapshot", "/kind"};
     }
-    if (static_cast<std::uint8_t>(in[2]) != kProtocolVersion) {
+    if (static_cast<std::uint8_t>(in[2]) != kPoseFrameVersion) {
         return ProtocolError{"unsupported_version", "pose frame of another protocol version",
                              "/version"};
     }
@@ -198,7 +198,7 @@ std::string encodePoseSnapshot(const PoseSnapshot& snapshot) {
     out.reserve(kPoseHeaderBytes + count * kPoseAvatarBytes);
     out.push_back(static_cast<char>(kMagic));
     out.push_back(static_cast<char>(kKindPose));
-    out.push_back(static_cast<char>(kProtocolVersion));
+    out.push_back(static_cast<char>(kPoseFrameVersion));
     out.push_back(0);
     putU32(out, snapshot.time_ms);
     for (int axis = 0; axis < 3; ++axis)

@@ -5,7 +5,7 @@
 namespace feint::protocol {
 
 std::vector<int> supportedVersions() {
-    return {kProtocolVersion};
+    return {kProtocolVersion, 1};
 }
 
 std::optional<int> negotiateVersion(const std::vector<int>& offered,
