@@ -9,6 +9,7 @@ add_library(feint_net STATIC
   Metrics.cpp
   RecordFile.cpp
   Room.cpp
+  Stream.cpp
   Server.cpp
   ServerConfig.cpp
   StaticFiles.cpp

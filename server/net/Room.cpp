@@ -2,6 +2,7 @@
 
 #include "motion/SegmentPlayback.h"
 #include "net/Metrics.h"
+#include "net/Stream.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 #include "protocol/ProtocolVersion.h"
@@ -12,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <iterator>
+#include <set>
 
 namespace feint::net {
 namespace {
@@ -192,8 +194,9 @@ void Room::applyInput(const RoomInput& input) {
             leave(input.session);
             return;
         case RoomInput::Kind::Resync: {
-            if (m_players.count(input.session) != 0) {
-                toSession(input.session, protocol::encode(protocol::ServerMessage(keyframe())));
+            auto it = m_players.find(input.session);
+            if (it != m_players.end()) {
+                sendKeyframe(input.session, it->second.version, false);
             }
             return;
         }
@@ -267,13 +270,48 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     w.bounds_max_m = {m_scene.bounds().max.x, 10.0f, m_scene.bounds().max.y};
     toSession(session, protocol::encode(protocol::ServerMessage(w)));
     m_pending.joined.push_back({p.id, p.role, p.name});
+    p.version = *version;
     m_players[session] = p;
-    RoomOutput out;
-    out.session = session;
-    out.payload =
-        std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(keyframe())));
-    out.joined = true;
-    m_out.push_back(std::move(out));
+    sendKeyframe(session, p.version, true);
+}
+
+std::vector<std::shared_ptr<const std::string>> Room::keyframeFrames(int version) const {
+    std::vector<std::shared_ptr<const std::string>> frames;
+    if (version < 2) {
+        frames.push_back(std::make_shared<const std::string>(
+            protocol::encode(protocol::ServerMessage(keyframe()))));
+        return frames;
+    }
+    for (protocol::Keyframe& part : splitKeyframe(keyframe())) {
+        frames.push_back(std::make_shared<const std::string>(
+            protocol::encode(protocol::ServerMessage(std::move(part)))));
+    }
+    return frames;
+}
+
+void Room::sendKeyframe(std::uint64_t session, int version, bool joined) {
+    bool first = true;
+    for (std::shared_ptr<const std::string>& frame : keyframeFrames(version)) {
+        RoomOutput out;
+        out.session = session;
+        out.payload = std::move(frame);
+        out.joined = joined && first;
+        out.version = version;
+        m_out.push_back(std::move(out));
+        first = false;
+    }
+}
+
+void Room::broadcastEvents(const protocol::Events& events, int version) {
+    for (protocol::Events& part : splitEvents(events)) {
+        RoomOutput out;
+        out.session = 0;
+        out.payload = std::make_shared<const std::string>(
+            protocol::encode(protocol::ServerMessage(std::move(part))));
+        out.droppable = true;
+        out.version = version;
+        m_out.push_back(std::move(out));
+    }
 }
 
 const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
@@ -402,9 +440,18 @@ void Room::reset(std::uint64_t session) {
     build();
     m_pending = protocol::Events{};
     m_pending_segments.clear();
-    const std::string frame = protocol::encode(protocol::ServerMessage(keyframe()));
+    std::map<int, std::vector<std::shared_ptr<const std::string>>> frames;  // by version
     for (const auto& [s, pl] : m_players) {
-        toSession(s, frame);
+        auto it = frames.find(pl.version);
+        if (it == frames.end()) {
+            it = frames.emplace(pl.version, keyframeFrames(pl.version)).first;
+        }
+        for (const std::shared_ptr<const std::string>& frame : it->second) {
+            RoomOutput out;
+            out.session = s;
+            out.payload = frame;
+            m_out.push_back(std::move(out));
+        }
     }
     protocol::OperatorResult r;
     r.op = "op_reset";
@@ -514,12 +561,20 @@ void Room::publish() {
         }
         return std::nullopt;
     };
-    // Newly spawned avatars: their first segment.
+    // Which segments a client of version 2 can tell from the one before (left out for it).
+    std::vector<bool> predicted;
+    auto addSegment = [&](protocol::AvatarId id, const world::Avatar& a, std::size_t i) {
+        ev.segments.push_back(segmentEvent(id, a.segments[i], now_ms));
+        predicted.push_back(i > 0 && predictable(m_library, a.segments[i - 1], a.segments[i]));
+    };
+    // Newly spawned avatars: every segment they have (their spawn's and any appended since).
+    std::set<std::uint32_t> spawned;
     for (protocol::AvatarId id : m_pending_segments) {
         const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
         if (a != nullptr) {
-            for (const motion::MotionSegment& seg : a->segments) {
-                ev.segments.push_back(segmentEvent(id, seg, now_ms));
+            spawned.insert(m_avatar_by_id[id].index);
+            for (std::size_t i = 0; i < a->segments.size(); ++i) {
+                addSegment(id, *a, i);
             }
         }
     }
@@ -529,7 +584,8 @@ void Room::publish() {
     const std::size_t appended_from = ev.segments.size();
     std::map<std::uint32_t, int> later;
     for (auto it = events.rbegin(); it != events.rend(); ++it) {
-        if (it->kind != world::WorldEventKind::SegmentAppended) {
+        if (it->kind != world::WorldEventKind::SegmentAppended ||
+            spawned.count(it->avatar.index) != 0) {
             continue;
         }
         const world::Avatar* a = w.avatar(it->avatar);
@@ -539,12 +595,12 @@ void Room::publish() {
         }
         const int k = later[it->avatar.index]++;
         if (k < static_cast<int>(a->segments.size())) {
-            ev.segments.push_back(segmentEvent(
-                *id, a->segments[a->segments.size() - 1 - static_cast<std::size_t>(k)], now_ms));
+            addSegment(*id, *a, a->segments.size() - 1 - static_cast<std::size_t>(k));
         }
     }
     std::reverse(ev.segments.begin() + static_cast<std::ptrdiff_t>(appended_from),
                  ev.segments.end());
+    std::reverse(predicted.begin() + static_cast<std::ptrdiff_t>(appended_from), predicted.end());
     std::lock_guard<std::mutex> lock(m_summary_mutex);
     for (const world::WorldEvent& e : events) {
         switch (e.kind) {
@@ -598,17 +654,20 @@ void Room::publish() {
                 break;
         }
     }
-    const bool empty = ev.joined.empty() && ev.spawned.empty() && ev.segments.empty() &&
-                       ev.launched.empty() && ev.ended.empty() && ev.health.empty() &&
-                       ev.removed.empty() && ev.left.empty();
-    if (!empty) {
-        RoomOutput out;
-        out.session = 0;
-        out.payload =
-            std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(ev)));
-        out.droppable = true;
-        m_out.push_back(std::move(out));
+    // Version 1 sessions get every segment; version 2 sessions all but the predictable ones.
+    const bool any_v1 = std::any_of(m_players.begin(), m_players.end(),
+                                    [](const auto& p) { return p.second.version < 2; });
+    if (any_v1) {
+        broadcastEvents(ev, 1);
     }
+    std::vector<protocol::SegmentEvent> sent;
+    for (std::size_t i = 0; i < ev.segments.size(); ++i) {
+        if (!predicted[i]) {
+            sent.push_back(ev.segments[i]);
+        }
+    }
+    ev.segments = std::move(sent);
+    broadcastEvents(ev, 2);
 }
 
 void Room::sendTrees() {

@@ -2,6 +2,7 @@
 
 #include "net/LatencyHistogram.h"
 #include "net/RoomInput.h"
+#include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/RoomScenario.h"
 #include "sim/Simulation.h"
@@ -93,6 +94,7 @@ class Room {
     struct Player {
         protocol::PlayerId id = 0;
         protocol::Role role = protocol::Role::Spectator;
+        int version = protocol::kProtocolVersion;  // the protocol version it speaks
         std::string name;
         std::optional<world::AvatarHandle> avatar;  // pilot
         bool has_camera = false;
@@ -126,6 +128,12 @@ class Room {
     void sendTrees();
     void sendPoses();
     protocol::Keyframe keyframe() const;
+    /// The keyframe as a client of `version` reads it: in parts (2), whole (1).
+    std::vector<std::shared_ptr<const std::string>> keyframeFrames(int version) const;
+    /// Sends the keyframe to one session; `joined`: its first frame makes it a room member.
+    void sendKeyframe(std::uint64_t session, int version, bool joined);
+    /// Broadcasts events to the sessions of one protocol version, split to fit the limits.
+    void broadcastEvents(const protocol::Events& events, int version);
     protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
                                         std::int64_t now_ms) const;
     std::int64_t nowMs() const;

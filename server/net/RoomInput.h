@@ -34,6 +34,9 @@ struct RoomOutput {
     bool close_after = false;
     /// The session joined: it now receives the room's broadcasts.
     bool joined = false;
+    /// Protocol version: of a broadcast, the only version of the sessions it is for (0: every
+    /// session); of a `joined` frame, the version the session speaks.
+    int version = 0;
 };
 
 }  // namespace feint::net

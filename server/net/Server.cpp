@@ -48,6 +48,7 @@ struct Session {
     std::string room;         // set by a successful hello
     bool hello_sent = false;  // a hello is in flight or accepted
     bool joined = false;      // receives the room's broadcasts
+    int version = 0;          // the protocol version it speaks, once joined
     protocol::Role role = protocol::Role::Spectator;
     double tokens = 0.0;  // input token bucket
     Clock::time_point refill = Clock::now();
@@ -250,6 +251,7 @@ struct Server::Impl {
                 send(s, out.payload, out.binary, out.droppable);
                 if (out.joined) {
                     s.joined = true;
+                    s.version = out.version;
                 }
                 if (out.close_after) {
                     close(s, websocketpp::close::status::policy_violation, "refused");
@@ -257,7 +259,7 @@ struct Server::Impl {
                 continue;
             }
             for (auto& [hdl, s] : sessions) {
-                if (s.joined && s.room == room) {
+                if (s.joined && s.room == room && (out.version == 0 || out.version == s.version)) {
                     send(s, out.payload, out.binary, out.droppable);
                 }
             }

@@ -228,9 +228,8 @@ int main(int argc, char** argv) {
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
     std::printf(
         "tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
-        "nodes/tick (adaptive), motion graph %s, %s, %.0f s per run of which %.0f s start-up; no "
-        "client joins, "
-        "so no keyframe is built\n",
+        "nodes/tick (adaptive), motion graph %s, %s, %.0f s per run of which %.0f s start-up; two "
+        "spectators join at the start (protocol 1 and 2), so two keyframes are built\n",
         std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
         graph_kind.c_str(), scene_name.c_str(), seconds, startup_s);
     std::printf("%7s %-7s %8s %8s %8s %8s %8s %8s %7s %7s %8s %7s %7s %8s %7s %8s\n", "avatars",
@@ -240,16 +239,28 @@ int main(int argc, char** argv) {
         sim::RoomScenario scenario = dodgingRoom(scene_name, n, max_alive, interval_s, threads);
         scenario.simulation.budget.total_nodes_per_tick = total_nodes;
         scenario.simulation.budget.adaptive = true;
+        // Broadcast bytes by protocol version: 2 leaves predictable segments out, 1 sends all.
         std::size_t broadcast_bytes = 0;
+        std::size_t broadcast_bytes_v1 = 0;
         const double rss_before = residentBytes();
-        auto room = std::make_unique<net::Room>("bench", scenario, scene, graph, volumes, 1,
-                                                nullptr, [&](std::vector<net::RoomOutput> outs) {
-                                                    for (const net::RoomOutput& o : outs) {
-                                                        if (o.session == 0) {
-                                                            broadcast_bytes += o.payload->size();
-                                                        }
-                                                    }
-                                                });
+        auto room = std::make_unique<net::Room>(
+            "bench", scenario, scene, graph, volumes, 1, nullptr,
+            [&](std::vector<net::RoomOutput> outs) {
+                for (const net::RoomOutput& o : outs) {
+                    if (o.session == 0) {
+                        (o.version == 1 ? broadcast_bytes_v1 : broadcast_bytes) +=
+                            o.payload->size();
+                    }
+                }
+            });
+        // Two spectators, one of each version, so that both streams are built and counted.
+        for (int version = 1; version <= 2; ++version) {
+            protocol::Hello hello;
+            hello.versions = {version};
+            hello.role = protocol::Role::Spectator;
+            hello.room = "bench";
+            room->post({net::RoomInput::Kind::Join, static_cast<std::uint64_t>(version), hello});
+        }
         using Clock = std::chrono::steady_clock;
         const auto period =
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / 60.0));
@@ -260,6 +271,7 @@ int main(int argc, char** argv) {
         Span second;  // the last second, for --trace
         Clock::time_point next = Clock::now();
         std::size_t bytes_at_warmup = 0;
+        std::size_t bytes_at_warmup_v1 = 0;
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
             room->tickOnce();
@@ -267,6 +279,7 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
+                bytes_at_warmup_v1 = broadcast_bytes_v1;
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
@@ -302,12 +315,15 @@ int main(int argc, char** argv) {
         const double measured_s = (ticks - warmup) / 60.0;
         const double bytes_per_avatar_s =
             static_cast<double>(broadcast_bytes - bytes_at_warmup) / measured_s / n;
+        const double bytes_per_avatar_s_v1 =
+            static_cast<double>(broadcast_bytes_v1 - bytes_at_warmup_v1) / measured_s / n;
         startup.print("startup", n, rss_per_avatar_kb);
         steady.print("steady", n, rss_per_avatar_kb);
         std::printf(
-            "%7d stream: %.1f B/avatar/s per client (segment events), %.0f B/avatar per "
-            "pose snapshot\n",
-            n, bytes_per_avatar_s, static_cast<double>(protocol::kPoseAvatarBytes));
+            "%7d stream: %.1f B/avatar/s per client (events, protocol 2: predictable segments "
+            "left out; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
+            n, bytes_per_avatar_s, bytes_per_avatar_s_v1,
+            static_cast<double>(protocol::kPoseAvatarBytes));
         std::fflush(stdout);
         room.reset();
         if (quality_seconds > 0.0) {
