@@ -18,7 +18,9 @@ motion::MotionSegment toMotionSegment(const protocol::SegmentEvent& segment,
 }
 
 void AvatarMirror::applyKeyframe(const protocol::Keyframe& keyframe) {
-    m_segments.clear();
+    if (keyframe.part.value_or(0) == 0) {
+        m_segments.clear();
+    }
     for (const protocol::AvatarSpawned& a : keyframe.avatars) {
         m_segments[a.avatar];
     }
@@ -43,8 +45,9 @@ void AvatarMirror::addSegment(const protocol::SegmentEvent& segment, std::int64_
     std::vector<motion::MotionSegment>& list = m_segments[segment.avatar];
     const motion::MotionSegment s = toMotionSegment(segment, message_time_ms);
     // Segments arrive in start order; one that starts no later than queued ones replaces them
-    // (a re-plan), so the list stays ordered by start time.
-    while (!list.empty() && list.back().start_time_s >= s.start_time_s - 1e-6) {
+    // (a re-plan, or implicit segments of a clip that did not go on), so the list stays ordered
+    // by start time.
+    while (!list.empty() && list.back().start_time_s >= s.start_time_s - kSameStartS) {
         list.pop_back();
     }
     list.push_back(s);
@@ -73,8 +76,43 @@ std::optional<double> AvatarMirror::lastSegmentStart(protocol::AvatarId avatar) 
     return it->second.back().start_time_s;
 }
 
+void AvatarMirror::extend(const motion::MotionLibrary& library, protocol::AvatarId avatar,
+                          double time_s) {
+    auto it = m_segments.find(avatar);
+    if (it == m_segments.end()) {
+        return;
+    }
+    std::vector<motion::MotionSegment>& list = it->second;
+    for (std::size_t k = 0; k < list.size(); ++k) {
+        const motion::MotionSegment a = list[k];
+        if (!library.hasClip(a.clip)) {
+            continue;
+        }
+        const double next = a.start_time_s + library.advanceSeconds(a.clip);
+        if (next > time_s + 1e-9) {
+            break;  // later segments' successors start later still
+        }
+        const int goes_on = library.clip(a.clip).goes_on;
+        if (goes_on == 0 || !library.hasClip(goes_on) ||
+            (k + 1 < list.size() && list[k + 1].start_time_s <= next + kSameStartS)) {
+            continue;  // nothing to predict, or its successor was sent
+        }
+        motion::MotionSegment s;
+        s.clip = goes_on;
+        s.start_time_s = next;
+        s.placement = a.placement.compose(library.successorPlacement(a.clip));
+        list.insert(list.begin() + static_cast<std::ptrdiff_t>(k + 1), s);
+    }
+}
+
+std::vector<motion::MotionSegment> AvatarMirror::segments(protocol::AvatarId avatar) const {
+    auto it = m_segments.find(avatar);
+    return it == m_segments.end() ? std::vector<motion::MotionSegment>{} : it->second;
+}
+
 std::optional<motion::Pose> AvatarMirror::poseAt(const motion::MotionLibrary& library,
-                                                 protocol::AvatarId avatar, double time_s) const {
+                                                 protocol::AvatarId avatar, double time_s) {
+    extend(library, avatar, time_s);
     auto it = m_segments.find(avatar);
     if (it == m_segments.end() || it->second.empty()) {
         return std::nullopt;
@@ -98,7 +136,7 @@ std::optional<motion::Pose> AvatarMirror::poseAt(const motion::MotionLibrary& li
 
 std::optional<glm::vec3> AvatarMirror::partCentreAt(const motion::MotionLibrary& library,
                                                     protocol::AvatarId avatar, int part,
-                                                    double time_s) const {
+                                                    double time_s) {
     const std::optional<motion::Pose> pose = poseAt(library, avatar, time_s);
     if (!pose || part < 0 || part >= static_cast<int>(motion::kBodyPartCount)) {
         return std::nullopt;

@@ -268,14 +268,29 @@ void BotConnection::onWelcome(const protocol::Welcome& welcome) {
 }
 
 void BotConnection::onKeyframe(const protocol::Keyframe& keyframe) {
+    // A split keyframe comes in parts 0 .. parts-1, in order; the state is whole with the last.
+    const int part = keyframe.part.value_or(0);
+    if (part != 0 && part != m_keyframe_next_part) {
+        m_stats.protocolError("keyframe part " + std::to_string(part) + " where part " +
+                              std::to_string(m_keyframe_next_part) + " was due");
+    }
     m_mirror.applyKeyframe(keyframe);
     m_latest_t_ms = static_cast<double>(keyframe.time_ms);
+    if (part == 0) {
+        m_keyframe_rockets.clear();
+    }
+    for (const protocol::RocketLaunched& r : keyframe.rockets) {
+        m_keyframe_rockets.insert(r.rocket);
+    }
+    if (keyframe.parts && part + 1 < *keyframe.parts) {
+        m_keyframe_next_part = part + 1;
+        return;
+    }
+    m_keyframe_next_part = 0;
     // Own rockets that ended while we did not hear (disconnected, or updates skipped): the
     // keyframe no longer lists them.
-    std::set<protocol::RocketId> live;
-    for (const protocol::RocketLaunched& r : keyframe.rockets) {
-        live.insert(r.rocket);
-    }
+    const std::set<protocol::RocketId> live = std::move(m_keyframe_rockets);
+    m_keyframe_rockets.clear();
     for (auto it = m_outstanding.begin(); it != m_outstanding.end();) {
         if (live.count(it->first) == 0) {
             ++m_stats.unseen;

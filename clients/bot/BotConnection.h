@@ -115,6 +115,8 @@ class BotConnection {
     const motion::MotionLibrary* m_library = nullptr;
     const SceneObstacles* m_scene = nullptr;
     AvatarMirror m_mirror;
+    int m_keyframe_next_part = 0;                     // of a split keyframe: the part expected next
+    std::set<protocol::RocketId> m_keyframe_rockets;  // live rockets of the keyframe's parts
     ClockSync m_clock;
     std::map<std::uint32_t, double> m_pings;  // id -> sent (client ms)
     std::uint32_t m_next_ping = 1;

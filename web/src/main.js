@@ -107,7 +107,11 @@ function startRoom(settings) {
     const m = e.detail;
     switch (m.type) {
       case 'keyframe':
-        room.applyKeyframe(m);
+        try {
+          room.applyKeyframe(m);
+        } catch (err) {
+          stats.errors.push(`keyframe: ${err.message}`);
+        }
         avatarsDirty = true;
         break;
       case 'events':

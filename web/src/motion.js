@@ -172,7 +172,13 @@ export class MotionLibrary {
       if (typeof c !== 'object' || c === null || c.id !== i + 1) {
         fail(`${origin}: clips[${i}], field 'id': expected ${i + 1} (ids run 1..N in order)`);
       }
-      const clip = { id: c.id, name: String(c.name), next: c.next, inverse_of: c.inverse_of ?? 0, frames: [] };
+      const goesOn = c.goes_on ?? 0;
+      if (goesOn !== 0 && !(Array.isArray(c.next) && c.next.includes(goesOn))) {
+        fail(`${origin}: clip ${c.id} (${c.name}), field 'goes_on': must be one of 'next'`);
+      }
+      const clip = {
+        id: c.id, name: String(c.name), next: c.next, goesOn, inverse_of: c.inverse_of ?? 0, frames: [],
+      };
       if (clip.inverse_of === 0) {
         if (!Array.isArray(c.poses)) fail(`${where(clip, 'poses')}: missing`);
         c.poses.forEach((a, f) => {
@@ -208,6 +214,7 @@ export class MotionLibrary {
         id: clip.id,
         name: clip.name,
         next: clip.next,
+        goesOn: clip.goesOn,  // the successor that goes on with the same motion (0: none)
         frames: clip.frames,
         frameCount: clip.frames.length,
         successor: ground,  // where the next clip's frame 0 stands, in this clip's frame
@@ -285,12 +292,36 @@ export function forwardKinematics(pose, positions, rotations, skeleton = STANDAR
   }
 }
 
+/** composePlacement: placement (x, z, yaw) followed by `relative` ([x, z, yaw]) into out. */
+export function composePlacement(x, z, yaw, relative, out) {
+  const c = Math.cos(yaw);
+  const s = Math.sin(yaw);
+  const rx = relative[0], rz = relative[1];
+  out[0] = c * rx + s * rz + x;
+  out[1] = -s * rx + c * rz + z;
+  out[2] = wrapAngle(yaw + relative[2]);
+  return out;
+}
+
 /** Segments an avatar keeps (the current one, the one before it, and those to come). */
 const TRACK_CAPACITY = 8;
 
 /**
+ * How far apart (seconds) two start times may be and still be the same: wire times are whole
+ * milliseconds, implicit ones are not.
+ */
+export const SAME_START_S = 0.002;
+
+const scratchPlacement = [0, 0, 0];
+
+/**
  * The segment stream of one avatar, ordered by start time, evaluated at any time. Holds a
  * fixed number of segment records (no allocation after construction).
+ *
+ * The stream leaves out predictable segments (protocol 2): when time reaches the start of a
+ * segment's successor and none was sent for it, a clip with `goes_on` is followed by that clip
+ * at the segment's start plus its advance, where its successors stand (extend, called by poseAt).
+ * A segment that arrives replaces every one at or after its start, implicit ones included.
  */
 export class SegmentTrack {
   constructor() {
@@ -311,14 +342,20 @@ export class SegmentTrack {
     this.m_count = 0;
   }
 
-  /** Adds a segment (a decoded segment tuple with start_time_s); same start time replaces. */
+  /**
+   * Adds a segment (a decoded segment tuple with start_time_s). Segments arrive in start order;
+   * one that starts no later than held ones replaces them (a re-plan, or implicit segments of
+   * a clip that did not go on).
+   */
   add(clip, startTimeS, xM, zM, yawRad, blendFrames) {
-    let at = this.m_count;
-    while (at > 0 && this.m_segments[at - 1].start_time_s > startTimeS) --at;
-    if (at > 0 && this.m_segments[at - 1].start_time_s === startTimeS) {
-      this.set(this.m_segments[at - 1], clip, startTimeS, xM, zM, yawRad, blendFrames);
-      return;
+    while (this.m_count > 0 && this.m_segments[this.m_count - 1].start_time_s >= startTimeS - SAME_START_S) {
+      --this.m_count;
     }
+    this.insertAt(this.m_count, clip, startTimeS, xM, zM, yawRad, blendFrames);
+  }
+
+  // Puts a segment at index `at` (records after it move up); a full track recycles its oldest.
+  insertAt(at, clip, startTimeS, xM, zM, yawRad, blendFrames) {
     if (this.m_count === TRACK_CAPACITY) {
       if (at === 0) return;  // older than everything kept: of no use
       const oldest = this.m_segments.shift();  // recycle the oldest record
@@ -331,6 +368,28 @@ export class SegmentTrack {
     this.m_segments.splice(at, 0, record);
     this.set(record, clip, startTimeS, xM, zM, yawRad, blendFrames);
     ++this.m_count;
+  }
+
+  /**
+   * Adds the implicit segments that start by timeS: after every held segment whose clip goes
+   * on and whose successor was not sent (also between two sent ones).
+   */
+  extend(library, timeS) {
+    for (let k = 0; k < this.m_count; ++k) {
+      const a = this.m_segments[k];
+      const clip = library.clips.get(a.clip);
+      if (!clip) continue;
+      const next = a.start_time_s + library.advanceSeconds(a.clip);
+      if (next > timeS + 1e-9) break;  // later segments' successors start later still
+      if (!clip.goesOn || !library.clips.has(clip.goesOn)) continue;
+      if (k + 1 < this.m_count && this.m_segments[k + 1].start_time_s <= next + SAME_START_S) continue;
+      const full = this.m_count === TRACK_CAPACITY;
+      if (full && k === 0) return;  // nothing older to give up
+      composePlacement(a.x_m, a.z_m, a.yaw_rad, clip.successor, scratchPlacement);
+      this.insertAt(k + 1, clip.goesOn, next, scratchPlacement[0], scratchPlacement[1], scratchPlacement[2],
+        undefined);
+      if (full) --k;  // the oldest record was recycled: everything moved down one
+    }
   }
 
   set(record, clip, startTimeS, xM, zM, yawRad, blendFrames) {
@@ -364,9 +423,18 @@ export class SegmentTrack {
     return this.m_count === 0 ? null : this.m_segments[this.currentIndex(timeS)];
   }
 
-  /** The world pose at timeS into out; false (out untouched) when the track is empty. */
+  /** The segment at index i (0: the oldest held), or null. */
+  segment(i) {
+    return i >= 0 && i < this.m_count ? this.m_segments[i] : null;
+  }
+
+  /**
+   * The world pose at timeS into out, implicit segments added up to then; false (out
+   * untouched) when the track is empty.
+   */
   poseAt(library, timeS, out) {
     if (this.m_count === 0) return false;
+    this.extend(library, timeS);
     const i = this.currentIndex(timeS);
     segmentPose(library, this.m_segments[i], i > 0 ? this.m_segments[i - 1] : null, timeS, out);
     return true;

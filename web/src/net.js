@@ -140,7 +140,7 @@ export class Connection extends EventTarget {
     this.m_socket = socket;
     socket.onopen = () => {
       const s = this.m_settings;
-      const hello = { type: 'hello', versions: [1], role: s.role, room: s.room };
+      const hello = { type: 'hello', versions: [1, 2], role: s.role, room: s.room };
       if (s.name) hello.name = s.name;
       if (s.token) hello.token = s.token;
       if (s.role === 'pilot' && s.avatar !== undefined && s.avatar !== null) hello.avatar = s.avatar;

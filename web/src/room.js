@@ -21,6 +21,9 @@ export class RoomState extends EventTarget {
     this.time_s = 0;
     /** Messages applied (keyframes + events). */
     this.updates = 0;
+    /** Whether the last keyframe is whole (every part of a split one has come). */
+    this.keyframeComplete = false;
+    this.m_nextPart = 0;
   }
 
   /** Forgets everything (before a keyframe). */
@@ -66,9 +69,19 @@ export class RoomState extends EventTarget {
     this.dispatchEvent(new CustomEvent('launch', { detail: { rocket } }));
   }
 
-  /** Applies a keyframe: the whole state as of its time. */
+  /**
+   * Applies a keyframe: the whole state as of its time. A split keyframe comes in parts 0 ..
+   * parts-1, in order: part 0 replaces the state, the others add to it; `keyframeComplete`
+   * tells whether the last part has come. A part out of order throws (the caller reports it).
+   */
   applyKeyframe(k) {
-    this.clear();
+    const part = k.part ?? 0;
+    if (part !== 0 && part !== this.m_nextPart) {
+      throw new Error(`keyframe part ${part} where part ${this.m_nextPart} was due`);
+    }
+    this.m_nextPart = k.parts !== undefined && part + 1 < k.parts ? part + 1 : 0;
+    this.keyframeComplete = this.m_nextPart === 0;
+    if (part === 0) this.clear();
     this.time_s = k.time_ms / 1000;
     for (const p of k.players) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
     for (const s of k.avatars) {

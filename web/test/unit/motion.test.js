@@ -5,7 +5,8 @@ import assert from 'node:assert/strict';
 import { existsSync, readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import {
-  MotionLibrary, SegmentTrack, POSE_STRIDE, createPose, forwardKinematics, groundOf, placePose,
+  MotionLibrary, MotionLibraryError, SegmentTrack, POSE_STRIDE, composePlacement, createPose,
+  forwardKinematics, groundOf, placePose,
   sampleClip, segmentPose, wrapAngle,
 } from '../../src/motion.js';
 import { PART_COUNT, STANDARD_SKELETON } from '../../src/skeleton.js';
@@ -151,8 +152,8 @@ test('a segment stream is continuous across a transition and blends over the ove
 
 test('a segment track keeps segments ordered and evaluates the one playing', () => {
   const track = new SegmentTrack();
-  track.add(3, 2.0, 0, 0, 0);
   track.add(2, 1.0, 5, 0, 0);
+  track.add(3, 2.0, 0, 0, 0);
   track.add(13, 3.0, 9, 0, 0);
   assert.equal(track.size, 3);
   assert.equal(track.current(0.5).clip, 2);
@@ -161,12 +162,90 @@ test('a segment track keeps segments ordered and evaluates the one playing', () 
   track.add(4, 3.0, 9, 0, 0);  // same start: replaces
   assert.equal(track.size, 3);
   assert.equal(track.current(3.1).clip, 4);
+  track.add(5, 2.0005, 9, 0, 0);  // no later than queued ones (within 2 ms): replaces them all
+  assert.equal(track.size, 2);
+  assert.equal(track.current(3.1).clip, 5);
+  track.add(4, 3.0, 9, 0, 0);
   track.prune(3.5);
   assert.equal(track.size, 2);
   assert.equal(track.current(3.5).clip, 4);
   for (let k = 0; k < 20; ++k) track.add(13, 10 + k, 0, 0, 0);
   assert.equal(track.size, 8);
   assert.equal(track.current(1e9).start_time_s, 29);
+});
+
+// The default library with clip 1 going on with clip 2 and clip 2 with clip 3 (each one of
+// its `next`), as the pieces of a motion graph do.
+const goesOnDoc = () => {
+  const doc = JSON.parse(readFileSync(libraryPath, 'utf8'));
+  const byId = new Map(doc.clips.map((c) => [c.id, c]));
+  let chain = null;
+  for (const c of doc.clips) {
+    const n = c.next.find((id) => id !== c.id && byId.get(id).next.some((m) => m !== id && m !== c.id));
+    if (n !== undefined) {
+      chain = [c.id, n, byId.get(n).next.find((m) => m !== n && m !== c.id)];
+      break;
+    }
+  }
+  byId.get(chain[0]).goes_on = chain[1];
+  byId.get(chain[1]).goes_on = chain[2];
+  return { doc, chain };
+};
+
+test('a track plays the clips that go on though their segments were left out', () => {
+  const { doc, chain } = goesOnDoc();
+  const lib = new MotionLibrary(doc, 'goes-on');
+  const [a, b, c] = chain;
+  assert.equal(lib.clips.get(a).goesOn, b);
+  // The full stream, built as the server appends: each at its predecessor's successor.
+  const full = [{ clip: a, start_time_s: 1.0, x_m: 1, z_m: 2, yaw_rad: 0.5 }];
+  for (const next of [b, c]) {
+    const p = full[full.length - 1];
+    const at = composePlacement(p.x_m, p.z_m, p.yaw_rad, lib.clips.get(p.clip).successor, [0, 0, 0]);
+    full.push({ clip: next, start_time_s: p.start_time_s + lib.advanceSeconds(p.clip), x_m: at[0], z_m: at[1], yaw_rad: at[2] });
+  }
+  const explicit = new SegmentTrack();
+  for (const s of full) explicit.add(s.clip, s.start_time_s, s.x_m, s.z_m, s.yaw_rad);
+  const implicit = new SegmentTrack();
+  implicit.add(a, 1.0, 1, 2, 0.5);
+  assert.equal(implicit.size, 1);
+  const want = createPose();
+  const end = full[2].start_time_s + lib.advanceSeconds(c) + 0.5;
+  for (let t = 1.0; t < end; t += 0.013) {
+    assert.equal(explicit.poseAt(lib, t, want), true);
+    assert.equal(implicit.poseAt(lib, t, pose), true);
+    for (let i = 0; i < 3; ++i) assert.ok(Math.abs(pose[i] - want[i]) < 1e-9, `t ${t}: root[${i}]`);
+  }
+  assert.equal(implicit.size, 3, 'the clip that does not go on ends the implicit ones');
+  for (let i = 0; i < 3; ++i) {
+    assert.equal(implicit.segment(i).clip, full[i].clip);
+    assert.ok(Math.abs(implicit.segment(i).start_time_s - full[i].start_time_s) < 1e-12);
+  }
+  // A segment that arrives replaces the implicit ones at or after its start.
+  const replan = new SegmentTrack();
+  replan.add(a, 1.0, 1, 2, 0.5);
+  replan.poseAt(lib, full[2].start_time_s + 0.01, pose);
+  assert.equal(replan.size, 3);
+  replan.add(13, full[1].start_time_s + 0.0004, 7, 7, 0);
+  assert.equal(replan.size, 2);
+  assert.equal(replan.segment(1).clip, 13);
+  // One that arrives after left-out ones: they are filled in before it when time comes.
+  const gap = new SegmentTrack();
+  gap.add(a, 1.0, 1, 2, 0.5);
+  gap.add(c, full[2].start_time_s, full[2].x_m, full[2].z_m, full[2].yaw_rad);
+  assert.equal(gap.size, 2);
+  gap.poseAt(lib, full[1].start_time_s + 0.05, pose);
+  assert.equal(gap.size, 3);
+  assert.equal(gap.segment(1).clip, b);
+  explicit.poseAt(lib, full[1].start_time_s + 0.05, want);
+  for (let i = 0; i < 3; ++i) assert.ok(Math.abs(pose[i] - want[i]) < 1e-9);
+});
+
+test('a library clip whose goes_on is not one of its next is refused, naming the field', () => {
+  const doc = JSON.parse(readFileSync(libraryPath, 'utf8'));
+  const clip = doc.clips[0];
+  clip.goes_on = doc.clips.map((c) => c.id).find((id) => !clip.next.includes(id));
+  assert.throws(() => new MotionLibrary(doc, 'bad'), (err) => err instanceof MotionLibraryError && /field 'goes_on'/.test(err.message));
 });
 
 test('wrapAngle wraps to (-pi, pi]', () => {
