@@ -4,6 +4,7 @@
 #include "bot/RandomRocketModel.h"
 #include "bot/SceneObstacles.h"
 #include "motion/ForwardKinematics.h"
+#include "motion/MotionGraph.h"
 #include "motion/MotionLibraryFile.h"
 #include "motion/SegmentPlayback.h"
 
@@ -126,4 +127,84 @@ TEST_CASE("SceneObstacles: static boxes of a scene file, part boxes overlapping 
     nlohmann::json wrong = doc;
     wrong.erase("bounds");
     CHECK_THROWS_WITH(SceneObstacles::fromJson(wrong, "wrong.json"), Catch::Contains("wrong.json"));
+}
+
+TEST_CASE("AvatarMirror: segments left out because their clip goes on are played all the same") {
+    // The exits graph's pieces: most name the piece that goes on with their clip.
+    const motion::MotionGraph graph(library(), motion::MotionGraphSettings{});
+    const motion::MotionLibrary& lib = graph.library();
+    // The server's queue: a walk from a standing start, pieces chosen as the stream goes on,
+    // taking the clip's own continuation where there is one and otherwise its first successor.
+    std::vector<motion::MotionSegment> full;
+    full.push_back({graph.firstPiece(13), 1.0, {{1.0f, 2.0f}, 0.5f}});
+    int left_out = 0;
+    std::vector<bool> sent{true};
+    for (int i = 0; i < 40; ++i) {
+        const motion::Clip& c = lib.clip(full.back().clip);
+        // Now and then a piece that does not go on (a transition), as a planner may choose.
+        const bool go_on = c.goes_on != 0 && i % 7 != 6;
+        int next = go_on ? c.goes_on : c.next.front();
+        for (std::size_t n = 0; !go_on && n < c.next.size() && next == c.goes_on; ++n) {
+            next = c.next[n];
+        }
+        full.push_back(motion::followingSegment(lib, full.back(), next));
+        sent.push_back(next != c.goes_on);
+        left_out += next == c.goes_on ? 1 : 0;
+    }
+    REQUIRE(left_out > 10);
+    REQUIRE(left_out < 40);
+    // The stream as a client of version 2 gets it: only the segments that are not predictable,
+    // each in the tick it was committed (here: all at once up front, then checked over time).
+    AvatarMirror m;
+    protocol::Keyframe k;
+    k.time_ms = 1000;
+    k.avatars.push_back({7, 100.0f, std::nullopt});
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        if (sent[i]) {
+            k.segments.push_back(seg(
+                7, full[i].clip,
+                static_cast<int>(std::llround(full[i].start_time_s * 1000.0)) - 1000,
+                full[i].placement.position.x, full[i].placement.position.y, full[i].placement.yaw));
+        }
+    }
+    m.applyKeyframe(k);
+    const double end = full.back().start_time_s;
+    for (double t = 1.0; t < end; t += 0.011) {
+        std::size_t cur = 0;
+        for (std::size_t i = 0; i < full.size(); ++i) {
+            if (full[i].start_time_s <= t + 1e-9) {
+                cur = i;
+            }
+        }
+        const motion::Pose want =
+            motion::segmentPose(lib, full[cur], cur > 0 ? &full[cur - 1] : nullptr, t);
+        const auto got = m.poseAt(lib, 7, t);
+        REQUIRE(got);
+        INFO("t = " << t << ", segment " << cur << " of clip " << full[cur].clip);
+        const motion::PartTransforms a = motion::forwardKinematics(lib.skeleton(), *got);
+        const motion::PartTransforms b = motion::forwardKinematics(lib.skeleton(), want);
+        for (std::size_t p = 0; p < motion::kBodyPartCount; ++p) {
+            CHECK(glm::distance(a[p].position, b[p].position) < 2e-3f);
+        }
+    }
+    // Every segment is held again, the implicit ones where the server has them.
+    const std::vector<motion::MotionSegment> held = m.segments(7);
+    REQUIRE(held.size() == full.size());
+    for (std::size_t i = 0; i < full.size(); ++i) {
+        CHECK(held[i].clip == full[i].clip);
+        CHECK(held[i].start_time_s == Approx(full[i].start_time_s).margin(1e-3));
+    }
+    // A segment that arrives replaces the implicit ones at or after its start.
+    const motion::MotionSegment& last = full.back();
+    const double at = last.start_time_s + lib.advanceSeconds(last.clip);
+    protocol::Events ev;
+    ev.time_ms = 1000;
+    ev.segments.push_back(seg(7, lib.clip(last.clip).next.back(),
+                              static_cast<int>(std::llround(at * 1000.0)) - 1000, 0.0f, 0.0f,
+                              0.0f));
+    (void)m.poseAt(lib, 7, at + 1.0);  // implicit segments after the last, if its clip goes on
+    m.applyEvents(ev);
+    REQUIRE(m.lastSegmentStart(7));
+    CHECK(*m.lastSegmentStart(7) == Approx(at).margin(1e-3));
+    CHECK(m.segments(7).back().clip == lib.clip(last.clip).next.back());
 }
