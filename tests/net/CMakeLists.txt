@@ -1,9 +1,9 @@
 # Integration tests: the real feint-server binary over loopback sockets.
-add_executable(feint_net_tests RoomTest.cpp ServerTest.cpp)
+add_executable(feint_net_tests RoomTest.cpp ServerTest.cpp StreamTest.cpp)
 target_link_libraries(feint_net_tests PRIVATE feint_test_main feint_asio websocketpp::websocketpp
                                               nlohmann_json::nlohmann_json Threads::Threads
                                               feint::warnings)
-target_link_libraries(feint_net_tests PRIVATE feint_test_paths)
+target_link_libraries(feint_net_tests PRIVATE feint_test_paths feint::protocol)
 add_dependencies(feint_net_tests feint-server)
 catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
                      FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"

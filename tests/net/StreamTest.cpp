@@ -1,0 +1,167 @@
+// The segment stream of the real feint-server over real sockets at a size one message cannot
+// hold: a room of 5000 avatars, filled by an operator under a spectator's eyes, and joined.
+
+#include "TestPaths.h"
+
+#include "ServerProcess.h"
+#include "TestClient.h"
+
+#include "protocol/JsonCodec.h"
+
+#include <catch2/catch.hpp>
+
+#include <fstream>
+#include <map>
+#include <set>
+
+using feint::test::ServerProcess;
+using feint::test::TestClient;
+using nlohmann::json;
+
+namespace {
+
+const std::string kRoom = "stream_crowd";
+constexpr int kBuilt = 4000;   // avatars the room starts with
+constexpr int kFilled = 5000;  // avatars after the operator's fill
+
+/// quiet_field grown to kBuilt avatars a metre apart, with slots for kFilled; written next to
+/// the test (its working directory is the build tree's).
+std::string writeScenario() {
+    std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/quiet_field.json");
+    json room = json::parse(in);
+    room["name"] = kRoom;
+    room["description"] = "A crowd larger than one keyframe holds, for the stream's split tests.";
+    room["avatars"] = {{"count", kBuilt}, {"max", kFilled}, {"spacing_m", 1.0}, {"health", 100}};
+    room["budget"] = {{"nodes_per_tick", 2}};
+    const std::string path = kRoom + ".json";
+    std::ofstream(path) << room.dump(1);
+    return path;
+}
+
+json hello2(const std::string& role) {
+    json h = {{"type", "hello"}, {"v", json::array({1, 2})}, {"role", role}, {"room", kRoom}};
+    if (role == "operator") {
+        h["token"] = "t";
+    }
+    return h;
+}
+
+/// Decodes a frame with the C++ codec, as a client does; the error if it refuses it.
+std::string refusal(const std::string& frame) {
+    const feint::protocol::ServerDecodeResult r = feint::protocol::decodeServerMessage(frame);
+    if (const auto* e = std::get_if<feint::protocol::ProtocolError>(&r)) {
+        return e->code + " at " + e->field;
+    }
+    return "";
+}
+
+/// What one keyframe, whole or in parts, told a client.
+struct Joined {
+    std::map<int, int> segments_of;  // avatar -> segments
+    int parts = 0;
+    std::set<std::int64_t> times;
+};
+
+/// Reads one keyframe (all its parts, in order) from frame `seen` on.
+Joined readKeyframe(TestClient& c, std::size_t& seen) {
+    Joined out;
+    int expected_parts = 1;
+    for (int part = 0; part < expected_parts; ++part) {
+        const auto k = c.waitJson([](const json& j) { return j.value("type", "") == "keyframe"; },
+                                  120.0, &seen);
+        REQUIRE(k);
+        INFO("keyframe part " << part);
+        CHECK(refusal(k->dump()).empty());
+        if (part == 0) {
+            expected_parts = k->value("parts", 1);
+        }
+        CHECK(k->value("part", 0) == part);
+        CHECK(k->value("parts", 1) == expected_parts);
+        CHECK((*k)["avatars"].size() <= 1024);
+        std::set<int> here;
+        for (const json& a : (*k)["avatars"]) {
+            CHECK(out.segments_of.count(a["a"].get<int>()) == 0);  // each avatar once
+            out.segments_of[a["a"].get<int>()] = 0;
+            here.insert(a["a"].get<int>());
+        }
+        if (k->contains("seg")) {
+            CHECK((*k)["seg"].size() <= 4096);
+            for (const json& s : (*k)["seg"]) {
+                CHECK(here.count(s[0].get<int>()) == 1);  // with its avatar's part
+                ++out.segments_of[s[0].get<int>()];
+            }
+        }
+        out.times.insert((*k)["t"].get<std::int64_t>());
+        ++out.parts;
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST_CASE("Stream: 5000 avatars, filled in one tick, reach a watcher and a joiner whole") {
+    ServerProcess server(
+        {"--scenario", writeScenario(), "--planner-threads", "1", "--operator-token", "t"});
+
+    // A watcher of the built room: 4000 avatars, more than one keyframe message holds.
+    TestClient watcher(server.wsUrl());
+    std::size_t watcher_seen = 0;
+    watcher.send(hello2("spectator"));
+    REQUIRE(watcher.waitType("welcome", 60.0));
+    const Joined built = readKeyframe(watcher, watcher_seen);
+    CHECK(built.parts == 4);
+    CHECK(built.times.size() == 1);
+    CHECK(built.segments_of.size() == static_cast<std::size_t>(kBuilt));
+
+    // The operator fills the room up to 5000 in one tick: 1000 spawns, each with its segments.
+    TestClient op(server.wsUrl());
+    op.send(hello2("operator"));
+    REQUIRE(op.waitType("welcome", 60.0));
+    op.send({{"type", "op_fill"}, {"token", "t"}, {"room", kRoom}, {"n", kFilled}});
+    const auto filled = op.waitType("op_ok", 120.0);
+    REQUIRE(filled);
+    REQUIRE((*filled)["a"].size() == static_cast<std::size_t>(kFilled - kBuilt));
+
+    // The watcher hears of every new avatar and its first segment, in events messages that
+    // each fit the protocol's lists (its codec refuses any that does not).
+    std::set<int> spawned;
+    std::set<int> with_segment;
+    while (spawned.size() < static_cast<std::size_t>(kFilled - kBuilt) ||
+           with_segment.size() < static_cast<std::size_t>(kFilled - kBuilt)) {
+        const auto ev = watcher.waitJson(
+            [](const json& j) { return j.value("type", "") == "events"; }, 120.0, &watcher_seen);
+        REQUIRE(ev);
+        REQUIRE(refusal(ev->dump()).empty());
+        for (const json& s : ev->value("spawn", json::array())) {
+            spawned.insert(s["a"].get<int>());
+        }
+        for (const json& s : ev->value("seg", json::array())) {
+            if (s[0].get<int>() >= kBuilt) {
+                with_segment.insert(s[0].get<int>());
+            }
+        }
+    }
+    CHECK(*spawned.begin() == kBuilt);
+    CHECK(*spawned.rbegin() == kFilled - 1);
+
+    // A joiner gets every avatar, each with its segments, in parts of one time.
+    TestClient joiner(server.wsUrl());
+    std::size_t joiner_seen = 0;
+    joiner.send(hello2("spectator"));
+    const auto welcome = joiner.waitType("welcome", 60.0);
+    REQUIRE(welcome);
+    CHECK((*welcome)["v"] == 2);
+    const Joined all = readKeyframe(joiner, joiner_seen);
+    CHECK(all.parts == 5);
+    CHECK(all.times.size() == 1);
+    REQUIRE(all.segments_of.size() == static_cast<std::size_t>(kFilled));
+    CHECK(all.segments_of.begin()->first == 0);
+    CHECK(all.segments_of.rbegin()->first == kFilled - 1);
+    int without = 0;
+    for (const auto& [a, n] : all.segments_of) {
+        without += n == 0 ? 1 : 0;
+    }
+    CHECK(without == 0);
+    CHECK(joiner.open());
+    CHECK(server.stop() == 0);
+}
