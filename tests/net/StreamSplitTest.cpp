@@ -1,0 +1,151 @@
+// The stream's splitting (server/net/Stream.h): messages within the protocol's list limits that
+// add up, in order, to what was to be sent; and which segments a client predicts.
+
+#include "net/Stream.h"
+
+#include "protocol/JsonCodec.h"
+
+#include <catch2/catch.hpp>
+
+using namespace feint;
+using protocol::Events;
+using protocol::Keyframe;
+
+namespace {
+
+protocol::SegmentEvent segment(protocol::AvatarId a, int clip) {
+    protocol::SegmentEvent s;
+    s.avatar = a;
+    s.clip = clip;
+    return s;
+}
+
+/// Every message decodes (so its lists are within the limits).
+template <class M>
+void checkDecodes(const std::vector<M>& messages) {
+    for (const M& m : messages) {
+        const std::string frame = protocol::encode(protocol::ServerMessage(m));
+        const protocol::ServerDecodeResult r = protocol::decodeServerMessage(frame);
+        const auto* e = std::get_if<protocol::ProtocolError>(&r);
+        INFO((e != nullptr ? e->code + " at " + e->field : std::string()));
+        CHECK(e == nullptr);
+    }
+}
+
+}  // namespace
+
+TEST_CASE("splitEvents: nothing to say is no message, what fits is one message as it is") {
+    Events empty;
+    empty.time_ms = 5;
+    CHECK(net::splitEvents(empty).empty());
+    Events small = empty;
+    small.spawned.push_back({3, 100.0f, std::nullopt});
+    small.segments.push_back(segment(3, 1));
+    small.removed.push_back(2);
+    const std::vector<Events> out = net::splitEvents(small);
+    REQUIRE(out.size() == 1);
+    CHECK(protocol::encode(protocol::ServerMessage(out[0])) ==
+          protocol::encode(protocol::ServerMessage(small)));
+}
+
+TEST_CASE("splitEvents: long lists go on in further messages of the same time, in order") {
+    Events big;
+    big.time_ms = 1234;
+    for (int i = 0; i < 300; ++i) {
+        big.joined.push_back({static_cast<protocol::PlayerId>(i + 1), protocol::Role::Bot, "b"});
+    }
+    for (int i = 0; i < 2500; ++i) {
+        big.spawned.push_back({static_cast<protocol::AvatarId>(i), 100.0f, std::nullopt});
+        big.segments.push_back(segment(static_cast<protocol::AvatarId>(i), 1 + i % 7));
+        big.segments.push_back(segment(static_cast<protocol::AvatarId>(i), 2));
+    }
+    big.health.push_back({7, 50.0f});
+    big.removed.push_back(9);
+    big.left.push_back(4);
+    const std::vector<Events> out = net::splitEvents(big);
+    // 256 + 44 joins; 1024 + 1024 + 452 spawns from the second message on; the segments go on
+    // in the fourth: 1024 in each of the fourth to the seventh, 904 in the eighth.
+    REQUIRE(out.size() == 8);
+    CHECK(out[1].joined.size() == 44);
+    CHECK(out[3].spawned.size() == 452);
+    CHECK(out[3].segments.size() == 1024);
+    CHECK(out[7].segments.size() == 904);
+    CHECK(out[7].left.size() == 1);
+    checkDecodes(out);
+    // Concatenated in order, list by list, the messages are the original lists; and no
+    // message holds items of a list before one that a later message goes on with.
+    Events sum;
+    int list_at = 0;
+    for (const Events& e : out) {
+        CHECK(e.time_ms == 1234);
+        const int first = !e.joined.empty()     ? 0
+                          : !e.spawned.empty()  ? 1
+                          : !e.segments.empty() ? 2
+                                                : 3;
+        CHECK(first >= list_at);
+        list_at = !e.left.empty() || !e.removed.empty() || !e.health.empty() ? 3
+                  : !e.segments.empty()                                      ? 2
+                  : !e.spawned.empty()                                       ? 1
+                                                                             : 0;
+        sum.joined.insert(sum.joined.end(), e.joined.begin(), e.joined.end());
+        sum.spawned.insert(sum.spawned.end(), e.spawned.begin(), e.spawned.end());
+        sum.segments.insert(sum.segments.end(), e.segments.begin(), e.segments.end());
+        sum.health.insert(sum.health.end(), e.health.begin(), e.health.end());
+        sum.removed.insert(sum.removed.end(), e.removed.begin(), e.removed.end());
+        sum.left.insert(sum.left.end(), e.left.begin(), e.left.end());
+    }
+    sum.time_ms = big.time_ms;
+    CHECK(protocol::encode(protocol::ServerMessage(sum)) ==
+          protocol::encode(protocol::ServerMessage(big)));
+}
+
+TEST_CASE("splitKeyframe: parts within the limits, each avatar with its segments, numbered") {
+    Keyframe k;
+    k.time_ms = 77;
+    for (int i = 0; i < 2100; ++i) {
+        const auto a = static_cast<protocol::AvatarId>(i);
+        k.avatars.push_back({a, 100.0f, std::nullopt});
+        // Avatars 0..999 have 3 segments each: 3000 of them, so the segments fill a part
+        // before its avatars do.
+        for (int s = 0; s < (i < 1000 ? 3 : 1); ++s) {
+            k.segments.push_back(segment(a, 1 + s));
+        }
+    }
+    for (int r = 0; r < 5000; ++r) {
+        protocol::RocketLaunched l;
+        l.rocket = static_cast<protocol::RocketId>(r);
+        k.rockets.push_back(l);
+    }
+    k.players.push_back({1, protocol::Role::Spectator, "s"});
+    const std::vector<Keyframe> parts = net::splitKeyframe(k);
+    REQUIRE(parts.size() >= 3);
+    checkDecodes(parts);
+    std::size_t avatars = 0;
+    std::size_t segments = 0;
+    std::size_t rockets = 0;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+        const Keyframe& p = parts[i];
+        CHECK(p.time_ms == 77);
+        CHECK(p.part == static_cast<int>(i));
+        CHECK(p.parts == static_cast<int>(parts.size()));
+        for (const protocol::SegmentEvent& s : p.segments) {
+            const bool listed = std::any_of(p.avatars.begin(), p.avatars.end(),
+                                            [&](const auto& a) { return a.avatar == s.avatar; });
+            CHECK(listed);
+        }
+        avatars += p.avatars.size();
+        segments += p.segments.size();
+        rockets += p.rockets.size();
+    }
+    CHECK(avatars == k.avatars.size());
+    CHECK(segments == k.segments.size());
+    CHECK(rockets == k.rockets.size());
+    CHECK(parts[0].players.size() == 1);
+    // A keyframe that fits is one whole message, without part numbers.
+    Keyframe small;
+    small.avatars.push_back({0, 100.0f, std::nullopt});
+    const std::vector<Keyframe> one = net::splitKeyframe(small);
+    REQUIRE(one.size() == 1);
+    CHECK_FALSE(one[0].part);
+    CHECK_FALSE(one[0].parts);
+}
