@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 using namespace feint;
 using protocol::Events;
 using protocol::Keyframe;
