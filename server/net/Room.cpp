@@ -553,13 +553,24 @@ void Room::publish() {
     protocol::Events ev = std::move(m_pending);
     m_pending = protocol::Events{};
     ev.time_ms = now_ms;
-    auto idOf = [&](world::AvatarHandle h) -> std::optional<protocol::AvatarId> {
-        for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
-            if (m_avatar_by_id[i] == h) {
-                return static_cast<protocol::AvatarId>(i);
-            }
+    // Avatar ids by world slot, so that a tick's events find theirs in constant time.
+    std::vector<int> id_of_slot;
+    for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
+        const std::size_t slot = m_avatar_by_id[i].index;
+        if (slot >= m_scenario.simulation.world.max_avatars) {
+            continue;  // not a slot of the world
         }
-        return std::nullopt;
+        if (slot >= id_of_slot.size()) {
+            id_of_slot.resize(slot + 1, -1);
+        }
+        id_of_slot[slot] = static_cast<int>(i);
+    }
+    auto idOf = [&](world::AvatarHandle h) -> std::optional<protocol::AvatarId> {
+        if (h.index >= id_of_slot.size() || id_of_slot[h.index] < 0 ||
+            !(m_avatar_by_id[static_cast<std::size_t>(id_of_slot[h.index])] == h)) {
+            return std::nullopt;
+        }
+        return static_cast<protocol::AvatarId>(id_of_slot[h.index]);
     };
     // Which segments a client of version 2 can tell from the one before (left out for it).
     std::vector<bool> predicted;
