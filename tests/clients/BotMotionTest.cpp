@@ -208,3 +208,34 @@ TEST_CASE("AvatarMirror: segments left out because their clip goes on are played
     CHECK(*m.lastSegmentStart(7) == Approx(at).margin(1e-3));
     CHECK(m.segments(7).back().clip == lib.clip(last.clip).next.back());
 }
+
+TEST_CASE("AvatarMirror: a split keyframe's first part replaces the state, later parts add") {
+    AvatarMirror m;
+    protocol::Events ev;
+    ev.time_ms = 500;
+    ev.spawned.push_back({9, 100.0f, std::nullopt});
+    ev.segments.push_back(seg(9, 13, 0, 0.0f, 0.0f, 0.0f));
+    m.applyEvents(ev);
+    REQUIRE(m.has(9));
+    protocol::Keyframe first;
+    first.time_ms = 1000;
+    first.part = 0;
+    first.parts = 2;
+    first.avatars.push_back({0, 100.0f, std::nullopt});
+    first.segments.push_back(seg(0, 13, -100, 1.0f, 0.0f, 0.0f));
+    m.applyKeyframe(first);
+    CHECK(m.avatars() == std::vector<protocol::AvatarId>{0});
+    protocol::Keyframe second = first;
+    second.part = 1;
+    second.avatars = {{1, 100.0f, std::nullopt}};
+    second.segments = {seg(1, 13, -100, 2.0f, 0.0f, 0.0f)};
+    m.applyKeyframe(second);
+    CHECK(m.avatars() == std::vector<protocol::AvatarId>{0, 1});
+    // A whole keyframe (no part) replaces everything again.
+    protocol::Keyframe whole;
+    whole.time_ms = 2000;
+    whole.avatars.push_back({1, 100.0f, std::nullopt});
+    whole.segments.push_back(seg(1, 13, 0, 2.0f, 0.0f, 0.0f));
+    m.applyKeyframe(whole);
+    CHECK(m.avatars() == std::vector<protocol::AvatarId>{1});
+}
