@@ -13,6 +13,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 using namespace feint;
@@ -238,4 +239,67 @@ TEST_CASE("AvatarMirror: a split keyframe's first part replaces the state, later
     whole.segments.push_back(seg(1, 13, 0, 2.0f, 0.0f, 0.0f));
     m.applyKeyframe(whole);
     CHECK(m.avatars() == std::vector<protocol::AvatarId>{1});
+}
+
+TEST_CASE("AvatarMirror: the shared implicit-segment vectors (also checked by the page's track)") {
+    std::ifstream in(std::string(FEINT_SOURCE_DIR) + "/protocol/vectors/implicit-segments.json");
+    REQUIRE(in);
+    const nlohmann::json vectors = nlohmann::json::parse(in);
+    REQUIRE(vectors["format"] == "feint-implicit-segment-vectors");
+    std::ifstream lib_in(std::string(FEINT_SOURCE_DIR) + "/" +
+                         vectors["library"].get<std::string>());
+    nlohmann::json doc = nlohmann::json::parse(lib_in);
+    for (auto& clip : doc["clips"]) {
+        const std::string id = std::to_string(clip["id"].get<int>());
+        if (vectors["goes_on"].contains(id)) {
+            clip["goes_on"] = vectors["goes_on"][id];
+        }
+    }
+    const motion::MotionLibrary lib = motion::parseMotionLibrary(doc, "implicit vectors");
+    const double tol_start = vectors["tolerance"]["start_s"].get<double>();
+    const double tol_pos = vectors["tolerance"]["position_m"].get<double>();
+    const double tol_yaw = vectors["tolerance"]["yaw_rad"].get<double>();
+    REQUIRE(vectors["cases"].size() >= 5);
+    for (const nlohmann::json& c : vectors["cases"]) {
+        INFO(c["name"].get<std::string>());
+        AvatarMirror m;
+        protocol::Keyframe k;
+        k.avatars.push_back({0, 100.0f, std::nullopt});
+        m.applyKeyframe(k);
+        std::vector<int> sent_at_ms;
+        for (const nlohmann::json& step : c["steps"]) {
+            if (step.contains("add")) {
+                const nlohmann::json& a = step["add"];
+                const int ms = static_cast<int>(std::lround(a[1].get<double>() * 1000.0));
+                protocol::Events ev;
+                ev.segments.push_back(seg(0, a[0].get<int>(), ms, a[2].get<float>(),
+                                          a[3].get<float>(), a[4].get<float>()));
+                m.applyEvents(ev);
+                sent_at_ms.push_back(ms);
+            } else {
+                m.extend(lib, 0, step["extend"].get<double>());
+            }
+        }
+        const std::vector<motion::MotionSegment> held = m.segments(0);
+        REQUIRE(held.size() == c["held"].size());
+        for (std::size_t i = 0; i < held.size(); ++i) {
+            const nlohmann::json& want = c["held"][i];
+            CHECK(held[i].clip == want[0].get<int>());
+            CHECK(held[i].start_time_s == Approx(want[1].get<double>()).margin(tol_start));
+            CHECK(held[i].placement.position.x == Approx(want[2].get<double>()).margin(tol_pos));
+            CHECK(held[i].placement.position.y == Approx(want[3].get<double>()).margin(tol_pos));
+            CHECK(held[i].placement.yaw == Approx(want[4].get<double>()).margin(tol_yaw));
+            // An implicit segment is where the server appends its predecessor's successor.
+            const int ms = static_cast<int>(std::lround(held[i].start_time_s * 1000.0));
+            const bool sent =
+                std::find(sent_at_ms.begin(), sent_at_ms.end(), ms) != sent_at_ms.end();
+            if (i > 0 && !sent) {
+                const motion::MotionSegment s =
+                    motion::followingSegment(lib, held[i - 1], held[i].clip);
+                CHECK(held[i].clip == lib.clip(held[i - 1].clip).goes_on);
+                CHECK(held[i].start_time_s == Approx(s.start_time_s).margin(1e-9));
+                CHECK(glm::distance(held[i].placement.position, s.placement.position) < 1e-6f);
+            }
+        }
+    }
 }

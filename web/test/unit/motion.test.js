@@ -261,3 +261,28 @@ test('a library document with a bad clip is refused with the clip and field name
   assert.throws(() => new MotionLibrary(doc, 'bad.json'),
     /bad\.json: clip 2 \(Walk forward 1\), field 'poses\[3\]'/);
 });
+
+test('implicit-segment vectors: the track holds what the bot\'s mirror holds (shared with the C++)', () => {
+  const doc = JSON.parse(readFileSync(`${repo}protocol/vectors/implicit-segments.json`, 'utf8'));
+  assert.equal(doc.format, 'feint-implicit-segment-vectors');
+  const libDoc = JSON.parse(readFileSync(`${repo}${doc.library}`, 'utf8'));
+  for (const c of libDoc.clips) if (doc.goes_on[c.id] !== undefined) c.goes_on = doc.goes_on[c.id];
+  const lib = new MotionLibrary(libDoc, 'implicit vectors');
+  assert.ok(doc.cases.length >= 5);
+  for (const c of doc.cases) {
+    const track = new SegmentTrack();
+    for (const s of c.steps) {
+      if (s.add) track.add(s.add[0], s.add[1], s.add[2], s.add[3], s.add[4]);
+      else track.extend(lib, s.extend);
+    }
+    assert.equal(track.size, c.held.length, c.name);
+    c.held.forEach((want, i) => {
+      const g = track.segment(i);
+      assert.equal(g.clip, want[0], `${c.name}: segment ${i} clip`);
+      assert.ok(Math.abs(g.start_time_s - want[1]) <= doc.tolerance.start_s, `${c.name}: segment ${i} start`);
+      assert.ok(Math.abs(g.x_m - want[2]) <= doc.tolerance.position_m, `${c.name}: segment ${i} x`);
+      assert.ok(Math.abs(g.z_m - want[3]) <= doc.tolerance.position_m, `${c.name}: segment ${i} z`);
+      assert.ok(Math.abs(g.yaw_rad - want[4]) <= doc.tolerance.yaw_rad, `${c.name}: segment ${i} yaw`);
+    });
+  }
+});
