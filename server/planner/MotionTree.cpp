@@ -710,6 +710,74 @@ void MotionTree::expand(NodeIndex index) {
     propagateDoom(index);
 }
 
+void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
+    if (!m_settings.avoid_avatars || m_context.world == nullptr || m_context.avatars == nullptr ||
+        moved.empty()) {
+        return;
+    }
+    const world::AvatarGrid& grid = *m_context.avatars;
+    const double horizon_s = grid.time() + m_settings.avoid_avatars_horizon_s;
+    // Every node checked lies within the horizon, so within what a walk of that long reaches.
+    gatherNeighbours(m_pool[m_root].placement.position, m_root_time_s,
+                     m_settings.avoid_avatars_horizon_s);
+    std::vector<world::AvatarHandle> near;
+    for (const world::AvatarHandle h : m_neighbours) {
+        if (std::find(moved.begin(), moved.end(), h) != moved.end()) {
+            near.push_back(h);
+        }
+    }
+    if (near.empty()) {
+        return;
+    }
+    std::vector<NodeIndex> parents;  // of nodes that collide now: they may be doomed
+    std::vector<NodeIndex> walk{m_root};
+    while (!walk.empty()) {
+        const NodeIndex i = walk.back();
+        walk.pop_back();
+        const NodeIndex first = m_pool[i].first_child;
+        if (first == kNoNode) {
+            continue;
+        }
+        const double start_s = m_root_time_s + m_pool[first].t_rel_s;
+        if (start_s > horizon_s) {
+            continue;  // its children start beyond the horizon: nothing of them is checked
+        }
+        // Siblings share a start: one set of the neighbours' boxes serves them all.
+        m_neighbours = near;
+        m_neighbour_boxes.clear();
+        m_neighbour_known.clear();
+        const motion::PlacementTransform start(m_pool[first].placement);
+        for (NodeIndex c = first; c != kNoNode; c = m_pool[c].next_sibling) {
+            TreeNode& child = m_pool[c];
+            if (child.dead()) {
+                continue;
+            }
+            ++m_counters.avatar_rechecks;
+            if (const std::optional<int> hit = firstAvatarContact(child.clip, start, start_s)) {
+                ++m_counters.avatar_contacts;
+                child.flags |= TreeNode::kCollided;
+                child.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
+                NodeIndex g = child.first_child;
+                while (g != kNoNode) {
+                    const NodeIndex next = m_pool[g].next_sibling;
+                    freeSubtree(g);
+                    g = next;
+                }
+                child.first_child = kNoNode;
+                parents.push_back(i);
+                continue;
+            }
+            walk.push_back(c);
+        }
+    }
+    if (!parents.empty()) {
+        for (const NodeIndex p : parents) {
+            propagateDoom(p);
+        }
+        rescoreAll();
+    }
+}
+
 void MotionTree::gatherNeighbours(const glm::vec2& start, double start_s, double duration_s) {
     m_neighbours.clear();
     if (!m_settings.avoid_avatars || m_context.world == nullptr || m_context.avatars == nullptr) {

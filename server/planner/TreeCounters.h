@@ -20,6 +20,8 @@ struct TreeCounters {
     std::int64_t command_prunes = 0;        ///< command changes that cut a full tree back
     std::int64_t full_prunes = 0;           ///< full pools cut back to the root's children
     std::int64_t loops_broken = 0;          ///< loops between two opposite clips broken
+    std::int64_t avatar_rechecks = 0;       ///< nodes checked again after neighbours' commits
+    std::int64_t avatar_contacts = 0;       ///< of them, found to meet a neighbour now
     std::int64_t rockets_out_of_reach = 0;  ///< rockets left out by reach, summed over calls
     std::int64_t rockets_evicted = 0;       ///< tracked rockets given up for nearer ones
     std::int64_t rockets_passed_over = 0;   ///< within reach, farther than all 32 tracked

@@ -189,6 +189,7 @@ void Simulation::applyCommits(Agent& a) {
             return false;  // cannot happen: the tree only holds successors of its root
         }
         ++a.stats.commits;
+        m_moved.push_back(a.handle);
         if (!m_graph.continues(last, clip)) {
             const int source = m_graph.piece(clip).clip;
             ++a.stats.clips_used[source];
@@ -347,6 +348,10 @@ planner::Threats Simulation::threatsNow() {
 
 void Simulation::planPhase() {
     const planner::Threats threats = threatsNow();
+    // The avatars that committed new motion since the last plan phase: neighbours' trees check
+    // their nodes against it again (PlannerSettings::avoid_avatars).
+    m_moved_last.swap(m_moved);
+    m_moved.clear();
     // Who chooses this tick: everyone whose clip the next world phase must append (due before
     // its step's end), and early, some of those due soon when many fall due together.
     const double dt = 1.0 / m_settings.tick_hz;
@@ -461,6 +466,7 @@ void Simulation::planPhase() {
     run([&](std::size_t i) {
         Agent& a = m_agents[i];
         a.last_expansions = 0;
+        a.tree->recheckAvatars(m_moved_last);
         if (a.threats_now) {
             a.waited_ticks = 0;
             a.tree->setThreats(threats);

@@ -162,8 +162,10 @@ class Simulation {
     double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
     AvatarOverlaps m_overlaps;
-    std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
-    std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
+    std::vector<world::AvatarHandle> m_handles;     // scratch: the agents' avatars, in order
+    std::vector<bool> m_overlapping;                // scratch: AvatarOverlaps' answer
+    std::vector<world::AvatarHandle> m_moved;       // avatars that committed this world phase
+    std::vector<world::AvatarHandle> m_moved_last;  // the same, handed to the plan phase
 };
 
 }  // namespace feint::sim

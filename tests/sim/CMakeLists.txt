@@ -2,6 +2,7 @@ feint_unit_tests(feint_sim_tests
   SOURCES
     AdaptiveBudgetTest.cpp
     AvatarOverlapsTest.cpp
+    AvoidAvatarsTest.cpp
     CommandDirectionTest.cpp
     CommitScheduleTest.cpp
     CrowdTest.cpp
