@@ -163,13 +163,7 @@ void MotionTree::setCommand(std::optional<glm::vec2> direction) {
 void MotionTree::pruneBelowRootChildren() {
     for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
         TreeNode& child = m_pool[c];
-        NodeIndex g = child.first_child;
-        while (g != kNoNode) {
-            const NodeIndex next = m_pool[g].next_sibling;
-            freeSubtree(g);
-            g = next;
-        }
-        child.first_child = kNoNode;
+        freeChildren(c);
         child.flags &= static_cast<std::uint8_t>(~(TreeNode::kExpanded | TreeNode::kDoomed));
     }
 }
@@ -757,13 +751,7 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
                 ++m_counters.avatar_contacts;
                 child.flags |= TreeNode::kCollided;
                 child.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
-                NodeIndex g = child.first_child;
-                while (g != kNoNode) {
-                    const NodeIndex next = m_pool[g].next_sibling;
-                    freeSubtree(g);
-                    g = next;
-                }
-                child.first_child = kNoNode;
+                freeChildren(c);
                 parents.push_back(i);
                 continue;
             }
@@ -925,6 +913,16 @@ void MotionTree::trackRocketsNowInReach() {
         updateDodging();
         rescoreAll();
     }
+}
+
+void MotionTree::freeChildren(NodeIndex index) {
+    NodeIndex g = m_pool[index].first_child;
+    while (g != kNoNode) {
+        const NodeIndex next = m_pool[g].next_sibling;
+        freeSubtree(g);
+        g = next;
+    }
+    m_pool[index].first_child = kNoNode;
 }
 
 void MotionTree::freeSubtree(NodeIndex index) {

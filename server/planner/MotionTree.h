@@ -214,6 +214,8 @@ class MotionTree {
     float expansionKey(const TreeNode& n, float w_expand) const;
     void pushFrontier(NodeIndex index, float w_expand);
     void freeSubtree(NodeIndex index);
+    /// Frees every subtree below a node (the node stays, with no children).
+    void freeChildren(NodeIndex index);
     void pruneBelowRootChildren();
     /// Fills the analysis' values of every node (post-order: children before parents).
     void evaluate(TreeChoice& out) const;

@@ -1,10 +1,6 @@
 #include "sim/AvatarOverlaps.h"
 
-#include "motion/MotionLibraryFile.h"
-#include "world/ClipVolumes.h"
-#include "world/Scene.h"
-
-#include "TestPaths.h"
+#include "SceneFixture.h"
 
 #include <catch2/catch.hpp>
 
@@ -14,17 +10,10 @@ using namespace feint;
 
 namespace {
 
-struct Data {
-    motion::MotionLibrary library =
-        motion::loadMotionLibrary(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
-    world::ClipVolumes volumes{library};
-    world::Scene scene =
+const world::Scene& openField() {
+    static const world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
-};
-
-const Data& data() {
-    static const Data d;
-    return d;
+    return scene;
 }
 
 constexpr int kStand = 13;
@@ -34,7 +23,7 @@ constexpr int kStand = 13;
 TEST_CASE("AvatarOverlaps: avatars standing in one another overlap, apart they do not") {
     world::WorldSettings settings;
     settings.max_avatars = 8;
-    world::World w(data().scene, data().library, data().volumes, settings);
+    world::World w(openField(), test::defaultLibrary(), test::defaultVolumes(), settings);
     const auto a = *w.spawnAvatar({{0.0f, 0.0f}, 0.0f}, kStand);
     const auto b = *w.spawnAvatar({{0.3f, 0.0f}, 0.0f}, kStand);   // shoulder in shoulder
     const auto c = *w.spawnAvatar({{5.0f, 0.0f}, 0.0f}, kStand);   // far
@@ -50,7 +39,7 @@ TEST_CASE("AvatarOverlaps: the pairs tested follow the neighbours, not the crowd
     for (const int side : {10, 30}) {
         world::WorldSettings settings;
         settings.max_avatars = static_cast<std::size_t>(side * side);
-        world::World w(data().scene, data().library, data().volumes, settings);
+        world::World w(openField(), test::defaultLibrary(), test::defaultVolumes(), settings);
         std::vector<world::AvatarHandle> crowd;
         for (int x = 0; x < side; ++x) {
             for (int z = 0; z < side; ++z) {
