@@ -5,6 +5,7 @@
 #include "planner/Popcount.h"
 #include "planner/PriorityTerms.h"
 #include "world/AvatarCollision.h"
+#include "world/AvatarForecast.h"
 #include "world/AvatarGrid.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
@@ -43,7 +44,8 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
         const motion::Aabb b = context.volumes->clipBound(id, {}, 0, clip.frameCount());
         body = std::max({body, -b.min.x, b.max.x, -b.min.z, b.max.z});
     }
-    m_margin_m = step + body + settings.alert_range_m;
+    m_body_reach_m = step + body;
+    m_margin_m = m_body_reach_m + settings.alert_range_m;
     m_exits = context.graph != nullptr &&
               context.graph->settings().kind == motion::MotionGraphKind::Exits;
 }
@@ -659,7 +661,7 @@ void MotionTree::expand(NodeIndex index) {
     for (std::size_t k = 0; k < successors; ++k) {
         longest_s = std::max(longest_s, lib.advanceSeconds(clip.next[k]));
     }
-    gatherNeighbours(next_placement.position, start_s, longest_s);
+    gatherNeighbours(region, start_s, longest_s);
     NodeIndex last_child = kNoNode;
     for (std::size_t k = 0; k < successors; ++k) {
         const int next = clip.next[k];
@@ -680,7 +682,7 @@ void MotionTree::expand(NodeIndex index) {
                                      : world::firstCollidingFrame(*m_context.scene, volumes, m_near,
                                                                   next, start, start_s, 0, frames);
         if (!hit && !m_neighbours.empty()) {
-            hit = firstAvatarContact(next, start, start_s);
+            hit = firstAvatarContact(next, start, m_bounds[k], start_s);
         }
         if (hit) {
             c.flags |= TreeNode::kCollided;
@@ -705,22 +707,31 @@ void MotionTree::expand(NodeIndex index) {
 }
 
 void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
-    if (!m_settings.avoid_avatars || m_context.world == nullptr || m_context.avatars == nullptr ||
-        moved.empty()) {
+    if (!m_settings.avoid_avatars || m_context.forecast == nullptr ||
+        m_context.avatars == nullptr || moved.empty()) {
         return;
     }
     const world::AvatarGrid& grid = *m_context.avatars;
-    const double horizon_s = grid.time() + m_settings.avoid_avatars_horizon_s;
-    // Every node checked lies within the horizon, so within what a walk of that long reaches.
-    gatherNeighbours(m_pool[m_root].placement.position, m_root_time_s,
-                     m_settings.avoid_avatars_horizon_s);
-    std::vector<world::AvatarHandle> near;
-    for (const world::AvatarHandle h : m_neighbours) {
-        if (std::find(moved.begin(), moved.end(), h) != moved.end()) {
-            near.push_back(h);
+    const world::ClipVolumes& volumes = *m_context.volumes;
+    const motion::MotionLibrary& lib = *m_context.library;
+    const double horizon_s = m_context.forecast->time() + m_context.forecast->horizon();
+    // Every node checked starts within the box of the nodes' starts, and its parts stay
+    // within a clip's reach of its start.
+    const float margin = m_body_reach_m;
+    const motion::Aabb region{{m_starts_min.x - margin, -1e30f, m_starts_min.y - margin},
+                              {m_starts_max.x + margin, 1e30f, m_starts_max.y + margin}};
+    gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
+        if (std::find(moved.begin(), moved.end(), grid.avatar(m_neighbours[k])) != moved.end()) {
+            m_neighbours[kept] = m_neighbours[k];
+            m_neighbour_bounds[kept] = m_neighbour_bounds[k];
+            ++kept;
         }
     }
-    if (near.empty()) {
+    m_neighbours.resize(kept);
+    m_neighbour_bounds.resize(kept);
+    if (m_neighbours.empty()) {
         return;
     }
     std::vector<NodeIndex> parents;  // of nodes that collide now: they may be doomed
@@ -736,10 +747,6 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
         if (start_s > horizon_s) {
             continue;  // its children start beyond the horizon: nothing of them is checked
         }
-        // Siblings share a start: one set of the neighbours' boxes serves them all.
-        m_neighbours = near;
-        m_neighbour_boxes.clear();
-        m_neighbour_known.clear();
         const motion::PlacementTransform start(m_pool[first].placement);
         for (NodeIndex c = first; c != kNoNode; c = m_pool[c].next_sibling) {
             TreeNode& child = m_pool[c];
@@ -747,7 +754,10 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
                 continue;
             }
             ++m_counters.avatar_rechecks;
-            if (const std::optional<int> hit = firstAvatarContact(child.clip, start, start_s)) {
+            const motion::Aabb clip_box =
+                volumes.clipBound(child.clip, start, 0, lib.clip(child.clip).frameCount());
+            if (const std::optional<int> hit =
+                    firstAvatarContact(child.clip, start, clip_box, start_s)) {
                 ++m_counters.avatar_contacts;
                 child.flags |= TreeNode::kCollided;
                 child.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
@@ -766,68 +776,71 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
     }
 }
 
-void MotionTree::gatherNeighbours(const glm::vec2& start, double start_s, double duration_s) {
+void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s) {
     m_neighbours.clear();
-    if (!m_settings.avoid_avatars || m_context.world == nullptr || m_context.avatars == nullptr) {
+    m_neighbour_bounds.clear();
+    if (!m_settings.avoid_avatars || m_context.forecast == nullptr ||
+        m_context.avatars == nullptr) {
         return;
     }
     const world::AvatarGrid& grid = *m_context.avatars;
-    const double ahead_s = start_s - grid.time();
-    if (ahead_s > m_settings.avoid_avatars_horizon_s) {
+    const world::AvatarForecast& forecast = *m_context.forecast;
+    const double until_s = std::min(start_s + duration_s, forecast.time() + forecast.horizon());
+    if (start_s > until_s) {
         return;
     }
-    // Parts of both reach 1.2 m from their roots; each may walk on (1.5 m/s at most) until
-    // the last frame checked.
-    constexpr float kReachM = 2.4f;
-    constexpr float kSpeedMps = 1.5f;
-    const double until_s =
-        std::min(ahead_s + duration_s, double{m_settings.avoid_avatars_horizon_s});
-    const float radius = kReachM + 2.0f * kSpeedMps * static_cast<float>(std::max(0.0, until_s));
-    grid.forEachNear(start, radius, [&](std::size_t i) {
-        if (grid.avatar(i) != m_self) {
-            m_neighbours.push_back(grid.avatar(i));
-        }
-    });
-    m_neighbour_boxes.clear();
-    m_neighbour_known.clear();
+    // A neighbour's parts stay within the forecast's reach of where it stands: only those
+    // standing that near the region can meet it, and only those whose box over the span does.
+    const glm::vec2 center{0.5f * (region.min.x + region.max.x),
+                           0.5f * (region.min.z + region.max.z)};
+    const glm::vec2 half{0.5f * (region.max.x - region.min.x),
+                         0.5f * (region.max.z - region.min.z)};
+    grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + forecast.reach(),
+                     [&](std::size_t i) {
+                         if (grid.avatar(i) == m_self) {
+                             return;
+                         }
+                         const motion::Aabb bound = forecast.bound(i, start_s, until_s);
+                         if (bound.overlaps(region)) {
+                             m_neighbours.push_back(static_cast<std::uint32_t>(i));
+                             m_neighbour_bounds.push_back(bound);
+                         }
+                     });
 }
 
 std::optional<int> MotionTree::firstAvatarContact(int clip,
                                                   const motion::PlacementTransform& placement,
-                                                  double start_s) {
+                                                  const motion::Aabb& clip_box, double start_s) {
+    m_meeting.clear();
+    for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
+        if (m_neighbour_bounds[k].overlaps(clip_box)) {
+            m_meeting.push_back(m_neighbours[k]);
+        }
+    }
+    if (m_meeting.empty()) {
+        return std::nullopt;
+    }
     const motion::MotionLibrary& lib = *m_context.library;
     const world::ClipVolumes& volumes = *m_context.volumes;
-    const world::World& world = *m_context.world;
+    const world::AvatarForecast& forecast = *m_context.forecast;
     const int frames = lib.clip(clip).frameCount();
     const double dt = 1.0 / lib.fps();
-    const double horizon_s = m_context.avatars->time() + m_settings.avoid_avatars_horizon_s;
-    const std::size_t count = m_neighbours.size();
+    const double horizon_s = forecast.time() + forecast.horizon();
+    motion::PartBoxes other;
     for (int f = 0; f < frames; ++f) {
         const double t = start_s + f * dt;
         if (t > horizon_s) {
             break;
         }
         const motion::Aabb frame_box = volumes.frameBox(clip, f, placement);
-        const std::size_t needed = static_cast<std::size_t>(f + 1) * count;
-        if (m_neighbour_boxes.size() < needed) {
-            m_neighbour_boxes.resize(needed);
-            m_neighbour_known.resize(needed, 0);
-        }
-        for (std::size_t k = 0; k < count; ++k) {
-            // Siblings share the start: a neighbour's boxes at a frame's time serve them all.
-            const std::size_t slot = static_cast<std::size_t>(f) * count + k;
-            if (m_neighbour_known[slot] == 0) {
-                world.partBoxesAt(m_neighbours[k], t, m_neighbour_boxes[slot]);
-                m_neighbour_known[slot] = 1;
-            }
-            const motion::PartBoxes& other = m_neighbour_boxes[slot];
-            motion::Aabb bound = motion::Aabb::empty();
-            for (const motion::Aabb& b : other) {
-                bound.merge(b);
-            }
-            if (!frame_box.overlaps(bound)) {
+        for (const std::uint32_t i : m_meeting) {
+            // The neighbour's frame box first; its 16 part boxes only where that box meets.
+            const world::AvatarForecast::Sample s = forecast.at(i, t);
+            if (s.clip == 0 ||
+                !frame_box.overlaps(volumes.frameBox(s.clip, s.frame, *s.placement))) {
                 continue;
             }
+            volumes.partBoxes(s.clip, s.frame, *s.placement, other);
             for (std::size_t part = 0; part < motion::kBodyPartCount; ++part) {
                 const motion::Aabb mine = volumes.partBox(clip, f, part, placement);
                 for (const motion::Aabb& b : other) {

@@ -173,13 +173,16 @@ class MotionTree {
     std::size_t successorsOf(const TreeNode& n) const;
     void expand(NodeIndex index);
     void propagateDoom(NodeIndex index);
-    /// The neighbours (other avatars near `start` now) whose committed motion a node starting
-    /// at start_s could meet, into m_neighbours; none when avoidance is off or out of horizon.
-    void gatherNeighbours(const glm::vec2& start, double start_s, double duration_s);
+    /// The neighbours (other avatars, by their index in the context's grid and forecast) whose
+    /// committed motion may meet `region` over [start_s, start_s + duration_s], into
+    /// m_neighbours with the box holding their parts then; none when avoidance is off or the
+    /// span lies beyond its horizon.
+    void gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s);
     /// The first frame of a clip instance at which a part box overlaps a gathered neighbour's
-    /// (at that frame's time), within the avoidance horizon; nullopt when clear.
+    /// (at that frame's time), within the avoidance horizon; nullopt when clear. `clip_box`
+    /// holds the instance's every part box.
     std::optional<int> firstAvatarContact(int clip, const motion::PlacementTransform& placement,
-                                          double start_s);
+                                          const motion::Aabb& clip_box, double start_s);
     /// Scores a node whose R_Avoid (eq. 7.9) is `avoid`; `end_position` is where its clip
     /// takes the avatar (its successor placement's position, computed by the caller once for
     /// all siblings' shared start). Returns its W_expand (7.6 / 7.14), the frontier's order.
@@ -230,6 +233,7 @@ class MotionTree {
     /// measures the way a node makes.
     glm::vec2 m_origin{0.0f};
     float m_margin_m = 0.0f;       ///< see reachMarginM()
+    float m_body_reach_m = 0.0f;   ///< the margin without alert_range_m: a clip's parts' reach
     bool m_exits = false;          ///< the library holds the pieces of an exits graph
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
@@ -237,10 +241,11 @@ class MotionTree {
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     world::AvatarHandle m_self;
-    std::vector<world::AvatarHandle> m_neighbours;  ///< scratch: gatherNeighbours' answer
-    /// scratch: the neighbours' part boxes by (neighbour, frame) for one expansion's start
-    std::vector<motion::PartBoxes> m_neighbour_boxes;
-    std::vector<std::uint8_t> m_neighbour_known;
+    // scratch: gatherNeighbours' answer (forecast indices, their boxes over the span), and
+    // those of them whose box meets one clip instance's
+    std::vector<std::uint32_t> m_neighbours;
+    std::vector<motion::Aabb> m_neighbour_bounds;
+    std::vector<std::uint32_t> m_meeting;
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};

@@ -5,10 +5,10 @@ class MotionGraph;
 class MotionLibrary;
 }  // namespace feint::motion
 namespace feint::world {
+class AvatarForecast;
 class AvatarGrid;
 class ClipVolumes;
 class Scene;
-class World;
 }  // namespace feint::world
 
 namespace feint::planner {
@@ -22,11 +22,11 @@ struct PlannerContext {
     /// The graph whose pieces `library` holds, if any: its transitions found inside clips are
     /// branched on only near the root (PlannerSettings::exits_horizon_s).
     const motion::MotionGraph* graph = nullptr;
-    /// The world and where its avatars stand this tick (PlannerSettings::avoid_avatars): the
-    /// other avatars' committed motion is an obstacle to a tree's nodes. Read-only while trees
-    /// grow.
-    const world::World* world = nullptr;
+    /// Where the avatars stand this tick and where their committed motion takes them over the
+    /// avoidance horizon, in the same order (PlannerSettings::avoid_avatars): the other
+    /// avatars are obstacles to a tree's nodes. Read-only while trees grow.
     const world::AvatarGrid* avatars = nullptr;
+    const world::AvatarForecast* forecast = nullptr;
 };
 
 }  // namespace feint::planner

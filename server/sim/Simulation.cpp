@@ -40,7 +40,7 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_library(library),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
-      m_context{&library, &volumes, &scene, &m_graph, &m_world, &m_overlaps.grid()},
+      m_context{&library, &volumes, &scene, &m_graph, &m_overlaps.grid(), &m_forecast},
       m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
     std::size_t successors = 0;
@@ -311,6 +311,10 @@ void Simulation::worldPhase() {
             m_handles.push_back(a.handle);
         }
         m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
+        if (m_settings.planner.avoid_avatars) {
+            m_forecast.build(m_world, m_handles, m_world.time(),
+                             m_settings.planner.avoid_avatars_horizon_s);
+        }
         for (std::size_t i = 0; i < m_agents.size(); ++i) {
             if (m_settings.count_overlaps && m_overlapping[i]) {
                 ++m_agents[i].stats.overlap_ticks;

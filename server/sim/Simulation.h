@@ -9,6 +9,7 @@
 #include "sim/SimulationSettings.h"
 #include "sim/TickProfile.h"
 #include "sim/WorkerPool.h"
+#include "world/AvatarForecast.h"
 #include "world/Command.h"
 #include "world/RocketLauncher.h"
 #include "world/World.h"
@@ -162,9 +163,10 @@ class Simulation {
     double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
     AvatarOverlaps m_overlaps;
-    std::vector<world::AvatarHandle> m_handles;     // scratch: the agents' avatars, in order
-    std::vector<bool> m_overlapping;                // scratch: AvatarOverlaps' answer
-    std::vector<world::AvatarHandle> m_moved;       // avatars that committed this world phase
+    world::AvatarForecast m_forecast;            // where the avatars' committed motion takes them
+    std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
+    std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
+    std::vector<world::AvatarHandle> m_moved;    // avatars that committed this world phase
     std::vector<world::AvatarHandle> m_moved_last;  // the same, handed to the plan phase
 };
 

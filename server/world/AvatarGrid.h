@@ -11,8 +11,10 @@
 namespace feint::world {
 
 /// Where every avatar stands at one time, on a grid over the ground, so that the avatars near
-/// a point are found without looking at the crowd: a sorted list of (cell, avatar), cells
-/// kCellM wide. Built once (a tick), then read by many threads.
+/// a point are found without looking at the crowd: the avatars sorted by cell, and a dense
+/// table of where each cell's run begins over the box the avatars stand in (cells kCellM wide,
+/// wider when the crowd is spread so thin that the table would outgrow it). Built once (a
+/// tick), then read by many threads.
 class AvatarGrid {
   public:
     static constexpr float kCellM = 2.4f;
@@ -25,37 +27,49 @@ class AvatarGrid {
     double time() const { return m_time_s; }
     AvatarHandle avatar(std::size_t i) const { return m_avatars[i]; }
     const glm::vec2& position(std::size_t i) const { return m_positions[i]; }
+    /// The width of a cell (kCellM or more).
+    float cellSize() const { return m_cell_m; }
 
     /// Calls fn(i) for every avatar (its index in `avatars`) standing within radius_m of p.
     template <typename Fn>
     void forEachNear(const glm::vec2& p, float radius_m, Fn&& fn) const {
-        const int reach = static_cast<int>(radius_m / kCellM) + 1;
-        const auto [cx, cz] = cellOf(p);
-        for (int dx = -reach; dx <= reach; ++dx) {
-            for (int dz = -reach; dz <= reach; ++dz) {
-                const std::int64_t k = key(cx + dx, cz + dz);
-                for (auto it = lowerBound(k); it != m_cells.end() && it->first == k; ++it) {
-                    const glm::vec2 d = m_positions[it->second] - p;
-                    if (d.x * d.x + d.y * d.y <= radius_m * radius_m) {
-                        fn(it->second);
-                    }
+        if (m_order.empty()) {
+            return;
+        }
+        const int x0 = cellX(p.x - radius_m);
+        const int x1 = cellX(p.x + radius_m);
+        const int z0 = cellZ(p.y - radius_m);
+        const int z1 = cellZ(p.y + radius_m);
+        for (int z = z0; z <= z1; ++z) {
+            const std::size_t row = static_cast<std::size_t>(z) * static_cast<std::size_t>(m_nx);
+            const std::uint32_t begin = m_cell_start[row + static_cast<std::size_t>(x0)];
+            const std::uint32_t end = m_cell_start[row + static_cast<std::size_t>(x1) + 1];
+            for (std::uint32_t k = begin; k < end; ++k) {
+                const std::uint32_t i = m_order[k];
+                const glm::vec2 d = m_positions[i] - p;
+                if (d.x * d.x + d.y * d.y <= radius_m * radius_m) {
+                    fn(static_cast<std::size_t>(i));
                 }
             }
         }
     }
 
   private:
-    using Cells = std::vector<std::pair<std::int64_t, std::size_t>>;
-    static std::pair<int, int> cellOf(const glm::vec2& p);
-    static std::int64_t key(int x, int z) {
-        return (static_cast<std::int64_t>(x) << 32) ^ static_cast<std::uint32_t>(z);
-    }
-    Cells::const_iterator lowerBound(std::int64_t k) const;
+    int cellX(float x) const;
+    int cellZ(float z) const;
 
     double m_time_s = 0.0;
     std::vector<AvatarHandle> m_avatars;
     std::vector<glm::vec2> m_positions;
-    Cells m_cells;  ///< (cell, avatar), sorted
+    std::vector<std::uint8_t> m_placed;  ///< avatar i was sampled (not stale)
+    glm::vec2 m_origin{0.0f};            ///< the table's corner (least x and z)
+    float m_cell_m = kCellM;
+    int m_nx = 0;
+    int m_nz = 0;
+    /// Cell (x, z)'s avatars: m_order[m_cell_start[z * m_nx + x] .. m_cell_start[.. + 1]);
+    /// the cells of a row are consecutive, so a row's span of cells is one run.
+    std::vector<std::uint32_t> m_cell_start;
+    std::vector<std::uint32_t> m_order;
 };
 
 }  // namespace feint::world

@@ -1,5 +1,6 @@
 add_library(feint_world STATIC
   AvatarCollision.cpp
+  AvatarForecast.cpp
   AvatarGrid.cpp
   BoxGrid.cpp
   ClipVolumes.cpp

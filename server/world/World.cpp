@@ -39,7 +39,10 @@ class Fnv1a {
     std::uint64_t m_h = 14695981039346656037ull;
 };
 
-int frameAt(const motion::MotionLibrary& library, const motion::MotionSegment& s, double t_s) {
+}  // namespace
+
+int segmentFrameAt(const motion::MotionLibrary& library, const motion::MotionSegment& s,
+                   double t_s) {
     const double f = std::floor((t_s - s.start_time_s) * library.fps() + 1e-6);
     const int last = library.clip(s.clip).frameCount() - 1;
     if (!(f > 0.0)) {
@@ -47,8 +50,6 @@ int frameAt(const motion::MotionLibrary& library, const motion::MotionSegment& s
     }
     return f >= last ? last : static_cast<int>(f);
 }
-
-}  // namespace
 
 World::World(const Scene& scene, const motion::MotionLibrary& library, const ClipVolumes& volumes,
              WorldSettings settings)
@@ -133,32 +134,20 @@ AppendResult World::appendSegment(AvatarHandle handle, int clip) {
 }
 
 std::optional<MotionSample> World::sampleMotion(AvatarHandle handle, double t_s) const {
-    const Avatar* a = m_avatars.get(handle);
-    if (a == nullptr) {
-        return std::nullopt;
+    std::optional<MotionSample> out;
+    forEachSegmentDuring(handle, t_s, t_s, [&](const motion::MotionSegment& s, bool extrapolated) {
+        out = MotionSample{s, 0, extrapolated};
+    });
+    if (out) {
+        out->frame = segmentFrameAt(m_library, out->segment, t_s);
     }
-    std::size_t i = 0;
-    while (i + 1 < a->segments.size() && a->segments[i + 1].start_time_s <= t_s) {
-        ++i;
-    }
-    MotionSample out;
-    out.segment = a->segments[i];
-    if (i + 1 == a->segments.size()) {
-        // Past the queue: the last clip again and again, each at its predecessor's window.
-        for (int guard = 0; guard < 100000; ++guard) {
-            const double next =
-                out.segment.start_time_s + m_library.advanceSeconds(out.segment.clip);
-            if (t_s < next) {
-                break;
-            }
-            out.segment.placement =
-                out.segment.placement.compose(m_library.successorPlacement(out.segment.clip));
-            out.segment.start_time_s = next;
-            out.extrapolated = true;
-        }
-    }
-    out.frame = frameAt(m_library, out.segment, t_s);
     return out;
+}
+
+bool World::motionDuring(AvatarHandle handle, double t0_s, double t1_s,
+                         std::vector<motion::MotionSegment>& out) const {
+    return forEachSegmentDuring(handle, t0_s, t1_s,
+                                [&](const motion::MotionSegment& s, bool) { out.push_back(s); });
 }
 
 bool World::partBoxesAt(AvatarHandle handle, double t_s, motion::PartBoxes& out) const {
@@ -272,7 +261,7 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                     ++i;
                 }
                 const motion::MotionSegment& s = av.segments[i];
-                const int frame = frameAt(m_library, s, tm);
+                const int frame = segmentFrameAt(m_library, s, tm);
                 const std::optional<float> near =
                     segmentHitsBox(p0, p1, m_volumes.frameBound(s.clip, frame, s.placement));
                 if (!near || *near >= best.fraction) {

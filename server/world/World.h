@@ -37,6 +37,11 @@ struct MotionSample {
     bool extrapolated = false;  ///< past the committed queue: the last clip played on repeat
 };
 
+/// The unblended frame of a segment that plays at t_s: 0 before it starts, its clip's last
+/// after its clip ends.
+int segmentFrameAt(const motion::MotionLibrary& library, const motion::MotionSegment& segment,
+                   double t_s);
+
 /// The simulated world: a scene, avatars playing committed motion segments, rockets. Time moves
 /// by step(dt); rockets are swept over each step against the scene and the avatars' part boxes
 /// (the unblended frame of the segment playing at each sub-step's time), so fast rockets do not
@@ -79,6 +84,11 @@ class World {
     /// Where the avatar's committed motion has it at time t_s; past the queue, the last clip
     /// is assumed to play again and again ("keeps playing what it plays").
     std::optional<MotionSample> sampleMotion(AvatarHandle avatar, double t_s) const;
+    /// The segments of the avatar's committed motion that play over [t0_s, t1_s], in time
+    /// order, appended to `out`: the one playing at t0_s, then each starting by t1_s (past the
+    /// queue, the last clip again, as sampleMotion predicts it); false when stale.
+    bool motionDuring(AvatarHandle avatar, double t0_s, double t1_s,
+                      std::vector<motion::MotionSegment>& out) const;
     /// The avatar's 16 world part boxes at time t_s (see sampleMotion); false when stale.
     bool partBoxesAt(AvatarHandle avatar, double t_s, motion::PartBoxes& out) const;
     /// The center of a part's box at time t_s, predicted along the committed motion.
@@ -120,6 +130,10 @@ class World {
     /// Removes an ended rocket and its shooter's count.
     void endRocket(RocketHandle handle);
     void dropFinishedSegments();
+    /// Calls fn(segment, extrapolated) for each segment that plays over [t0_s, t1_s] (see
+    /// motionDuring); false when stale.
+    template <typename Fn>
+    bool forEachSegmentDuring(AvatarHandle handle, double t0_s, double t1_s, Fn&& fn) const;
 
     const Scene& m_scene;
     const motion::MotionLibrary& m_library;
@@ -132,5 +146,41 @@ class World {
     std::unordered_map<int, int> m_alive_by_shooter;  ///< shooter -> live rockets (none: absent)
     std::vector<WorldEvent> m_events;
 };
+
+template <typename Fn>
+bool World::forEachSegmentDuring(AvatarHandle handle, double t0_s, double t1_s, Fn&& fn) const {
+    const Avatar* a = m_avatars.get(handle);
+    if (a == nullptr) {
+        return false;
+    }
+    const auto& queue = a->segments;
+    std::size_t i = 0;
+    while (i + 1 < queue.size() && queue[i + 1].start_time_s <= t0_s) {
+        ++i;
+    }
+    // The queued ones: the one playing at t0_s, then each starting by t1_s.
+    for (; i + 1 < queue.size(); ++i) {
+        fn(queue[i], false);
+        if (queue[i + 1].start_time_s > t1_s) {
+            return true;
+        }
+    }
+    // Past the queue: the last clip again and again, each at its predecessor's window.
+    motion::MotionSegment s = a->segments[i];
+    bool extrapolated = false;
+    for (int guard = 0; guard < 100000; ++guard) {
+        const double next = s.start_time_s + m_library.advanceSeconds(s.clip);
+        if (t0_s < next) {
+            fn(s, extrapolated);
+        }
+        if (next > t1_s) {
+            break;
+        }
+        s.placement = s.placement.compose(m_library.successorPlacement(s.clip));
+        s.start_time_s = next;
+        extrapolated = true;
+    }
+    return true;
+}
 
 }  // namespace feint::world

@@ -55,8 +55,10 @@ double residentBytes() {
 /// What a run of ticks measured, start-up or steady state.
 struct Span {
     std::vector<double> tick_ms, plan_ms, world_ms, scale, expansions, commits, visits;
+    double overlap_ticks = 0.0;  ///< avatar-ticks with a part inside another avatar
 
     void add(const sim::TickProfile& p, double tick_ms_now, int avatars) {
+        overlap_ticks += static_cast<double>(p.overlap_ticks);
         tick_ms.push_back(tick_ms_now);
         plan_ms.push_back(p.plan_s * 1000.0);
         world_ms.push_back(p.world_s * 1000.0);
@@ -216,6 +218,10 @@ int main(int argc, char** argv) {
     app.add_option("--motion-graph", graph_kind, "Motion graph: exits or thesis")
         ->capture_default_str()
         ->check(CLI::IsMember({"exits", "thesis"}));
+    bool avoid_avatars = false;
+    app.add_flag("--avoid-avatars", avoid_avatars,
+                 "Avatars are obstacles to each other's trees (the planner's avoid_avatars); "
+                 "overlapping avatar-ticks are counted either way");
     CLI11_PARSE(app, argc, argv);
 
     const motion::MotionLibrary library =
@@ -239,6 +245,8 @@ int main(int argc, char** argv) {
         sim::RoomScenario scenario = dodgingRoom(scene_name, n, max_alive, interval_s, threads);
         scenario.simulation.budget.total_nodes_per_tick = total_nodes;
         scenario.simulation.budget.adaptive = true;
+        scenario.simulation.planner.avoid_avatars = avoid_avatars;
+        scenario.simulation.count_overlaps = true;
         // Broadcast bytes by protocol version: 2 leaves predictable segments out, 1 sends all.
         std::size_t broadcast_bytes = 0;
         std::size_t broadcast_bytes_v1 = 0;
@@ -324,6 +332,10 @@ int main(int argc, char** argv) {
             "left out; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
             n, bytes_per_avatar_s, bytes_per_avatar_s_v1,
             static_cast<double>(protocol::kPoseAvatarBytes));
+        std::printf(
+            "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
+            "avatar-minute (steady state; avoid_avatars %s)\n",
+            n, steady.overlap_ticks / n / (measured_s / 60.0), avoid_avatars ? "on" : "off");
         std::fflush(stdout);
         room.reset();
         if (quality_seconds > 0.0) {

@@ -7,6 +7,8 @@ target_link_libraries(feint_world_test_support PUBLIC feint::world feint::motion
 feint_unit_tests(feint_world_tests
   SOURCES
     AvatarCollisionTest.cpp
+    AvatarForecastTest.cpp
+    AvatarGridTest.cpp
     BoxGridTest.cpp
     ClipVolumesTest.cpp
     MovingObjectTest.cpp

@@ -1,0 +1,109 @@
+#include "world/AvatarForecast.h"
+
+#include "WorldFixture.h"
+#include "world/World.h"
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+using feint::motion::Aabb;
+using feint::motion::MotionSegment;
+using feint::motion::PartBoxes;
+using feint::motion::Placement;
+using feint::world::AppendResult;
+using feint::world::AvatarForecast;
+using feint::world::AvatarHandle;
+using feint::world::Scene;
+using feint::world::World;
+
+namespace {
+
+bool contains(const Aabb& outer, const Aabb& inner) {
+    return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
+           inner.max.x <= outer.max.x && inner.max.y <= outer.max.y && inner.max.z <= outer.max.z;
+}
+
+}  // namespace
+
+TEST_CASE("World: motionDuring hands over the segments playing over a span, then extrapolates") {
+    const auto& lib = feint::test::library();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, feint::test::volumes());
+    const AvatarHandle a = *world.spawnAvatar(Placement{}, 1);
+    REQUIRE(world.appendSegment(a, 2) == AppendResult::Appended);
+    const double second_s = lib.advanceSeconds(1);
+    std::vector<MotionSegment> span;
+    REQUIRE(world.motionDuring(a, 0.0, second_s + 2.5 * lib.advanceSeconds(2), span));
+    // Clip 1, clip 2 queued after it, then clip 2 again past the queue (twice more start
+    // within the span).
+    REQUIRE(span.size() == 4);
+    CHECK(span[0].clip == 1);
+    CHECK(span[1].clip == 2);
+    CHECK(span[1].start_time_s == Approx(second_s));
+    for (std::size_t k = 2; k < span.size(); ++k) {
+        CHECK(span[k].clip == 2);
+        CHECK(span[k].start_time_s == Approx(span[k - 1].start_time_s + lib.advanceSeconds(2)));
+        CHECK(span[k].placement.position.y > span[k - 1].placement.position.y);
+    }
+    // A span inside one segment: that segment alone, the same as sampleMotion.
+    span.clear();
+    REQUIRE(world.motionDuring(a, second_s + 0.05, second_s + 0.1, span));
+    REQUIRE(span.size() == 1);
+    CHECK(span[0].clip == world.sampleMotion(a, second_s + 0.05)->segment.clip);
+    CHECK_FALSE(world.motionDuring(feint::world::AvatarHandle{}, 0.0, 1.0, span));
+}
+
+TEST_CASE("AvatarForecast: it samples as the world does and its boxes hold every part") {
+    const auto& lib = feint::test::library();
+    const auto& volumes = feint::test::volumes();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, volumes);
+    Placement turned;
+    turned.position = {3.0f, -2.0f};
+    turned.yaw = 1.1f;
+    const std::vector<AvatarHandle> avatars{*world.spawnAvatar(Placement{}, 1),
+                                            *world.spawnAvatar(turned, 13)};
+    REQUIRE(world.appendSegment(avatars[0], 2) == AppendResult::Appended);
+    world.step(0.25);
+    constexpr double kHorizonS = 2.0;
+    AvatarForecast forecast;
+    forecast.build(world, avatars, world.time(), kHorizonS);
+    REQUIRE(forecast.size() == 2);
+    float most_strayed = 0.0f;
+    for (std::size_t i = 0; i < avatars.size(); ++i) {
+        // Where it stands now: its played frame's ground.
+        const auto now = world.sampleMotion(avatars[i], world.time());
+        const glm::vec2 at =
+            now->segment.placement
+                .compose(lib.clip(now->segment.clip).ground[static_cast<std::size_t>(now->frame)])
+                .position;
+        for (double t = world.time(); t <= world.time() + kHorizonS; t += 1.0 / 60.0) {
+            const auto expected = world.sampleMotion(avatars[i], t);
+            const AvatarForecast::Sample s = forecast.at(i, t);
+            REQUIRE(s.clip == expected->segment.clip);
+            REQUIRE(s.frame == expected->frame);
+            PartBoxes parts;
+            REQUIRE(world.partBoxesAt(avatars[i], t, parts));
+            const Aabb span = forecast.bound(i, t - 0.01, t + 0.01);
+            for (const Aabb& b : parts) {
+                REQUIRE(contains(span, b));
+                REQUIRE(contains(forecast.bound(i, world.time(), world.time() + kHorizonS), b));
+                const float dx = std::max(std::abs(b.min.x - at.x), std::abs(b.max.x - at.x));
+                const float dz = std::max(std::abs(b.min.z - at.y), std::abs(b.max.z - at.y));
+                most_strayed = std::max(most_strayed, std::sqrt(dx * dx + dz * dz));
+            }
+        }
+    }
+    // The reach bounds how far the parts stray, and is not far above it (the walker's 2 s).
+    CHECK(forecast.reach() >= most_strayed - 1e-4f);
+    CHECK(forecast.reach() < most_strayed + 1.0f);
+    // The walker's box early on does not hold where it walks at the end.
+    const Aabb early = forecast.bound(0, world.time(), world.time() + 0.2);
+    const Aabb late = forecast.bound(0, world.time() + 1.8, world.time() + 2.0);
+    CHECK(late.max.z > early.max.z + 1.0f);
+    // Outside the horizon: nothing.
+    CHECK(forecast.bound(0, world.time() + 3.0, world.time() + 4.0).min.x > 1e29f);
+}
