@@ -19,15 +19,6 @@ using feint::world::AvatarHandle;
 using feint::world::Scene;
 using feint::world::World;
 
-namespace {
-
-bool contains(const Aabb& outer, const Aabb& inner) {
-    return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
-           inner.max.x <= outer.max.x && inner.max.y <= outer.max.y && inner.max.z <= outer.max.z;
-}
-
-}  // namespace
-
 TEST_CASE("World: motionDuring hands over the segments playing over a span, then extrapolates") {
     const auto& lib = feint::test::library();
     const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
@@ -89,8 +80,9 @@ TEST_CASE("AvatarForecast: it samples as the world does and its boxes hold every
             REQUIRE(world.partBoxesAt(avatars[i], t, parts));
             const Aabb span = forecast.bound(i, t - 0.01, t + 0.01);
             for (const Aabb& b : parts) {
-                REQUIRE(contains(span, b));
-                REQUIRE(contains(forecast.bound(i, world.time(), world.time() + kHorizonS), b));
+                REQUIRE(feint::test::contains(span, b));
+                REQUIRE(feint::test::contains(
+                    forecast.bound(i, world.time(), world.time() + kHorizonS), b));
                 const float dx = std::max(std::abs(b.min.x - at.x), std::abs(b.max.x - at.x));
                 const float dz = std::max(std::abs(b.min.z - at.y), std::abs(b.max.z - at.y));
                 most_strayed = std::max(most_strayed, std::sqrt(dx * dx + dz * dz));

@@ -12,15 +12,6 @@ using feint::motion::Aabb;
 using feint::motion::PartBoxes;
 using feint::motion::Placement;
 
-namespace {
-
-bool contains(const Aabb& outer, const Aabb& inner) {
-    return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
-           outer.max.x >= inner.max.x && outer.max.y >= inner.max.y && outer.max.z >= inner.max.z;
-}
-
-}  // namespace
-
 TEST_CASE("ClipVolumes: part boxes match forward kinematics of the placed pose") {
     const auto& lib = feint::test::library();
     const auto& vol = feint::test::volumes();
@@ -62,14 +53,14 @@ TEST_CASE("ClipVolumes: frame and clip bounds contain the part boxes under any p
             const Aabb range = vol.clipBound(clip, p, begin, end);
             for (int f = 0; f < n; ++f) {
                 const Aabb fb = vol.frameBound(clip, f, p);
-                REQUIRE(contains(whole, fb));
+                REQUIRE(feint::test::contains(whole, fb));
                 if (f >= begin && f < end) {
-                    REQUIRE(contains(range, fb));
+                    REQUIRE(feint::test::contains(range, fb));
                 }
                 PartBoxes parts{};
                 vol.partBoxes(clip, f, p, parts);
                 for (const Aabb& b : parts) {
-                    REQUIRE(contains(fb, b));
+                    REQUIRE(feint::test::contains(fb, b));
                 }
             }
         }
@@ -136,11 +127,11 @@ TEST_CASE("ClipVolumes: frame, chunk and clip boxes contain the part boxes under
                 PartBoxes parts{};
                 vol.partBoxes(clip, f, p, parts);
                 for (const Aabb& b : parts) {
-                    REQUIRE(contains(frame, b));
-                    REQUIRE(contains(chunk, b));
-                    REQUIRE(contains(whole, b));
+                    REQUIRE(feint::test::contains(frame, b));
+                    REQUIRE(feint::test::contains(chunk, b));
+                    REQUIRE(feint::test::contains(whole, b));
                     if (f >= begin && f < end) {
-                        REQUIRE(contains(range, b));
+                        REQUIRE(feint::test::contains(range, b));
                     }
                 }
             }

@@ -4,6 +4,7 @@
 
 #include "SyntheticLibrary.h"
 
+#include "motion/Aabb.h"
 #include "motion/MotionLibrary.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
@@ -53,6 +54,12 @@ inline nlohmann::json staticObject(const std::string& name, const motion::Aabb& 
              {{{"part", "body"},
                {"min", {b.min.x, b.min.y, b.min.z}},
                {"max", {b.max.x, b.max.y, b.max.z}}}}}};
+}
+
+/// True when `inner` lies within `outer` (touching counts).
+inline bool contains(const motion::Aabb& outer, const motion::Aabb& inner) {
+    return outer.min.x <= inner.min.x && outer.min.y <= inner.min.y && outer.min.z <= inner.min.z &&
+           outer.max.x >= inner.max.x && outer.max.y >= inner.max.y && outer.max.z >= inner.max.z;
 }
 
 }  // namespace feint::test
