@@ -313,7 +313,16 @@ void Simulation::worldPhase() {
         m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
         if (m_settings.planner.avoid_avatars) {
             m_forecast.build(m_world, m_handles, m_world.time(),
-                             m_settings.planner.avoid_avatars_horizon_s);
+                             m_settings.planner.avoid_avatars_horizon_s,
+                             [&](std::size_t n, const std::function<void(std::size_t)>& body) {
+                                 if (m_pool) {
+                                     m_pool->run(n, body);
+                                 } else {
+                                     for (std::size_t i = 0; i < n; ++i) {
+                                         body(i);
+                                     }
+                                 }
+                             });
         }
         for (std::size_t i = 0; i < m_agents.size(); ++i) {
             if (m_settings.count_overlaps && m_overlapping[i]) {

@@ -99,3 +99,40 @@ TEST_CASE("AvatarForecast: it samples as the world does and its boxes hold every
     // Outside the horizon: nothing.
     CHECK(forecast.bound(0, world.time() + 3.0, world.time() + 4.0).min.x > 1e29f);
 }
+
+TEST_CASE("AvatarForecast: an avatar is taken again only when it commits or its window runs out") {
+    const auto& lib = feint::test::library();
+    const auto& volumes = feint::test::volumes();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, volumes);
+    const std::vector<AvatarHandle> avatars{*world.spawnAvatar(Placement{}, 1),
+                                            *world.spawnAvatar({{3.0f, 0.0f}, 0.0f}, 13)};
+    constexpr double kHorizonS = 2.0;
+    AvatarForecast forecast;
+    forecast.build(world, avatars, world.time(), kHorizonS);
+    CHECK(forecast.taken() == 2);
+    // A tick later, nothing committed: both kept, and still sampled as the world does.
+    world.step(1.0 / 60.0);
+    forecast.build(world, avatars, world.time(), kHorizonS);
+    CHECK(forecast.taken() == 0);
+    // The walker commits its next clip: it alone is taken again.
+    REQUIRE(world.appendSegment(avatars[0], 2) == AppendResult::Appended);
+    world.step(1.0 / 60.0);
+    forecast.build(world, avatars, world.time(), kHorizonS);
+    CHECK(forecast.taken() == 1);
+    for (double t = world.time(); t <= world.time() + kHorizonS; t += 1.0 / 60.0) {
+        for (std::size_t i = 0; i < avatars.size(); ++i) {
+            const auto expected = world.sampleMotion(avatars[i], t);
+            REQUIRE(forecast.at(i, t).clip == expected->segment.clip);
+            REQUIRE(forecast.at(i, t).frame == expected->frame);
+        }
+    }
+    // Past the slack beyond the horizon, both are taken again.
+    world.step(AvatarForecast::kSlackS + 0.05);
+    forecast.build(world, avatars, world.time(), kHorizonS);
+    CHECK(forecast.taken() == 2);
+    // A different avatar at an index is taken, not kept.
+    const std::vector<AvatarHandle> swapped{avatars[1], avatars[0]};
+    forecast.build(world, swapped, world.time(), kHorizonS);
+    CHECK(forecast.taken() == 2);
+}
