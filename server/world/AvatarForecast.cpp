@@ -28,7 +28,7 @@ void AvatarForecast::build(const World& world, const std::vector<AvatarHandle>& 
     }
     const auto one = [&](std::size_t i) {
         if (stale[i] != 0) {
-            thread_local std::vector<motion::MotionSegment> scratch;
+            std::vector<motion::MotionSegment> scratch;  // a few segments, for this avatar
             take(i, world, avatars[i], scratch);
         }
         m_strays[i] = strays(i);

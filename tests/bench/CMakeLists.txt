@@ -27,12 +27,15 @@ feint_unit_tests(feint_bench_tests
 # The soak's 2-minute version (soak/README.md): the real feint-server with 1000 avatars and a few
 # hundred feint-bot connections, faults in a round, a SIGTERM at the end. It fails on the rocket
 # ledger, faults not counted, errors of healthy clients, RSS growth, an unclean exit; not on tick
-# times. It loads both cores, so it runs alone.
+# times. It loads both cores, so it runs alone. Its bots open half the full soak's connections
+# (130): on the 2-core machine, bot processes of 80 and 100 connections sharing the cores with
+# the server fell 5-18 s behind their streams, and then cannot answer the server's close at the
+# SIGTERM within its second.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
   add_test(NAME soak_2min
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py
-                   ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --minutes 2
+                   ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} --minutes 2 --bot-scale 0.5
                    --out ${CMAKE_CURRENT_BINARY_DIR}/soak-2min)
   set_tests_properties(soak_2min PROPERTIES LABELS soak TIMEOUT 600 RUN_SERIAL TRUE)
 else()

@@ -51,6 +51,12 @@ VICTIMS = ("victims", 20, "fire:0.25,aim:0.25,pilot:0.25,watch:0.25", 2.0,
            ["--max-alive", "1", "--interval", "0.5"])
 
 
+def scaled(spec, scale):
+    """A bot process's spec with its connections times scale (at least 1)."""
+    name, connections, mix, ramp, extra = spec
+    return (name, max(1, int(round(connections * scale))), mix, ramp, extra)
+
+
 def log(msg):
     print("soak: " + msg, flush=True)
 
@@ -393,9 +399,19 @@ def main():
     ap.add_argument("--minutes", type=float, default=2.0)
     ap.add_argument("--out", help="directory for the logs, reports and soak-report.json")
     ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--bot-scale", type=float, default=1.0,
+                    help="the bot processes' connections times this (0 < scale <= 1): each "
+                    "bot is one thread, and one that falls seconds behind its stream cannot "
+                    "answer the server's close at the SIGTERM in time")
     ap.add_argument("--bot-cpus", help="hold the bot processes to these CPUs (taskset -c LIST), "
                     "so that the server's tick rate is not the bots' to decide")
     args = ap.parse_args()
+    if not 0.0 < args.bot_scale <= 1.0:
+        sys.exit("soak: --bot-scale must be in (0, 1], not %s" % args.bot_scale)
+    global HEALTHY, STORM, VICTIMS
+    HEALTHY = [scaled(spec, args.bot_scale) for spec in HEALTHY]
+    STORM = scaled(STORM, args.bot_scale)
+    VICTIMS = scaled(VICTIMS, args.bot_scale)
     out_dir = args.out or tempfile.mkdtemp(prefix="soak-")
     os.makedirs(out_dir, exist_ok=True)
     total_s = args.minutes * 60.0
