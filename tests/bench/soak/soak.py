@@ -5,8 +5,8 @@ end. Reports server RSS, tick p50/p99 and the rocket ledger over time; fails whe
 
 - any rocket has no outcome or two (the auditor's per-rocket ledger, the server's counts, the
   surviving bots' own rockets), or the counts of the server, the auditor and the bots disagree;
-- RSS grew by 5 % or more from the end of the warm-up (start-up and the first fault round) to
-  the end;
+- RSS at the end is 5 % or more above the warm-up's high-water mark (start-up and the first
+  fault round);
 - a fault is not counted by /metrics exactly as injected (by kind), or a healthy client saw an
   error, a disconnect before the SIGTERM, or an update skipped;
 - the tick stalled (an interval of a second or more without a tick, /metrics not answering);
@@ -531,9 +531,13 @@ def main():
 
     # Memory and the tick.
     samples = sampler.samples
-    growth = (end["rss_kb"] - warm["rss_kb"]) / warm["rss_kb"]
-    check(growth < RSS_GROWTH_LIMIT, "RSS grew %.1f %% after the warm-up (%.1f -> %.1f MB)" %
-          (100 * growth, warm["rss_kb"] / 1024.0, end["rss_kb"] / 1024.0))
+    # Against the warm-up's high-water mark, not its last sample: at some 45 MB a slow reader's
+    # backlog and a worker's arena move RSS by a few MB either way, and a leak must show as
+    # growth beyond everything the warm-up already needed.
+    warm_peak = max(s["rss_kb"] for s in samples if s["t"] <= warm["t"])
+    growth = (end["rss_kb"] - warm_peak) / warm_peak
+    check(growth < RSS_GROWTH_LIMIT, "RSS grew %.1f %% past the warm-up's peak (%.1f -> %.1f MB)" %
+          (100 * growth, warm_peak / 1024.0, end["rss_kb"] / 1024.0))
     check(not sampler.errors, "/metrics did not answer: %s" % sampler.errors[:3])
     stalls = [(round(a["t"]), round(b["t"])) for a, b in zip(samples, samples[1:])
               if b["t"] - a["t"] >= 1.0 and ticks(b["m"]) <= ticks(a["m"])]
@@ -550,9 +554,10 @@ def main():
         "rss_mb": {"start": round(samples[0]["rss_kb"] / 1024.0, 1),
                    "after_start_up": round(started["rss_kb"] / 1024.0, 1),
                    "warm": round(warm["rss_kb"] / 1024.0, 1),
+                   "warm_up_peak": round(warm_peak / 1024.0, 1),
                    "end": round(end["rss_kb"] / 1024.0, 1),
                    "max": round(max(s["rss_kb"] for s in samples) / 1024.0, 1),
-                   "growth_after_warm_up_pct": round(100 * growth, 2)},
+                   "growth_past_warm_up_peak_pct": round(100 * growth, 2)},
         "tick_by_phase": phases,
         "server_summary": None if room is None else {
             k: room[k] for k in ("ticks", "time_s", "tick_p50_ms", "tick_p99_ms", "plan_p99_ms",
