@@ -706,9 +706,9 @@ void MotionTree::expand(NodeIndex index) {
     propagateDoom(index);
 }
 
-void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
+void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved, int max_depth) {
     if (!m_settings.avoid_avatars || m_context.forecast == nullptr ||
-        m_context.avatars == nullptr || moved.empty()) {
+        m_context.avatars == nullptr || (moved != nullptr && moved->empty())) {
         return;
     }
     const world::AvatarGrid& grid = *m_context.avatars;
@@ -723,24 +723,29 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
     gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
-        if (std::find(moved.begin(), moved.end(), grid.avatar(m_neighbours[k])) != moved.end()) {
+        if (moved == nullptr || std::find(moved->begin(), moved->end(),
+                                          grid.avatar(m_neighbours[k])) != moved->end()) {
             m_neighbours[kept] = m_neighbours[k];
             m_neighbour_bounds[kept] = m_neighbour_bounds[k];
+            m_neighbour_until[kept] = m_neighbour_until[k];
             ++kept;
         }
     }
     m_neighbours.resize(kept);
     m_neighbour_bounds.resize(kept);
+    m_neighbour_until.resize(kept);
     if (m_neighbours.empty()) {
         return;
     }
-    std::vector<NodeIndex> parents;  // of nodes that collide now: they may be doomed
-    std::vector<NodeIndex> walk{m_root};
+    std::vector<NodeIndex>& parents = m_recheck_parents;  // of nodes that collide now
+    std::vector<NodeIndex>& walk = m_recheck_walk;
+    parents.clear();
+    walk.assign(1, m_root);
     while (!walk.empty()) {
         const NodeIndex i = walk.back();
         walk.pop_back();
         const NodeIndex first = m_pool[i].first_child;
-        if (first == kNoNode) {
+        if (first == kNoNode || m_pool[first].depth > max_depth) {
             continue;
         }
         const double start_s = m_root_time_s + m_pool[first].t_rel_s;
@@ -779,6 +784,7 @@ void MotionTree::recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
 void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s) {
     m_neighbours.clear();
     m_neighbour_bounds.clear();
+    m_neighbour_until.clear();
     if (!m_settings.avoid_avatars || m_context.forecast == nullptr ||
         m_context.avatars == nullptr) {
         return;
@@ -797,13 +803,19 @@ void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, do
                          0.5f * (region.max.z - region.min.z)};
     grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + forecast.reach(),
                      [&](std::size_t i) {
-                         if (grid.avatar(i) == m_self) {
+                         const world::AvatarHandle other = grid.avatar(i);
+                         if (other == m_self) {
                              return;
                          }
-                         const motion::Aabb bound = forecast.bound(i, start_s, until_s);
+                         const double held_s = yieldsTo(other)
+                                                   ? std::numeric_limits<double>::infinity()
+                                                   : forecast.committedUntil(i);
+                         const motion::Aabb bound = forecast.bound(
+                             i, std::min(start_s, held_s), std::min(until_s, held_s));
                          if (bound.overlaps(region)) {
                              m_neighbours.push_back(static_cast<std::uint32_t>(i));
                              m_neighbour_bounds.push_back(bound);
+                             m_neighbour_until.push_back(held_s);
                          }
                      });
 }
@@ -814,7 +826,7 @@ std::optional<int> MotionTree::firstAvatarContact(int clip,
     m_meeting.clear();
     for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
         if (m_neighbour_bounds[k].overlaps(clip_box)) {
-            m_meeting.push_back(m_neighbours[k]);
+            m_meeting.push_back(static_cast<std::uint32_t>(k));
         }
     }
     if (m_meeting.empty()) {
@@ -833,9 +845,10 @@ std::optional<int> MotionTree::firstAvatarContact(int clip,
             break;
         }
         const motion::Aabb frame_box = volumes.frameBox(clip, f, placement);
-        for (const std::uint32_t i : m_meeting) {
+        for (const std::uint32_t k : m_meeting) {
             // The neighbour's frame box first; its 16 part boxes only where that box meets.
-            const world::AvatarForecast::Sample s = forecast.at(i, t);
+            const world::AvatarForecast::Sample s =
+                forecast.at(m_neighbours[k], std::min(t, m_neighbour_until[k]));
             if (s.clip == 0 ||
                 !frame_box.overlaps(volumes.frameBox(s.clip, s.frame, *s.placement))) {
                 continue;

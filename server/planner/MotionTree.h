@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <optional>
 #include <utility>
+#include <limits>
 #include <vector>
 
 namespace feint::planner {
@@ -80,8 +81,10 @@ class MotionTree {
     /// the nodes within the avoidance horizon are checked again against those of them near
     /// enough; a node that now meets one collides (its subtree is freed) and the tree is
     /// re-scored. A node is checked against a neighbour's motion when it is created, so only a
-    /// commit made since can make it stale.
-    void recheckAvatars(const std::vector<world::AvatarHandle>& moved);
+    /// commit made since can make it stale (or frames then beyond the horizon: see commit()).
+    void recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
+        recheckNodes(&moved, std::numeric_limits<int>::max());
+    }
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
     /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
@@ -178,6 +181,14 @@ class MotionTree {
     /// m_neighbours with the box holding their parts then; none when avoidance is off or the
     /// span lies beyond its horizon.
     void gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s);
+    /// Checks the nodes down to `max_depth` below the root, starting within the horizon,
+    /// against the neighbours (only those in `moved` when given) as the forecast has them now;
+    /// a node that meets one collides and loses its subtree, and the tree is re-scored.
+    void recheckNodes(const std::vector<world::AvatarHandle>* moved, int max_depth);
+    /// Whether this avatar yields to `other` (PlannerSettings::avoid_avatars_by_priority).
+    bool yieldsTo(world::AvatarHandle other) const {
+        return !m_settings.avoid_avatars_by_priority || other.index < m_self.index;
+    }
     /// The first frame of a clip instance at which a part box overlaps a gathered neighbour's
     /// (at that frame's time), within the avoidance horizon; nullopt when clear. `clip_box`
     /// holds the instance's every part box.
@@ -245,7 +256,12 @@ class MotionTree {
     // those of them whose box meets one clip instance's
     std::vector<std::uint32_t> m_neighbours;
     std::vector<motion::Aabb> m_neighbour_bounds;
-    std::vector<std::uint32_t> m_meeting;
+    /// Until when each neighbour's motion is sampled: past it, one that yields to this avatar
+    /// holds its last committed pose (infinity for one this avatar yields to: played on).
+    std::vector<double> m_neighbour_until;
+    std::vector<std::uint32_t> m_meeting;  ///< indices into m_neighbours
+    std::vector<NodeIndex> m_recheck_walk;     ///< recheckAvatars()'s scratch
+    std::vector<NodeIndex> m_recheck_parents;  ///< recheckAvatars()'s: of nodes that collide now
     std::vector<CameraThreat> m_cameras;
     bool m_dodging = false;  ///< any live rocket or camera (kept by setThreats and reset)
     std::array<RocketSlot, kMaxRocketSlots> m_rockets{};

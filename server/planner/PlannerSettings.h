@@ -63,6 +63,10 @@ struct PlannerSettings {
     /// avoid_avatars_horizon_s of now are checked: further ahead a neighbour's motion is a guess.
     bool avoid_avatars = false;
     float avoid_avatars_horizon_s = 2.0f;
+    /// Who yields to whom: an avatar yields to those of a lower handle index. It takes their
+    /// last clip as played on past their queue (the way they are going), and those that yield
+    /// to it as holding their last committed pose there. Off: every neighbour played on.
+    bool avoid_avatars_by_priority = true;
     float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
     float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
     float mu_depth = 0.5f;            ///< eq. 7.12, per second

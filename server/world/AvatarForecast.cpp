@@ -19,7 +19,8 @@ void AvatarForecast::build(const World& world, const std::vector<AvatarHandle>& 
     m_pieces.resize(avatars.size() * kMaxPieces);
     m_slots.resize(avatars.size() * kSlots);
     m_strays.assign(avatars.size(), 0.0f);
-    std::vector<std::uint8_t> stale(avatars.size(), 0);
+    std::vector<std::uint8_t>& stale = m_stale;
+    stale.assign(avatars.size(), 0);
     for (std::size_t i = 0; i < avatars.size(); ++i) {
         const Window& w = m_windows[i];
         const Avatar* a = world.avatar(avatars[i]);
@@ -64,6 +65,8 @@ void AvatarForecast::take(std::size_t i, const World& world, AvatarHandle avatar
         return;
     }
     w.committed = a->segments_committed;
+    w.committed_until_s =
+        a->segments.back().start_time_s + library.advanceSeconds(a->segments.back().clip);
     const double slot_s = (w.until_s - w.from_s) / kSlots;
     for (std::size_t k = 0; k < scratch.size(); ++k) {
         const motion::MotionSegment& s = scratch[k];

@@ -62,6 +62,9 @@ class AvatarForecast {
     motion::Aabb bound(std::size_t i, double t0_s, double t1_s) const;
     /// What avatar i plays at t_s (within the horizon); clip 0 when it is gone.
     Sample at(std::size_t i, double t_s) const;
+    /// When avatar i's committed motion ends: its queue's last clip's successor is due then,
+    /// and what plays after it is that clip played on (World::sampleMotion's prediction).
+    double committedUntil(std::size_t i) const { return m_windows[i].committed_until_s; }
 
   private:
     struct Piece {
@@ -75,6 +78,7 @@ class AvatarForecast {
         std::uint64_t committed = 0;  ///< the avatar's segments_committed when taken
         double from_s = 0.0;
         double until_s = -1.0;  ///< before from_s: nothing taken
+        double committed_until_s = -1.0;
         std::uint32_t pieces = 0;
         motion::Aabb box = motion::Aabb::empty();  ///< every span's
     };
@@ -95,6 +99,7 @@ class AvatarForecast {
     std::vector<Piece> m_pieces;        ///< avatar i's: [i * kMaxPieces, .. + pieces)
     std::vector<motion::Aabb> m_slots;  ///< avatar i's span boxes: [i * kSlots, (i + 1) * kSlots)
     std::vector<float> m_strays;        ///< strays(i), by avatar
+    std::vector<std::uint8_t> m_stale;  ///< build()'s scratch: avatar i is taken again
 };
 
 }  // namespace feint::world

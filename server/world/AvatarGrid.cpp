@@ -58,7 +58,8 @@ void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avat
     // A counting sort of the avatars by cell (row by row).
     const std::size_t cells = static_cast<std::size_t>(m_nx) * static_cast<std::size_t>(m_nz);
     m_cell_start.assign(cells + 1, 0);
-    std::vector<std::uint32_t> cell_of(avatars.size(), 0);
+    std::vector<std::uint32_t>& cell_of = m_cell_of;
+    cell_of.assign(avatars.size(), 0);
     for (std::size_t i = 0; i < avatars.size(); ++i) {
         if (m_placed[i] != 0) {
             cell_of[i] = static_cast<std::uint32_t>(cellZ(m_positions[i].y) * m_nx +
@@ -70,7 +71,8 @@ void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avat
         m_cell_start[c + 1] += m_cell_start[c];
     }
     m_order.assign(placed, 0);
-    std::vector<std::uint32_t> next(m_cell_start.begin(), m_cell_start.end() - 1);
+    std::vector<std::uint32_t>& next = m_next;
+    next.assign(m_cell_start.begin(), m_cell_start.end() - 1);
     for (std::size_t i = 0; i < avatars.size(); ++i) {
         if (m_placed[i] != 0) {
             m_order[next[cell_of[i]]++] = static_cast<std::uint32_t>(i);

@@ -70,6 +70,8 @@ class AvatarGrid {
     /// the cells of a row are consecutive, so a row's span of cells is one run.
     std::vector<std::uint32_t> m_cell_start;
     std::vector<std::uint32_t> m_order;
+    std::vector<std::uint32_t> m_cell_of;  ///< build()'s scratch, kept from tick to tick
+    std::vector<std::uint32_t> m_next;     ///< build()'s scratch
 };
 
 }  // namespace feint::world

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <nlohmann/json.hpp>
+
 #include <string>
 
 using namespace feint;
@@ -39,6 +41,55 @@ Walk walkPast(bool avoid) {
     return w;
 }
 
+// A corridor along +z, `width_m` between its walls, open at both ends.
+world::Scene corridor(float width_m) {
+    const float x = 0.5f * width_m;
+    const nlohmann::json doc = {
+        {"format", "feint-scene"},
+        {"version", 1},
+        {"name", "corridor"},
+        {"bounds", {{"min", {-20, -20}}, {"max", {20, 30}}}},
+        {"objects",
+         {{{"name", "walls"},
+           {"kind", "static"},
+           {"boxes",
+            {{{"part", "left"}, {"min", {x, 0, -4}}, {"max", {x + 0.3f, 2.5, 12}}},
+             {{"part", "right"}, {"min", {-x - 0.3f, 0, -4}}, {"max", {-x, 2.5, 12}}}}}}}},
+        {"spawns", {{{"name", "south"}, {"position", {0, 0}}}}}};
+    return world::Scene::parse(doc, "corridor");
+}
+
+struct Meeting {
+    std::int64_t overlap_ticks = 0;  ///< either's ticks inside the other
+    float north_walker_z = 0.0f;     ///< where the one walking +z got
+    float south_walker_z = 0.0f;     ///< where the one walking -z got
+    std::int64_t all_collided = 0;   ///< commits with every way colliding, both trees
+    std::string clips;
+};
+
+// Two walkers face to face, 8 m apart in a corridor, each told to walk on past the other.
+Meeting faceToFace(float width_m, bool by_priority, double seconds) {
+    const world::Scene scene = corridor(width_m);
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 40;
+    settings.planner.avoid_avatars = true;
+    settings.planner.avoid_avatars_by_priority = by_priority;
+    sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
+    const auto north = *sim.addAvatar({{0.0f, 0.0f}, 0.0f});
+    const auto south = *sim.addAvatar({{0.0f, 8.0f}, 3.14159265f});
+    sim.setCommand(north, world::Command::Forward);
+    sim.setCommand(south, world::Command::Back);
+    sim.runUntil(seconds);
+    Meeting m;
+    m.overlap_ticks = sim.stats(north)->overlap_ticks + sim.stats(south)->overlap_ticks;
+    m.north_walker_z = sim.placementOf(north)->position.y;
+    m.south_walker_z = sim.placementOf(south)->position.y;
+    m.all_collided = sim.tree(north)->counters().all_collided_commits +
+                     sim.tree(south)->counters().all_collided_commits;
+    m.clips = test::clipsUsed(*sim.stats(north)) + "| " + test::clipsUsed(*sim.stats(south));
+    return m;
+}
+
 }  // namespace
 
 TEST_CASE("Avoid avatars: a walker goes around an avatar in its way instead of through it") {
@@ -51,3 +102,26 @@ TEST_CASE("Avoid avatars: a walker goes around an avatar in its way instead of t
     CHECK(seeing.walked_m > 6.0f);  // and it still gets past
     CHECK(blind.rechecks == 0);
 }
+
+TEST_CASE("Avoid avatars: face to face in a corridor, one yields and both get past") {
+    const float width = GENERATE(2.0f, 2.4f, 3.2f);
+    const Meeting m = faceToFace(width, true, 40.0);
+    INFO("corridor " << width << " m: " << m.overlap_ticks << " ticks inside, north walker at "
+                     << m.north_walker_z << " m, south walker at " << m.south_walker_z
+                     << " m, all-collided commits " << m.all_collided << ", clips " << m.clips);
+    CHECK(m.overlap_ticks == 0);
+    CHECK(m.north_walker_z > 10.0f);  // past where the other started: no deadlock
+    CHECK(m.south_walker_z < -2.0f);
+    CHECK(m.all_collided == 0);
+}
+
+TEST_CASE("Avoid avatars: in a corridor too narrow to pass, they stop, never inside each other") {
+    // 1.6 m: the one that yields would have to walk back out against its command (known
+    // limit, server/planner/README.md); they must not walk through each other instead.
+    const Meeting m = faceToFace(1.6f, true, 40.0);
+    INFO(m.overlap_ticks << " ticks inside, north walker at " << m.north_walker_z
+                         << " m, south walker at " << m.south_walker_z << " m");
+    CHECK(m.overlap_ticks == 0);
+    CHECK(m.north_walker_z < m.south_walker_z);
+}
+
