@@ -559,3 +559,51 @@ TEST_CASE("Server: a client gone mid-frame is an abrupt disconnect, a closing on
     CHECK(metric(server.port(), "\nfeint_connections_opened_total") == 2.0);
     CHECK(metric(server.port(), kMalformed) == 0.0);
 }
+
+TEST_CASE("Server: with avoid_avatars on, no avatar of the default room is inside another for a "
+          "minute, and a spectator is streamed all along") {
+    // The shipped default room with avoidance on, at a fixed node budget: the same run on any
+    // machine, however fast it ticks.
+    json room;
+    {
+        std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/arena_crowd.json");
+        REQUIRE(in);
+        room = json::parse(in);
+    }
+    room["planner"]["avoid_avatars"] = true;
+    const std::string path = "server-test-avoiding-room.json";
+    {
+        std::ofstream out(path);
+        out << room.dump();
+    }
+    const std::string name = room["name"].get<std::string>();
+    ServerProcess server({"--scenario", path, "--budget-nodes", "40", "--planner-threads", "1"});
+    TestClient spectator(server.wsUrl());
+    spectator.send(hello("spectator", name));
+    REQUIRE(spectator.waitType("welcome"));
+    REQUIRE(spectator.waitType("keyframe"));
+    const std::string ticks = "feint_ticks_total{room=\"" + name + "\"}";
+    const std::string overlaps = "feint_avatar_overlap_ticks_total{room=\"" + name + "\"}";
+    // A minute at 60 Hz; a sanitizer build may tick slower, so wait on the count, not a time.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(600);
+    double ticked = metric(server.port(), ticks);
+    std::size_t segments = 0;
+    std::size_t read = 0;  // the spectator's frames looked at so far
+    while (ticked < 3600.0 && std::chrono::steady_clock::now() < deadline) {
+        // The spectator reads its stream meanwhile: events with new segments.
+        if (spectator.waitJson(
+                [&](const json& j) {
+                    return j.value("type", "") == "events" && j.contains("seg") &&
+                           !j["seg"].empty();
+                },
+                10.0, &read)) {
+            ++segments;
+        }
+        ticked = metric(server.port(), ticks);
+    }
+    REQUIRE(ticked >= 3600.0);
+    CHECK(metric(server.port(), overlaps) == 0.0);
+    CHECK(segments > 10);
+    CHECK(server.stop() == 0);
+    std::remove(path.c_str());
+}
