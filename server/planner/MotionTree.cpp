@@ -723,8 +723,8 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved, int
     gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
-        if (moved == nullptr || std::find(moved->begin(), moved->end(),
-                                          grid.avatar(m_neighbours[k])) != moved->end()) {
+        if (moved == nullptr ||
+            std::find(moved->begin(), moved->end(), grid.avatar(m_neighbours[k])) != moved->end()) {
             m_neighbours[kept] = m_neighbours[k];
             m_neighbour_bounds[kept] = m_neighbour_bounds[k];
             m_neighbour_until[kept] = m_neighbour_until[k];
@@ -801,23 +801,22 @@ void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, do
                            0.5f * (region.min.z + region.max.z)};
     const glm::vec2 half{0.5f * (region.max.x - region.min.x),
                          0.5f * (region.max.z - region.min.z)};
-    grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + forecast.reach(),
-                     [&](std::size_t i) {
-                         const world::AvatarHandle other = grid.avatar(i);
-                         if (other == m_self) {
-                             return;
-                         }
-                         const double held_s = yieldsTo(other)
-                                                   ? std::numeric_limits<double>::infinity()
-                                                   : forecast.committedUntil(i);
-                         const motion::Aabb bound = forecast.bound(
-                             i, std::min(start_s, held_s), std::min(until_s, held_s));
-                         if (bound.overlaps(region)) {
-                             m_neighbours.push_back(static_cast<std::uint32_t>(i));
-                             m_neighbour_bounds.push_back(bound);
-                             m_neighbour_until.push_back(held_s);
-                         }
-                     });
+    grid.forEachNear(
+        center, std::sqrt(glm::dot(half, half)) + forecast.reach(), [&](std::size_t i) {
+            const world::AvatarHandle other = grid.avatar(i);
+            if (other == m_self) {
+                return;
+            }
+            const double held_s = yieldsTo(other) ? std::numeric_limits<double>::infinity()
+                                                  : forecast.committedUntil(i);
+            const motion::Aabb bound =
+                forecast.bound(i, std::min(start_s, held_s), std::min(until_s, held_s));
+            if (bound.overlaps(region)) {
+                m_neighbours.push_back(static_cast<std::uint32_t>(i));
+                m_neighbour_bounds.push_back(bound);
+                m_neighbour_until.push_back(held_s);
+            }
+        });
 }
 
 std::optional<int> MotionTree::firstAvatarContact(int clip,

@@ -19,9 +19,9 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <utility>
-#include <limits>
 #include <vector>
 
 namespace feint::planner {
@@ -259,7 +259,7 @@ class MotionTree {
     /// Until when each neighbour's motion is sampled: past it, one that yields to this avatar
     /// holds its last committed pose (infinity for one this avatar yields to: played on).
     std::vector<double> m_neighbour_until;
-    std::vector<std::uint32_t> m_meeting;  ///< indices into m_neighbours
+    std::vector<std::uint32_t> m_meeting;      ///< indices into m_neighbours
     std::vector<NodeIndex> m_recheck_walk;     ///< recheckAvatars()'s scratch
     std::vector<NodeIndex> m_recheck_parents;  ///< recheckAvatars()'s: of nodes that collide now
     std::vector<CameraThreat> m_cameras;

@@ -560,8 +560,9 @@ TEST_CASE("Server: a client gone mid-frame is an abrupt disconnect, a closing on
     CHECK(metric(server.port(), kMalformed) == 0.0);
 }
 
-TEST_CASE("Server: with avoid_avatars on, no avatar of the default room is inside another for a "
-          "minute, and a spectator is streamed all along") {
+TEST_CASE(
+    "Server: with avoid_avatars on, no avatar of the default room is inside another for a "
+    "minute, and a spectator is streamed all along") {
     // The shipped default room with avoidance on, at a fixed node budget: the same run on any
     // machine, however fast it ticks.
     json room;

@@ -124,4 +124,3 @@ TEST_CASE("Avoid avatars: in a corridor too narrow to pass, they stop, never ins
     CHECK(m.overlap_ticks == 0);
     CHECK(m.north_walker_z < m.south_walker_z);
 }
-
