@@ -141,13 +141,11 @@ def case_load(bin_dir, tmp):
     srv = Server(bin_dir, "arena_crowd", tmp)
     out = os.path.join(tmp, "load.json")
     # The drain waits (up to 30 s) until each shooter has read the stream past its rockets'
-    # ends: a sanitizer build reads 200 connections seconds late. The duration counts from the
-    # bot's start: under ThreadSanitizer on the 2-core machine the 200 handshakes took more
-    # than 20 s (168 and 190 joined by then), so it leaves them 45 s.
+    # ends: a sanitizer build reads 200 connections seconds late.
     code = wait(bot(bin_dir, "load", srv.url, out, "--connections", "200", "--ramp", "4",
-                    "--duration", "45", "--drain-max", "30",
+                    "--duration", "20", "--drain-max", "30",
                     "--mix", "watch:0.8,fire:0.05,aim:0.05,pilot:0.1"),
-                "load bot", 120)
+                "load bot", 90)
     room = srv.stop()
     r = load_report(out)
     print(json.dumps({k: r[k] for k in ("connections", "connections_by_mode", "connects",
