@@ -40,9 +40,10 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_library(library),
       m_settings(settings),
       m_world(scene, library, volumes, settings.world),
-      m_context{&library, &volumes, &scene, &m_graph, &m_overlaps.grid(), &m_forecast},
+      m_context{&library, &volumes, &scene, &m_graph, nullptr, &m_forecast},
       m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
+    m_context.avatars = &m_overlaps.grid();  // m_overlaps is made after m_context
     std::size_t successors = 0;
     for (const motion::Clip& clip : library.clips()) {
         successors += clip.next.size();
