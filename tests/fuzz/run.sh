@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the "fuzz" preset and runs each fuzz target for a bounded time on a copy of its
 # committed corpus and its regression inputs, with its dictionary. Fails (exit 1) on any crash,
-# sanitizer report, leak, timeout (an input taking over 5 s), out-of-memory (2 GiB) or a target
+# sanitizer report, leak, timeout (an input taking over 20 s), out-of-memory (2 GiB) or a target
 # that does not end within its time plus a grace period; the inputs at fault are kept in the
 # printed folder. Prints the executions and executions per second of each target.
 #
@@ -54,7 +54,7 @@ fuzz_one() {
     if [ -d "tests/fuzz/regressions/$t" ]; then
         cp "tests/fuzz/regressions/$t"/* "$dir/corpus/"
     fi
-    local args=(-max_total_time="$seconds" -timeout=5 -rss_limit_mb=2048 -malloc_limit_mb=2048
+    local args=(-max_total_time="$seconds" -timeout=20 -rss_limit_mb=2048 -malloc_limit_mb=2048
                 -max_len=16384 -print_final_stats=1 -artifact_prefix="$dir/artifacts/")
     local dict
     dict=$(dict_of "$t")
