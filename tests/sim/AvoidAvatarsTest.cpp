@@ -67,13 +67,13 @@ struct Meeting {
     std::string clips;
 };
 
-// Two walkers face to face, 8 m apart in a corridor, each told to walk on past the other.
-Meeting faceToFace(float width_m, bool by_priority, double seconds) {
+// Two walkers face to face, 8 m apart in a corridor, each told to walk on past the other
+// (avoidance with its default rule of who yields).
+Meeting faceToFace(float width_m, double seconds) {
     const world::Scene scene = corridor(width_m);
     sim::SimulationSettings settings;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = true;
-    settings.planner.avoid_avatars_by_priority = by_priority;
     sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
     const auto north = *sim.addAvatar({{0.0f, 0.0f}, 0.0f});
     const auto south = *sim.addAvatar({{0.0f, 8.0f}, 3.14159265f});
@@ -105,7 +105,7 @@ TEST_CASE("Avoid avatars: a walker goes around an avatar in its way instead of t
 
 TEST_CASE("Avoid avatars: face to face in a corridor, one yields and both get past") {
     const float width = GENERATE(2.0f, 2.4f, 3.2f);
-    const Meeting m = faceToFace(width, true, 40.0);
+    const Meeting m = faceToFace(width, 40.0);
     INFO("corridor " << width << " m: " << m.overlap_ticks << " ticks inside, north walker at "
                      << m.north_walker_z << " m, south walker at " << m.south_walker_z
                      << " m, all-collided commits " << m.all_collided << ", clips " << m.clips);
@@ -118,7 +118,7 @@ TEST_CASE("Avoid avatars: face to face in a corridor, one yields and both get pa
 TEST_CASE("Avoid avatars: in a corridor too narrow to pass, they stop, never inside each other") {
     // 1.6 m: the one that yields would have to walk back out against its command (known
     // limit, server/planner/README.md); they must not walk through each other instead.
-    const Meeting m = faceToFace(1.6f, true, 40.0);
+    const Meeting m = faceToFace(1.6f, 40.0);
     INFO(m.overlap_ticks << " ticks inside, north walker at " << m.north_walker_z
                          << " m, south walker at " << m.south_walker_z << " m");
     CHECK(m.overlap_ticks == 0);
