@@ -69,6 +69,7 @@ bool MotionTree::withinReach(const RocketThreat& rocket) const {
 }
 
 void MotionTree::reset(const motion::MotionSegment& playing, float health) {
+    ++m_version;
     m_pool.clear();
     m_frontier.clear();
     for (RocketSlot& slot : m_rockets) {
@@ -184,8 +185,23 @@ void MotionTree::setHealth(float health) {
     rescoreAll();
 }
 
-MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) const {
-    ThreatChanges changes;
+const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats) const {
+    if (threats.serial == 0 || threats.serial != m_changes_serial ||
+        m_version != m_changes_version) {
+        threatChanges(threats, m_changes);
+        ++m_counters.threat_looks;
+        m_changes_serial = threats.serial;
+        m_changes_version = m_version;
+    }
+    return m_changes;
+}
+
+void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) const {
+    changes.ended_slots = 0;
+    changes.evicted_slots = 0;
+    changes.taken.clear();
+    changes.out_of_reach.clear();
+    changes.passed_over = 0;
     // Rockets that ended.
     for (std::size_t k = 0; k < m_rockets.size(); ++k) {
         const RocketSlot& slot = m_rockets[k];
@@ -200,12 +216,14 @@ MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) cons
         }
     }
     // New rockets, within reach or not.
-    for (const RocketThreat& rocket : threats.rockets) {
+    for (std::size_t i = 0; i < threats.rockets.size(); ++i) {
+        const RocketThreat& rocket = threats.rockets[i];
         const bool known =
             std::any_of(m_rockets.begin(), m_rockets.end(),
                         [&](const RocketSlot& s) { return s.active && s.rocket.id == rocket.id; });
         if (!known) {
-            (withinReach(rocket) ? changes.taken : changes.out_of_reach).push_back(&rocket);
+            (withinReach(rocket) ? changes.taken : changes.out_of_reach)
+                .push_back(static_cast<std::uint32_t>(i));
         }
     }
     // More rockets within reach than slots free: track the nearest, giving up the farthest
@@ -214,18 +232,18 @@ MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) cons
     if (active + static_cast<int>(changes.taken.size()) > kMaxRocketSlots) {
         struct Ranked {
             float approach;
-            int slot;  ///< tracked: its slot; a newcomer: -1
-            const RocketThreat* rocket;
+            int slot;              ///< tracked: its slot; a newcomer: -1
+            std::uint32_t rocket;  ///< a newcomer's position in threats.rockets
         };
         std::vector<Ranked> ranked;
         for (int k = 0; k < kMaxRocketSlots; ++k) {
             const RocketSlot& s = m_rockets[static_cast<std::size_t>(k)];
             if (s.active && (changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
-                ranked.push_back({approach(s.rocket), k, &s.rocket});
+                ranked.push_back({approach(s.rocket), k, 0});
             }
         }
-        for (const RocketThreat* r : changes.taken) {
-            ranked.push_back({approach(*r), -1, r});
+        for (const std::uint32_t r : changes.taken) {
+            ranked.push_back({approach(threats.rockets[r]), -1, r});
         }
         std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
             return a.approach < b.approach || (a.approach == b.approach && a.slot > b.slot);
@@ -250,7 +268,6 @@ MotionTree::ThreatChanges MotionTree::threatChanges(const Threats& threats) cons
                                      glm::normalize(m_cameras[i].view)) < 0.01f;
     }
     changes.cameras_moved = !cameras_same;
-    return changes;
 }
 
 float MotionTree::approach(const RocketThreat& rocket) const {
@@ -263,7 +280,7 @@ float MotionTree::approach(const RocketThreat& rocket) const {
 }
 
 std::int64_t MotionTree::threatWork(const Threats& threats) const {
-    const ThreatChanges changes = threatChanges(threats);
+    const ThreatChanges& changes = changesFor(threats);
     if (!changes.any()) {
         return 0;
     }
@@ -272,7 +289,7 @@ std::int64_t MotionTree::threatWork(const Threats& threats) const {
 }
 
 void MotionTree::setThreats(const Threats& threats) {
-    const ThreatChanges changes = threatChanges(threats);
+    const ThreatChanges& changes = changesFor(threats);
     bool changed = false;
     // Rockets that ended, or given up for nearer ones: free their slots (their bits are
     // cleared by the re-score).
@@ -296,11 +313,11 @@ void MotionTree::setThreats(const Threats& threats) {
     // wait until the tree spreads to them.
     m_out_of_reach.clear();
     m_counters.rockets_out_of_reach += static_cast<std::int64_t>(changes.out_of_reach.size());
-    for (const RocketThreat* rocket : changes.out_of_reach) {
-        m_out_of_reach.push_back(*rocket);
+    for (const std::uint32_t rocket : changes.out_of_reach) {
+        m_out_of_reach.push_back(threats.rockets[rocket]);
     }
-    for (const RocketThreat* rocket : changes.taken) {
-        changed = trackRocket(*rocket) || changed;
+    for (const std::uint32_t rocket : changes.taken) {
+        changed = trackRocket(threats.rockets[rocket]) || changed;
     }
     if (changes.cameras_moved) {
         m_cameras = threats.cameras;
@@ -311,6 +328,7 @@ void MotionTree::setThreats(const Threats& threats) {
     if (changed) {
         rescoreAll();
     }
+    ++m_version;
 }
 
 bool MotionTree::trackRocket(const RocketThreat& rocket) {
@@ -921,6 +939,7 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
     if (m_starts_min != box_min || m_starts_max != box_max) {
         trackRocketsNowInReach();
     }
+    ++m_version;
     return done;
 }
 

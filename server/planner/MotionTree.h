@@ -154,8 +154,8 @@ class MotionTree {
         /// Slots given up for nearer rockets: more live rockets within reach than slots, the
         /// tree tracks the kMaxRocketSlots whose flights come nearest its root.
         std::uint32_t evicted_slots = 0;
-        std::vector<const RocketThreat*> taken;
-        std::vector<const RocketThreat*> out_of_reach;
+        std::vector<std::uint32_t> taken;         ///< positions in Threats::rockets
+        std::vector<std::uint32_t> out_of_reach;  ///< positions in Threats::rockets
         std::int64_t passed_over = 0;  ///< within reach, but farther than every tracked one
         bool cameras_moved = false;
         bool any() const {
@@ -164,7 +164,10 @@ class MotionTree {
     };
     /// How near a rocket's flight (launch to predicted end) comes to the root's start (metres).
     float approach(const RocketThreat& rocket) const;
-    ThreatChanges threatChanges(const Threats& threats) const;
+    void threatChanges(const Threats& threats, ThreatChanges& out) const;
+    /// threatChanges(threats), worked out once while the tree stays as it is for threats that
+    /// carry a serial: threatWork and then setThreats of one tick's threats cost one look.
+    const ThreatChanges& changesFor(const Threats& threats) const;
     /// Tracks the rockets left out by setThreats that the spread tree now reaches.
     void trackRocketsNowInReach();
     void updateDodging();
@@ -278,7 +281,12 @@ class MotionTree {
     std::uint32_t m_sequence = 0;
     std::vector<NodeIndex> m_stack;  ///< scratch: the walks that free, re-root and re-check
     std::vector<std::pair<NodeIndex, float>> m_walk;  ///< scratch: the re-score's (node, W_expand)
-    TreeCounters m_counters;
+    mutable TreeCounters m_counters;  ///< bookkeeping: const questions count their work too
+    /// Changes with everything threatChanges reads (slots, the nodes' box, the root, cameras).
+    std::uint64_t m_version = 0;
+    mutable ThreatChanges m_changes;  ///< changesFor()'s answer, for these:
+    mutable std::uint64_t m_changes_serial = 0;
+    mutable std::uint64_t m_changes_version = 0;
 };
 
 }  // namespace feint::planner

@@ -8,6 +8,7 @@
 namespace feint::planner {
 
 motion::MotionSegment MotionTree::commit() {
+    ++m_version;
     if (m_pool[m_root].first_child == kNoNode) {
         // An empty tree at commit time (no budget yet, or a fresh reset): expand the root now,
         // beyond the budget, so the avatar always has a next clip.

@@ -31,6 +31,9 @@ struct CameraThreat {
 struct Threats {
     std::vector<RocketThreat> rockets;
     std::vector<CameraThreat> cameras;
+    /// Nonzero: these threats and no others in the process carry it (sim::Simulation numbers
+    /// every tick's), so a tree asked twice about them works out what changed once.
+    std::uint64_t serial = 0;
 
     bool empty() const { return rockets.empty() && cameras.empty(); }
 };

@@ -4,6 +4,7 @@
 #include "world/Scene.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <functional>
@@ -339,7 +340,9 @@ void Simulation::worldPhase() {
 }
 
 planner::Threats Simulation::threatsNow() {
+    static std::atomic<std::uint64_t> next_serial{1};
     planner::Threats threats;
+    threats.serial = next_serial.fetch_add(1, std::memory_order_relaxed);
     for (const world::RocketHandle h : m_world.rockets()) {
         const world::Rocket* r = m_world.rocket(h);
         if (r == nullptr) {

@@ -1,5 +1,7 @@
 #include "sim/WorkerPool.h"
 
+#include <algorithm>
+
 namespace feint::sim {
 
 WorkerPool::WorkerPool(std::size_t threads) {
@@ -26,22 +28,32 @@ std::size_t WorkerPool::defaultThreads() {
 }
 
 void WorkerPool::drain() {
-    // Takes indices one at a time until none is left; called with the mutex unlocked.
+    // Takes indices a run of them at a time until none is left; called with the mutex
+    // unlocked. Runs of about an eighth of a thread's share keep the threads even at the end
+    // and the mutex out of the way (a crowd's tick hands out thousands of small items).
     for (;;) {
-        std::size_t i = 0;
+        std::size_t first = 0;
+        std::size_t last = 0;
         const std::function<void(std::size_t)>* body = nullptr;
         {
             std::lock_guard<std::mutex> lock(m_mutex);
             if (m_body == nullptr || m_next >= m_count) {
                 return;
             }
-            i = m_next++;
+            const std::size_t run =
+                std::max<std::size_t>(1, m_count / (8 * (m_threads.size() + 1)));
+            first = m_next;
+            last = std::min(m_count, first + run);
+            m_next = last;
             body = m_body;
         }
-        (*body)(i);
+        for (std::size_t i = first; i < last; ++i) {
+            (*body)(i);
+        }
         {
             std::lock_guard<std::mutex> lock(m_mutex);
-            if (++m_finished == m_count) {
+            m_finished += last - first;
+            if (m_finished == m_count) {
                 m_done.notify_all();
             }
         }

@@ -349,6 +349,38 @@ TEST_CASE("PlannerSettings: the horizon, idle and dodge-analysis fields load and
                       Catch::Contains("idle_match"));
 }
 
+TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and setThreats") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(20);
+    tree.grow(budget);
+    Threats sky;
+    sky.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    // No serial: every call looks.
+    const std::int64_t before = tree.counters().threat_looks;
+    const std::int64_t work = tree.threatWork(sky);
+    CHECK(work > 0);
+    tree.threatWork(sky);
+    CHECK(tree.counters().threat_looks == before + 2);
+    // A serial: threatWork looks, setThreats uses its answer; after setThreats the tree has
+    // changed, so the next question looks again and finds nothing left to do.
+    Threats numbered = sky;
+    numbered.rockets.push_back({2, {10.0f, 1.2f, -1.0f}, {-10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    numbered.serial = 7;
+    const std::int64_t looked = tree.counters().threat_looks;
+    CHECK(tree.threatWork(numbered) > 0);
+    CHECK(tree.threatWork(numbered) > 0);
+    tree.setThreats(numbered);
+    CHECK(tree.counters().threat_looks == looked + 1);
+    CHECK(tree.threatWork(numbered) == 0);
+    CHECK(tree.counters().threat_looks == looked + 2);
+    // The same threats without the serial give the same answer as with it.
+    Threats plain = numbered;
+    plain.serial = 0;
+    CHECK(tree.threatWork(plain) == 0);
+}
+
 TEST_CASE("MotionTree: threatWork is what setThreats walks: nothing when nothing changes") {
     Fixture f(test::boxScene({}));
     MotionTree tree = f.tree();
