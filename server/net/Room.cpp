@@ -886,7 +886,13 @@ void Room::tickOnce() {
         m_world_ms.add(profile.world_s * 1000.0);
         m_publish_ms.add(profile.publish_s * 1000.0);
         m_inputs_ms.add(profile.inputs_s * 1000.0);
-        m_summary.world_hash = m_sim->world().hash();
+        // Once a second: the hash walks the whole world (stop() and hashWorld() take the last).
+        const auto hz =
+            static_cast<std::int64_t>(std::max(1.0, std::round(m_sim->settings().tick_hz)));
+        if (m_summary.ticks % hz == 1 || hz == 1) {
+            m_summary.world_hash = m_sim->world().hash();
+            m_summary.world_hash_tick = m_summary.ticks;
+        }
     }
     m_last_tick_ms.store(nowMs());
     m_last_tick_wall_us.store(std::chrono::duration_cast<std::chrono::microseconds>(
@@ -946,6 +952,16 @@ void Room::stop() {
         m_thread.join();
     }
     m_running.store(false);
+    hashWorld();
+}
+
+void Room::hashWorld() {
+    if (!m_sim) {
+        return;
+    }
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    m_summary.world_hash = m_sim->world().hash();
+    m_summary.world_hash_tick = m_summary.ticks;
 }
 
 }  // namespace feint::net

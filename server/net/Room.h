@@ -45,7 +45,10 @@ struct RoomSummary {
     std::int64_t rockets_in_flight = 0;
     std::int64_t player_rockets_in_flight = 0;
     std::int64_t expansions = 0;
+    /// World::hash, taken once a second while ticking (it walks the whole world) and at stop()
+    /// or hashWorld(): exact for the last tick once the room no longer ticks.
     std::uint64_t world_hash = 0;
+    std::int64_t world_hash_tick = 0;  ///< the tick count world_hash was taken at
     double time_s = 0.0;
 };
 
@@ -73,8 +76,11 @@ class Room {
     void tickOnce();
     /// Starts the tick thread at the scenario's rate.
     void start();
-    /// Stops the tick thread (idempotent).
+    /// Stops the tick thread (idempotent), then takes the world hash of the last tick.
     void stop();
+    /// Takes the world hash of the last tick into the summary now. Only while no tick runs:
+    /// after stop(), or between tickOnce() calls (a headless replay).
+    void hashWorld();
 
     /// Called on the tick thread with every input applied and the tick it was applied in
     /// (for --record).

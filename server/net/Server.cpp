@@ -916,6 +916,7 @@ int Server::replay() {
             }
             room.tickOnce();
         }
+        room.hashWorld();
         const std::uint64_t hash = room.summary().world_hash;
         const std::uint64_t expected = end.value("world_hash", std::uint64_t{0});
         all_match = all_match && hash == expected;
