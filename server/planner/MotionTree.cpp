@@ -121,6 +121,7 @@ void MotionTree::refreshActive() {
         }
         const std::size_t k = static_cast<std::size_t>(a.count++);
         a.slot[k] = slot;
+        a.id[k] = rs.rocket.id;
         a.mask |= 1u << static_cast<unsigned>(slot);
         a.segments.add(rs.rocket.origin, rs.end);
         a.end_time_s[k] = rs.rocket.end_time_s;
@@ -129,8 +130,7 @@ void MotionTree::refreshActive() {
 }
 
 void MotionTree::updateDodging() {
-    m_dodging = !m_cameras.empty() || std::any_of(m_rockets.begin(), m_rockets.end(),
-                                                  [](const RocketSlot& s) { return s.active; });
+    m_dodging = !m_cameras.empty() || m_active.mask != 0;  // refreshActive keeps the mask
 }
 
 bool MotionTree::expandable(const TreeNode& n) const {
@@ -202,33 +202,29 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
     changes.taken.clear();
     changes.out_of_reach.clear();
     changes.passed_over = 0;
-    // Rockets that ended.
-    for (std::size_t k = 0; k < m_rockets.size(); ++k) {
-        const RocketSlot& slot = m_rockets[k];
-        if (!slot.active) {
-            continue;
-        }
-        const bool alive =
-            std::any_of(threats.rockets.begin(), threats.rockets.end(),
-                        [&](const RocketThreat& r) { return r.id == slot.rocket.id; });
-        if (!alive) {
-            changes.ended_slots |= 1u << static_cast<unsigned>(k);
-        }
-    }
-    // New rockets, within reach or not.
+    // One pass over the live rockets, each looked up among the tracked ids (kept side by side
+    // by refreshActive: the slots themselves stay cold): a tracked one is still alive, an
+    // untracked one is new, within reach or not.
+    const std::size_t tracked_count = static_cast<std::size_t>(m_active.count);
+    const auto tracked = m_active.id.begin();
+    const auto tracked_end = tracked + static_cast<std::ptrdiff_t>(tracked_count);
+    std::uint32_t alive_slots = 0;
     for (std::size_t i = 0; i < threats.rockets.size(); ++i) {
         const RocketThreat& rocket = threats.rockets[i];
-        const bool known =
-            std::any_of(m_rockets.begin(), m_rockets.end(),
-                        [&](const RocketSlot& s) { return s.active && s.rocket.id == rocket.id; });
-        if (!known) {
+        const auto it = std::find(tracked, tracked_end, rocket.id);
+        if (it != tracked_end) {
+            alive_slots |=
+                1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(it - tracked)]);
+        } else {
             (withinReach(rocket) ? changes.taken : changes.out_of_reach)
                 .push_back(static_cast<std::uint32_t>(i));
         }
     }
+    // Rockets that ended: tracked, no longer alive.
+    changes.ended_slots = m_active.mask & ~alive_slots;
     // More rockets within reach than slots free: track the nearest, giving up the farthest
     // tracked ones for nearer newcomers (a crowd's sky is full of rockets aimed at others).
-    const int active = popcount(m_active.mask & ~changes.ended_slots);
+    const int active = popcount(alive_slots);
     if (active + static_cast<int>(changes.taken.size()) > kMaxRocketSlots) {
         struct Ranked {
             float approach;

@@ -136,7 +136,8 @@ class MotionTree {
         int count = 0;
         std::uint32_t mask = 0;  ///< bits of the active slots
         std::array<int, kMaxRocketSlots> slot{};
-        RocketSegments segments;  ///< in the order of `slot`
+        std::array<std::uint32_t, kMaxRocketSlots> id{};  ///< the rockets' ids, as `slot`
+        RocketSegments segments;                          ///< in the order of `slot`
         std::array<double, kMaxRocketSlots> end_time_s{};
         double latest_end_s = -1e300;  ///< the latest predicted end of any active rocket
     };
