@@ -70,6 +70,7 @@ bool MotionTree::withinReach(const RocketThreat& rocket) const {
 
 void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     ++m_version;
+    m_threat_rockets.reset();
     m_pool.clear();
     m_frontier.clear();
     for (RocketSlot& slot : m_rockets) {
@@ -88,7 +89,6 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     m_root_health = health;
     m_origin = endPosition(motion::PlacementTransform(root.placement), root.clip);
     m_starts_min = m_starts_max = playing.placement.position;
-    m_out_of_reach.clear();
     m_counters = TreeCounters{};
     m_cameras.clear();
     updateDodging();
@@ -200,7 +200,7 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
     changes.ended_slots = 0;
     changes.evicted_slots = 0;
     changes.taken.clear();
-    changes.out_of_reach.clear();
+    changes.out_of_reach = 0;
     changes.passed_over = 0;
     // One pass over the live rockets, each looked up among the tracked ids (kept side by side
     // by refreshActive: the slots themselves stay cold): a tracked one is still alive, an
@@ -216,8 +216,11 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
             alive_slots |=
                 1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(it - tracked)]);
         } else {
-            (withinReach(rocket) ? changes.taken : changes.out_of_reach)
-                .push_back(static_cast<std::uint32_t>(i));
+            if (withinReach(rocket)) {
+                changes.taken.push_back(static_cast<std::uint32_t>(i));
+            } else {
+                ++changes.out_of_reach;
+            }
         }
     }
     // Rockets that ended: tracked, no longer alive.
@@ -307,10 +310,12 @@ void MotionTree::setThreats(const Threats& threats) {
     }
     // New rockets within reach: take a slot and check every node against them; the others
     // wait until the tree spreads to them.
-    m_out_of_reach.clear();
-    m_counters.rockets_out_of_reach += static_cast<std::int64_t>(changes.out_of_reach.size());
-    for (const std::uint32_t rocket : changes.out_of_reach) {
-        m_out_of_reach.push_back(threats.rockets[rocket]);
+    m_counters.rockets_out_of_reach += changes.out_of_reach;
+    m_threat_rockets.reset();
+    if (changes.out_of_reach > 0) {
+        m_threat_rockets = threats.shared_rockets
+                               ? threats.shared_rockets
+                               : std::make_shared<const std::vector<RocketThreat>>(threats.rockets);
     }
     for (const std::uint32_t rocket : changes.taken) {
         changed = trackRocket(threats.rockets[rocket]) || changed;
@@ -940,13 +945,16 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
 }
 
 void MotionTree::trackRocketsNowInReach() {
+    if (!m_threat_rockets) {
+        return;
+    }
+    // Every live rocket of the last setThreats not tracked now: those it left out, and those
+    // it passed over (slots full: trackRocket takes none of them).
     bool changed = false;
-    for (auto it = m_out_of_reach.begin(); it != m_out_of_reach.end();) {
-        if (withinReach(*it)) {
-            changed = trackRocket(*it) || changed;
-            it = m_out_of_reach.erase(it);
-        } else {
-            ++it;
+    for (const RocketThreat& rocket : *m_threat_rockets) {
+        const auto end = m_active.id.begin() + m_active.count;
+        if (std::find(m_active.id.begin(), end, rocket.id) == end && withinReach(rocket)) {
+            changed = trackRocket(rocket) || changed;
         }
     }
     if (changed) {

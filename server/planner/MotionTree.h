@@ -20,6 +20,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -155,9 +156,9 @@ class MotionTree {
         /// Slots given up for nearer rockets: more live rockets within reach than slots, the
         /// tree tracks the kMaxRocketSlots whose flights come nearest its root.
         std::uint32_t evicted_slots = 0;
-        std::vector<std::uint32_t> taken;         ///< positions in Threats::rockets
-        std::vector<std::uint32_t> out_of_reach;  ///< positions in Threats::rockets
-        std::int64_t passed_over = 0;  ///< within reach, but farther than every tracked one
+        std::vector<std::uint32_t> taken;  ///< positions in Threats::rockets
+        std::int64_t out_of_reach = 0;     ///< live rockets neither tracked nor taken
+        std::int64_t passed_over = 0;      ///< within reach, but farther than every tracked one
         bool cameras_moved = false;
         bool any() const {
             return ended_slots != 0 || evicted_slots != 0 || !taken.empty() || cameras_moved;
@@ -252,7 +253,9 @@ class MotionTree {
     bool m_exits = false;          ///< the library holds the pieces of an exits graph
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
-    std::vector<RocketThreat> m_out_of_reach;  ///< live rockets left out by the last setThreats
+    /// The live rockets of the last setThreats when it left some out (shared, not copied, when
+    /// the threats share them): trackRocketsNowInReach looks at them again.
+    std::shared_ptr<const std::vector<RocketThreat>> m_threat_rockets;
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     world::AvatarHandle m_self;

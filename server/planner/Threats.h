@@ -3,6 +3,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace feint::planner {
@@ -34,6 +35,9 @@ struct Threats {
     /// Nonzero: these threats and no others in the process carry it (sim::Simulation numbers
     /// every tick's), so a tree asked twice about them works out what changed once.
     std::uint64_t serial = 0;
+    /// The same rockets, for trees to keep without a copy each (sim::Simulation sets it); none:
+    /// a tree that keeps them copies `rockets`.
+    std::shared_ptr<const std::vector<RocketThreat>> shared_rockets;
 
     bool empty() const { return rockets.empty() && cameras.empty(); }
 };

@@ -360,6 +360,8 @@ planner::Threats Simulation::threatsNow() {
         }
         threats.rockets.push_back({r->id, r->origin, r->velocity, r->launch_time_s, it->second});
     }
+    threats.shared_rockets =
+        std::make_shared<const std::vector<planner::RocketThreat>>(threats.rockets);
     return threats;
 }
 
