@@ -4,6 +4,7 @@
 #include "world/Scene.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -500,26 +501,25 @@ void Simulation::planPhase() {
             a.last_expansions = a.tree->grow(budget);
         }
         prepareCommits(a);
+        // The tree's work since the last plan phase (late commits on the tick thread
+        // included), taken here while the tree is in this thread's cache.
+        const planner::TreeCounters& c = a.tree->counters();
+        const std::array<std::int64_t, 3> now{c.rescored_nodes, c.analysed_nodes, c.freed_nodes};
+        for (std::size_t k = 0; k < now.size(); ++k) {
+            a.work_since[k] = now[k] - a.work_seen[k];
+        }
+        a.work_seen = now;
     });
+    m_profile.rescored_nodes = 0;
+    m_profile.analysed_nodes = 0;
+    m_profile.freed_nodes = 0;
     for (const Agent& a : m_agents) {
         m_profile.expansions += a.last_expansions;
         m_expansions += a.last_expansions;
+        m_profile.rescored_nodes += a.work_since[0];
+        m_profile.analysed_nodes += a.work_since[1];
+        m_profile.freed_nodes += a.work_since[2];
     }
-    // The trees' work since the last plan phase (late commits on the tick thread included).
-    std::int64_t rescored = 0;
-    std::int64_t analysed = 0;
-    std::int64_t freed = 0;
-    for (const Agent& a : m_agents) {
-        rescored += a.tree->counters().rescored_nodes;
-        analysed += a.tree->counters().analysed_nodes;
-        freed += a.tree->counters().freed_nodes;
-    }
-    m_profile.rescored_nodes = rescored - m_rescored_total;
-    m_profile.analysed_nodes = analysed - m_analysed_total;
-    m_profile.freed_nodes = freed - m_freed_total;
-    m_rescored_total = rescored;
-    m_analysed_total = analysed;
-    m_freed_total = freed;
 }
 
 void Simulation::publishPhase() {

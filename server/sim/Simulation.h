@@ -14,6 +14,7 @@
 #include "world/RocketLauncher.h"
 #include "world/World.h"
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -103,6 +104,10 @@ class Simulation {
         bool threats_now = true;       ///< its tree takes the threats and grows this tick
         int waited_ticks = 0;          ///< ticks its threats' work has waited
         std::int64_t last_expansions = 0;
+        /// Its tree's re-scored, analysed and freed nodes at the last plan phase, and since the
+        /// one before (TickProfile's sums).
+        std::array<std::int64_t, 3> work_seen{};
+        std::array<std::int64_t, 3> work_since{};
         double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;
         std::optional<DitherWatch> dither;
@@ -151,9 +156,6 @@ class Simulation {
     std::vector<world::WorldEvent> m_events;         // the last tick's, published
     TickProfile m_profile;
     std::int64_t m_expansions = 0;
-    std::int64_t m_rescored_total = 0;  // the trees' work counters at the last plan phase
-    std::int64_t m_analysed_total = 0;
-    std::int64_t m_freed_total = 0;
     std::int64_t m_ticks = 0;
     double m_budget_scale = 1.0;
     AdaptiveBudget m_adaptive;
