@@ -747,7 +747,8 @@ struct Server::Impl {
                                   {"player_rockets_ended", s.player_rockets_ended},
                                   {"rockets_in_flight", s.rockets_in_flight},
                                   {"player_rockets_in_flight", s.player_rockets_in_flight},
-                                  {"world_hash", s.world_hash}});
+                                  {"world_hash", s.world_hash},
+                                  {"world_hash_tick", s.world_hash_tick}});
         }
         return {{"format", "feint-server-summary"},
                 {"protocol_version", protocol::kProtocolVersion},

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -23,6 +24,11 @@ using feint::test::TestClient;
 using nlohmann::json;
 
 namespace {
+
+/// Where a test's files go: the system's temporary folder, never the folder it runs in.
+std::string scratch(const std::string& name) {
+    return (std::filesystem::temp_directory_path() / ("feint-" + name)).string();
+}
 
 std::vector<std::string> quiet(std::vector<std::string> extra = {}) {
     std::vector<std::string> args{"--scenario", "quiet_field", "--planner-threads", "1"};
@@ -226,7 +232,7 @@ TEST_CASE("Server: a pilot steers only its own avatar, others may not steer") {
 }
 
 TEST_CASE("Server: a cmd or cam older than the last one taken from the connection is ignored") {
-    const std::string recording = "server-test-recording-stale.jsonl";
+    const std::string recording = scratch("server-test-recording-stale.jsonl");
     std::remove(recording.c_str());
     {
         ServerProcess server(quiet({"--record", recording}));
@@ -336,7 +342,7 @@ TEST_CASE("Server: browsers from a foreign Origin and clients over the cap are r
 }
 
 TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0 within 2 s") {
-    const std::string summary = "server-test-summary.json";
+    const std::string summary = scratch("server-test-summary.json");
     std::remove(summary.c_str());
     ServerProcess server(quiet({"--summary", summary}));
     TestClient a(server.wsUrl());
@@ -370,7 +376,7 @@ TEST_CASE("Server: SIGTERM closes clients with 1001, writes the summary, exits 0
 TEST_CASE(
     "Server: SIGTERM with clients that never answer the close cuts them after a second "
     "and exits 0") {
-    const std::string summary = "server-test-summary-silent.json";
+    const std::string summary = scratch("server-test-summary-silent.json");
     std::remove(summary.c_str());
     ServerProcess server(quiet({"--summary", summary}));
     // Joined spectators that read nothing more, so they can neither hear the 1001 nor answer
@@ -393,7 +399,7 @@ TEST_CASE(
 }
 
 TEST_CASE("Server: --record then --replay re-simulates to the same world hash") {
-    const std::string recording = "server-test-recording.jsonl";
+    const std::string recording = scratch("server-test-recording.jsonl");
     std::remove(recording.c_str());
     {
         ServerProcess server(quiet({"--record", recording, "--seed", "7"}));
@@ -410,10 +416,12 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
             [](const json& j) { return j.value("type", "") == "events" && j.contains("end"); }));
         CHECK(server.stop() == 0);
     }
+    const std::string replay = scratch("server-test-replay.json");
+    std::remove(replay.c_str());  // a summary left by an earlier run must not pass for this one
     const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
-                            " --summary server-test-replay.json > /dev/null";
+                            " --summary " + replay + " > /dev/null";
     CHECK(std::system(cmd.c_str()) == 0);
-    std::ifstream in("server-test-replay.json");
+    std::ifstream in(replay);
     REQUIRE(in);
     const json r = json::parse(in);
     CHECK(r["match"] == true);
@@ -422,7 +430,7 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
 }
 
 TEST_CASE("Server: --record with two rooms busy at once writes whole lines that --replay repeats") {
-    const std::string recording = "server-test-recording-two-rooms.jsonl";
+    const std::string recording = scratch("server-test-recording-two-rooms.jsonl");
     std::remove(recording.c_str());
     const std::vector<std::string> rooms{"quiet_field", "open_field_dodge"};
     {
@@ -480,10 +488,12 @@ TEST_CASE("Server: --record with two rooms busy at once writes whole lines that 
         // The join, the 300 commands and the subscription.
         CHECK(inputs[room] == 302);
     }
+    const std::string replay = scratch("server-test-replay-two-rooms.json");
+    std::remove(replay.c_str());  // a summary left by an earlier run must not pass for this one
     const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
-                            " --summary server-test-replay-two-rooms.json > /dev/null";
+                            " --summary " + replay + " > /dev/null";
     CHECK(std::system(cmd.c_str()) == 0);
-    std::ifstream replayed("server-test-replay-two-rooms.json");
+    std::ifstream replayed(replay);
     REQUIRE(replayed);
     const json r = json::parse(replayed);
     CHECK(r["match"] == true);
@@ -572,7 +582,7 @@ TEST_CASE(
         room = json::parse(in);
     }
     room["planner"]["avoid_avatars"] = true;
-    const std::string path = "server-test-avoiding-room.json";
+    const std::string path = scratch("server-test-avoiding-room.json");
     {
         std::ofstream out(path);
         out << room.dump();
