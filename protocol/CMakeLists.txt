@@ -1,6 +1,7 @@
 # The wire protocol's C++ codec: plain message structs, JSON text encode/decode with
 # validation, and the binary sampled-pose frames. Depends only on nlohmann-json and GLM.
 add_library(feint_protocol STATIC
+  cpp/src/ContinuationCodec.cpp
   cpp/src/JsonCodec.cpp
   cpp/src/PoseCodec.cpp
   cpp/src/ProtocolVersion.cpp)

@@ -4,6 +4,8 @@
 #include "motion/SegmentPlayback.h"
 
 #include <algorithm>
+#include <cmath>
+#include <string>
 
 namespace feint::bot {
 
@@ -41,9 +43,40 @@ void AvatarMirror::applyEvents(const protocol::Events& events) {
     }
 }
 
-void AvatarMirror::addSegment(const protocol::SegmentEvent& segment, std::int64_t message_time_ms) {
-    std::vector<motion::MotionSegment>& list = m_segments[segment.avatar];
-    const motion::MotionSegment s = toMotionSegment(segment, message_time_ms);
+std::optional<std::string> AvatarMirror::applyContinuations(
+    const motion::MotionLibrary& library, const protocol::ContinuationFrame& frame) {
+    std::optional<std::string> error;
+    for (const protocol::SegmentContinuation& c : frame.continuations) {
+        const double start_s =
+            static_cast<double>(static_cast<std::int64_t>(frame.time_ms) + c.start_offset_ms) /
+            1000.0;
+        auto it = m_segments.find(c.avatar);
+        if (it == m_segments.end() || it->second.empty()) {
+            error = error.value_or("continuation of unknown avatar " + std::to_string(c.avatar));
+            continue;
+        }
+        extend(library, c.avatar, start_s + kSameStartS);
+        std::vector<motion::MotionSegment>& list = it->second;
+        // The last held segment whose successor starts there.
+        std::optional<motion::MotionSegment> next;
+        for (auto s = list.rbegin(); s != list.rend() && !next; ++s) {
+            if (library.hasClip(s->clip) &&
+                std::abs(s->start_time_s + library.advanceSeconds(s->clip) - start_s) <=
+                    kSameStartS) {
+                next = motion::followingSegment(library, *s, c.clip);
+            }
+        }
+        if (!next) {
+            error = error.value_or("continuation of avatar " + std::to_string(c.avatar) + " at " +
+                                   std::to_string(start_s) + " s: no held segment ends there");
+            continue;
+        }
+        add(list, *next);
+    }
+    return error;
+}
+
+void AvatarMirror::add(std::vector<motion::MotionSegment>& list, const motion::MotionSegment& s) {
     // Segments arrive in start order; one that starts no later than queued ones replaces them
     // (a re-plan, or implicit segments of a clip that did not go on), so the list stays ordered
     // by start time.
@@ -51,6 +84,10 @@ void AvatarMirror::addSegment(const protocol::SegmentEvent& segment, std::int64_
         list.pop_back();
     }
     list.push_back(s);
+}
+
+void AvatarMirror::addSegment(const protocol::SegmentEvent& segment, std::int64_t message_time_ms) {
+    add(m_segments[segment.avatar], toMotionSegment(segment, message_time_ms));
 }
 
 std::vector<protocol::AvatarId> AvatarMirror::avatars() const {
@@ -97,11 +134,8 @@ void AvatarMirror::extend(const motion::MotionLibrary& library, protocol::Avatar
             (k + 1 < list.size() && list[k + 1].start_time_s <= next + kSameStartS)) {
             continue;  // nothing to predict, or its successor was sent
         }
-        motion::MotionSegment s;
-        s.clip = goes_on;
-        s.start_time_s = next;
-        s.placement = a.placement.compose(library.successorPlacement(a.clip));
-        list.insert(list.begin() + static_cast<std::ptrdiff_t>(k + 1), s);
+        list.insert(list.begin() + static_cast<std::ptrdiff_t>(k + 1),
+                    motion::followingSegment(library, a, goes_on));
     }
 }
 

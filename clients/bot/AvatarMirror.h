@@ -3,18 +3,20 @@
 #include "motion/MotionLibrary.h"
 #include "motion/MotionSegment.h"
 #include "motion/Pose.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/ServerMessages.h"
 
 #include <glm/vec3.hpp>
 
 #include <map>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace feint::bot {
 
-/// The client's copy of every avatar's segment stream (keyframe + `seg` events), from which it
-/// evaluates poses itself with the motion library, exactly as the server does
+/// The client's copy of every avatar's segment stream (keyframe, `seg` events and continuations),
+/// from which it evaluates poses itself with the motion library, exactly as the server does
 /// (motion::segmentPose on the segment playing at a time and the one before it).
 ///
 /// The stream leaves out predictable segments (protocol 2): when time reaches the start of a
@@ -32,6 +34,12 @@ class AvatarMirror {
     void applyKeyframe(const protocol::Keyframe& keyframe);
     /// Applies one tick's events (spawned, segments, removed).
     void applyEvents(const protocol::Events& events);
+    /// Applies a tick's continuations (protocol 3): each avatar's clip follows the held segment
+    /// (implicit ones added) whose successor starts at the record's time, within kSameStartS.
+    /// The first record that names an unknown avatar or an end no segment has is the error
+    /// returned (the stream was lost); the others are applied.
+    std::optional<std::string> applyContinuations(const motion::MotionLibrary& library,
+                                                  const protocol::ContinuationFrame& frame);
 
     /// Avatar ids present, ascending.
     std::vector<protocol::AvatarId> avatars() const;
@@ -57,6 +65,8 @@ class AvatarMirror {
     void forgetBefore(double time_s);
 
   private:
+    /// Adds a segment to an avatar's list: it replaces every held one at or after its start.
+    static void add(std::vector<motion::MotionSegment>& list, const motion::MotionSegment& s);
     void addSegment(const protocol::SegmentEvent& segment, std::int64_t message_time_ms);
 
     std::map<protocol::AvatarId, std::vector<motion::MotionSegment>> m_segments;

@@ -183,7 +183,11 @@ void BotConnection::onMessage(WsClient::message_ptr message) {
     m_stats.bytes_received += static_cast<long long>(payload.size());
     ++m_stats.messages_received;
     if (message->get_opcode() == websocketpp::frame::opcode::binary) {
-        onPoses(payload);
+        if (protocol::binaryFrameKind(payload) == 2) {
+            onContinuations(payload);
+        } else {
+            onPoses(payload);  // refuses anything that is not a pose frame either
+        }
         return;
     }
     protocol::ServerDecodeResult decoded = protocol::decodeServerMessage(payload);
@@ -395,6 +399,24 @@ void BotConnection::onFireResult(const protocol::FireResult& result) {
     }
     if (!m_outstanding.emplace(*result.rocket, o).second) {
         m_stats.protocolError("rocket id " + std::to_string(*result.rocket) + " given twice");
+    }
+}
+
+void BotConnection::onContinuations(const std::string& payload) {
+    ++m_stats.continuation_frames;
+    protocol::ContinuationDecodeResult decoded = protocol::decodeContinuations(payload);
+    if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+        m_stats.protocolError("undecodable continuation frame: " + err->code + " at '" +
+                              err->field + "': " + err->message);
+        return;
+    }
+    const protocol::ContinuationFrame& frame = std::get<protocol::ContinuationFrame>(decoded);
+    m_latest_t_ms = std::max(m_latest_t_ms, static_cast<double>(frame.time_ms));
+    if (m_library == nullptr) {
+        return;  // a watcher without the library evaluates no pose: its mirror is not kept
+    }
+    if (const std::optional<std::string> lost = m_mirror.applyContinuations(*m_library, frame)) {
+        m_stats.protocolError(*lost);
     }
 }
 

@@ -76,6 +76,8 @@ class BotConnection {
     void onEvents(const protocol::Events& events);
     void onFireResult(const protocol::FireResult& result);
     void onPoses(const std::string& payload);
+    /// A tick's continuations (protocol 3), into the mirror.
+    void onContinuations(const std::string& payload);
     void send(const protocol::ClientMessage& message);
     void sendFlood();
     void closeNow(std::uint16_t code, const std::string& reason);
@@ -130,7 +132,7 @@ class BotConnection {
     std::set<protocol::RocketId> m_ended;
     std::set<protocol::RocketId> m_launched_early;  // own launches seen before their ack
     double m_last_launch_t_ms = -1e30;              // server time of the last own launch event
-    double m_latest_t_ms = -1e30;                   // server time of the latest events or keyframe
+    double m_latest_t_ms = -1e30;  // server time of the latest events, continuations or keyframe
     std::size_t m_round_robin = 0;
     std::optional<protocol::AvatarId> m_aim_target;
     std::optional<glm::vec3> m_aim_spot;

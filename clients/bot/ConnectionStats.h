@@ -39,6 +39,7 @@ struct ConnectionStats {
     long long protocol_errors = 0;         ///< undecodable frames, server errors, breaches
     std::map<std::string, long long> server_errors;  ///< `error` messages by code
     std::vector<std::string> error_samples;          ///< the first few, for humans
+    long long continuation_frames = 0;               ///< binary continuations (protocol 3)
 
     // watch
     long long pose_frames = 0;

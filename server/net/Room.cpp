@@ -296,6 +296,7 @@ void Room::sendKeyframe(std::uint64_t session, int version, bool joined) {
         out.session = session;
         out.payload = std::move(frame);
         out.joined = joined && first;
+        out.keyframe = true;
         out.version = version;
         m_out.push_back(std::move(out));
         first = false;
@@ -450,6 +451,7 @@ void Room::reset(std::uint64_t session) {
             RoomOutput out;
             out.session = s;
             out.payload = frame;
+            out.keyframe = true;
             m_out.push_back(std::move(out));
         }
     }
@@ -572,11 +574,14 @@ void Room::publish() {
         }
         return static_cast<protocol::AvatarId>(id_of_slot[h.index]);
     };
-    // Which segments a client of version 2 can tell from the one before (left out for it).
-    std::vector<bool> predicted;
-    auto addSegment = [&](protocol::AvatarId id, const world::Avatar& a, std::size_t i) {
-        ev.segments.push_back(segmentEvent(id, a.segments[i], now_ms));
-        predicted.push_back(i > 0 && predictable(m_library, a.segments[i - 1], a.segments[i]));
+    // The tick's segments, with which a client can tell from the one before (left out for
+    // versions 2 and 3) and which continue a segment the clients hold (version 3).
+    std::vector<TickSegment> segments;
+    auto addSegment = [&](protocol::AvatarId id, const world::Avatar& a, std::size_t i,
+                          bool continuation) {
+        segments.push_back({segmentEvent(id, a.segments[i], now_ms),
+                            i > 0 && predictable(m_library, a.segments[i - 1], a.segments[i]),
+                            continuation && i > 0});
     };
     // Newly spawned avatars: every segment they have (their spawn's and any appended since).
     std::set<std::uint32_t> spawned;
@@ -585,14 +590,14 @@ void Room::publish() {
         if (a != nullptr) {
             spawned.insert(m_avatar_by_id[id].index);
             for (std::size_t i = 0; i < a->segments.size(); ++i) {
-                addSegment(id, *a, i);
+                addSegment(id, *a, i, false);
             }
         }
     }
     m_pending_segments.clear();
     const std::vector<world::WorldEvent>& events = m_sim->events();
     // Several segments of one avatar in a tick: the k-th from the end of its queue.
-    const std::size_t appended_from = ev.segments.size();
+    const std::size_t appended_from = segments.size();
     std::map<std::uint32_t, int> later;
     for (auto it = events.rbegin(); it != events.rend(); ++it) {
         if (it->kind != world::WorldEventKind::SegmentAppended ||
@@ -606,12 +611,10 @@ void Room::publish() {
         }
         const int k = later[it->avatar.index]++;
         if (k < static_cast<int>(a->segments.size())) {
-            addSegment(*id, *a, a->segments.size() - 1 - static_cast<std::size_t>(k));
+            addSegment(*id, *a, a->segments.size() - 1 - static_cast<std::size_t>(k), true);
         }
     }
-    std::reverse(ev.segments.begin() + static_cast<std::ptrdiff_t>(appended_from),
-                 ev.segments.end());
-    std::reverse(predicted.begin() + static_cast<std::ptrdiff_t>(appended_from), predicted.end());
+    std::reverse(segments.begin() + static_cast<std::ptrdiff_t>(appended_from), segments.end());
     std::lock_guard<std::mutex> lock(m_summary_mutex);
     for (const world::WorldEvent& e : events) {
         switch (e.kind) {
@@ -665,20 +668,26 @@ void Room::publish() {
                 break;
         }
     }
-    // Version 1 sessions get every segment; version 2 sessions all but the predictable ones.
-    const bool any_v1 = std::any_of(m_players.begin(), m_players.end(),
-                                    [](const auto& p) { return p.second.version < 2; });
-    if (any_v1) {
-        broadcastEvents(ev, 1);
+    // Each version its stream (Stream.h, forVersion): 1 every segment, 2 all but the
+    // predictable ones, 3 the continuing ones in a binary frame before the events.
+    std::set<int> versions;
+    for (const auto& [session, player] : m_players) {
+        versions.insert(player.version);
     }
-    std::vector<protocol::SegmentEvent> sent;
-    for (std::size_t i = 0; i < ev.segments.size(); ++i) {
-        if (!predicted[i]) {
-            sent.push_back(ev.segments[i]);
+    for (const int version : versions) {
+        VersionedTick tick = forVersion(ev, segments, version);
+        if (tick.continuations) {
+            RoomOutput out;
+            out.session = 0;
+            out.payload = std::make_shared<const std::string>(
+                protocol::encodeContinuations(*tick.continuations));
+            out.binary = true;
+            out.droppable = true;
+            out.version = version;
+            m_out.push_back(std::move(out));
         }
+        broadcastEvents(tick.events, version);
     }
-    ev.segments = std::move(sent);
-    broadcastEvents(ev, 2);
 }
 
 void Room::sendTrees() {

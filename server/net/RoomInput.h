@@ -34,6 +34,10 @@ struct RoomOutput {
     bool close_after = false;
     /// The session joined: it now receives the room's broadcasts.
     bool joined = false;
+    /// A keyframe (or a part of one) for the session: the whole state. A session whose
+    /// droppable frames were skipped gets them again from here (continuations need the segments
+    /// before them, so nothing droppable goes out between a skip and the next keyframe).
+    bool keyframe = false;
     /// Protocol version: of a broadcast, the only version of the sessions it is for (0: every
     /// session); of a `joined` frame, the version the session speaks.
     int version = 0;

@@ -54,7 +54,8 @@ struct Session {
     Clock::time_point refill = Clock::now();
     int refused_this_second = 0;
     Clock::time_point refused_window = Clock::now();
-    bool behind = false;  // skipped state updates: needs a keyframe when it catches up
+    bool behind = false;   // skipped state updates: needs a keyframe when it catches up
+    bool skipped = false;  // a state update was skipped since its last keyframe: skip them all
     Clock::time_point behind_since{};
     bool server_closed = false;  // the server closed or cut it: its end is no client fault
     // The seq of the last cmd and cam taken from this connection: older ones are stale.
@@ -204,11 +205,16 @@ struct Server::Impl {
             return;
         }
         if (droppable && con->get_buffered_amount() > config.send_backlog_bytes) {
+            s.skipped = true;
             if (!s.behind) {
                 s.behind = true;
                 s.behind_since = Clock::now();
             }
             metrics.addSlowClient("skipped");
+            return;
+        }
+        if (droppable && s.skipped) {
+            metrics.addSlowClient("skipped");  // caught up: its keyframe is on the way
             return;
         }
         // The raw-buffer overload: sent as is (no per-message deflate), one copy into the queue.
@@ -248,6 +254,9 @@ struct Server::Impl {
                     continue;
                 }
                 Session& s = sessions[it->second];
+                if (out.keyframe) {
+                    s.skipped = false;
+                }
                 send(s, out.payload, out.binary, out.droppable);
                 if (out.joined) {
                     s.joined = true;

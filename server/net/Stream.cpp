@@ -1,6 +1,8 @@
 #include "net/Stream.h"
 
+#include <algorithm>
 #include <map>
+#include <set>
 
 namespace feint::net {
 namespace {
@@ -34,6 +36,55 @@ bool predictable(const motion::MotionLibrary& library, const motion::MotionSegme
     }
     const int goes_on = library.clip(previous.clip).goes_on;
     return goes_on != 0 && goes_on == segment.clip;
+}
+
+VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
+                         int version) {
+    VersionedTick out;
+    out.events = events;
+    out.events.segments.clear();
+    // Starts a continuation frame cannot name apart (two of one avatar within a millisecond):
+    // that avatar's segments of the tick go as tuples, which say where they stand.
+    std::map<protocol::AvatarId, int> last_start;
+    std::set<protocol::AvatarId> as_tuples;
+    if (version >= 3) {
+        for (const TickSegment& s : segments) {
+            if (s.predictable || !s.continuation) {
+                continue;
+            }
+            const auto [it, first] = last_start.emplace(s.event.avatar, s.event.start_offset_ms);
+            if (!first) {
+                if (s.event.start_offset_ms <= it->second) {
+                    as_tuples.insert(s.event.avatar);
+                }
+                it->second = s.event.start_offset_ms;
+            }
+        }
+    }
+    std::vector<protocol::SegmentContinuation> continuations;
+    for (const TickSegment& s : segments) {
+        if (version >= 2 && s.predictable) {
+            continue;
+        }
+        if (version >= 3 && s.continuation && as_tuples.count(s.event.avatar) == 0) {
+            continuations.push_back({s.event.avatar, s.event.clip, s.event.start_offset_ms});
+        } else {
+            out.events.segments.push_back(s.event);
+        }
+    }
+    if (!continuations.empty()) {
+        // By avatar; one avatar's in the order they came (their start order).
+        std::stable_sort(
+            continuations.begin(), continuations.end(),
+            [](const protocol::SegmentContinuation& a, const protocol::SegmentContinuation& b) {
+                return a.avatar < b.avatar;
+            });
+        protocol::ContinuationFrame frame;
+        frame.time_ms = static_cast<std::uint32_t>(events.time_ms);
+        frame.continuations = std::move(continuations);
+        out.continuations = std::move(frame);
+    }
+    return out;
 }
 
 std::vector<protocol::Events> splitEvents(const protocol::Events& events) {

@@ -2,7 +2,10 @@
 
 #include "motion/MotionLibrary.h"
 #include "motion/MotionSegment.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/ServerMessages.h"
+
+#include <optional>
 
 #include <vector>
 
@@ -14,6 +17,32 @@ namespace feint::net {
 /// predecessor's successors stand, so the clip alone decides.
 bool predictable(const motion::MotionLibrary& library, const motion::MotionSegment& previous,
                  const motion::MotionSegment& segment);
+
+/// One of a tick's segments, with what the stream's versions need to know of it.
+struct TickSegment {
+    protocol::SegmentEvent event;
+    /// Its clip is the one its predecessor's goes on with: versions 2 and 3 leave it out.
+    bool predictable = false;
+    /// It follows a segment the clients hold (appended to an avatar of an earlier tick):
+    /// version 3 sends it as a continuation.
+    bool continuation = false;
+};
+
+/// What a tick sends to the sessions of one protocol version: its events (`seg` with the
+/// segments that version sends as tuples) and, for version 3, the continuation frame that goes
+/// before them (none when no segment continues).
+struct VersionedTick {
+    protocol::Events events;
+    std::optional<protocol::ContinuationFrame> continuations;
+};
+
+/// A tick for sessions of `version`: `events` has every list but `seg`, which `segments` gives
+/// in the order the clients apply them. Version 1 gets every segment as a tuple; 2 leaves out
+/// the predictable ones; 3 also sends the continuing ones as continuations, ordered by avatar
+/// (a continuation whose start does not come after its avatar's previous one in the frame stays
+/// a tuple).
+VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
+                         int version);
 
 /// One tick's events as messages whose lists fit the protocol's limits, in order: applying them
 /// one after the other is applying `events` (each list is cut where it fills a message, and the

@@ -1,5 +1,7 @@
 #include "world/World.h"
 
+#include "motion/SegmentPlayback.h"
+
 #include "world/SegmentHitsBox.h"
 
 #include <algorithm>
@@ -117,10 +119,7 @@ AppendResult World::appendSegment(AvatarHandle handle, int clip) {
     if (std::find(next.begin(), next.end(), clip) == next.end()) {
         return AppendResult::NotASuccessor;
     }
-    motion::MotionSegment s;
-    s.clip = clip;
-    s.start_time_s = last.start_time_s + m_library.advanceSeconds(last.clip);
-    s.placement = last.placement.compose(m_library.successorPlacement(last.clip));
+    const motion::MotionSegment s = motion::followingSegment(m_library, last, clip);
     a->segments.push_back(s);
     ++a->segments_committed;
     WorldEvent e;

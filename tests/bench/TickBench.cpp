@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -247,22 +248,25 @@ int main(int argc, char** argv) {
         scenario.simulation.budget.adaptive = true;
         scenario.simulation.planner.avoid_avatars = avoid_avatars;
         scenario.simulation.count_overlaps = true;
-        // Broadcast bytes by protocol version: 2 leaves predictable segments out, 1 sends all.
-        std::size_t broadcast_bytes = 0;
-        std::size_t broadcast_bytes_v1 = 0;
+        // Broadcast bytes by protocol version (index 1..3): 3 sends continuations in binary
+        // frames (counted apart too), 2 leaves predictable segments out, 1 sends all.
+        std::array<std::size_t, 4> broadcast_bytes{};
+        std::size_t continuation_bytes = 0;
         const double rss_before = residentBytes();
         auto room = std::make_unique<net::Room>(
             "bench", scenario, scene, graph, volumes, 1, nullptr,
             [&](std::vector<net::RoomOutput> outs) {
                 for (const net::RoomOutput& o : outs) {
-                    if (o.session == 0) {
-                        (o.version == 1 ? broadcast_bytes_v1 : broadcast_bytes) +=
-                            o.payload->size();
+                    if (o.session == 0 && o.version >= 1 && o.version <= 3) {
+                        broadcast_bytes[static_cast<std::size_t>(o.version)] += o.payload->size();
+                        if (o.binary) {
+                            continuation_bytes += o.payload->size();
+                        }
                     }
                 }
             });
-        // Two spectators, one of each version, so that both streams are built and counted.
-        for (int version = 1; version <= 2; ++version) {
+        // Three spectators, one of each version, so that every stream is built and counted.
+        for (int version = 1; version <= 3; ++version) {
             protocol::Hello hello;
             hello.versions = {version};
             hello.role = protocol::Role::Spectator;
@@ -278,8 +282,8 @@ int main(int argc, char** argv) {
         Span steady;
         Span second;  // the last second, for --trace
         Clock::time_point next = Clock::now();
-        std::size_t bytes_at_warmup = 0;
-        std::size_t bytes_at_warmup_v1 = 0;
+        std::array<std::size_t, 4> bytes_at_warmup{};
+        std::size_t continuation_bytes_at_warmup = 0;
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
             room->tickOnce();
@@ -287,7 +291,7 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
-                bytes_at_warmup_v1 = broadcast_bytes_v1;
+                continuation_bytes_at_warmup = continuation_bytes;
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
@@ -321,16 +325,19 @@ int main(int argc, char** argv) {
         }
         const double rss_per_avatar_kb = (residentBytes() - rss_before) / n / 1024.0;
         const double measured_s = (ticks - warmup) / 60.0;
-        const double bytes_per_avatar_s =
-            static_cast<double>(broadcast_bytes - bytes_at_warmup) / measured_s / n;
-        const double bytes_per_avatar_s_v1 =
-            static_cast<double>(broadcast_bytes_v1 - bytes_at_warmup_v1) / measured_s / n;
+        const auto perAvatarSecond = [&](std::size_t bytes, std::size_t at_warmup) {
+            return static_cast<double>(bytes - at_warmup) / measured_s / n;
+        };
         startup.print("startup", n, rss_per_avatar_kb);
         steady.print("steady", n, rss_per_avatar_kb);
         std::printf(
-            "%7d stream: %.1f B/avatar/s per client (events, protocol 2: predictable segments "
-            "left out; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
-            n, bytes_per_avatar_s, bytes_per_avatar_s_v1,
+            "%7d stream: %.1f B/avatar/s per client (events, protocol 3: continuations in binary "
+            "frames, %.1f of it; protocol 2, predictable segments left out: %.1f; protocol 1, "
+            "every segment: %.1f), %.0f B/avatar per pose snapshot\n",
+            n, perAvatarSecond(broadcast_bytes[3], bytes_at_warmup[3]),
+            perAvatarSecond(continuation_bytes, continuation_bytes_at_warmup),
+            perAvatarSecond(broadcast_bytes[2], bytes_at_warmup[2]),
+            perAvatarSecond(broadcast_bytes[1], bytes_at_warmup[1]),
             static_cast<double>(protocol::kPoseAvatarBytes));
         std::printf(
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "

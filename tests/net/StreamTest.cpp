@@ -1,11 +1,13 @@
-// The segment stream of the real feint-server over real sockets at a size one message cannot
-// hold: a room of 5000 avatars, filled by an operator under a spectator's eyes, and joined.
+// The segment stream of the real feint-server over real sockets: at a size one message cannot
+// hold (a room of 5000 avatars, filled by an operator under a spectator's eyes, and joined), and
+// version 3's continuations against version 2's segment tuples.
 
 #include "TestPaths.h"
 
 #include "ServerProcess.h"
 #include "TestClient.h"
 
+#include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 
 #include <catch2/catch.hpp>
@@ -13,6 +15,8 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <tuple>
+#include <vector>
 
 using feint::test::ServerProcess;
 using feint::test::TestClient;
@@ -164,4 +168,119 @@ TEST_CASE("Stream: 5000 avatars, filled in one tick, reach a watcher and a joine
     CHECK(without == 0);
     CHECK(joiner.open());
     CHECK(server.stop() == 0);
+}
+
+namespace {
+
+/// A segment as both versions name it: (server time t, avatar, clip, dt).
+using Named = std::tuple<std::int64_t, int, int, int>;
+
+/// What a spectator of `version` heard in the ticks after its keyframe, up to `until_ms`: the
+/// segments it was sent, as tuples and (version 3) as continuations, with where each tick's
+/// frames stood in its stream.
+struct Heard {
+    std::multiset<Named> tuples;
+    std::multiset<Named> continuations;
+    std::set<std::int64_t> ticks;                         // events or continuation times
+    std::map<std::int64_t, std::size_t> first_events;     // t -> index of its first events
+    std::map<std::int64_t, std::size_t> continuation_at;  // t -> index of its frame
+    int refused = 0;
+};
+
+Heard listen(TestClient& c, std::int64_t from_ms, std::int64_t until_ms) {
+    Heard h;
+    std::size_t seen = 0;
+    bool done = false;
+    while (!done) {
+        REQUIRE(c.waitFor([&] { return c.frameCountLocked() > seen; }, 20.0));
+        const std::vector<TestClient::Frame> frames = c.framesFrom(seen);
+        for (const TestClient::Frame& f : frames) {
+            const std::size_t index = seen++;
+            std::int64_t t = 0;
+            if (f.binary) {
+                const auto r = feint::protocol::decodeContinuations(f.payload);
+                const auto* frame = std::get_if<feint::protocol::ContinuationFrame>(&r);
+                if (frame == nullptr) {
+                    ++h.refused;
+                    continue;
+                }
+                t = frame->time_ms;
+                if (t <= from_ms || t > until_ms) {
+                    done = done || t > until_ms;
+                    continue;
+                }
+                h.continuation_at[t] = index;
+                for (const auto& k : frame->continuations) {
+                    h.continuations.insert({t, k.avatar, k.clip, k.start_offset_ms});
+                }
+            } else {
+                const json j = json::parse(f.payload);
+                if (j.value("type", "") != "events") {
+                    continue;
+                }
+                if (!refusal(f.payload).empty()) {
+                    ++h.refused;
+                }
+                t = j["t"].get<std::int64_t>();
+                if (t <= from_ms || t > until_ms) {
+                    done = done || t > until_ms;
+                    continue;
+                }
+                h.first_events.emplace(t, index);
+                for (const json& s : j.value("seg", json::array())) {
+                    h.tuples.insert({t, s[0].get<int>(), s[1].get<int>(), s[2].get<int>()});
+                }
+            }
+            h.ticks.insert(t);
+        }
+    }
+    return h;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Stream: version 3 sends version 2's segments as continuations, before each tick's "
+    "events") {
+    // The exits graph: pieces that go on (left out by both versions) and transitions from the
+    // middle of clips, continued after implicit pieces.
+    ServerProcess server(
+        {"--scenario", "arena_crowd", "--motion-graph", "exits", "--planner-threads", "1"});
+    TestClient v2(server.wsUrl());
+    TestClient v3(server.wsUrl());
+    v2.send({{"type", "hello"}, {"v", 2}, {"role", "spectator"}, {"room", "arena_crowd"}});
+    v3.send({{"type", "hello"},
+             {"v", json::array({1, 2, 3})},
+             {"role", "spectator"},
+             {"room", "arena_crowd"}});
+    const auto w2 = v2.waitType("welcome");
+    const auto w3 = v3.waitType("welcome");
+    REQUIRE(w2);
+    REQUIRE(w3);
+    CHECK((*w2)["v"] == 2);
+    CHECK((*w3)["v"] == 3);
+    const auto k2 = v2.waitType("keyframe");
+    const auto k3 = v3.waitType("keyframe");
+    REQUIRE(k2);
+    REQUIRE(k3);
+    // Three seconds of the stream that both were joined for.
+    const std::int64_t from =
+        std::max((*k2)["t"].get<std::int64_t>(), (*k3)["t"].get<std::int64_t>());
+    const std::int64_t until = from + 3000;
+    const Heard h2 = listen(v2, from, until);
+    const Heard h3 = listen(v3, from, until);
+    CHECK(h2.refused == 0);
+    CHECK(h3.refused == 0);
+    CHECK(h2.continuations.empty());
+    // Nothing spawns in these seconds: every segment of version 2 continues one before it.
+    CHECK(h3.tuples.empty());
+    CHECK(h3.continuations.size() > 20);
+    CHECK(h3.continuations == h2.tuples);
+    // Each tick's continuations come before its events.
+    for (const auto& [t, at] : h3.continuation_at) {
+        auto it = h3.first_events.find(t);
+        if (it != h3.first_events.end()) {
+            CHECK(at < it->second);
+        }
+    }
 }

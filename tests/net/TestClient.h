@@ -157,6 +157,16 @@ class TestClient {
         std::lock_guard<std::mutex> lock(m_mutex);
         return m_frames.size();
     }
+    /// The frame count, for a waitFor predicate (which holds the lock).
+    std::size_t frameCountLocked() const { return m_frames.size(); }
+    /// A copy of the frames from index `from` on.
+    std::vector<Frame> framesFrom(std::size_t from) {
+        std::lock_guard<std::mutex> lock(m_mutex);
+        if (from >= m_frames.size()) {
+            return {};
+        }
+        return {m_frames.begin() + static_cast<std::ptrdiff_t>(from), m_frames.end()};
+    }
 
     /// Waits until pred() holds (evaluated under the lock) or the timeout passes.
     bool waitFor(const std::function<bool()>& pred, double timeout_s) {

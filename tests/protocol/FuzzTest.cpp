@@ -1,4 +1,5 @@
 #include "VectorFiles.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 
@@ -112,6 +113,26 @@ TEST_CASE("random mutations of pose frames never throw and re-encode", "[protoco
             const auto again = decodePoseSnapshot(encodePoseSnapshot(*snapshot));
             REQUIRE(std::get_if<PoseSnapshot>(&again) != nullptr);
             CHECK(std::get<PoseSnapshot>(again).avatars.size() == snapshot->avatars.size());
+        }
+    }
+    CHECK(decoded > 100);
+}
+
+TEST_CASE("random mutations of continuation frames never throw and re-encode", "[protocol]") {
+    std::mt19937 rng(7u);
+    const auto frames = validFrames("continuations.json", true);
+    std::string alphabet;
+    for (int c = 0; c < 256; ++c)
+        alphabet.push_back(static_cast<char>(c));
+    int decoded = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const std::string frame = mutate(frames[rng() % frames.size()], rng, alphabet);
+        ContinuationDecodeResult result;
+        REQUIRE_NOTHROW(result = decodeContinuations(frame));
+        if (const auto* decoded_frame = std::get_if<ContinuationFrame>(&result)) {
+            ++decoded;
+            // A frame the decoder takes is in its shortest form: it re-encodes to its bytes.
+            CHECK(encodeContinuations(*decoded_frame) == frame);
         }
     }
     CHECK(decoded > 100);

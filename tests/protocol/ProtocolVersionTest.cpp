@@ -8,10 +8,12 @@ TEST_CASE("negotiateVersion picks the highest version both sides speak", "[proto
     CHECK(negotiateVersion({1}) == 1);
     CHECK(negotiateVersion({3, 1, 2}, {1, 2}) == 2);
     CHECK(negotiateVersion({1, 2}, {2, 1}) == 2);
-    CHECK(negotiateVersion({1, 2}) == 2);  // this codec speaks 2 and 1
+    CHECK(negotiateVersion({1, 2}) == 2);  // this codec speaks 3, 2 and 1
+    CHECK(negotiateVersion({1, 2, 3}) == 3);
+    CHECK(negotiateVersion({3}) == 3);
 }
 
 TEST_CASE("negotiateVersion gives nothing without a common version", "[protocol]") {
-    CHECK_FALSE(negotiateVersion({3, 4}).has_value());
+    CHECK_FALSE(negotiateVersion({4, 5}).has_value());
     CHECK_FALSE(negotiateVersion({}).has_value());
 }

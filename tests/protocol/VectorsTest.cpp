@@ -1,4 +1,5 @@
 #include "VectorFiles.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 
@@ -81,6 +82,44 @@ TEST_CASE("every pose vector decodes to its meaning and re-encodes to its bytes"
         REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
         CHECK(encodePoseSnapshot(std::get<PoseSnapshot>(rebuilt)) == bytes);
     }
+}
+
+TEST_CASE("every continuation vector decodes to its meaning and re-encodes to its bytes",
+          "[protocol]") {
+    const auto vectors = loadVectors("continuations.json");
+    REQUIRE(vectors.size() > 10);
+    for (const auto& vector : vectors) {
+        INFO(vector["name"].get<std::string>());
+        const std::string bytes = base64Decode(vector["encoded"].get<std::string>());
+        const auto result = decodeContinuations(bytes);
+        if (!vector["valid"].get<bool>()) {
+            const auto* error = std::get_if<ProtocolError>(&result);
+            REQUIRE(error != nullptr);
+            CHECK(error->code == vector["error"]["code"]);
+            CHECK(error->field == vector["error"]["field"]);
+            continue;
+        }
+        REQUIRE(std::get_if<ProtocolError>(&result) == nullptr);
+        CHECK(toMeaning(std::get<ContinuationFrame>(result)) == vector["decoded"]);
+        CHECK(binaryFrameKind(bytes) == 2);
+        const auto rebuilt = continuationsFromMeaning(vector["decoded"]);
+        REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+        CHECK(encodeContinuations(std::get<ContinuationFrame>(rebuilt)) == bytes);
+    }
+}
+
+TEST_CASE("a typical continuation costs 3 bytes in a tick's frame", "[protocol]") {
+    // A crowd's tick: 30 of 1000 avatars go on, ids about 33 apart, starts within the tick.
+    ContinuationFrame frame;
+    frame.time_ms = 3600000;
+    const std::size_t empty = encodeContinuations(frame).size();
+    CHECK(empty == kContinuationHeaderBytes + 1);
+    for (int i = 0; i < 30; ++i) {
+        frame.continuations.push_back(
+            {static_cast<AvatarId>(7 + 33 * i), 11 + i % 20, (i * 7) % 17});
+    }
+    const std::size_t full = encodeContinuations(frame).size();
+    CHECK(full - empty == 3 * 30);
 }
 
 TEST_CASE("a typical segment event costs at most 32 bytes in a batch", "[protocol]") {

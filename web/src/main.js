@@ -20,6 +20,7 @@ const ROLES = Object.freeze({ shooter: createShooter, pilot: createPilot, specta
 /** Roles a visitor may pick on the page. */
 export const PAGE_ROLES = Object.keys(ROLES);
 const MAX_FRAME_S = 0.1;
+const MAX_ERRORS = 20;
 
 const params = new URLSearchParams(location.search);
 
@@ -74,6 +75,11 @@ function startRoom(settings) {
   let me = 0;
   // The page's counters; the role adds its own.
   const stats = { frames: 0, fps: 0, pose_ms: 0, errors: [] };
+  // The errors met (decoding, keyframes, continuations, the server's), the last MAX_ERRORS kept.
+  const reportError = (text) => {
+    stats.errors.push(text);
+    if (stats.errors.length > MAX_ERRORS) stats.errors.shift();
+  };
   const role = ROLES[settings.role]({
     conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay,
     get player() { return me; },
@@ -84,6 +90,7 @@ function startRoom(settings) {
       const doc = await (await fetch(welcome.library_url)).json();
       library = new MotionLibrary(doc, welcome.library_url);
       libraryUrl = welcome.library_url;
+      room.setLibrary(library);
     }
     if (welcome.scene_url !== sceneUrl) {
       stage.load(await (await fetch(welcome.scene_url)).json());
@@ -100,7 +107,7 @@ function startRoom(settings) {
     const w = e.detail;
     me = w.player;
     rockets.player = me;
-    loadAssets(w).catch((err) => stats.errors.push(`assets: ${err.message}`));
+    loadAssets(w).catch((err) => reportError(`assets: ${err.message}`));
     role.join(w);
   });
   conn.addEventListener('message', (e) => {
@@ -110,7 +117,7 @@ function startRoom(settings) {
         try {
           room.applyKeyframe(m);
         } catch (err) {
-          stats.errors.push(`keyframe: ${err.message}`);
+          reportError(`keyframe: ${err.message}`);
         }
         avatarsDirty = true;
         break;
@@ -118,15 +125,16 @@ function startRoom(settings) {
         room.applyEvents(m);
         break;
       case 'error':
-        stats.errors.push(`${m.code}: ${m.message}`);
-        if (stats.errors.length > 20) stats.errors.shift();
+        reportError(`${m.code}: ${m.message}`);
         break;
       default:
         role.message(m);
         break;
     }
   });
-  conn.addEventListener('protocol_error', (e) => stats.errors.push(`decode: ${e.detail.code} ${e.detail.field}`));
+  conn.addEventListener('continuations', (e) => room.applyContinuations(e.detail));
+  conn.addEventListener('protocol_error', (e) => reportError(`decode: ${e.detail.code} ${e.detail.field}`));
+  room.addEventListener('stream_lost', (e) => reportError(`continuation: ${e.detail.message}`));
   room.addEventListener('avatars', () => {
     avatarsDirty = true;
   });

@@ -315,6 +315,30 @@ const TRACK_CAPACITY = 8;
 export const SAME_START_S = 0.002;
 
 const scratchPlacement = [0, 0, 0];
+const scratchFollowing = { clip: 0, start_time_s: 0, x_m: 0, z_m: 0, yaw_rad: 0, blend_frames: undefined };
+
+/** When the segment after `segment` starts (seconds): when its blend window opens. */
+function successorStart(library, segment) {
+  return segment.start_time_s + library.advanceSeconds(segment.clip);
+}
+
+/**
+ * followingSegment (server/motion/SegmentPlayback.h): the segment of clip `next` that follows
+ * `segment`, as every segment the server appends does: it starts when `segment`'s blend window
+ * opens, where and facing the way `segment` then stands (its clip's successor placement), with
+ * the library's blend. Written into out; `segment`'s clip is in the library.
+ */
+function followingSegment(library, segment, next, out) {
+  composePlacement(segment.x_m, segment.z_m, segment.yaw_rad, library.clips.get(segment.clip).successor,
+    scratchPlacement);
+  out.clip = next;
+  out.start_time_s = successorStart(library, segment);
+  out.x_m = scratchPlacement[0];
+  out.z_m = scratchPlacement[1];
+  out.yaw_rad = scratchPlacement[2];
+  out.blend_frames = undefined;
+  return out;
+}
 
 /**
  * The segment stream of one avatar, ordered by start time, evaluated at any time. Holds a
@@ -323,7 +347,8 @@ const scratchPlacement = [0, 0, 0];
  * The stream leaves out predictable segments (protocol 2): when time reaches the start of a
  * segment's successor and none was sent for it, a clip with `goes_on` is followed by that clip
  * at the segment's start plus its advance, where its successors stand (extend, called by poseAt).
- * A segment that arrives replaces every one at or after its start, implicit ones included.
+ * A segment that arrives replaces every one at or after its start, implicit ones included; so
+ * does a continuation (protocol 3), placed after the held segment it follows (applyContinuation).
  */
 export class SegmentTrack {
   constructor() {
@@ -381,17 +406,47 @@ export class SegmentTrack {
       const a = this.m_segments[k];
       const clip = library.clips.get(a.clip);
       if (!clip) continue;
-      const next = a.start_time_s + library.advanceSeconds(a.clip);
+      const next = successorStart(library, a);
       if (next > timeS + 1e-9) break;  // later segments' successors start later still
       if (!clip.goesOn || !library.clips.has(clip.goesOn)) continue;
       if (k + 1 < this.m_count && this.m_segments[k + 1].start_time_s <= next + SAME_START_S) continue;
       const full = this.m_count === TRACK_CAPACITY;
       if (full && k === 0) return;  // nothing older to give up
-      composePlacement(a.x_m, a.z_m, a.yaw_rad, clip.successor, scratchPlacement);
-      this.insertAt(k + 1, clip.goesOn, next, scratchPlacement[0], scratchPlacement[1], scratchPlacement[2],
-        undefined);
+      const s = followingSegment(library, a, clip.goesOn, scratchFollowing);
+      this.insertAt(k + 1, s.clip, s.start_time_s, s.x_m, s.z_m, s.yaw_rad, s.blend_frames);
       if (full) --k;  // the oldest record was recycled: everything moved down one
     }
+  }
+
+  /**
+   * Applies a continuation (protocol 3): clip `clip` goes on from where a held segment ends at
+   * endS (seconds). With the implicit segments up to endS added, the last held segment whose
+   * successor starts within SAME_START_S of endS is followed by `clip` (followingSegment: at
+   * that start, at its successor placement, with the library's blend), added by the rule of add.
+   * Returns false, the track left as it was, when no held segment ends there (the stream was
+   * lost).
+   */
+  applyContinuation(library, clip, endS) {
+    savedTrack.copyFrom(this);
+    this.extend(library, endS);
+    for (let k = this.m_count - 1; k >= 0; --k) {
+      const a = this.m_segments[k];
+      if (!library.clips.has(a.clip) || Math.abs(successorStart(library, a) - endS) > SAME_START_S) continue;
+      const s = followingSegment(library, a, clip, scratchFollowing);
+      this.add(s.clip, s.start_time_s, s.x_m, s.z_m, s.yaw_rad, s.blend_frames);
+      return true;
+    }
+    this.copyFrom(savedTrack);
+    return false;
+  }
+
+  /** Makes this track hold copies of the segments `other` holds. */
+  copyFrom(other) {
+    for (let i = 0; i < other.m_count; ++i) {
+      const r = other.m_segments[i];
+      this.set(this.m_segments[i], r.clip, r.start_time_s, r.x_m, r.z_m, r.yaw_rad, r.blend_frames);
+    }
+    this.m_count = other.m_count;
   }
 
   set(record, clip, startTimeS, xM, zM, yawRad, blendFrames) {
@@ -442,3 +497,6 @@ export class SegmentTrack {
     return true;
   }
 }
+
+// What a track held before a continuation, to put back when it is refused.
+const savedTrack = new SegmentTrack();

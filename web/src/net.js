@@ -2,6 +2,7 @@
 // the server clock (ping/pong offset), and reconnection with backoff that restores the role.
 
 import { decodeServerMessage, encode } from '/protocol/codec.js';
+import { BinaryFrameKind, binaryFrameKind, decodeContinuations } from '/protocol/continuationCodec.js';
 
 /** Connection states shown in the HUD. */
 export const ConnectionState = Object.freeze({
@@ -63,9 +64,14 @@ export class ServerClock {
 
 const PING_INTERVAL_MS = 1000;
 
+/** The protocol versions the page speaks (its hello offers them all; the server picks one). */
+export const PAGE_VERSIONS = Object.freeze([1, 2, 3]);
+
 /**
  * One client of one room. Emits (EventTarget) 'state' {state, detail}, 'welcome', 'message'
- * (every decoded server message, meaning form), 'binary' (ArrayBuffer) and 'protocol_error'.
+ * (every decoded server message, meaning form), 'continuations' (every decoded continuation
+ * frame, meaning form), 'binary' (any other binary frame, an ArrayBuffer: pose snapshots) and
+ * 'protocol_error' (a text or continuation frame the codec refused: {code, message, field}).
  */
 export class Connection extends EventTarget {
   /**
@@ -140,7 +146,7 @@ export class Connection extends EventTarget {
     this.m_socket = socket;
     socket.onopen = () => {
       const s = this.m_settings;
-      const hello = { type: 'hello', versions: [1, 2], role: s.role, room: s.room };
+      const hello = { type: 'hello', versions: [...PAGE_VERSIONS], role: s.role, room: s.room };
       if (s.name) hello.name = s.name;
       if (s.token) hello.token = s.token;
       if (s.role === 'pilot' && s.avatar !== undefined && s.avatar !== null) hello.avatar = s.avatar;
@@ -167,7 +173,13 @@ export class Connection extends EventTarget {
 
   receive(data) {
     if (typeof data !== 'string') {
-      this.dispatchEvent(new CustomEvent('binary', { detail: data }));
+      if (binaryFrameKind(data) !== BinaryFrameKind.CONTINUATIONS) {
+        this.dispatchEvent(new CustomEvent('binary', { detail: data }));
+        return;
+      }
+      const frame = decodeContinuations(data);
+      if (frame.ok) this.dispatchEvent(new CustomEvent('continuations', { detail: frame.value }));
+      else this.dispatchEvent(new CustomEvent('protocol_error', { detail: frame.error }));
       return;
     }
     const result = decodeServerMessage(data);

@@ -1,12 +1,13 @@
 // What the client knows of its room: avatars and their segment tracks, rockets in flight,
-// players. Fed with decoded keyframes and events (meaning form); announces what happened to
-// whoever listens (effects, HUD) through EventTarget events.
+// players. Fed with decoded keyframes, events and continuation frames (meaning form); announces
+// what happened to whoever listens (effects, HUD) through EventTarget events.
 
 import { SegmentTrack } from './motion.js';
 
 /**
  * The room state. Events: 'launch' {rocket}, 'end' {end, rocket}, 'health' {avatar, health},
- * 'avatars' (the set of avatars changed), 'players'.
+ * 'avatars' (the set of avatars changed), 'players', 'stream_lost' {avatar, time_s, message} (a
+ * continuation the held segments cannot follow: the page lost the stream).
  */
 export class RoomState extends EventTarget {
   constructor() {
@@ -21,9 +22,26 @@ export class RoomState extends EventTarget {
     this.time_s = 0;
     /** Messages applied (keyframes + events). */
     this.updates = 0;
+    /** Continuations applied (records of continuation frames, protocol 3). */
+    this.continued = 0;
     /** Whether the last keyframe is whole (every part of a split one has come). */
     this.keyframeComplete = false;
+    /** The motion library (setLibrary), which places continuations; null until it has loaded. */
+    this.library = null;
     this.m_nextPart = 0;
+    // A continuation frame that came before the library, and the messages after it, in order.
+    this.m_waiting = [];
+  }
+
+  /**
+   * Takes the motion library, once loaded, and applies the continuation frame that waited for
+   * it and the messages that came after that one.
+   */
+  setLibrary(library) {
+    this.library = library;
+    const waiting = this.m_waiting;
+    this.m_waiting = [];
+    for (const apply of waiting) apply();
   }
 
   /** Forgets everything (before a keyframe). */
@@ -81,7 +99,10 @@ export class RoomState extends EventTarget {
     }
     this.m_nextPart = k.parts !== undefined && part + 1 < k.parts ? part + 1 : 0;
     this.keyframeComplete = this.m_nextPart === 0;
-    if (part === 0) this.clear();
+    if (part === 0) {
+      this.m_waiting.length = 0;  // what waited for the library is of a state this one replaces
+      this.clear();
+    }
     this.time_s = k.time_ms / 1000;
     for (const p of k.players) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
     for (const s of k.avatars) {
@@ -97,8 +118,15 @@ export class RoomState extends EventTarget {
     this.dispatchEvent(new Event('players'));
   }
 
-  /** Applies an events message, in the protocol's order. */
+  /**
+   * Applies an events message, in the protocol's order (after a continuation frame waiting for
+   * the library, it waits too).
+   */
   applyEvents(e) {
+    if (this.m_waiting.length > 0) {
+      this.m_waiting.push(() => this.applyEvents(e));
+      return;
+    }
     this.time_s = e.time_ms / 1000;
     for (const p of e.joined) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
     for (const s of e.spawned) {
@@ -128,6 +156,32 @@ export class RoomState extends EventTarget {
     if (added || e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
       this.dispatchEvent(new Event('avatars'));
       this.dispatchEvent(new Event('players'));
+    }
+  }
+
+  /**
+   * Applies a decoded continuation frame (protocol 3, before the tick's events): each record's
+   * avatar goes on with its clip from where its segments end at the record's start
+   * (SegmentTrack.applyContinuation). That takes the library: a frame that comes before it
+   * waits, with the messages after it, until setLibrary. A record of an avatar not held, or of
+   * an end no held segment has, is announced as 'stream_lost'; the other records are applied.
+   */
+  applyContinuations(frame) {
+    if (!this.library || this.m_waiting.length > 0) {
+      this.m_waiting.push(() => this.applyContinuations(frame));
+      return;
+    }
+    for (const c of frame.continuations) {
+      const timeS = (frame.time_ms + c.start_offset_ms) / 1000;
+      const a = this.avatars.get(c.avatar);
+      if (a && a.track.applyContinuation(this.library, c.clip, timeS)) {
+        a.track.prune(frame.time_ms / 1000);
+        ++this.continued;
+        continue;
+      }
+      const message = a ? `avatar ${c.avatar}: no held segment ends at ${timeS} s`
+        : `avatar ${c.avatar} is not in the room`;
+      this.dispatchEvent(new CustomEvent('stream_lost', { detail: { avatar: c.avatar, time_s: timeS, message } }));
     }
   }
 

@@ -5,10 +5,11 @@
 
 namespace feint::protocol {
 
-/// The newest protocol version this codec speaks (2: predictable segments left out of events,
-/// split keyframes; 1: every segment sent).
-inline constexpr int kProtocolVersion = 2;
-/// The format version of binary pose frames (byte 2 of a frame); unchanged by version 2.
+/// The newest protocol version this codec speaks (3: segments that follow their predecessor
+/// sent as binary continuations; 2: predictable segments left out of events, split keyframes;
+/// 1: every segment sent).
+inline constexpr int kProtocolVersion = 3;
+/// The format version of binary pose frames (byte 2 of a frame); unchanged since version 1.
 inline constexpr int kPoseFrameVersion = 1;
 
 /// Every version this codec speaks, newest first.

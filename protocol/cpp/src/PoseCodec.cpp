@@ -2,6 +2,8 @@
 
 #include "protocol/ProtocolVersion.h"
 
+#include "ByteOrder.h"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -18,29 +20,15 @@ constexpr double kSqrt2 = 1.4142135623730951;
 constexpr std::uint32_t kComponentMax = 1022;  // 1023 levels: 511 is exactly zero
 constexpr double kRootLevels = 65535.0;
 
-void putU16(std::string& out, std::uint32_t v) {
-    out.push_back(static_cast<char>(v & 0xff));
-    out.push_back(static_cast<char>((v >> 8) & 0xff));
-}
-
-void putU32(std::string& out, std::uint32_t v) {
-    for (int i = 0; i < 4; ++i)
-        out.push_back(static_cast<char>((v >> (8 * i)) & 0xff));
-}
+using bytes::getU16;
+using bytes::getU32;
+using bytes::putU16;
+using bytes::putU32;
 
 void putF32(std::string& out, float f) {
     std::uint32_t bits = 0;
     std::memcpy(&bits, &f, sizeof bits);
     putU32(out, bits);
-}
-
-std::uint32_t getU16(std::string_view in, std::size_t at) {
-    return static_cast<std::uint32_t>(static_cast<unsigned char>(in[at])) |
-           static_cast<std::uint32_t>(static_cast<unsigned char>(in[at + 1])) << 8;
-}
-
-std::uint32_t getU32(std::string_view in, std::size_t at) {
-    return getU16(in, at) | getU16(in, at + 2) << 16;
 }
 
 float getF32(std::string_view in, std::size_t at) {

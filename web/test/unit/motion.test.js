@@ -10,6 +10,7 @@ import {
   sampleClip, segmentPose, wrapAngle,
 } from '../../src/motion.js';
 import { PART_COUNT, STANDARD_SKELETON } from '../../src/skeleton.js';
+import { decodeServerMessage, encode } from '../../../protocol/js/codec.js';
 
 const repo = fileURLToPath(new URL('../../../', import.meta.url));
 const vectorsPath = `${repo}protocol/vectors/segment-poses.json`;
@@ -312,4 +313,100 @@ test('implicit-segment vectors: the track holds what the bot\'s mirror holds (sh
       assert.ok(Math.abs(g.yaw_rad - want[4]) <= doc.tolerance.yaw_rad, `${c.name}: segment ${i} yaw`);
     });
   }
+});
+
+// A held segment's fields, to compare tracks record by record.
+const held = (track) => Array.from({ length: track.size }, (_, i) => ({ ...track.segment(i) }));
+
+// The segment the server appends after `p` with clip `next` (World::appendSegment).
+const appended = (lib, p, next) => {
+  const at = composePlacement(p.x_m, p.z_m, p.yaw_rad, lib.clips.get(p.clip).successor, [0, 0, 0]);
+  return { clip: next, start_time_s: p.start_time_s + lib.advanceSeconds(p.clip), x_m: at[0], z_m: at[1], yaw_rad: at[2] };
+};
+
+// The start offset (ms after tickMs) the server sends for a segment starting at startS.
+const offsetMs = (startS, tickMs) => Math.round(startS * 1000) - tickMs;
+
+test('a continuation adds the segment the server appended, the one its segment tuple names', () => {
+  const first = { clip: 2, start_time_s: 10, x_m: 1, z_m: -2, yaw_rad: 0.7 };
+  const next = appended(library, first, 4);  // Walk_forward1 to Stop, one of clip 2's next
+  const tickMs = 10100;
+  const dt = offsetMs(next.start_time_s, tickMs);
+  const continued = new SegmentTrack();
+  continued.add(first.clip, first.start_time_s, first.x_m, first.z_m, first.yaw_rad);
+  assert.equal(continued.applyContinuation(library, 4, (tickMs + dt) / 1000), true);
+  assert.equal(continued.size, 2);
+  // Exactly the server's segment: its start is not rounded to the millisecond, nor its
+  // placement to the wire's millimetre and 1e-4 rad; the blend is the library's.
+  assert.deepEqual(continued.segment(1), { ...next, blend_frames: undefined });
+  // The same segment as a version 1 tuple: equal within the wire's resolution.
+  const asTuple = { avatar: 1, clip: next.clip, start_offset_ms: dt, x_m: next.x_m, z_m: next.z_m, yaw_rad: next.yaw_rad };
+  const wire = decodeServerMessage(encode({ type: 'events', time_ms: tickMs, segments: [asTuple] }));
+  assert.equal(wire.ok, true, JSON.stringify(wire.error));
+  const tuple = wire.message.segments[0];
+  const got = continued.segment(1);
+  assert.equal(got.clip, tuple.clip);
+  assert.equal(got.blend_frames, tuple.blend_frames);
+  assert.ok(Math.abs(got.start_time_s - (tickMs + tuple.start_offset_ms) / 1000) <= 0.0005);
+  assert.ok(Math.abs(got.x_m - tuple.x_m) <= 0.0005);
+  assert.ok(Math.abs(got.z_m - tuple.z_m) <= 0.0005);
+  assert.ok(Math.abs(got.yaw_rad - tuple.yaw_rad) <= 0.00005);
+  // And it poses the avatar as the track holding the server's segments does.
+  const sent = new SegmentTrack();
+  for (const s of [first, next]) sent.add(s.clip, s.start_time_s, s.x_m, s.z_m, s.yaw_rad);
+  const want = createPose();
+  for (let t = 10; t < next.start_time_s + 1; t += 0.05) {
+    sent.poseAt(library, t, want);
+    continued.poseAt(library, t, pose);
+    assert.deepEqual(Array.from(pose), Array.from(want), `t ${t}`);
+  }
+});
+
+test('a continuation after left-out segments follows the end it names', () => {
+  const { doc, chain } = goesOnDoc();
+  const lib = new MotionLibrary(doc, 'goes-on');
+  const [a, b, c] = chain;
+  const s0 = { clip: a, start_time_s: 1.0, x_m: 1, z_m: 2, yaw_rad: 0.5 };
+  const s1 = appended(lib, s0, b);  // left out: a goes on with b
+  const s2 = appended(lib, s1, c);  // left out: b goes on with c
+  // After c (which does not go on): the implicit b and c are added, then the continuation.
+  const afterC = lib.clips.get(c).next.find((n) => n !== c);
+  const s3 = appended(lib, s2, afterC);
+  const tickMs = Math.round(s2.start_time_s * 1000);
+  const track = new SegmentTrack();
+  track.add(s0.clip, s0.start_time_s, s0.x_m, s0.z_m, s0.yaw_rad);
+  assert.equal(track.applyContinuation(lib, afterC, (tickMs + offsetMs(s3.start_time_s, tickMs)) / 1000), true);
+  assert.deepEqual(held(track), [s0, s1, s2, s3].map((s) => ({ ...s, blend_frames: undefined })));
+  // After b, where b went on with another clip than c: that clip follows b, and the implicit c
+  // (added when time reaches b's end) is replaced.
+  const afterB = lib.clips.get(b).next.find((n) => n !== c && n !== b);
+  const s2b = appended(lib, s1, afterB);
+  const replan = new SegmentTrack();
+  replan.add(s0.clip, s0.start_time_s, s0.x_m, s0.z_m, s0.yaw_rad);
+  replan.extend(lib, s2.start_time_s + 0.01);
+  assert.equal(replan.size, 3);
+  assert.equal(replan.applyContinuation(lib, afterB, Math.round(s2b.start_time_s * 1000) / 1000), true);
+  assert.deepEqual(held(replan), [s0, s1, s2b].map((s) => ({ ...s, blend_frames: undefined })));
+});
+
+test('a continuation no held segment ends at is refused, the track left as it was', () => {
+  const { doc, chain } = goesOnDoc();
+  const lib = new MotionLibrary(doc, 'goes-on');
+  const [a, b] = chain;
+  const track = new SegmentTrack();
+  track.add(a, 1.0, 1, 2, 0.5);
+  const before = held(track);
+  const end = 1.0 + lib.advanceSeconds(a) + lib.advanceSeconds(b);  // where the implicit b ends
+  for (const endS of [end + 0.01, end - 0.0025, 0.5, 1.0]) {
+    assert.equal(track.applyContinuation(lib, 3, endS), false, `end ${endS}`);
+    assert.deepEqual(held(track), before, `end ${endS}: the implicit segments up to it are not kept`);
+  }
+  // Within 2 ms of it, the implicit b is followed (and the implicit c after it replaced).
+  assert.equal(track.applyContinuation(lib, 3, end + 0.0015), true);
+  assert.deepEqual(held(track).map((s) => s.clip), [a, b, 3]);
+  // A segment of a clip the library does not have ends nowhere.
+  const unknown = new SegmentTrack();
+  unknown.add(999, 1.0, 0, 0, 0);
+  assert.equal(unknown.applyContinuation(lib, 3, 1.0), false);
+  assert.equal(unknown.size, 1);
 });

@@ -1,11 +1,15 @@
-// The connection's clock estimate and reconnection backoff (src/net.js) without a network.
+// The connection's clock estimate, reconnection backoff and the routing of binary frames
+// (src/net.js) without a network.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
+import { encodeContinuations } from '../../../protocol/js/continuationCodec.js';
+import { negotiateVersion } from '../../../protocol/js/codec.js';
 
 // net.js imports the codec by the path the server serves it at; give node that path.
 import { register } from 'node:module';
 register('./protocolPath.mjs', import.meta.url);
-const { BACKOFF, ServerClock, backoffSeconds } = await import('../../src/net.js');
+const { BACKOFF, Connection, PAGE_VERSIONS, ServerClock, backoffSeconds } = await import('../../src/net.js');
 
 test('the clock offset is taken from the pong of the shortest round trip', () => {
   const clock = new ServerClock();
@@ -26,4 +30,28 @@ test('reconnection waits double from the first delay up to the cap, jitter withi
   assert.equal(backoffSeconds(30, 0.5), BACKOFF.max_s);
   assert.ok(backoffSeconds(2, 0) >= 4 * BACKOFF.first_s * (1 - BACKOFF.jitter) - 1e-12);
   assert.ok(backoffSeconds(2, 0.999) <= 4 * BACKOFF.first_s * (1 + BACKOFF.jitter));
+});
+
+test('the page offers version 3 (continuations) and the older ones', () => {
+  assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3]);
+  assert.equal(negotiateVersion(PAGE_VERSIONS), 3);
+});
+
+test('continuation frames are decoded and announced; pose frames stay binary; a bad one is a protocol error', () => {
+  const conn = new Connection({ url: 'ws://unused', room: 'r', role: 'spectator', name: 'n' });
+  const seen = [];
+  for (const type of ['continuations', 'binary', 'protocol_error', 'message']) {
+    conn.addEventListener(type, (e) => seen.push([type, e.detail]));
+  }
+  const frame = { time_ms: 4000, continuations: [{ avatar: 3, clip: 2, start_offset_ms: 17 }] };
+  conn.receive(encodeContinuations(frame).buffer);
+  const pose = readFileSync(new URL('../../../protocol/vectors/pose.json', import.meta.url), 'utf8');
+  const poseBytes = new Uint8Array(Buffer.from(JSON.parse(pose).find((v) => v.valid).encoded, 'base64')).buffer;
+  conn.receive(poseBytes);
+  const cut = encodeContinuations(frame).slice(0, -1);  // the last varint's byte is missing
+  conn.receive(cut.buffer);
+  assert.deepEqual(seen.map(([type]) => type), ['continuations', 'binary', 'protocol_error']);
+  assert.deepEqual(seen[0][1], frame);
+  assert.equal(seen[1][1], poseBytes);
+  assert.equal(seen[2][1].code, 'bad_binary');
 });

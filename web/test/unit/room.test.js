@@ -1,7 +1,11 @@
-// The room state (src/room.js): which events messages announce a change of the avatar set.
+// The room state (src/room.js): which events messages announce a change of the avatar set,
+// split keyframes, and continuation frames (protocol 3).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFileSync } from 'node:fs';
 import { RoomState } from '../../src/room.js';
+import { MotionLibrary, composePlacement } from '../../src/motion.js';
+import { decodeContinuations, encodeContinuations } from '../../../protocol/js/continuationCodec.js';
 
 const events = (over) => ({
   time_ms: 1000, joined: [], spawned: [], segments: [], launched: [], ended: [], health: [], removed: [], left: [], ...over,
@@ -54,4 +58,66 @@ test('a keyframe part out of order is refused, naming the part that was due', ()
   room.applyKeyframe(keyframe({ avatars: [spawn(2)], part: 1, parts: 2 }));
   assert.deepEqual([...room.avatars.keys()], [1, 2]);
   assert.equal(room.keyframeComplete, true);
+});
+
+const library = new MotionLibrary(
+  JSON.parse(readFileSync(new URL('../../../scenarios/motions/default.json', import.meta.url), 'utf8')), 'default.json');
+
+// A continuation frame as the page receives it: encoded, then decoded by the protocol's codec.
+const continuationFrame = (timeMs, continuations) => {
+  const result = decodeContinuations(encodeContinuations({ time_ms: timeMs, continuations }).buffer);
+  assert.equal(result.ok, true, JSON.stringify(result.error));
+  return result.value;
+};
+// Where the segment after avatar 1's first one (clip 1 at 1 s, at the origin) starts, in ms.
+const endOfFirstMs = () => Math.round((1 + library.advanceSeconds(1)) * 1000);
+
+test('a continuation frame goes on with each avatar\'s segments; an unknown avatar is a lost stream', () => {
+  const room = new RoomState();
+  room.setLibrary(library);
+  const lost = [];
+  room.addEventListener('stream_lost', (e) => lost.push(e.detail));
+  room.applyEvents(events({ spawned: [spawn(1), spawn(2)], segments: [segment(1), segment(2)] }));
+  const tickMs = endOfFirstMs() - 20;
+  room.applyContinuations(continuationFrame(tickMs, [
+    { avatar: 1, clip: 2, start_offset_ms: 20 },
+    { avatar: 2, clip: 3, start_offset_ms: 35 },  // no segment of avatar 2 ends there
+    { avatar: 7, clip: 2, start_offset_ms: 20 },  // not in the room
+  ]));
+  const track = room.avatars.get(1).track;
+  assert.equal(track.size, 2);
+  const next = track.segment(1);
+  const at = composePlacement(0, 0, 0, library.clips.get(1).successor, [0, 0, 0]);
+  assert.deepEqual({ ...next }, {
+    clip: 2, start_time_s: 1 + library.advanceSeconds(1), x_m: at[0], z_m: at[1], yaw_rad: at[2], blend_frames: undefined,
+  });
+  assert.equal(room.avatars.get(2).track.size, 1, 'a refused continuation changes nothing');
+  assert.equal(room.continued, 1);
+  assert.deepEqual(lost.map((l) => l.avatar), [2, 7]);
+  assert.ok(lost.every((l) => typeof l.message === 'string' && l.message.includes(`avatar ${l.avatar}`)));
+  assert.deepEqual([...room.avatars.keys()], [1, 2], 'a continuation adds no avatar');
+});
+
+test('a continuation frame before the library waits, with the messages after it, until the library comes', () => {
+  const room = new RoomState();
+  room.applyEvents(events({ spawned: [spawn(1)], segments: [segment(1)] }));
+  const tickMs = endOfFirstMs();
+  room.applyContinuations(continuationFrame(tickMs, [{ avatar: 1, clip: 2, start_offset_ms: 0 }]));
+  // The tick's events (a second avatar) and a later tuple for avatar 1 wait behind it.
+  room.applyEvents(events({ time_ms: tickMs, spawned: [spawn(3)], segments: [segment(3)] }));
+  room.applyEvents(events({ time_ms: tickMs + 40, segments: [{ ...segment(1), clip: 13, start_offset_ms: 460 }] }));
+  assert.equal(room.avatars.get(1).track.size, 1);
+  assert.equal(room.avatars.has(3), false);
+  room.setLibrary(library);
+  assert.deepEqual([0, 1, 2].map((i) => room.avatars.get(1).track.segment(i)?.clip), [1, 2, 13]);
+  assert.equal(room.avatars.has(3), true);
+  assert.equal(room.time_s, (tickMs + 40) / 1000);
+  // A keyframe replaces what waited: nothing of it is applied later.
+  const later = new RoomState();
+  later.applyEvents(events({ spawned: [spawn(1)], segments: [segment(1)] }));
+  later.applyContinuations(continuationFrame(tickMs, [{ avatar: 1, clip: 2, start_offset_ms: 0 }]));
+  later.applyEvents(events({ spawned: [spawn(4)], segments: [segment(4)] }));
+  later.applyKeyframe(keyframe({ avatars: [spawn(5)], segments: [segment(5)] }));
+  later.setLibrary(library);
+  assert.deepEqual([...later.avatars.keys()], [5]);
 });

@@ -1,0 +1,224 @@
+#include "protocol/ContinuationCodec.h"
+
+#include "ByteOrder.h"
+
+#include <nlohmann/json.hpp>
+
+#include <limits>
+
+namespace feint::protocol {
+namespace {
+
+constexpr std::uint8_t kMagic = 0x46;  // 'F'
+constexpr std::uint8_t kKindContinuations = 0x02;
+constexpr std::uint32_t kMaxClip = 65535;
+constexpr std::uint32_t kMaxAvatar = 65535;
+constexpr std::int64_t kMaxOffsetMs = 600000;
+
+void putVarint(std::string& out, std::uint32_t v) {
+    while (v >= 0x80) {
+        out.push_back(static_cast<char>((v & 0x7f) | 0x80));
+        v >>= 7;
+    }
+    out.push_back(static_cast<char>(v));
+}
+
+std::uint32_t zigzag(std::int32_t v) {
+    return (static_cast<std::uint32_t>(v) << 1) ^ static_cast<std::uint32_t>(v >> 31);
+}
+
+std::int64_t unzigzag(std::uint32_t v) {
+    return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
+}
+
+/// Reads a LEB128 varint of at most 5 bytes (32 bits) at `at`, in its shortest form.
+bool getVarint(std::string_view in, std::size_t& at, std::uint32_t& v) {
+    std::uint64_t value = 0;
+    for (int i = 0; i < 5; ++i) {
+        if (at >= in.size()) {
+            return false;
+        }
+        const auto byte = static_cast<std::uint8_t>(in[at++]);
+        value |= static_cast<std::uint64_t>(byte & 0x7f) << (7 * i);
+        if ((byte & 0x80) == 0) {
+            if (i > 0 && byte == 0) {
+                return false;  // a longer form than needed
+            }
+            if (value > std::numeric_limits<std::uint32_t>::max()) {
+                return false;
+            }
+            v = static_cast<std::uint32_t>(value);
+            return true;
+        }
+    }
+    return false;
+}
+
+std::string path(std::size_t i, const char* field) {
+    return "/continuations/" + std::to_string(i) + "/" + field;
+}
+
+ProtocolError error(std::string code, std::string message, std::string field) {
+    return ProtocolError{std::move(code), std::move(message), std::move(field)};
+}
+
+}  // namespace
+
+std::string encodeContinuations(const ContinuationFrame& frame) {
+    std::string out;
+    out.reserve(kContinuationHeaderBytes + 5 + 4 * frame.continuations.size());
+    out.push_back(static_cast<char>(kMagic));
+    out.push_back(static_cast<char>(kKindContinuations));
+    out.push_back(static_cast<char>(kContinuationFrameVersion));
+    out.push_back(0);
+    bytes::putU32(out, frame.time_ms);
+    putVarint(out, static_cast<std::uint32_t>(frame.continuations.size()));
+    std::uint32_t avatar = 0;
+    for (const SegmentContinuation& c : frame.continuations) {
+        putVarint(out, c.avatar - avatar);
+        avatar = c.avatar;
+        putVarint(out, static_cast<std::uint32_t>(c.clip));
+        putVarint(out, zigzag(c.start_offset_ms));
+    }
+    return out;
+}
+
+int binaryFrameKind(std::string_view in) {
+    if (in.size() < 2 || static_cast<std::uint8_t>(in[0]) != kMagic) {
+        return -1;
+    }
+    return static_cast<std::uint8_t>(in[1]);
+}
+
+ContinuationDecodeResult decodeContinuations(std::string_view in, const DecodeLimits& limits) {
+    if (in.size() > limits.max_frame_bytes) {
+        return error("frame_too_large",
+                     "frame of " + std::to_string(in.size()) + " bytes exceeds " +
+                         std::to_string(limits.max_frame_bytes),
+                     "");
+    }
+    if (in.size() < kContinuationHeaderBytes + 1) {
+        return error("bad_binary", "shorter than the continuation header", "");
+    }
+    if (static_cast<std::uint8_t>(in[0]) != kMagic) {
+        return error("bad_binary", "not a Feint binary frame", "/magic");
+    }
+    if (static_cast<std::uint8_t>(in[1]) != kKindContinuations) {
+        return error("bad_binary", "not a continuation frame", "/kind");
+    }
+    if (static_cast<std::uint8_t>(in[2]) != kContinuationFrameVersion) {
+        return error("unsupported_version", "continuation frame of another format version",
+                     "/version");
+    }
+    if (in[3] != 0) {
+        return error("bad_value", "flags must be 0", "/flags");
+    }
+    ContinuationFrame frame;
+    frame.time_ms = bytes::getU32(in, 4);
+    std::size_t at = kContinuationHeaderBytes;
+    std::uint32_t count = 0;
+    if (!getVarint(in, at, count)) {
+        return error("bad_binary", "the count is not a varint", "/continuations");
+    }
+    // Every record takes 3 bytes at least: a count beyond what is left cannot be right.
+    if (count > (in.size() - at) / 3) {
+        return error("bad_binary",
+                     "length does not match " + std::to_string(count) + " continuations",
+                     "/continuations");
+    }
+    frame.continuations.reserve(count);
+    std::uint32_t avatar = 0;
+    for (std::uint32_t i = 0; i < count; ++i) {
+        std::uint32_t delta = 0;
+        std::uint32_t clip = 0;
+        std::uint32_t offset = 0;
+        if (!getVarint(in, at, delta)) {
+            return error("bad_binary", "not a varint", path(i, "avatar"));
+        }
+        if (delta > kMaxAvatar - avatar) {
+            return error("out_of_range", "avatar id above 65535", path(i, "avatar"));
+        }
+        if (!getVarint(in, at, clip)) {
+            return error("bad_binary", "not a varint", path(i, "clip"));
+        }
+        if (clip > kMaxClip) {
+            return error("out_of_range", "clip id above 65535", path(i, "clip"));
+        }
+        if (!getVarint(in, at, offset)) {
+            return error("bad_binary", "not a varint", path(i, "start_offset_ms"));
+        }
+        const std::int64_t dt = unzigzag(offset);
+        if (dt < -kMaxOffsetMs || dt > kMaxOffsetMs) {
+            return error("out_of_range", "start offset beyond ±600000 ms",
+                         path(i, "start_offset_ms"));
+        }
+        avatar += delta;
+        if (i > 0 && delta == 0 && dt <= frame.continuations.back().start_offset_ms) {
+            return error("bad_value", "an avatar's continuations must start in order",
+                         path(i, "start_offset_ms"));
+        }
+        frame.continuations.push_back(
+            {static_cast<AvatarId>(avatar), static_cast<int>(clip), static_cast<int>(dt)});
+    }
+    if (at != in.size()) {
+        return error("bad_binary", "bytes after the last continuation", "/continuations");
+    }
+    return frame;
+}
+
+nlohmann::json toMeaning(const ContinuationFrame& frame) {
+    nlohmann::json list = nlohmann::json::array();
+    for (const SegmentContinuation& c : frame.continuations) {
+        list.push_back(
+            {{"avatar", c.avatar}, {"clip", c.clip}, {"start_offset_ms", c.start_offset_ms}});
+    }
+    return {{"time_ms", frame.time_ms}, {"continuations", std::move(list)}};
+}
+
+ContinuationDecodeResult continuationsFromMeaning(const nlohmann::json& meaning) {
+    const auto integer = [](const nlohmann::json& j, const char* key, std::int64_t lo,
+                            std::int64_t hi, std::int64_t& out) {
+        if (!j.is_object() || !j.contains(key) || !j[key].is_number_integer()) {
+            return false;
+        }
+        out = j[key].get<std::int64_t>();
+        return out >= lo && out <= hi;
+    };
+    ContinuationFrame frame;
+    std::int64_t time_ms = 0;
+    if (!integer(meaning, "time_ms", 0, std::numeric_limits<std::uint32_t>::max(), time_ms)) {
+        return error("bad_value", "time_ms must be an unsigned 32-bit integer", "/time_ms");
+    }
+    frame.time_ms = static_cast<std::uint32_t>(time_ms);
+    if (!meaning.contains("continuations") || !meaning["continuations"].is_array()) {
+        return error("missing_field", "continuations must be a list", "/continuations");
+    }
+    const nlohmann::json& list = meaning["continuations"];
+    for (std::size_t i = 0; i < list.size(); ++i) {
+        std::int64_t avatar = 0;
+        std::int64_t clip = 0;
+        std::int64_t dt = 0;
+        if (!integer(list[i], "avatar", 0, kMaxAvatar, avatar)) {
+            return error("bad_value", "avatar must be 0..65535", path(i, "avatar"));
+        }
+        if (!integer(list[i], "clip", 0, kMaxClip, clip)) {
+            return error("bad_value", "clip must be 0..65535", path(i, "clip"));
+        }
+        if (!integer(list[i], "start_offset_ms", -kMaxOffsetMs, kMaxOffsetMs, dt)) {
+            return error("bad_value", "start_offset_ms must be within ±600000",
+                         path(i, "start_offset_ms"));
+        }
+        if (i > 0) {
+            const SegmentContinuation& last = frame.continuations.back();
+            if (avatar < last.avatar || (avatar == last.avatar && dt <= last.start_offset_ms)) {
+                return error("bad_value", "continuations must be ordered by avatar, then start",
+                             path(i, "avatar"));
+            }
+        }
+        frame.continuations.push_back(
+            {static_cast<AvatarId>(avatar), static_cast<int>(clip), static_cast<int>(dt)});
+    }
+    return frame;
+}
+
+}  // namespace feint::protocol

@@ -1,0 +1,136 @@
+// Binary continuation frames (protocol/README.md, "Segment continuations (version 3)"): encode
+// and decode, with the same layout and validation, in the same order, as the C++ codec
+// (protocol/cpp/src/ContinuationCodec.cpp).
+
+/** The kind byte (offset 1) of each Feint binary frame. */
+export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2 });
+
+/** Bytes of a continuation frame's fixed header (magic, kind, format, flags, time). */
+export const CONTINUATION_HEADER_BYTES = 8;
+const MAGIC = 0x46;
+const VERSION = 1;
+const MAX_CLIP = 65535;
+const MAX_AVATAR = 65535;
+const MAX_OFFSET_MS = 600000;
+const MAX_VARINT_BYTES = 5;
+
+const asBytes = (data) => (data instanceof ArrayBuffer ? new Uint8Array(data)
+  : new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+
+const error = (code, message, field) => ({ ok: false, error: { code, message, field } });
+const path = (i, field) => `/continuations/${i}/${field}`;
+
+/**
+ * The kind byte of a Feint binary frame (ArrayBuffer, typed array or DataView): 1 for pose
+ * snapshots, 2 for continuations (BinaryFrameKind), any other byte as it is; -1 when it is not a
+ * Feint frame (shorter than 2 bytes or another magic).
+ */
+export function binaryFrameKind(data) {
+  const bytes = asBytes(data);
+  return bytes.length < 2 || bytes[0] !== MAGIC ? -1 : bytes[1];
+}
+
+// zigzag(dt) = (dt << 1) ^ (dt >> 31) as an unsigned 32-bit value, and back.
+const zigzag = (v) => ((v << 1) ^ (v >> 31)) >>> 0;
+const unzigzag = (v) => (v >>> 1) ^ -(v & 1);
+
+/**
+ * Reads an unsigned LEB128 varint of at most 5 bytes and 32 bits, in its shortest form, at
+ * reader.at (moved past it); null when the bytes are not one.
+ */
+function readVarint(bytes, reader) {
+  let value = 0;
+  for (let i = 0; i < MAX_VARINT_BYTES; ++i) {
+    if (reader.at >= bytes.length) return null;
+    const byte = bytes[reader.at++];
+    value += (byte & 0x7f) * 2 ** (7 * i);
+    if ((byte & 0x80) === 0) {
+      if (i > 0 && byte === 0) return null;  // a longer form than needed
+      return value > 0xffffffff ? null : value;
+    }
+  }
+  return null;
+}
+
+function writeVarint(out, value) {
+  let v = value >>> 0;
+  while (v >= 0x80) {
+    out.push((v & 0x7f) | 0x80);
+    v >>>= 7;
+  }
+  out.push(v);
+}
+
+/**
+ * Decodes a continuation frame (ArrayBuffer, typed array or DataView) into its meaning:
+ * {ok: true, value: {time_ms, continuations: [{avatar, clip, start_offset_ms}]}} or
+ * {ok: false, error: {code, message, field}}. Never throws.
+ */
+export function decodeContinuations(data, maxFrameBytes = 1 << 20) {
+  const bytes = asBytes(data);
+  if (bytes.length > maxFrameBytes) {
+    return error('frame_too_large', `frame of ${bytes.length} bytes exceeds ${maxFrameBytes}`, '');
+  }
+  if (bytes.length < CONTINUATION_HEADER_BYTES + 1) {
+    return error('bad_binary', 'shorter than the continuation header', '');
+  }
+  if (bytes[0] !== MAGIC) return error('bad_binary', 'not a Feint binary frame', '/magic');
+  if (bytes[1] !== BinaryFrameKind.CONTINUATIONS) return error('bad_binary', 'not a continuation frame', '/kind');
+  if (bytes[2] !== VERSION) {
+    return error('unsupported_version', 'continuation frame of another format version', '/version');
+  }
+  if (bytes[3] !== 0) return error('bad_value', 'flags must be 0', '/flags');
+  const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+  const frame = { time_ms: view.getUint32(4, true), continuations: [] };
+  const reader = { at: CONTINUATION_HEADER_BYTES };
+  const count = readVarint(bytes, reader);
+  if (count === null) return error('bad_binary', 'the count is not a varint', '/continuations');
+  // Every record takes 3 bytes at least: a count beyond what is left cannot be right.
+  if (count > Math.floor((bytes.length - reader.at) / 3)) {
+    return error('bad_binary', `length does not match ${count} continuations`, '/continuations');
+  }
+  let avatar = 0;
+  for (let i = 0; i < count; ++i) {
+    const delta = readVarint(bytes, reader);
+    if (delta === null) return error('bad_binary', 'not a varint', path(i, 'avatar'));
+    if (delta > MAX_AVATAR - avatar) return error('out_of_range', 'avatar id above 65535', path(i, 'avatar'));
+    const clip = readVarint(bytes, reader);
+    if (clip === null) return error('bad_binary', 'not a varint', path(i, 'clip'));
+    if (clip > MAX_CLIP) return error('out_of_range', 'clip id above 65535', path(i, 'clip'));
+    const offset = readVarint(bytes, reader);
+    if (offset === null) return error('bad_binary', 'not a varint', path(i, 'start_offset_ms'));
+    const dt = unzigzag(offset);
+    if (dt < -MAX_OFFSET_MS || dt > MAX_OFFSET_MS) {
+      return error('out_of_range', 'start offset beyond ±600000 ms', path(i, 'start_offset_ms'));
+    }
+    avatar += delta;
+    if (i > 0 && delta === 0 && dt <= frame.continuations[i - 1].start_offset_ms) {
+      return error('bad_value', "an avatar's continuations must start in order", path(i, 'start_offset_ms'));
+    }
+    frame.continuations.push({ avatar, clip, start_offset_ms: dt });
+  }
+  if (reader.at !== bytes.length) {
+    return error('bad_binary', 'bytes after the last continuation', '/continuations');
+  }
+  return { ok: true, value: frame };
+}
+
+/**
+ * Encodes a frame's meaning (see decodeContinuations) as a continuation frame (Uint8Array). Its
+ * continuations must be in the frame's order (by avatar, then start), as decodeContinuations
+ * gives them.
+ */
+export function encodeContinuations(frame) {
+  const out = [MAGIC, BinaryFrameKind.CONTINUATIONS, VERSION, 0];
+  const time = frame.time_ms >>> 0;
+  for (let i = 0; i < 4; ++i) out.push((time >>> (8 * i)) & 0xff);
+  writeVarint(out, frame.continuations.length);
+  let avatar = 0;
+  for (const c of frame.continuations) {
+    writeVarint(out, c.avatar - avatar);
+    avatar = c.avatar;
+    writeVarint(out, c.clip);
+    writeVarint(out, zigzag(c.start_offset_ms));
+  }
+  return Uint8Array.from(out);
+}
