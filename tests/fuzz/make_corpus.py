@@ -34,6 +34,8 @@ def protocol_seeds():
             write(target, f"{i:02d}-{slug(v['name'])}.json", v["encoded"])
     for i, v in enumerate(vectors("pose.json")):
         write("FuzzPoseSnapshot", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
+    for i, v in enumerate(vectors("continuations.json")):
+        write("FuzzContinuations", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
 
 
 def scene_seeds():
