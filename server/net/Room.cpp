@@ -89,6 +89,7 @@ void Room::build() {
     for (auto& [session, player] : m_players) {
         player.avatar.reset();
     }
+    m_pilot_by_slot.clear();
     // The crowd: rings of a square grid around the scene's spawn points, skipping cells where
     // a standing avatar would touch an obstacle or leave the field.
     const std::vector<world::SpawnPoint>& spawns = m_scene.spawnPoints();
@@ -272,6 +273,9 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     m_pending.joined.push_back({p.id, p.role, p.name});
     p.version = *version;
     m_players[session] = p;
+    if (p.avatar) {
+        m_pilot_by_slot[p.avatar->index] = session;
+    }
     sendKeyframe(session, p.version, true);
 }
 
@@ -316,12 +320,12 @@ void Room::broadcastEvents(const protocol::Events& events, int version) {
 }
 
 const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
-    for (const auto& [session, player] : m_players) {
-        if (player.avatar == avatar) {
-            return &player;
-        }
+    auto it = m_pilot_by_slot.find(avatar.index);
+    if (it == m_pilot_by_slot.end()) {
+        return nullptr;
     }
-    return nullptr;
+    auto p = m_players.find(it->second);
+    return p != m_players.end() && p->second.avatar == avatar ? &p->second : nullptr;
 }
 
 void Room::leave(std::uint64_t session) {
@@ -331,6 +335,7 @@ void Room::leave(std::uint64_t session) {
     }
     if (it->second.avatar) {
         m_sim->setCommandDirection(*it->second.avatar, std::nullopt);
+        m_pilot_by_slot.erase(it->second.avatar->index);
     }
     m_pending.left.push_back(it->second.id);
     m_players.erase(it);

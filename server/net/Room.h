@@ -17,6 +17,7 @@
 #include <random>
 #include <string>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 namespace feint::net {
@@ -159,6 +160,9 @@ class Room {
     std::unique_ptr<sim::Simulation> m_sim;
     std::vector<world::AvatarHandle> m_avatar_by_id;  // index: AvatarId
     std::map<std::uint64_t, Player> m_players;        // by session
+    /// The session piloting each avatar, by world slot (pilotOf in constant time: keyframes and
+    /// pilots' joins look every avatar up).
+    std::unordered_map<std::uint32_t, std::uint64_t> m_pilot_by_slot;
     protocol::PlayerId m_next_player = 1;
     std::size_t m_fill_next = 0;          // where the operator's fill spiral goes on
     std::mt19937 m_wander_rng;            // the wandering commands, seeded by the room's seed
