@@ -1,13 +1,8 @@
 #include "world/RocketLauncher.h"
 
-#include <cmath>
+#include "core/RandomRockets.h"
 
 namespace feint::world {
-namespace {
-
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-
-}  // namespace
 
 RocketLauncher::RocketLauncher(RocketLauncherSettings settings)
     : m_settings(settings), m_rng(settings.seed) {}
@@ -22,12 +17,8 @@ std::optional<RocketAim> RocketLauncher::aim(const World& world, AvatarHandle ta
     if (!p) {
         return std::nullopt;
     }
-    const double yaw = yaw_deg * kDegToRad;
-    const double pitch = pitch_deg * kDegToRad;
     // From the aim point towards the launch point; yaw 0 is +Z, as motion::Placement.
-    const glm::vec3 dir{static_cast<float>(std::cos(pitch) * std::sin(yaw)),
-                        static_cast<float>(std::fabs(std::sin(pitch))),
-                        static_cast<float>(std::cos(pitch) * std::cos(yaw))};
+    const glm::vec3 dir = core::launchOffset({yaw_deg, pitch_deg});
     RocketAim out;
     out.target = *p;
     out.origin = *p + dir * static_cast<float>(m_settings.dist_m);
@@ -46,10 +37,8 @@ std::optional<RocketHandle> RocketLauncher::update(World& world, AvatarHandle ta
     if (world.rocketsAlive(m_settings.shooter) >= m_settings.max_alive) {
         return std::nullopt;
     }
-    const double yaw_deg = static_cast<double>(m_rng() % 18u) * 20.0;
-    const double pitch_deg =
-        m_settings.pitch_deg ? *m_settings.pitch_deg : static_cast<double>(m_rng() % 18u) * 20.0;
-    const std::optional<RocketAim> a = aim(world, target, yaw_deg, pitch_deg);
+    const core::LaunchDirection d = core::drawLaunchDirection(m_rng, m_settings.pitch_deg);
+    const std::optional<RocketAim> a = aim(world, target, d.yaw_deg, d.pitch_deg);
     if (!a) {
         return std::nullopt;
     }

@@ -3,6 +3,7 @@
 #include "bot/AvatarMirror.h"
 #include "bot/RandomRocketModel.h"
 #include "bot/SceneObstacles.h"
+#include "core/RandomRockets.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/MotionGraph.h"
 #include "motion/MotionLibraryFile.h"
@@ -15,6 +16,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <random>
 
 using namespace feint;
 using namespace feint::bot;
@@ -101,6 +103,26 @@ TEST_CASE(
         CHECK(x.yaw_deg == y.yaw_deg);
         CHECK(x.pitch_deg == y.pitch_deg);
         CHECK(x.origin_m.y >= target.y);  // folded above the horizon
+    }
+}
+
+TEST_CASE(
+    "RandomRocketModel: draws the rockets of the shared Figure 6.23 definition, as the "
+    "world's launcher does") {
+    // The world's launcher draws with core::drawLaunchDirection and places with launchOffset
+    // from its own seeded generator: the bot's model, seeded alike, gives the same shots.
+    for (const std::optional<double> pitch :
+         {std::optional<double>(30.0), std::optional<double>()}) {
+        RandomRocketModel model({pitch, 25.0, 20.0, 11u});
+        std::mt19937 rng(11u);
+        const glm::vec3 target{-3.0f, 1.2f, 4.0f};
+        for (int i = 0; i < 40; ++i) {
+            const RocketShot s = model.draw(target);
+            const core::LaunchDirection d = core::drawLaunchDirection(rng, pitch);
+            CHECK(s.yaw_deg == d.yaw_deg);
+            CHECK(s.pitch_deg == d.pitch_deg);
+            CHECK(s.origin_m == target + core::launchOffset(d) * 25.0f);
+        }
     }
 }
 
