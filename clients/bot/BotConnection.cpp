@@ -63,6 +63,14 @@ void BotConnection::start(double now_ms) {
     }
     con->set_open_handshake_timeout(10000);
     con->set_close_handshake_timeout(2000);
+    // No Nagle: a fire request goes out at once, not after the ACK of the frame before it.
+    con->set_tcp_pre_init_handler([this](websocketpp::connection_hdl h) {
+        std::error_code e;
+        WsClient::connection_ptr c = m_client.get_con_from_hdl(h, e);
+        if (!e && c) {
+            c->get_socket().set_option(asio::ip::tcp::no_delay(true), e);
+        }
+    });
     con->set_open_handler([this](websocketpp::connection_hdl) { onOpen(); });
     con->set_close_handler([this](websocketpp::connection_hdl) { onClose(false); });
     con->set_fail_handler([this](websocketpp::connection_hdl) { onClose(true); });
@@ -317,10 +325,24 @@ void BotConnection::onKeyframe(const protocol::Keyframe& keyframe) {
         }
     }
     m_last_events_ms = m_now_ms;
+    m_last_stream_ms = m_now_ms;
+    m_last_stream_t_ms = keyframe.time_ms;
+}
+
+void BotConnection::streamFrame(std::int64_t time_ms) {
+    if (m_last_stream_ms >= 0.0) {
+        const double gap = m_now_ms - m_last_stream_ms;
+        m_stats.max_stream_gap_ms = std::max(m_stats.max_stream_gap_ms, gap);
+        m_stats.max_stream_delay_ms = std::max(
+            m_stats.max_stream_delay_ms, gap - static_cast<double>(time_ms - m_last_stream_t_ms));
+    }
+    m_last_stream_ms = m_now_ms;
+    m_last_stream_t_ms = time_ms;
 }
 
 void BotConnection::onEvents(const protocol::Events& events) {
     ++m_stats.events_messages;
+    streamFrame(events.time_ms);
     if (m_last_events_ms >= 0.0) {
         m_stats.max_event_gap_ms = std::max(m_stats.max_event_gap_ms, m_now_ms - m_last_events_ms);
     }
@@ -411,6 +433,7 @@ void BotConnection::onContinuations(const std::string& payload) {
         return;
     }
     const protocol::ContinuationFrame& frame = std::get<protocol::ContinuationFrame>(decoded);
+    streamFrame(frame.time_ms);
     m_latest_t_ms = std::max(m_latest_t_ms, static_cast<double>(frame.time_ms));
     if (m_library == nullptr) {
         return;  // a watcher without the library evaluates no pose: its mirror is not kept

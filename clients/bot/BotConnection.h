@@ -78,6 +78,9 @@ class BotConnection {
     void onPoses(const std::string& payload);
     /// A tick's continuations (protocol 3), into the mirror.
     void onContinuations(const std::string& payload);
+    /// A frame of the room's stream (events or continuations) of server time `time_ms`: its
+    /// gap and delay from the one before.
+    void streamFrame(std::int64_t time_ms);
     void send(const protocol::ClientMessage& message);
     void sendFlood();
     void closeNow(std::uint16_t code, const std::string& reason);
@@ -132,6 +135,8 @@ class BotConnection {
     std::set<protocol::RocketId> m_ended;
     std::set<protocol::RocketId> m_launched_early;  // own launches seen before their ack
     double m_last_launch_t_ms = -1e30;              // server time of the last own launch event
+    double m_last_stream_ms = -1.0;                 // when the last stream frame came (local ms)
+    std::int64_t m_last_stream_t_ms = 0;            // and its server time
     double m_latest_t_ms = -1e30;  // server time of the latest events, continuations or keyframe
     std::size_t m_round_robin = 0;
     std::optional<protocol::AvatarId> m_aim_target;

@@ -22,6 +22,8 @@ void ConnectionStats::merge(const ConnectionStats& o) {
     rtt_ms.merge(o.rtt_ms);
     event_latency_ms.merge(o.event_latency_ms);
     max_event_gap_ms = std::max(max_event_gap_ms, o.max_event_gap_ms);
+    max_stream_gap_ms = std::max(max_stream_gap_ms, o.max_stream_gap_ms);
+    max_stream_delay_ms = std::max(max_stream_delay_ms, o.max_stream_delay_ms);
     bytes_received += o.bytes_received;
     messages_received += o.messages_received;
     events_messages += o.events_messages;

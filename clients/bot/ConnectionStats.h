@@ -28,6 +28,12 @@ struct ConnectionStats {
     SampleSet rtt_ms;               ///< ping/pong round trips
     SampleSet event_latency_ms;     ///< receipt minus the events' server time (clock-corrected)
     double max_event_gap_ms = 0.0;  ///< longest wait between two events messages
+    /// Longest wait between two frames of the room's stream (events or continuations).
+    double max_stream_gap_ms = 0.0;
+    /// The most a stream frame came later than the one before it by more than the server's
+    /// clock moved between them (wall gap minus the gap of their `t`): a stall on the way,
+    /// where a gap of quiet time (nothing to say) scores about 0.
+    double max_stream_delay_ms = 0.0;
     long long bytes_received = 0;
     long long messages_received = 0;
     long long events_messages = 0;

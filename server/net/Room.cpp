@@ -928,6 +928,7 @@ RoomSummary Room::summary() const {
     RoomSummary s = m_summary;
     s.tick_p50_ms = m_tick_ms.percentile(0.50);
     s.tick_p99_ms = m_tick_ms.percentile(0.99);
+    s.tick_max_ms = m_tick_ms.max();
     s.plan_p99_ms = m_plan_ms.percentile(0.99);
     s.world_p99_ms = m_world_ms.percentile(0.99);
     s.publish_p99_ms = m_publish_ms.percentile(0.99);
@@ -941,6 +942,12 @@ void Room::run() {
         std::chrono::duration<double>(1.0 / m_scenario.simulation.tick_hz));
     Clock::time_point next = Clock::now();
     while (!m_stop.load()) {
+        const double late_ms =
+            std::chrono::duration<double, std::milli>(Clock::now() - next).count();
+        {
+            std::lock_guard<std::mutex> lock(m_summary_mutex);
+            m_summary.tick_late_max_ms = std::max(m_summary.tick_late_max_ms, late_ms);
+        }
         tickOnce();
         next += period;
         const Clock::time_point now = Clock::now();

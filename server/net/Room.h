@@ -30,6 +30,10 @@ struct RoomSummary {
     std::int64_t ticks = 0;
     double tick_p50_ms = 0.0;
     double tick_p99_ms = 0.0;
+    double tick_max_ms = 0.0;
+    /// The longest a tick started after its time in the room's fixed-rate schedule (the tick
+    /// thread woke late, or the tick before ran over): a stall clients see as a gap.
+    double tick_late_max_ms = 0.0;
     double plan_p99_ms = 0.0;
     double world_p99_ms = 0.0;
     double publish_p99_ms = 0.0;

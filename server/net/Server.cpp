@@ -742,6 +742,8 @@ struct Server::Impl {
                                   {"avatars", s.avatars},
                                   {"tick_p50_ms", s.tick_p50_ms},
                                   {"tick_p99_ms", s.tick_p99_ms},
+                                  {"tick_max_ms", s.tick_max_ms},
+                                  {"tick_late_max_ms", s.tick_late_max_ms},
                                   {"plan_p99_ms", s.plan_p99_ms},
                                   {"world_p99_ms", s.world_p99_ms},
                                   {"publish_p99_ms", s.publish_p99_ms},
@@ -784,18 +786,22 @@ int Server::run() {
     s.ws.set_reuse_addr(true);
     s.ws.set_listen_backlog(1024);
     s.ws.set_max_message_size(s.config.max_message_bytes);
-    if (s.config.socket_send_buffer_bytes > 0) {
-        // Set on each accepted socket before the handshake; a fixed size also turns the
-        // kernel's send-buffer autotuning off for it.
-        s.ws.set_tcp_pre_init_handler([&s](Hdl h) {
-            std::error_code ec;
-            WsServer::connection_ptr con = s.ws.get_con_from_hdl(h, ec);
+    // Set on each accepted socket before the handshake. No Nagle: a tick's frames are small
+    // and go out at once (with it, one waited for the ACK of the one before: 40 ms at a time
+    // behind the peer's delayed ACKs). A fixed send buffer also turns the kernel's send-buffer
+    // autotuning off for the socket.
+    s.ws.set_tcp_pre_init_handler([&s](Hdl h) {
+        std::error_code ec;
+        WsServer::connection_ptr con = s.ws.get_con_from_hdl(h, ec);
+        if (ec || !con) {
+            return;
+        }
+        con->get_socket().set_option(asio::ip::tcp::no_delay(true), ec);
+        if (s.config.socket_send_buffer_bytes > 0) {
             const int bytes = static_cast<int>(s.config.socket_send_buffer_bytes);
-            if (!ec && con) {
-                con->get_socket().set_option(asio::socket_base::send_buffer_size(bytes), ec);
-            }
-        });
-    }
+            con->get_socket().set_option(asio::socket_base::send_buffer_size(bytes), ec);
+        }
+    });
     s.ws.set_http_handler([&s](Hdl h) { s.onHttp(h); });
     s.ws.set_validate_handler([&s](Hdl h) { return s.onValidate(h); });
     s.ws.set_open_handler([&s](Hdl h) { s.onOpen(h); });
