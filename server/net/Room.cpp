@@ -294,17 +294,34 @@ std::vector<std::shared_ptr<const std::string>> Room::keyframeFrames(int version
 }
 
 void Room::sendKeyframe(std::uint64_t session, int version, bool joined) {
-    bool first = true;
-    for (std::shared_ptr<const std::string>& frame : keyframeFrames(version)) {
-        RoomOutput out;
-        out.session = session;
-        out.payload = std::move(frame);
-        out.joined = joined && first;
-        out.keyframe = true;
-        out.version = version;
-        m_out.push_back(std::move(out));
-        first = false;
+    m_keyframes_due.push_back({session, version, joined});
+}
+
+void Room::flushKeyframes() {
+    // One keyframe (of each version asked for) serves every session that asked this tick: it
+    // is the same state for all of them, and a crowd's costs milliseconds to build and encode.
+    std::map<int, std::vector<std::shared_ptr<const std::string>>> frames;  // by version
+    for (const KeyframeDue& due : m_keyframes_due) {
+        if (m_players.count(due.session) == 0) {
+            continue;  // left in the same tick
+        }
+        auto it = frames.find(due.version);
+        if (it == frames.end()) {
+            it = frames.emplace(due.version, keyframeFrames(due.version)).first;
+        }
+        bool first = true;
+        for (const std::shared_ptr<const std::string>& frame : it->second) {
+            RoomOutput out;
+            out.session = due.session;
+            out.payload = frame;
+            out.joined = due.joined && first;
+            out.keyframe = true;
+            out.version = due.version;
+            m_out.push_back(std::move(out));
+            first = false;
+        }
     }
+    m_keyframes_due.clear();
 }
 
 void Room::broadcastEvents(const protocol::Events& events, int version) {
@@ -860,6 +877,7 @@ void Room::tickOnce() {
                 std::make_move_iterator(inputs.end()));
         }
         wanderPhase();
+        flushKeyframes();
     });
     if (m_reset_by) {
         const std::uint64_t by = *m_reset_by;

@@ -141,8 +141,11 @@ class Room {
     protocol::Keyframe keyframe() const;
     /// The keyframe as a client of `version` reads it: in parts (2), whole (1).
     std::vector<std::shared_ptr<const std::string>> keyframeFrames(int version) const;
-    /// Sends the keyframe to one session; `joined`: its first frame makes it a room member.
+    /// Asks for a keyframe for one session, sent at the end of the tick's inputs
+    /// (flushKeyframes); `joined`: its first frame makes it a room member.
     void sendKeyframe(std::uint64_t session, int version, bool joined);
+    /// Sends the keyframes asked for this tick, each version built once for all of them.
+    void flushKeyframes();
     /// Broadcasts events to the sessions of one protocol version, split to fit the limits.
     void broadcastEvents(const protocol::Events& events, int version);
     protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
@@ -173,6 +176,12 @@ class Room {
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
     protocol::Events m_pending;           // this tick's joined/left/spawned/health
     std::vector<protocol::AvatarId> m_pending_segments;  // spawned this tick: first segments
+    struct KeyframeDue {
+        std::uint64_t session = 0;
+        int version = 0;
+        bool joined = false;  ///< its first frame marks the session joined
+    };
+    std::vector<KeyframeDue> m_keyframes_due;  // asked for in this tick's inputs
     std::vector<RoomOutput> m_out;
     std::optional<std::uint64_t> m_reset_by;  // the session whose op_reset waits for the tick's end
 
