@@ -221,11 +221,44 @@ void World::step(double dt_s) {
     }
     const double t0 = m_time;
     const double t1 = t0 + dt_s;
-    for (const RocketHandle h : m_rockets.handles()) {
+    const std::vector<RocketHandle> rockets = m_rockets.handles();
+    if (!rockets.empty()) {
+        boundAvatarsDuring(t0, t1);
+    }
+    for (const RocketHandle h : rockets) {
         sweepRocket(h, t0, t1);
     }
     m_time = t1;
     dropFinishedSegments();
+}
+
+void World::boundAvatarsDuring(double t0, double t1) {
+    m_step_avatars = m_avatars.handles();
+    m_step_bounds.resize(m_step_avatars.size());
+    for (std::size_t k = 0; k < m_step_avatars.size(); ++k) {
+        const Avatar& av = *m_avatars.get(m_step_avatars[k]);
+        // A sweep at time tm plays segment i, the last that started by tm (the first before
+        // any), at segmentFrameAt(tm), which never falls as tm grows: over [t0, t1] the frames
+        // of segment i lie between those at the ends of the time it is the one played.
+        std::size_t i = 0;
+        while (i + 1 < av.segments.size() && av.segments[i + 1].start_time_s <= t0) {
+            ++i;
+        }
+        motion::Aabb bound = motion::Aabb::empty();
+        for (; i < av.segments.size(); ++i) {
+            const motion::MotionSegment& s = av.segments[i];
+            const bool last = i + 1 == av.segments.size();
+            const double from = std::max(t0, s.start_time_s);
+            const double until = last ? t1 : std::min(t1, av.segments[i + 1].start_time_s);
+            const int f0 = segmentFrameAt(m_library, s, std::min(from, until));
+            const int f1 = segmentFrameAt(m_library, s, until);
+            bound.merge(m_volumes.clipBound(s.clip, s.placement, f0, f1 + 1));
+            if (last || av.segments[i + 1].start_time_s > t1) {
+                break;
+            }
+        }
+        m_step_bounds[k] = bound;
+    }
 }
 
 void World::sweepRocket(RocketHandle handle, double t0, double t1) {
@@ -236,7 +269,7 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
         // Sub-steps no longer than one frame, so each sees the frame playing at its time.
         const double frame_s = 1.0 / m_library.fps();
         const int n = std::max(1, static_cast<int>(std::ceil((b - a) / frame_s - 1e-9)));
-        const std::vector<AvatarHandle> avatars = m_avatars.handles();
+        const std::vector<AvatarHandle>& avatars = m_step_avatars;
         motion::PartBoxes parts{};
         for (int k = 0; k < n; ++k) {
             const double sa = a + (b - a) * k / n;
@@ -249,9 +282,15 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                 best.fraction = c->fraction;
                 best.contact = *c;
             }
-            for (const AvatarHandle ah : avatars) {
+            const motion::Aabb sweep{glm::min(p0, p1), glm::max(p0, p1)};
+            for (std::size_t j = 0; j < avatars.size(); ++j) {
+                const AvatarHandle ah = avatars[j];
                 if (m_settings.rockets_hit_only_their_target && r.target && *r.target != ah) {
                     continue;
+                }
+                if (!sweep.overlaps(m_step_bounds[j]) ||
+                    !segmentHitsBox(p0, p1, m_step_bounds[j])) {
+                    continue;  // misses every frame it may show over the step
                 }
                 // Frames only: the world plays each segment unblended, clamped at its end.
                 const Avatar& av = *m_avatars.get(ah);

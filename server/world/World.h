@@ -126,6 +126,10 @@ class World {
         motion::BodyPart part = motion::BodyPart::Pelvis;
         SceneContact contact;
     };
+    /// The avatars (m_step_avatars, in handle order) and a box around every part box any of
+    /// them may show a rocket's sweep over [t0, t1] (m_step_bounds): a rocket that misses an
+    /// avatar's box cannot hit it, so the sweeps of many rockets skip it at once.
+    void boundAvatarsDuring(double t0, double t1);
     void sweepRocket(RocketHandle handle, double t0, double t1);
     /// Removes an ended rocket and its shooter's count.
     void endRocket(RocketHandle handle);
@@ -145,6 +149,8 @@ class World {
     HandlePool<Rocket, RocketTag> m_rockets;
     std::unordered_map<int, int> m_alive_by_shooter;  ///< shooter -> live rockets (none: absent)
     std::vector<WorldEvent> m_events;
+    std::vector<AvatarHandle> m_step_avatars;  ///< boundAvatarsDuring's, for the step's sweeps
+    std::vector<motion::Aabb> m_step_bounds;
 };
 
 template <typename Fn>
