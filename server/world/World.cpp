@@ -300,6 +300,7 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                 }
                 const motion::MotionSegment& s = av.segments[i];
                 const int frame = segmentFrameAt(m_library, s, tm);
+                ++m_swept_frames;
                 const std::optional<float> near =
                     segmentHitsBox(p0, p1, m_volumes.frameBound(s.clip, frame, s.placement));
                 if (!near || *near >= best.fraction) {

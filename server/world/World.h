@@ -97,6 +97,10 @@ class World {
 
     /// Launches a rocket now; nullopt when the rocket slots are full or the numbers are not
     /// finite (lifetime must be positive).
+    /// Avatar frames placed by rockets' sweeps so far (a work counter): a sweep places the
+    /// frame of an avatar only when it passes through the avatar's box for the step.
+    std::int64_t sweptFrames() const { return m_swept_frames; }
+
     std::optional<RocketHandle> launchRocket(const glm::vec3& origin, const glm::vec3& velocity,
                                              double lifetime_s, int shooter,
                                              std::optional<AvatarHandle> target = std::nullopt);
@@ -151,6 +155,7 @@ class World {
     std::vector<WorldEvent> m_events;
     std::vector<AvatarHandle> m_step_avatars;  ///< boundAvatarsDuring's, for the step's sweeps
     std::vector<motion::Aabb> m_step_bounds;
+    std::int64_t m_swept_frames = 0;
 };
 
 template <typename Fn>

@@ -231,6 +231,38 @@ TEST_CASE("World: every launched rocket ends in exactly one of hit, obstacle, ex
     CHECK(200.0 - health == Approx(health_lost));
 }
 
+TEST_CASE("World: a rocket's sweep places only the avatars whose box for the step it meets") {
+    const Scene field = feint::test::shippedScene("open_field");
+    feint::world::WorldSettings settings;
+    settings.max_avatars = 100;
+    World world(field, feint::test::library(), feint::test::volumes(), settings);
+    // A 10 x 10 crowd standing 3 m apart (x, z from 0 to 27 m).
+    for (int i = 0; i < 100; ++i) {
+        REQUIRE(world.spawnAvatar(
+            {{3.0f * static_cast<float>(i % 10), 3.0f * static_cast<float>(i / 10)}, 0.0f}, 13));
+    }
+    // Over the crowd's heads, across it: no avatar's frame is placed.
+    world.launchRocket({-5.0f, 6.0f, 13.5f}, {20.0f, 0.0f, 0.0f}, 2.0, 7);
+    for (int k = 0; k < 120; ++k) {
+        world.step(1.0 / 60.0);
+    }
+    CHECK(world.sweptFrames() == 0);
+    // Through the first row at chest height: only its ten avatars' frames, at most once a step
+    // each, and the first one in its way is hit.
+    world.launchRocket({-5.0f, 1.3f, 0.0f}, {20.0f, 0.0f, 0.0f}, 2.0, 7);
+    bool hit = false;
+    int steps = 0;
+    for (; steps < 120 && !world.rockets().empty(); ++steps) {
+        world.step(1.0 / 60.0);
+        for (const WorldEvent& e : world.drainEvents()) {
+            hit = hit || e.kind == WorldEventKind::RocketHit;
+        }
+    }
+    CHECK(hit);
+    CHECK(world.sweptFrames() > 0);
+    CHECK(world.sweptFrames() <= 2 * steps);  // the row's nearest one or two, not the crowd
+}
+
 TEST_CASE("World: the same seed and inputs give the same hash, side by side and golden") {
     std::vector<std::uint64_t> a;
     std::vector<std::uint64_t> b;
