@@ -5,13 +5,14 @@
 //   t<n>        the room ticks n + 1 times (n a digit)
 //   x<s>        session s leaves;  r<s>  session s is sent a keyframe (a resync)
 // Messages that do not decode are dropped, as the server drops them. Every frame the room hands
-// over must decode as a server message (text) or a pose snapshot (binary); a crash, a
-// sanitizer report or a leak is a finding too.
+// over must decode as a server message (text) or, binary, as a pose snapshot or a continuation
+// frame (protocol 3); a crash, a sanitizer report or a leak is a finding too.
 #include "FuzzCheck.h"
 #include "TestPaths.h"
 
 #include "motion/MotionLibraryFile.h"
 #include "net/Room.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 #include "world/ClipVolumes.h"
@@ -57,7 +58,11 @@ struct Fixture {
 void checkFrames(const std::vector<net::RoomOutput>& outs) {
     for (const net::RoomOutput& out : outs) {
         FEINT_FUZZ_CHECK(out.payload != nullptr, "a frame without a payload");
-        if (out.binary) {
+        if (out.binary && protocol::binaryFrameKind(*out.payload) == 2) {
+            const auto decoded = protocol::decodeContinuations(*out.payload);
+            const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
+            FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
+        } else if (out.binary) {
             const auto decoded = protocol::decodePoseSnapshot(*out.payload);
             const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
             FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());

@@ -141,8 +141,8 @@ def bvh_seeds():
 def room_seeds():
     # FuzzRoom scripts: "<session><json>" a client message, "t<n>" n + 1 ticks, "x<s>" a leave,
     # "r<s>" a resync (FuzzRoom.cpp). Operators' tokens are not checked by the room.
-    def hello(role, **extra):
-        return json.dumps({"type": "hello", "v": 1, "role": role, "room": "fuzz", **extra})
+    def hello(role, v=1, **extra):
+        return json.dumps({"type": "hello", "v": v, "role": role, "room": "fuzz", **extra})
 
     op = {"token": "t", "room": "fuzz"}
     cam = json.dumps({"type": "cam", "seq": 1, "p": [0, 1200, -12000], "yaw": 0, "pitch": 0})
@@ -171,6 +171,13 @@ def room_seeds():
             "3" + hello("pilot"), "1" + hello("spectator"), "1" + fire(1), "3" + cam,
             "1" + json.dumps({"type": "op_reset", **op}), "r1", "t1", "x3", "3" + hello("pilot"),
             "t1", "r1", "t0"],
+        "04-every-version-under-fire.txt": [
+            "1" + hello("spectator", v=3), "2" + hello("shooter", v=[1, 2, 3]),
+            "3" + hello("pilot", v=2, a=0), "4" + hello("operator", v=3, token="t"),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "2" + cam, "t9", "2" + fire(2),
+            "3" + json.dumps({"type": "cmd", "seq": 1, "c": "forward", "vy": 0}), "t9", "r1",
+            "t9", "x3", "4" + json.dumps({"type": "op_spawn", **op, "p": [3000, 2000], "y": 0}),
+            "t9"],
     }
     for name, lines in scripts.items():
         write("FuzzRoom", name, "\n".join(lines) + "\n")
