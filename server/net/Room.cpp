@@ -279,20 +279,6 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     sendKeyframe(session, p.version, true);
 }
 
-std::vector<std::shared_ptr<const std::string>> Room::keyframeFrames(int version) const {
-    std::vector<std::shared_ptr<const std::string>> frames;
-    if (version < 2) {
-        frames.push_back(std::make_shared<const std::string>(
-            protocol::encode(protocol::ServerMessage(keyframe()))));
-        return frames;
-    }
-    for (protocol::Keyframe& part : splitKeyframe(keyframe())) {
-        frames.push_back(std::make_shared<const std::string>(
-            protocol::encode(protocol::ServerMessage(std::move(part)))));
-    }
-    return frames;
-}
-
 void Room::sendKeyframe(std::uint64_t session, int version, bool joined) {
     m_keyframes_due.push_back({session, version, joined});
 }
@@ -307,7 +293,7 @@ void Room::flushKeyframes() {
         }
         auto it = frames.find(due.version);
         if (it == frames.end()) {
-            it = frames.emplace(due.version, keyframeFrames(due.version)).first;
+            it = frames.emplace(due.version, keyframeFrames(keyframe(), due.version)).first;
         }
         bool first = true;
         for (const std::shared_ptr<const std::string>& frame : it->second) {
@@ -322,18 +308,6 @@ void Room::flushKeyframes() {
         }
     }
     m_keyframes_due.clear();
-}
-
-void Room::broadcastEvents(const protocol::Events& events, int version) {
-    for (protocol::Events& part : splitEvents(events)) {
-        RoomOutput out;
-        out.session = 0;
-        out.payload = std::make_shared<const std::string>(
-            protocol::encode(protocol::ServerMessage(std::move(part))));
-        out.droppable = true;
-        out.version = version;
-        m_out.push_back(std::move(out));
-    }
 }
 
 const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
@@ -467,7 +441,7 @@ void Room::reset(std::uint64_t session) {
     for (const auto& [s, pl] : m_players) {
         auto it = frames.find(pl.version);
         if (it == frames.end()) {
-            it = frames.emplace(pl.version, keyframeFrames(pl.version)).first;
+            it = frames.emplace(pl.version, keyframeFrames(keyframe(), pl.version)).first;
         }
         for (const std::shared_ptr<const std::string>& frame : it->second) {
             RoomOutput out;
@@ -696,19 +670,8 @@ void Room::publish() {
     for (const auto& [session, player] : m_players) {
         versions.insert(player.version);
     }
-    for (const int version : versions) {
-        VersionedTick tick = forVersion(ev, segments, version);
-        if (tick.continuations) {
-            RoomOutput out;
-            out.session = 0;
-            out.payload = std::make_shared<const std::string>(
-                protocol::encodeContinuations(*tick.continuations));
-            out.binary = true;
-            out.droppable = true;
-            out.version = version;
-            m_out.push_back(std::move(out));
-        }
-        broadcastEvents(tick.events, version);
+    for (RoomOutput& out : tickBroadcasts(ev, segments, versions)) {
+        m_out.push_back(std::move(out));
     }
 }
 

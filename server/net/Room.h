@@ -139,15 +139,11 @@ class Room {
     void sendTrees();
     void sendPoses();
     protocol::Keyframe keyframe() const;
-    /// The keyframe as a client of `version` reads it: in parts (2), whole (1).
-    std::vector<std::shared_ptr<const std::string>> keyframeFrames(int version) const;
     /// Asks for a keyframe for one session, sent at the end of the tick's inputs
     /// (flushKeyframes); `joined`: its first frame makes it a room member.
     void sendKeyframe(std::uint64_t session, int version, bool joined);
     /// Sends the keyframes asked for this tick, each version built once for all of them.
     void flushKeyframes();
-    /// Broadcasts events to the sessions of one protocol version, split to fit the limits.
-    void broadcastEvents(const protocol::Events& events, int version);
     protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
                                         std::int64_t now_ms) const;
     std::int64_t nowMs() const;

@@ -1,5 +1,7 @@
 #include "net/Stream.h"
 
+#include "protocol/JsonCodec.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -85,6 +87,46 @@ VersionedTick forVersion(const protocol::Events& events, const std::vector<TickS
         out.continuations = std::move(frame);
     }
     return out;
+}
+
+std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
+                                       const std::vector<TickSegment>& segments,
+                                       const std::set<int>& versions) {
+    std::vector<RoomOutput> outs;
+    const auto broadcast = [&](std::string payload, bool binary, int version) {
+        RoomOutput out;
+        out.session = 0;
+        out.payload = std::make_shared<const std::string>(std::move(payload));
+        out.binary = binary;
+        out.droppable = true;
+        out.version = version;
+        outs.push_back(std::move(out));
+    };
+    for (const int version : versions) {
+        VersionedTick tick = forVersion(events, segments, version);
+        if (tick.continuations) {
+            broadcast(protocol::encodeContinuations(*tick.continuations), true, version);
+        }
+        for (protocol::Events& part : splitEvents(tick.events)) {
+            broadcast(protocol::encode(protocol::ServerMessage(std::move(part))), false, version);
+        }
+    }
+    return outs;
+}
+
+std::vector<std::shared_ptr<const std::string>> keyframeFrames(const protocol::Keyframe& keyframe,
+                                                               int version) {
+    std::vector<std::shared_ptr<const std::string>> frames;
+    if (version < 2) {
+        frames.push_back(std::make_shared<const std::string>(
+            protocol::encode(protocol::ServerMessage(keyframe))));
+        return frames;
+    }
+    for (protocol::Keyframe& part : splitKeyframe(keyframe)) {
+        frames.push_back(std::make_shared<const std::string>(
+            protocol::encode(protocol::ServerMessage(std::move(part)))));
+    }
+    return frames;
 }
 
 std::vector<protocol::Events> splitEvents(const protocol::Events& events) {

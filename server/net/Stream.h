@@ -2,10 +2,14 @@
 
 #include "motion/MotionLibrary.h"
 #include "motion/MotionSegment.h"
+#include "net/RoomInput.h"
 #include "protocol/ContinuationCodec.h"
 #include "protocol/ServerMessages.h"
 
+#include <memory>
 #include <optional>
+#include <set>
+#include <string>
 
 #include <vector>
 
@@ -43,6 +47,17 @@ struct VersionedTick {
 /// a tuple).
 VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
                          int version);
+
+/// A tick's broadcasts to the sessions of each of `versions`, in the order they go out: for
+/// each version (forVersion), its continuation frame, then its events messages split to fit the
+/// limits (splitEvents). All droppable: a client that skips one waits for its next keyframe.
+std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
+                                       const std::vector<TickSegment>& segments,
+                                       const std::set<int>& versions);
+
+/// A keyframe's frames for sessions of `version`: whole (1), in parts (2 and 3: splitKeyframe).
+std::vector<std::shared_ptr<const std::string>> keyframeFrames(const protocol::Keyframe& keyframe,
+                                                               int version);
 
 /// One tick's events as messages whose lists fit the protocol's limits, in order: applying them
 /// one after the other is applying `events` (each list is cut where it fills a message, and the

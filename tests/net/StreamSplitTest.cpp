@@ -1,5 +1,6 @@
 // The stream's splitting (server/net/Stream.h): messages within the protocol's list limits that
-// add up, in order, to what was to be sent; and which segments a client predicts.
+// add up, in order, to what was to be sent; which segments a client predicts; and what each
+// protocol version is sent of a tick.
 
 #include "net/Stream.h"
 
@@ -8,6 +9,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 
 using namespace feint;
 using protocol::Events;
@@ -150,4 +152,74 @@ TEST_CASE("splitKeyframe: parts within the limits, each avatar with its segments
     REQUIRE(one.size() == 1);
     CHECK_FALSE(one[0].part);
     CHECK_FALSE(one[0].parts);
+}
+
+TEST_CASE("tickBroadcasts: each version its stream, continuations before the events") {
+    Events events;
+    events.time_ms = 5000;
+    events.removed.push_back(9);
+    // Avatar 3 spawned (its segment a tuple in every version), 1 goes on predictably, 2 and 4
+    // continue (4 twice in the tick), listed out of avatar order.
+    std::vector<net::TickSegment> segments;
+    const auto add = [&](protocol::AvatarId a, int clip, int dt, bool predictable,
+                         bool continuation) {
+        protocol::SegmentEvent s = segment(a, clip);
+        s.start_offset_ms = dt;
+        segments.push_back({s, predictable, continuation});
+    };
+    add(3, 13, 0, false, false);
+    add(4, 5, 2, false, true);
+    add(1, 7, 4, true, true);
+    add(2, 6, 8, false, true);
+    add(4, 8, 40, false, true);
+    const std::vector<net::RoomOutput> outs = net::tickBroadcasts(events, segments, {1, 2, 3});
+    std::map<int, std::vector<const net::RoomOutput*>> by_version;
+    for (const net::RoomOutput& o : outs) {
+        CHECK(o.session == 0);
+        CHECK(o.droppable);
+        by_version[o.version].push_back(&o);
+    }
+    REQUIRE(by_version.size() == 3);
+    const auto events_of = [](const net::RoomOutput* o) {
+        return std::get<Events>(
+            std::get<protocol::ServerMessage>(protocol::decodeServerMessage(*o->payload)));
+    };
+    // Version 1: one events message with all five segments; 2: four (the predictable one out).
+    REQUIRE(by_version[1].size() == 1);
+    CHECK(events_of(by_version[1][0]).segments.size() == 5);
+    REQUIRE(by_version[2].size() == 1);
+    CHECK(events_of(by_version[2][0]).segments.size() == 4);
+    // Version 3: the continuation frame, by avatar, then the events with the spawn's segment.
+    REQUIRE(by_version[3].size() == 2);
+    REQUIRE(by_version[3][0]->binary);
+    const auto frame = std::get<protocol::ContinuationFrame>(
+        protocol::decodeContinuations(*by_version[3][0]->payload));
+    CHECK(frame.time_ms == 5000);
+    REQUIRE(frame.continuations.size() == 3);
+    CHECK(frame.continuations[0].avatar == 2);
+    CHECK(frame.continuations[1].avatar == 4);
+    CHECK(frame.continuations[1].clip == 5);
+    CHECK(frame.continuations[2].avatar == 4);
+    CHECK(frame.continuations[2].clip == 8);
+    const Events v3 = events_of(by_version[3][1]);
+    REQUIRE(v3.segments.size() == 1);
+    CHECK(v3.segments[0].avatar == 3);
+    CHECK(v3.removed == std::vector<protocol::AvatarId>{9});
+}
+
+TEST_CASE("tickBroadcasts: an avatar's two continuations within a millisecond go as tuples") {
+    Events events;
+    events.time_ms = 100;
+    std::vector<net::TickSegment> segments;
+    for (const int clip : {5, 6}) {
+        protocol::SegmentEvent s = segment(4, clip);
+        s.start_offset_ms = 3;
+        segments.push_back({s, false, true});
+    }
+    const std::vector<net::RoomOutput> outs = net::tickBroadcasts(events, segments, {3});
+    REQUIRE(outs.size() == 1);
+    CHECK_FALSE(outs[0].binary);
+    const Events e = std::get<Events>(
+        std::get<protocol::ServerMessage>(protocol::decodeServerMessage(*outs[0].payload)));
+    CHECK(e.segments.size() == 2);
 }
