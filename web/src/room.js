@@ -27,7 +27,7 @@ export class RoomState extends EventTarget {
     /** Whether the last keyframe is whole (every part of a split one has come). */
     this.keyframeComplete = false;
     /** The motion library (setLibrary), which places continuations; null until it has loaded. */
-    this.library = null;
+    this.motionLibrary = null;
     this.m_nextPart = 0;
     // A continuation frame that came before the library, and the messages after it, in order.
     this.m_waiting = [];
@@ -38,7 +38,7 @@ export class RoomState extends EventTarget {
    * it and the messages that came after that one.
    */
   setLibrary(library) {
-    this.library = library;
+    this.motionLibrary = library;
     const waiting = this.m_waiting;
     this.m_waiting = [];
     for (const apply of waiting) apply();
@@ -167,14 +167,14 @@ export class RoomState extends EventTarget {
    * an end no held segment has, is announced as 'stream_lost'; the other records are applied.
    */
   applyContinuations(frame) {
-    if (!this.library || this.m_waiting.length > 0) {
+    if (!this.motionLibrary || this.m_waiting.length > 0) {
       this.m_waiting.push(() => this.applyContinuations(frame));
       return;
     }
     for (const c of frame.continuations) {
       const timeS = (frame.time_ms + c.start_offset_ms) / 1000;
       const a = this.avatars.get(c.avatar);
-      if (a && a.track.applyContinuation(this.library, c.clip, timeS)) {
+      if (a && a.track.applyContinuation(this.motionLibrary, c.clip, timeS)) {
         a.track.prune(frame.time_ms / 1000);
         ++this.continued;
         continue;
