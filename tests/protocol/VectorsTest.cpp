@@ -62,13 +62,18 @@ TEST_CASE("every server vector decodes to its meaning or to its error", "[protoc
     }
 }
 
-TEST_CASE("every pose vector decodes to its meaning and re-encodes to its bytes", "[protocol]") {
-    const auto vectors = loadVectors("pose.json");
-    REQUIRE(vectors.size() > 5);
+namespace {
+
+/// Every binary vector of `file`: a refused one gives its error code and field; a valid one
+/// decodes, and `check(decoded, vector, bytes)` checks its meaning and re-encoding.
+template <class Frame, class Decode, class Check>
+void checkBinaryVectors(const char* file, std::size_t at_least, Decode decode, Check check) {
+    const auto vectors = loadVectors(file);
+    REQUIRE(vectors.size() > at_least);
     for (const auto& vector : vectors) {
         INFO(vector["name"].get<std::string>());
         const std::string bytes = base64Decode(vector["encoded"].get<std::string>());
-        const auto result = decodePoseSnapshot(bytes);
+        const auto result = decode(bytes);
         if (!vector["valid"].get<bool>()) {
             const auto* error = std::get_if<ProtocolError>(&result);
             REQUIRE(error != nullptr);
@@ -77,35 +82,34 @@ TEST_CASE("every pose vector decodes to its meaning and re-encodes to its bytes"
             continue;
         }
         REQUIRE(std::get_if<ProtocolError>(&result) == nullptr);
-        CHECK(sameMeaning(toMeaning(std::get<PoseSnapshot>(result)), vector["decoded"], 1e-6));
-        const auto rebuilt = poseSnapshotFromMeaning(vector["decoded"]);
-        REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
-        CHECK(encodePoseSnapshot(std::get<PoseSnapshot>(rebuilt)) == bytes);
+        check(std::get<Frame>(result), vector, bytes);
     }
+}
+
+}  // namespace
+
+TEST_CASE("every pose vector decodes to its meaning and re-encodes to its bytes", "[protocol]") {
+    checkBinaryVectors<PoseSnapshot>(
+        "pose.json", 5, [](const std::string& b) { return decodePoseSnapshot(b); },
+        [](const PoseSnapshot& snapshot, const nlohmann::json& vector, const std::string& bytes) {
+            CHECK(sameMeaning(toMeaning(snapshot), vector["decoded"], 1e-6));
+            const auto rebuilt = poseSnapshotFromMeaning(vector["decoded"]);
+            REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+            CHECK(encodePoseSnapshot(std::get<PoseSnapshot>(rebuilt)) == bytes);
+        });
 }
 
 TEST_CASE("every continuation vector decodes to its meaning and re-encodes to its bytes",
           "[protocol]") {
-    const auto vectors = loadVectors("continuations.json");
-    REQUIRE(vectors.size() > 10);
-    for (const auto& vector : vectors) {
-        INFO(vector["name"].get<std::string>());
-        const std::string bytes = base64Decode(vector["encoded"].get<std::string>());
-        const auto result = decodeContinuations(bytes);
-        if (!vector["valid"].get<bool>()) {
-            const auto* error = std::get_if<ProtocolError>(&result);
-            REQUIRE(error != nullptr);
-            CHECK(error->code == vector["error"]["code"]);
-            CHECK(error->field == vector["error"]["field"]);
-            continue;
-        }
-        REQUIRE(std::get_if<ProtocolError>(&result) == nullptr);
-        CHECK(toMeaning(std::get<ContinuationFrame>(result)) == vector["decoded"]);
-        CHECK(binaryFrameKind(bytes) == 2);
-        const auto rebuilt = continuationsFromMeaning(vector["decoded"]);
-        REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
-        CHECK(encodeContinuations(std::get<ContinuationFrame>(rebuilt)) == bytes);
-    }
+    checkBinaryVectors<ContinuationFrame>(
+        "continuations.json", 10, [](const std::string& b) { return decodeContinuations(b); },
+        [](const ContinuationFrame& frame, const nlohmann::json& vector, const std::string& bytes) {
+            CHECK(toMeaning(frame) == vector["decoded"]);
+            CHECK(binaryFrameKind(bytes) == 2);
+            const auto rebuilt = continuationsFromMeaning(vector["decoded"]);
+            REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+            CHECK(encodeContinuations(std::get<ContinuationFrame>(rebuilt)) == bytes);
+        });
 }
 
 TEST_CASE("a typical continuation costs 3 bytes in a tick's frame", "[protocol]") {
