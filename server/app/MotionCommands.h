@@ -22,4 +22,8 @@ void addPoseVectorsCommand(CLI::App& app);
 /// (MotionGraphCommand.cpp).
 void addGraphCommand(CLI::App& app);
 
+/// `feint-motion quality [--graph thesis|exits] [--log FILE]... [--json]`: foot skating, ground
+/// penetration, blend roughness and hyperextension (MotionQualityCommand.cpp).
+void addQualityCommand(CLI::App& app);
+
 }  // namespace feint::app

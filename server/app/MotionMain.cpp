@@ -134,6 +134,7 @@ int main(int argc, char** argv) {
     feint::app::addImportBvhCommand(app);
     feint::app::addPoseVectorsCommand(app);
     feint::app::addGraphCommand(app);
+    feint::app::addQualityCommand(app);
     CLI11_PARSE(app, argc, argv);
     return 0;
 }

@@ -65,6 +65,10 @@ int main(int argc, char** argv) {
     config.addFlags(app);
     CLI11_PARSE(app, argc, argv);
     spdlog::set_level(spdlog::level::from_str(config.log_level));
+    if (!config.motion_log_file.empty() && config.replay_file.empty()) {
+        std::cerr << "feint-server: --motion-log needs --replay\n";
+        return 1;
+    }
     if (!config.replay_file.empty()) {
         if (!applyRecordingHeader(config)) {
             return 1;

@@ -195,6 +195,13 @@ nlohmann::ordered_json runExperiment(const ExperimentSpec& spec, const LabData& 
     }
     Progress progress(options.progress, spec.name, static_cast<std::int64_t>(units),
                       static_cast<std::int64_t>(points));
+    // The first repeat of each point keeps its committed motion when a log is asked for.
+    std::vector<std::optional<world::MotionLogRecorder>> recorders(points);
+    if (options.motion_log != nullptr) {
+        for (std::size_t p = 0; p < points; ++p) {
+            recorders[p].emplace(spec.name + "/p" + std::to_string(p));
+        }
+    }
     std::atomic<std::size_t> next{0};
     std::exception_ptr failure;
     std::mutex failure_mutex;
@@ -211,7 +218,8 @@ nlohmann::ordered_json runExperiment(const ExperimentSpec& spec, const LabData& 
                 // differ by their parameters, not by their rockets' luck.
                 tallies[u] =
                     runPoint(spec, spec.points[point], data,
-                             seed * 1000U + static_cast<std::uint32_t>(repeat), samples.duration_s);
+                             seed * 1000U + static_cast<std::uint32_t>(repeat), samples.duration_s,
+                             repeat == 0 && recorders[point] ? &*recorders[point] : nullptr);
             } catch (...) {
                 const std::lock_guard<std::mutex> lock(failure_mutex);
                 if (!failure) {
@@ -234,6 +242,11 @@ nlohmann::ordered_json runExperiment(const ExperimentSpec& spec, const LabData& 
     }
     if (failure) {
         std::rethrow_exception(failure);
+    }
+    if (options.motion_log != nullptr) {
+        for (std::optional<world::MotionLogRecorder>& r : recorders) {
+            r->moveInto(*options.motion_log);
+        }
     }
 
     nlohmann::ordered_json out;

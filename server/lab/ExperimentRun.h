@@ -3,6 +3,7 @@
 #include "lab/Calibration.h"
 #include "lab/ExperimentSpec.h"
 #include "lab/PointRunner.h"
+#include "motion/MotionLog.h"
 
 #include <nlohmann/json.hpp>
 
@@ -21,6 +22,9 @@ struct RunOptions {
     std::ostream* progress = nullptr;   ///< progress lines (stderr), or none
     Calibration calibration;            ///< this machine's planner speed, recorded
     std::string command;                ///< the command line, recorded
+    /// If set, gets the committed motion of every point's first repeat, one run per point
+    /// named "NAME/pK" (K from 0, the rows' order).
+    motion::MotionLog* motion_log = nullptr;
 };
 
 /// Runs every point of an experiment (repeats on `jobs` threads; the result does not depend

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <stdexcept>
 
 namespace feint::lab {
@@ -114,18 +115,28 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
 }  // namespace
 
 RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const LabData& data,
-                  std::uint32_t seed, double duration_s) {
+                  std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder) {
     const world::Scene& scene = sceneOf(data, p.scene);
     if (scene.spawnPoints().empty()) {
         throw std::invalid_argument("scene '" + p.scene + "' has no spawn point");
     }
     sim::Simulation sim(scene, data.graph, data.volumes, settingsFor(spec, p));
+    // One tick, seen by the recorder if any; `inputs` runs in the tick's input phase.
+    const auto tick = [&sim, recorder](const std::function<void()>& inputs = {}) {
+        sim.tick(inputs);
+        if (recorder != nullptr) {
+            recorder->observe(sim.world());
+        }
+    };
     const std::optional<world::AvatarHandle> spawned =
         sim.addAvatar(scene.spawnPoints().front().placement);
     if (!spawned) {
         throw std::runtime_error("the world has no room for the avatar");
     }
     const world::AvatarHandle avatar = *spawned;
+    if (recorder != nullptr) {
+        recorder->observe(sim.world());
+    }
     RunTally t;
     t.runs = 1;
     std::int64_t seen_commits = 0;
@@ -136,7 +147,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             const float edge = farEdge(scene);
             double beyond = 0.0;
             while (sim.world().time() < duration_s) {
-                sim.tick();
+                tick();
                 tallyTick(sim, avatar, seen_commits, t);
                 beyond = glm::dot(sim.placementOf(avatar)->position, scene.forward()) - edge;
                 if (beyond >= 3.0) {
@@ -164,7 +175,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
                     sim.setCommand(avatar, command);
                     last = command;
                 }
-                sim.tick();
+                tick();
                 tallyTick(sim, avatar, seen_commits, t);
                 if (goal.reachedBy(sim.placementOf(avatar)->position)) {
                     ++t.passed;
@@ -185,7 +196,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             l.seed = seed;
             sim.addLauncher(l, avatar);
             while (sim.world().time() < duration_s) {
-                sim.tick();
+                tick();
                 tallyTick(sim, avatar, seen_commits, t);
             }
             break;
@@ -199,7 +210,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             Shooter shooter(s);
             while (sim.world().time() < duration_s) {
                 // The shooter acts in the input phase, before the world steps, like a client.
-                sim.tick([&]() { shooter.update(sim.world(), avatar); });
+                tick([&]() { shooter.update(sim.world(), avatar); });
                 tallyTick(sim, avatar, seen_commits, t);
             }
             t.blocked_shots = shooter.blocked();
@@ -212,7 +223,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             PilotProbe probe(s, data.graph, scene.forward(), centre);
             while (sim.world().time() < duration_s) {
                 probe.beforeTick(sim, avatar);
-                sim.tick();
+                tick();
                 probe.afterTick(sim, avatar);
                 tallyTick(sim, avatar, seen_commits, t);
             }

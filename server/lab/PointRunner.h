@@ -4,6 +4,7 @@
 #include "lab/RunTally.h"
 #include "motion/MotionGraph.h"
 #include "world/ClipVolumes.h"
+#include "world/MotionLogRecorder.h"
 #include "world/Scene.h"
 
 #include <cstdint>
@@ -21,8 +22,10 @@ struct LabData {
 
 /// Runs one point of an experiment once, headless (a sim::Simulation, no network), for
 /// `duration_s` simulated seconds (scenes and maze stop earlier once passed), seeded.
-/// Deterministic for node budgets.
+/// Deterministic for node budgets. With a recorder, it observes the world after every tick (the
+/// avatar's committed motion, for a motion log).
 RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& point, const LabData& data,
-                  std::uint32_t seed, double duration_s);
+                  std::uint32_t seed, double duration_s,
+                  world::MotionLogRecorder* recorder = nullptr);
 
 }  // namespace feint::lab

@@ -115,7 +115,20 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
                 << options.calibration.dodge_expansions_per_ms << ")\n";
         }
         for (const ExperimentSpec& spec : specs) {
+            motion::MotionLog log;
+            log.graph = data->data->graph.settings();
+            log.pieces = static_cast<int>(data->data->graph.library().clips().size());
+            options.motion_log = args.motion_logs ? &log : nullptr;
             const nlohmann::ordered_json result = runExperiment(spec, *data->data, options);
+            if (args.motion_logs) {
+                const fs::path log_path =
+                    fs::path(args.out_dir) / (spec.name + suffix + ".motion.jsonl");
+                std::ofstream log_out(log_path);
+                motion::writeMotionLog(log_out, log);
+                if (!log_out.flush()) {
+                    throw std::runtime_error(log_path.string() + ": cannot be written");
+                }
+            }
             const fs::path json_path = fs::path(args.out_dir) / (spec.name + suffix + ".json");
             const fs::path csv_path = fs::path(args.out_dir) / (spec.name + suffix + ".csv");
             std::ofstream(json_path) << result.dump(2) << "\n";
@@ -199,6 +212,8 @@ void addExperimentCommands(CLI::App& app) {
                     "(transitions inside clips; NAME.exits.json)")
         ->capture_default_str()
         ->check(CLI::IsMember({"thesis", "exits"}));
+    run->add_flag("--motion-logs", args->motion_logs,
+                  "Also write NAME.motion.jsonl: what each point's first repeat played");
     run->callback([args]() {
         std::string command = "feint-lab run";
         for (const std::string& f : args->files) {

@@ -23,6 +23,9 @@ struct RunArguments {
     bool quiet = false;         ///< no progress lines
     /// The motion graph the avatars play: thesis (results NAME.json) or exits (NAME.exits.json).
     std::string motion_graph = "thesis";
+    /// Also write DIR/NAME.motion.jsonl (NAME.exits.motion.jsonl): the motion log of every
+    /// point's first repeat, for `feint-motion quality --log`.
+    bool motion_logs = false;
 };
 
 /// Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each (NAME.exits.* with the

@@ -11,6 +11,8 @@ add_library(feint_motion STATIC
   ForwardKinematics.cpp
   MotionLibrary.cpp
   MotionGraph.cpp
+  MotionLog.cpp
+  MotionQuality.cpp
   MotionLibraryFile.cpp
   PlacedPose.cpp
   PoseVectors.cpp

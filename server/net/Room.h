@@ -100,6 +100,8 @@ class Room {
     bool running() const { return m_running.load(); }
     /// The simulation's profile of the last tick (the tick thread's, or a headless caller's).
     const sim::TickProfile& lastProfile() const { return m_sim->lastProfile(); }
+    /// The world, for a headless caller between tickOnce() calls (a replay's motion log).
+    const world::World& world() const { return m_sim->world(); }
 
   private:
     struct Player {

@@ -7,6 +7,7 @@
 #include "protocol/JsonCodec.h"
 #include "protocol/ProtocolVersion.h"
 #include "world/ClipVolumes.h"
+#include "world/MotionLogRecorder.h"
 #include "world/Scene.h"
 
 #include <spdlog/spdlog.h>
@@ -906,6 +907,9 @@ int Server::replay() {
     }
     nlohmann::json rooms = nlohmann::json::array();
     bool all_match = true;
+    motion::MotionLog log;
+    log.graph = s.graph->settings();
+    log.pieces = static_cast<int>(s.graph->library().clips().size());
     for (const nlohmann::json& end : ends) {
         const std::string room_name = end.value("room", "");
         if (s.rooms.count(room_name) == 0) {
@@ -917,6 +921,8 @@ int Server::replay() {
         const std::vector<nlohmann::json>& own = inputs[room_name];
         const std::int64_t ticks = end.value("ticks", std::int64_t{0});
         std::size_t next = 0;
+        world::MotionLogRecorder recorder(room_name);
+        recorder.observe(room.world());
         for (std::int64_t t = 0; t < ticks; ++t) {
             while (next < own.size() && own[next].value("tick", std::int64_t{-1}) == t) {
                 const nlohmann::json& j = own[next++];
@@ -931,7 +937,9 @@ int Server::replay() {
                 room.post(std::move(ri));
             }
             room.tickOnce();
+            recorder.observe(room.world());
         }
+        recorder.moveInto(log);
         room.hashWorld();
         const std::uint64_t hash = room.summary().world_hash;
         const std::uint64_t expected = end.value("world_hash", std::uint64_t{0});
@@ -942,6 +950,14 @@ int Server::replay() {
                          {"world_hash", hash},
                          {"expected_hash", expected},
                          {"match", hash == expected}});
+    }
+    if (!s.config.motion_log_file.empty()) {
+        std::ofstream out(s.config.motion_log_file);
+        motion::writeMotionLog(out, log);
+        if (!out.flush()) {
+            std::cerr << "feint-server: " << s.config.motion_log_file << ": cannot be written\n";
+            return 1;
+        }
     }
     const nlohmann::json result = {
         {"format", "feint-replay"}, {"rooms", rooms}, {"match", all_match}};

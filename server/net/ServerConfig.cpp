@@ -30,6 +30,9 @@ void ServerConfig::addFlags(CLI::App& app) {
     app.add_option("--record", record_file, "Write the seed and every input with its tick here");
     app.add_option("--replay", replay_file,
                    "Re-simulate a recording headless and check each room's final world hash");
+    app.add_option("--motion-log", motion_log_file,
+                   "With --replay: write every avatar's committed motion here (a motion log, "
+                   "for feint-motion quality --log)");
     app.add_option("--summary", summary_file, "Write a JSON summary here at exit");
     app.add_option("--scenarios-dir", scenarios_dir, "Data folder (motions/, scenes/, rooms/)");
     app.add_option("--web-dir", web_dir, "Folder of the browser client served at /");

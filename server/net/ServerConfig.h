@@ -25,6 +25,7 @@ struct ServerConfig {
     std::string motion_graph = "thesis";  ///< exits: transitions inside clips too
     std::string record_file;
     std::string replay_file;
+    std::string motion_log_file;  ///< --replay: write what the avatars played here
     std::string summary_file;
     std::string scenarios_dir;    ///< data root (motions/, scenes/, rooms/)
     std::string web_dir;          ///< the browser client's files

@@ -6,6 +6,7 @@ add_library(feint_world STATIC
   ClipVolumes.cpp
   Command.cpp
   Goal.cpp
+  MotionLogRecorder.cpp
   MovingObject.cpp
   NearbyObstacles.cpp
   OrientedBox.cpp

@@ -6,6 +6,8 @@ feint_unit_tests(feint_motion_tests
     DefaultLibraryTest.cpp
     MotionGraphTest.cpp
     MotionLibraryFileTest.cpp
+    MotionLogTest.cpp
+    MotionQualityTest.cpp
     SegmentPlaybackTest.cpp
     PlacementTest.cpp
     PoseVectorsTest.cpp

@@ -4,7 +4,7 @@ target_link_libraries(feint_net_tests PRIVATE feint_test_main feint_asio websock
                                               nlohmann_json::nlohmann_json Threads::Threads
                                               feint::warnings)
 target_link_libraries(feint_net_tests PRIVATE feint_test_paths feint::protocol)
-add_dependencies(feint_net_tests feint-server)
+add_dependencies(feint_net_tests feint-server feint-motion)
 catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
                      FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -418,8 +418,10 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
     }
     const std::string replay = scratch("server-test-replay.json");
     std::remove(replay.c_str());  // a summary left by an earlier run must not pass for this one
+    const std::string motion_log = scratch("server-test-replay.motion.jsonl");
+    std::remove(motion_log.c_str());
     const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
-                            " --summary " + replay + " > /dev/null";
+                            " --summary " + replay + " --motion-log " + motion_log + " > /dev/null";
     CHECK(std::system(cmd.c_str()) == 0);
     std::ifstream in(replay);
     REQUIRE(in);
@@ -427,6 +429,23 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
     CHECK(r["match"] == true);
     REQUIRE(r["rooms"].size() == 1);
     CHECK(r["rooms"][0]["ticks"].get<int>() > 0);
+
+    // What the replay's avatars played, measured by feint-motion quality.
+    const std::string quality = scratch("server-test-replay.quality.json");
+    std::remove(quality.c_str());
+    const std::string measure = std::string(FEINT_BIN_DIR) + "/feint-motion quality --graph " +
+                                "thesis --json --log " + motion_log + " > " + quality;
+    REQUIRE(std::system(measure.c_str()) == 0);
+    std::ifstream q_in(quality);
+    const json q = json::parse(q_in);
+    REQUIRE(q["logs"].size() == 1);
+    const json& played = q["logs"][0];
+    CHECK(played["run"] == r["rooms"][0]["room"]);
+    CHECK(played["avatars"].get<int>() >= 2);
+    // Every avatar played every frame of the run (30 a second, the room ticks at 60).
+    CHECK(played["frames"].get<int>() >=
+          played["avatars"].get<int>() * (r["rooms"][0]["ticks"].get<int>() / 2 - 30));
+    CHECK(played["max_knee_hyperextension_deg"].get<double>() <= 5.0);
 }
 
 TEST_CASE("Server: --record with two rooms busy at once writes whole lines that --replay repeats") {

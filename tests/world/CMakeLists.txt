@@ -11,6 +11,7 @@ feint_unit_tests(feint_world_tests
     AvatarGridTest.cpp
     BoxGridTest.cpp
     ClipVolumesTest.cpp
+    MotionLogRecorderTest.cpp
     MovingObjectTest.cpp
     RocketLauncherTest.cpp
     RocketTest.cpp

@@ -123,12 +123,14 @@ TEST_CASE("World: segments follow at the blend window, placed at the successor p
     CHECK(s[1].placement.position.y == Approx(expected.position.y));
     CHECK(s[1].placement.yaw == Approx(expected.yaw));
     // The first stays while its successor blends in (n frames), then it is dropped.
+    // (Its start is copied: once the first is dropped, s[1] is past the queue's end.)
     const double blend_s = lib.blendFrames() / static_cast<double>(lib.fps());
-    while (world.time() < s[1].start_time_s + 0.01) {
+    const double second_start_s = s[1].start_time_s;
+    while (world.time() < second_start_s + 0.01) {
         world.step(1.0 / 60.0);
     }
     CHECK(world.avatar(a)->segments.size() == 2);
-    while (world.time() < s[1].start_time_s + blend_s + 0.01) {
+    while (world.time() < second_start_s + blend_s + 0.01) {
         world.step(1.0 / 60.0);
     }
     CHECK(world.avatar(a)->segments.size() == 1);
