@@ -1,3 +1,4 @@
+#include "MocapFixture.h"
 #include "TestPaths.h"
 
 #include "motion/BvhError.h"
@@ -21,12 +22,8 @@ using namespace feint::motion;
 
 namespace {
 
-const std::string kMocap = FEINT_MOCAP_DIR;
+const std::string kMocap = feint::motion::test::mocapDir();
 const std::string kCmuMap = std::string(FEINT_SCENARIOS_DIR) + "/motions/bvh-maps/cmu-3dsmax.json";
-
-bool haveMocap() {
-    return static_cast<bool>(std::ifstream(kMocap + "/131_01.bvh"));
-}
 
 /// A root that walks +Z by 1 unit per frame at 120 fps and turns its chest about X by 1
 /// degree per frame; 9 frames.
@@ -205,8 +202,7 @@ TEST_CASE("BVH import: replacing a clip of a library", "[motion][bvh]") {
 
 TEST_CASE("BVH import: the scaled 131_01 file's root path is the unscaled one in metres",
           "[motion][bvh][mocap]") {
-    if (!haveMocap()) {
-        WARN("skipped: the mocap folder is absent (" << kMocap << ")");
+    if (!feint::motion::test::mocapPresent()) {
         return;
     }
     const BvhFile unscaled = loadBvh(kMocap + "/131_01.bvh");
@@ -237,8 +233,7 @@ TEST_CASE("BVH import: the scaled 131_01 file's root path is the unscaled one in
 }
 
 TEST_CASE("BVH import: the 131_01 walk on our figure", "[motion][bvh][mocap]") {
-    if (!haveMocap()) {
-        WARN("skipped: the mocap folder is absent (" << kMocap << ")");
+    if (!feint::motion::test::mocapPresent()) {
         return;
     }
     const BvhFile file = loadBvh(kMocap + "/131_01.bvh");
@@ -319,8 +314,7 @@ TEST_CASE("BVH import: the 131_01 walk on our figure", "[motion][bvh][mocap]") {
 }
 
 TEST_CASE("BVH import: scaling the root to our figure", "[motion][bvh][mocap]") {
-    if (!haveMocap()) {
-        WARN("skipped: the mocap folder is absent (" << kMocap << ")");
+    if (!feint::motion::test::mocapPresent()) {
         return;
     }
     const BvhFile file = loadBvh(kMocap + "/131_01.bvh");

@@ -1,3 +1,4 @@
+#include "MocapFixture.h"
 #include "TestPaths.h"
 
 #include "motion/BvhError.h"
@@ -210,11 +211,10 @@ TEST_CASE("BVH: thousands of nested JOINTs hit the depth cap, not the stack", "[
 }
 
 TEST_CASE("BVH: the CMU 131_01 file parses as documented", "[motion][bvh][mocap]") {
-    const std::string path = std::string(FEINT_MOCAP_DIR) + "/131_01.bvh";
-    if (!std::ifstream(path)) {
-        WARN("skipped: the mocap folder is absent (" << path << ")");
+    if (!feint::motion::test::mocapPresent()) {
         return;
     }
+    const std::string path = feint::motion::test::mocapDir() + "/131_01.bvh";
     const BvhFile file = loadBvh(path);
     CHECK(file.frame_count == 994);
     CHECK(file.frame_time_s == Approx(0.0083333));
