@@ -9,6 +9,13 @@ catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
                      FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
                      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
+# The default room's dodging over a minute of wall time: release only (label lab), alone.
+add_executable(feint_default_room_tests DefaultRoomTest.cpp)
+target_link_libraries(feint_default_room_tests PRIVATE feint_test_main feint_test_paths
+                                                       nlohmann_json::nlohmann_json feint::warnings)
+add_dependencies(feint_default_room_tests feint-server)
+catch_discover_tests(feint_default_room_tests PROPERTIES LABELS lab RUN_SERIAL TRUE TIMEOUT 180)
+
 # The Agones SDK client against a fake SDK server, in process and through the real feint-server.
 # AgonesSdk.cpp is compiled in here so the in-process cases do not depend on feint_net's list.
 add_executable(feint_agones_tests AgonesSdkTest.cpp ${PROJECT_SOURCE_DIR}/server/net/AgonesSdk.cpp)
