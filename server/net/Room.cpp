@@ -84,6 +84,7 @@ Room::~Room() {
 void Room::build() {
     m_sim = std::make_unique<sim::Simulation>(m_scene, m_graph, m_volumes, m_scenario.simulation);
     m_avatar_by_id.clear();
+    m_id_of_slot.clear();
     m_wander_next_s.clear();
     m_fill_next = 0;
     for (auto& [session, player] : m_players) {
@@ -136,6 +137,10 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     }
     const auto id = static_cast<protocol::AvatarId>(m_avatar_by_id.size());
     m_avatar_by_id.push_back(*h);
+    if (h->index >= m_id_of_slot.size()) {
+        m_id_of_slot.resize(h->index + 1, -1);
+    }
+    m_id_of_slot[h->index] = static_cast<int>(id);
     if (m_scenario.launcher_enabled) {
         world::RocketLauncherSettings l = m_scenario.launcher;
         l.seed = m_seed * 1000003u + id;
@@ -551,18 +556,9 @@ void Room::publish() {
     protocol::Events ev = std::move(m_pending);
     m_pending = protocol::Events{};
     ev.time_ms = now_ms;
-    // Avatar ids by world slot, so that a tick's events find theirs in constant time.
-    std::vector<int> id_of_slot;
-    for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
-        const std::size_t slot = m_avatar_by_id[i].index;
-        if (slot >= m_scenario.simulation.world.max_avatars) {
-            continue;  // not a slot of the world
-        }
-        if (slot >= id_of_slot.size()) {
-            id_of_slot.resize(slot + 1, -1);
-        }
-        id_of_slot[slot] = static_cast<int>(i);
-    }
+    // Avatar ids by world slot (kept as avatars spawn), so that a tick's events find theirs in
+    // constant time.
+    const std::vector<int>& id_of_slot = m_id_of_slot;
     auto idOf = [&](world::AvatarHandle h) -> std::optional<protocol::AvatarId> {
         if (h.index >= id_of_slot.size() || id_of_slot[h.index] < 0 ||
             !(m_avatar_by_id[static_cast<std::size_t>(id_of_slot[h.index])] == h)) {
@@ -856,7 +852,8 @@ void Room::tickOnce() {
     if (!out.empty()) {
         m_deliver(std::move(out));
     }
-    sim::TickProfile profile = m_sim->lastProfile();
+    m_last_profile = m_sim->lastProfile();
+    sim::TickProfile& profile = m_last_profile;
     profile.publish_s +=
         std::chrono::duration<double>(std::chrono::steady_clock::now() - publish_start).count();
     if (m_metrics != nullptr) {

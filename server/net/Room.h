@@ -98,8 +98,9 @@ class Room {
     /// Thread-safe: the network thread answers pings with it.
     std::int64_t clockMs() const;
     bool running() const { return m_running.load(); }
-    /// The simulation's profile of the last tick (the tick thread's, or a headless caller's).
-    const sim::TickProfile& lastProfile() const { return m_sim->lastProfile(); }
+    /// The last tick's profile (the tick thread's, or a headless caller's): the simulation's,
+    /// its publish phase grown by the room's own (the streams built and handed over).
+    const sim::TickProfile& lastProfile() const { return m_last_profile; }
     /// The world, for a headless caller between tickOnce() calls (a replay's motion log).
     const world::World& world() const { return m_sim->world(); }
 
@@ -163,8 +164,10 @@ class Room {
     Deliver m_deliver;
 
     std::unique_ptr<sim::Simulation> m_sim;
+    sim::TickProfile m_last_profile;                  ///< lastProfile()
     std::vector<world::AvatarHandle> m_avatar_by_id;  // index: AvatarId
-    std::map<std::uint64_t, Player> m_players;        // by session
+    std::vector<int> m_id_of_slot;  ///< world slot -> the last AvatarId given it (-1: none)
+    std::map<std::uint64_t, Player> m_players;  // by session
     /// The session piloting each avatar, by world slot (pilotOf in constant time: keyframes and
     /// pilots' joins look every avatar up).
     std::unordered_map<std::uint32_t, std::uint64_t> m_pilot_by_slot;

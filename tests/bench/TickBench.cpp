@@ -297,9 +297,11 @@ int main(int argc, char** argv) {
             (t < warmup ? startup : steady).add(p, ms, n);
             if (std::getenv("FEINT_BENCH_SLOW") != nullptr && ms > 10.0) {
                 std::printf(
-                    "  slow tick %d: %.2f ms plan %.2f world %.2f exp %lld prepared %lld "
-                    "rescored %lld analysed %lld freed %lld late %lld\n",
-                    t, ms, p.plan_s * 1e3, p.world_s * 1e3, static_cast<long long>(p.expansions),
+                    "  slow tick %d: %.2f ms inputs %.2f plan %.2f world %.2f publish %.2f exp "
+                    "%lld "
+                    "prepared %lld rescored %lld analysed %lld freed %lld late %lld\n",
+                    t, ms, p.inputs_s * 1e3, p.plan_s * 1e3, p.world_s * 1e3, p.publish_s * 1e3,
+                    static_cast<long long>(p.expansions),
                     static_cast<long long>(p.prepared_commits),
                     static_cast<long long>(p.rescored_nodes),
                     static_cast<long long>(p.analysed_nodes), static_cast<long long>(p.freed_nodes),

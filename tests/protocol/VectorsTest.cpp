@@ -62,6 +62,58 @@ TEST_CASE("every server vector decodes to its meaning or to its error", "[protoc
     }
 }
 
+TEST_CASE("every valid vector re-encodes as compact JSON with its fields in order", "[protocol]") {
+    // The encoder writes text straight; it must be what the JSON library would print for the
+    // same document: compact, keys in the order written, "type" first.
+    auto check = [](const nlohmann::json& vector, const auto& message) {
+        INFO(vector["name"].get<std::string>());
+        const std::string text = encode(message);
+        INFO(text);
+        const nlohmann::ordered_json parsed = nlohmann::ordered_json::parse(text);
+        CHECK(parsed.dump() == text);
+        CHECK(parsed.begin().key() == "type");
+    };
+    for (const auto& vector : loadVectors("client.json")) {
+        const auto m = decodeClientMessage(vector["encoded"].get<std::string>());
+        if (const auto* message = std::get_if<0>(&m)) {
+            check(vector, *message);
+        }
+    }
+    for (const auto& vector : loadVectors("server.json")) {
+        const auto m = decodeServerMessage(vector["encoded"].get<std::string>());
+        if (const auto* message = std::get_if<0>(&m)) {
+            check(vector, *message);
+        }
+    }
+}
+
+TEST_CASE("names with quotes, backslashes, controls and any bytes encode as valid JSON",
+          "[protocol]") {
+    Events events;
+    events.time_ms = 5;
+    const std::vector<std::string> names = {"plain",
+                                            "say \"hi\"",
+                                            "back\\slash",
+                                            "tab\there",
+                                            "caf\xC3\xA9",
+                                            "bad\xFF"
+                                            "byte"};
+    for (const std::string& name : names) {
+        events.joined.push_back({1, Role::Shooter, name});
+    }
+    const std::string text = encode(ServerMessage(events));
+    INFO(text);
+    const nlohmann::json parsed = nlohmann::json::parse(text);
+    REQUIRE(parsed["join"].size() == names.size());
+    for (std::size_t i = 0; i + 1 < names.size(); ++i) {
+        CHECK(parsed["join"][i]["name"] == names[i]);
+    }
+    // Bytes that are not UTF-8 are replaced, as the JSON library replaces them.
+    CHECK(parsed["join"].back()["name"] ==
+          "bad\xEF\xBF\xBD"
+          "byte");
+}
+
 namespace {
 
 /// Every binary vector of `file`: a refused one gives its error code and field; a valid one

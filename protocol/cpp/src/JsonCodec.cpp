@@ -1,8 +1,9 @@
 #include "protocol/JsonCodec.h"
 
 #include "FieldReader.h"
-#include "FieldWriter.h"
+#include "MeaningWriter.h"
 #include "MessageFields.h"
+#include "TextWriter.h"
 
 #include <nlohmann/json.hpp>
 
@@ -17,7 +18,8 @@ namespace {
 
 using detail::FieldReader;
 using detail::Fields;
-using detail::FieldWriter;
+using detail::MeaningWriter;
+using detail::TextWriter;
 
 std::string indexPath(const char* list, std::size_t i, const char* field = nullptr) {
     std::string path = std::string("/") + list + "/" + std::to_string(i);
@@ -217,15 +219,32 @@ std::variant<Variant, ProtocolError> fromMeaning(const nlohmann::json& meaning) 
     }
 }
 
+/// The meaning form of a message as a document.
 template <class Variant>
-nlohmann::ordered_json write(const Variant& message, bool meaning) {
+nlohmann::ordered_json writeMeaning(const Variant& message) {
     return std::visit(
-        [meaning](const auto& m) {
+        [](const auto& m) {
             using M = std::decay_t<decltype(m)>;
-            FieldWriter writer(meaning, false);
+            MeaningWriter writer;
             writer.out()["type"] = std::string(M::kType);
             Fields<M>::visit(writer, const_cast<M&>(m));  // the writer only reads
             return std::move(writer.out());
+        },
+        message);
+}
+
+/// The wire form of a message as text.
+template <class Variant>
+std::string writeText(const Variant& message) {
+    return std::visit(
+        [](const auto& m) {
+            using M = std::decay_t<decltype(m)>;
+            std::string text;
+            TextWriter writer(text, false);
+            writer.field("type", M::kType);
+            Fields<M>::visit(writer, const_cast<M&>(m));  // the writer only reads
+            writer.finish();
+            return text;
         },
         message);
 }
@@ -237,10 +256,10 @@ std::string dump(const nlohmann::ordered_json& json) {
 }  // namespace
 
 std::string encode(const ClientMessage& message) {
-    return dump(write(message, false));
+    return writeText(message);
 }
 std::string encode(const ServerMessage& message) {
-    return dump(write(message, false));
+    return writeText(message);
 }
 
 ClientDecodeResult decodeClientMessage(std::string_view text, const DecodeLimits& limits) {
@@ -252,11 +271,11 @@ ServerDecodeResult decodeServerMessage(std::string_view text, const DecodeLimits
 }
 
 nlohmann::json toMeaning(const ClientMessage& message) {
-    return nlohmann::json::parse(dump(write(message, true)));
+    return nlohmann::json::parse(dump(writeMeaning(message)));
 }
 
 nlohmann::json toMeaning(const ServerMessage& message) {
-    return nlohmann::json::parse(dump(write(message, true)));
+    return nlohmann::json::parse(dump(writeMeaning(message)));
 }
 
 ClientDecodeResult clientMessageFromMeaning(const nlohmann::json& meaning) {

@@ -5,8 +5,9 @@
 #include "protocol/ServerMessages.h"
 
 // Private to the codec: the one list of fields per message (wire name, meaning name, rule),
-// read by FieldReader and written by FieldWriter. protocol/js/messages.js holds the same lists;
-// protocol/README.md and protocol/schemas/ document them. Change all four together.
+// read by FieldReader and written by TextWriter (the wire) and MeaningWriter.
+// protocol/js/messages.js holds the same lists; protocol/README.md and protocol/schemas/ document
+// them. Change all four together.
 namespace feint::protocol::detail {
 
 template <class M>
