@@ -725,7 +725,7 @@ void MotionTree::expand(NodeIndex index) {
     propagateDoom(index);
 }
 
-void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved, int max_depth) {
+void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved) {
     if (!m_settings.avoid_avatars || m_context.forecast == nullptr ||
         m_context.avatars == nullptr || (moved != nullptr && moved->empty())) {
         return;
@@ -764,7 +764,7 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved, int
         const NodeIndex i = walk.back();
         walk.pop_back();
         const NodeIndex first = m_pool[i].first_child;
-        if (first == kNoNode || m_pool[first].depth > max_depth) {
+        if (first == kNoNode) {
             continue;
         }
         const double start_s = m_root_time_s + m_pool[first].t_rel_s;

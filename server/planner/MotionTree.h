@@ -83,9 +83,7 @@ class MotionTree {
     /// enough; a node that now meets one collides (its subtree is freed) and the tree is
     /// re-scored. A node is checked against a neighbour's motion when it is created, so only a
     /// commit made since can make it stale (or frames then beyond the horizon: see commit()).
-    void recheckAvatars(const std::vector<world::AvatarHandle>& moved) {
-        recheckNodes(&moved, std::numeric_limits<int>::max());
-    }
+    void recheckAvatars(const std::vector<world::AvatarHandle>& moved) { recheckNodes(&moved); }
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
     /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
@@ -186,10 +184,10 @@ class MotionTree {
     /// m_neighbours with the box holding their parts then; none when avoidance is off or the
     /// span lies beyond its horizon.
     void gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s);
-    /// Checks the nodes down to `max_depth` below the root, starting within the horizon,
-    /// against the neighbours (only those in `moved` when given) as the forecast has them now;
-    /// a node that meets one collides and loses its subtree, and the tree is re-scored.
-    void recheckNodes(const std::vector<world::AvatarHandle>* moved, int max_depth);
+    /// Checks every node starting within the horizon, at any depth, against the neighbours
+    /// (only those in `moved` when given) as the forecast has them now; a node that meets one
+    /// collides and loses its subtree, and the tree is re-scored.
+    void recheckNodes(const std::vector<world::AvatarHandle>* moved);
     /// Whether this avatar yields to `other` (PlannerSettings::avoid_avatars_by_priority).
     bool yieldsTo(world::AvatarHandle other) const {
         return !m_settings.avoid_avatars_by_priority || other.index < m_self.index;

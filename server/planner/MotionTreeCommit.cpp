@@ -17,11 +17,12 @@ motion::MotionSegment MotionTree::commit() {
         expand(m_root);
         trackRocketsNowInReach();
     }
-    // The root's children and grandchildren were checked against the neighbours when they
-    // were made, up to the horizon as it was then: their frames since come within it (and a
-    // neighbour's held pose may have become motion), so the ways chosen from are checked again
-    // against the neighbours as they are now.
-    recheckNodes(nullptr, 2);
+    // Every node was checked against the neighbours when it was made, up to the horizon as it
+    // was then: its frames since come within it (and a neighbour's held pose may have become
+    // motion), so every node starting within the horizon is checked again against the
+    // neighbours as they are now, at any depth: a clip that can only go on (a walk's pieces)
+    // may lead a few clips on into a neighbour with no way out, and only the whole chain shows it.
+    recheckNodes(nullptr);
     // A root with one child (a piece whose clip only goes on) has nothing to choose: no
     // analysis. Else the analysis picks.
     const NodeIndex first = m_pool[m_root].first_child;
