@@ -74,6 +74,8 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
       m_deliver(std::move(deliver)),
       m_wander_rng(seed * 7919u + 17u) {
     m_summary.name = m_name;
+    // A room runs for as long as the server does: nothing of it reads the clips' sequence.
+    m_scenario.simulation.record_clip_sequence = false;
     build();
 }
 

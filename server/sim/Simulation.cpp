@@ -196,7 +196,9 @@ void Simulation::applyCommits(Agent& a) {
         if (!m_graph.continues(last, clip)) {
             const int source = m_graph.piece(clip).clip;
             ++a.stats.clips_used[source];
-            a.stats.clip_sequence.push_back(source);
+            if (m_settings.record_clip_sequence) {
+                a.stats.clip_sequence.push_back(source);
+            }
             const double start = m_world.avatar(a.handle)->segments.back().start_time_s;
             if (a.command && a.dither) {
                 if (const auto loop = a.dither->started(source, start)) {

@@ -30,7 +30,8 @@ struct AvatarStats {
     std::int64_t overlap_ticks = 0;    ///< ticks whose played frame overlapped another avatar
     std::int64_t commits = 0;
     std::map<int, std::int64_t> clips_used;  ///< source clip id -> times started
-    std::vector<int> clip_sequence;          ///< every source clip started, in order
+    std::vector<int> clip_sequence;          ///< every source clip started, in order (when
+                                             ///< SimulationSettings::record_clip_sequence)
     std::int64_t loops = 0;  ///< loops between two opposite clips under one command (DitherWatch)
 };
 

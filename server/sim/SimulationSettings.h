@@ -59,6 +59,10 @@ struct SimulationSettings {
     /// Count, each tick, the avatars whose played frame has a part box overlapping another
     /// avatar's (AvatarOverlaps; ground truth of interpenetration).
     bool count_overlaps = true;
+    /// Keep every clip each avatar starts, in order (AvatarStats::clip_sequence: what tests
+    /// and the planner benchmark compare). A room that runs for days turns it off: it grows by
+    /// one entry an avatar per commit.
+    bool record_clip_sequence = true;
     /// Planner worker threads besides the tick's own (0: plan on the tick's thread).
     std::size_t planner_threads = 0;
 };

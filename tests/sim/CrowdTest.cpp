@@ -132,3 +132,27 @@ TEST_CASE("Crowd: the threats' work of a tick is bounded, and every tree gets it
     // The bound decides by node counts: the same clips with or without workers.
     CHECK(clips[0] == clips[1]);
 }
+
+TEST_CASE("Crowd: a run that does not record the clips' sequence keeps none, and counts the same") {
+    // A room runs for as long as the server does: the sequence would grow by one an avatar a
+    // commit. The counts stay.
+    sim::SimulationSettings settings = crowdSettings();
+    CrowdRun recorded(2, settings);
+    settings.record_clip_sequence = false;
+    CrowdRun unrecorded(2, settings);
+    for (int t = 0; t < 300; ++t) {
+        recorded.run.sim.tick();
+        unrecorded.run.sim.tick();
+    }
+    for (std::size_t i = 0; i < recorded.avatars.size(); ++i) {
+        const sim::AvatarStats* a = recorded.run.sim.stats(recorded.avatars[i]);
+        const sim::AvatarStats* b = unrecorded.run.sim.stats(unrecorded.avatars[i]);
+        REQUIRE(a != nullptr);
+        REQUIRE(b != nullptr);
+        CHECK(a->commits > 0);
+        CHECK(a->clip_sequence.size() > 0);
+        CHECK(b->clip_sequence.empty());
+        CHECK(b->commits == a->commits);
+        CHECK(b->clips_used == a->clips_used);
+    }
+}
