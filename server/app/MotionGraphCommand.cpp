@@ -100,7 +100,7 @@ void addGraphCommand(CLI::App& app) {
                 {"graph", options->kind},
                 {"exit_spacing_frames", options->settings.exit_spacing_frames},
                 {"max_joint_gap_m", options->settings.max_joint_gap_m},
-                {"pieces", graph.library().clips().size()},
+                {"pieces", graph.pieces().clips().size()},
                 {"authored", authored.json()},
                 {"found", found.json()},
                 {"clips", clips},
@@ -110,7 +110,7 @@ void addGraphCommand(CLI::App& app) {
                 return;
             }
             std::printf("graph %s: %zu pieces, exits at most %d frames apart\n",
-                        options->kind.c_str(), graph.library().clips().size(),
+                        options->kind.c_str(), graph.pieces().clips().size(),
                         options->settings.exit_spacing_frames);
             std::printf("%-10s %6s %12s %11s %11s\n", "kind", "count", "joint_gap_m", "root_gap_m",
                         "turn_gap_deg");

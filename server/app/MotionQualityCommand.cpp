@@ -116,7 +116,7 @@ void addQualityCommand(CLI::App& app) {
             }
 
             // Every transition at every exit: around its blend, against its two clips' own.
-            const motion::MotionLibrary& pieces = graph.library();
+            const motion::MotionLibrary& pieces = graph.pieces();
             std::set<std::tuple<int, int, int>> seen;  // (source clip, exit frame, next piece)
             nlohmann::json transitions = nlohmann::json::array();
             Worst all_blends;
@@ -155,7 +155,7 @@ void addQualityCommand(CLI::App& app) {
                 }
                 const motion::MotionLog log = motion::readMotionLog(in, file);
                 const motion::MotionGraph log_graph(source, log.graph);
-                motion::checkMotionLog(log, log_graph.library(), file);
+                motion::checkMotionLog(log, log_graph.pieces(), file);
                 std::map<std::string, std::unique_ptr<motion::QualityMeter>> runs;
                 std::map<std::string, int> avatars;
                 for (const motion::LoggedAvatar& a : log.avatars) {
@@ -165,7 +165,7 @@ void addQualityCommand(CLI::App& app) {
                             std::make_unique<motion::QualityMeter>(source.skeleton(), source.fps());
                     }
                     meter->breakSequence();
-                    motion::addSegmentFrames(*meter, log_graph.library(), a.segments);
+                    motion::addSegmentFrames(*meter, log_graph.pieces(), a.segments);
                     ++avatars[a.run];
                 }
                 for (const auto& [run, meter] : runs) {

@@ -42,7 +42,7 @@ std::unique_ptr<LoadedData> loadData(const std::string& scenarios,
     motion::MotionGraphSettings graph_settings;
     graph_settings.kind = graph_kind;
     d->graph = std::make_unique<motion::MotionGraph>(*d->library, graph_settings);
-    d->volumes = std::make_unique<world::ClipVolumes>(d->graph->library());
+    d->volumes = std::make_unique<world::ClipVolumes>(d->graph->pieces());
     d->data = std::make_unique<LabData>(LabData{*d->graph, *d->volumes, {}});
     const auto need = [&](const std::string& name, const std::string& where) {
         if (d->data->scenes.count(name) != 0) {
@@ -117,7 +117,7 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
         for (const ExperimentSpec& spec : specs) {
             motion::MotionLog log;
             log.graph = data->data->graph.settings();
-            log.pieces = static_cast<int>(data->data->graph.library().clips().size());
+            log.pieces = static_cast<int>(data->data->graph.pieces().clips().size());
             options.motion_log = args.motion_logs ? &log : nullptr;
             const nlohmann::ordered_json result = runExperiment(spec, *data->data, options);
             if (args.motion_logs) {

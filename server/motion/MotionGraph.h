@@ -73,7 +73,7 @@ class MotionGraph {
     const MotionGraphSettings& settings() const { return m_settings; }
     const MotionLibrary& source() const { return *m_source; }
     /// The pieces as a library (ids 1..P); what the planner, the world and clients play.
-    const MotionLibrary& library() const { return *m_library; }
+    const MotionLibrary& pieces() const { return *m_library; }
     /// The source clip and frames of a piece.
     const PieceSource& piece(int id) const { return m_pieces[static_cast<std::size_t>(id - 1)]; }
     /// The piece that starts a source clip at its frame 0.

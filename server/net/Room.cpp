@@ -67,7 +67,7 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
       m_scenario(std::move(scenario)),
       m_scene(scene),
       m_graph(graph),
-      m_library(graph.library()),
+      m_library(graph.pieces()),
       m_volumes(volumes),
       m_seed(seed),
       m_metrics(metrics),

@@ -170,7 +170,7 @@ struct Server::Impl {
         graph_settings.kind = motion::parseMotionGraphKind(config.motion_graph);
         graph = std::make_unique<motion::MotionGraph>(*library, graph_settings);
         graph_document = graph->document();
-        volumes = std::make_unique<world::ClipVolumes>(graph->library());
+        volumes = std::make_unique<world::ClipVolumes>(graph->pieces());
         if (!config.record_file.empty()) {
             record = std::make_unique<RecordFile>(config.record_file);
         }
@@ -909,7 +909,7 @@ int Server::replay() {
     bool all_match = true;
     motion::MotionLog log;
     log.graph = s.graph->settings();
-    log.pieces = static_cast<int>(s.graph->library().clips().size());
+    log.pieces = static_cast<int>(s.graph->pieces().clips().size());
     for (const nlohmann::json& end : ends) {
         const std::string room_name = end.value("room", "");
         if (s.rooms.count(room_name) == 0) {

@@ -24,7 +24,7 @@ double secondsSince(Clock::time_point start) {
 
 Simulation::Simulation(const world::Scene& scene, const motion::MotionGraph& graph,
                        const world::ClipVolumes& volumes, SimulationSettings settings)
-    : Simulation(scene, nullptr, &graph, graph.library(), volumes, std::move(settings)) {}
+    : Simulation(scene, nullptr, &graph, graph.pieces(), volumes, std::move(settings)) {}
 
 Simulation::Simulation(const world::Scene& scene, const motion::MotionLibrary& library,
                        const world::ClipVolumes& volumes, SimulationSettings settings)

@@ -230,7 +230,7 @@ int main(int argc, char** argv) {
     motion::MotionGraphSettings graph_settings;
     graph_settings.kind = motion::parseMotionGraphKind(graph_kind);
     const motion::MotionGraph graph(library, graph_settings);
-    const world::ClipVolumes volumes(graph.library());
+    const world::ClipVolumes volumes(graph.pieces());
     const world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
     std::printf(

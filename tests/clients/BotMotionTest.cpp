@@ -155,7 +155,7 @@ TEST_CASE("SceneObstacles: static boxes of a scene file, part boxes overlapping 
 TEST_CASE("AvatarMirror: segments left out because their clip goes on are played all the same") {
     // The exits graph's pieces: most name the piece that goes on with their clip.
     const motion::MotionGraph graph(library(), motion::MotionGraphSettings{});
-    const motion::MotionLibrary& lib = graph.library();
+    const motion::MotionLibrary& lib = graph.pieces();
     // The server's queue: a walk from a standing start, pieces chosen as the stream goes on,
     // taking the clip's own continuation where there is one and otherwise its first successor.
     std::vector<motion::MotionSegment> full;

@@ -38,7 +38,7 @@ struct Fixture {
     motion::MotionLibrary library =
         motion::loadMotionLibrary(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
     motion::MotionGraph graph{library, motion::MotionGraphSettings{}};
-    world::ClipVolumes volumes{graph.library()};
+    world::ClipVolumes volumes{graph.pieces()};
     world::Scene scene =
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
     sim::RoomScenario scenario = [] {

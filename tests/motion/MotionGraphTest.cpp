@@ -37,9 +37,9 @@ float jointGap(const Pose& a, const Pose& b) {
 TEST_CASE("MotionGraph: the thesis' graph is the library itself") {
     const MotionLibrary& lib = defaultLibrary();
     const MotionGraph graph(lib, MotionGraphSettings{MotionGraphKind::Thesis});
-    REQUIRE(graph.library().clips().size() == lib.clips().size());
+    REQUIRE(graph.pieces().clips().size() == lib.clips().size());
     for (const Clip& clip : lib.clips()) {
-        const Clip& piece = graph.library().clip(clip.id);
+        const Clip& piece = graph.pieces().clip(clip.id);
         CHECK(piece.next == clip.next);
         CHECK(piece.preference == clip.preference);
         CHECK(piece.frameCount() == clip.frameCount());
@@ -71,11 +71,11 @@ TEST_CASE(
         // Played through, the clip ends in the last of its pieces from frame 0; that piece
         // leads to the first piece of each of the clip's own successors.
         int p = graph.firstPiece(clip.id);
-        while (graph.library().clip(p).goes_on != 0) {
-            p = graph.library().clip(p).goes_on;
+        while (graph.pieces().clip(p).goes_on != 0) {
+            p = graph.pieces().clip(p).goes_on;
         }
         CHECK(graph.piece(p).exit_frame == lib.advanceFrames(clip.id));
-        const std::vector<int>& next = graph.library().clip(p).next;
+        const std::vector<int>& next = graph.pieces().clip(p).next;
         for (int n : clip.next) {
             CHECK(std::find(next.begin(), next.end(), graph.firstPiece(n)) != next.end());
         }
@@ -104,7 +104,7 @@ TEST_CASE("MotionGraph: transitions found inside clips stay within the stated ga
 TEST_CASE("MotionGraph: a clip played piece by piece is the clip itself") {
     const MotionLibrary& lib = defaultLibrary();
     const MotionGraph& graph = exitsGraph();
-    const MotionLibrary& pieces = graph.library();
+    const MotionLibrary& pieces = graph.pieces();
     for (const int clip : {1, 3, 8, 11, 21}) {
         const MotionSegment whole{clip, 0.0, Placement{{1.0f, -2.0f}, 0.7f}};
         std::vector<MotionSegment> played{{graph.firstPiece(clip), 0.0, whole.placement}};

@@ -94,7 +94,7 @@ TEST_CASE("Motion quality: no transition of either graph is rougher than the rou
         MotionGraphSettings settings;
         settings.kind = kind;
         const MotionGraph graph(lib, settings);
-        const MotionLibrary& pieces = graph.library();
+        const MotionLibrary& pieces = graph.pieces();
         int measured = 0;
         for (const Clip& piece : pieces.clips()) {
             for (int next : piece.next) {

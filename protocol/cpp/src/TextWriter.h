@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -119,13 +120,7 @@ class TextWriter {
         if (value.empty())
             return;
         key(wire);
-        m_out.push_back('[');
-        for (std::size_t i = 0; i < value.size(); ++i) {
-            if (i > 0)
-                m_out.push_back(',');
-            number(std::clamp<std::int64_t>(static_cast<std::int64_t>(value[i]), lo, hi));
-        }
-        m_out.push_back(']');
+        numbers(value, lo, hi);
     }
 
     void versions(const char* wire, const char*, const std::vector<int>& value) {
@@ -134,13 +129,7 @@ class TextWriter {
             number(value.front());
             return;
         }
-        m_out.push_back('[');
-        for (std::size_t i = 0; i < value.size(); ++i) {
-            if (i > 0)
-                m_out.push_back(',');
-            number(value[i]);
-        }
-        m_out.push_back(']');
+        numbers(value, std::numeric_limits<int>::min(), std::numeric_limits<int>::max());
     }
 
     template <class S>
@@ -177,6 +166,18 @@ class TextWriter {
             m_out.append(wire);
             m_out.append("\":");
         }
+    }
+
+    /// An array of integers, each clamped to [lo, hi].
+    template <class T>
+    void numbers(const std::vector<T>& values, std::int64_t lo, std::int64_t hi) {
+        m_out.push_back('[');
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            if (i > 0)
+                m_out.push_back(',');
+            number(std::clamp<std::int64_t>(static_cast<std::int64_t>(values[i]), lo, hi));
+        }
+        m_out.push_back(']');
     }
 
     void number(std::int64_t value) {
