@@ -7,6 +7,7 @@ add_library(feint_planner STATIC
   PlanBudget.cpp
   PlannerSettings.cpp
   PriorityTerms.cpp
+  RocketIndex.cpp
   RocketSegments.cpp
 )
 add_library(feint::planner ALIAS feint_planner)

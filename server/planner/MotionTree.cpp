@@ -12,6 +12,7 @@
 #include "world/SegmentHitsBox.h"
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -68,9 +69,24 @@ bool MotionTree::withinReach(const RocketThreat& rocket) const {
     return world::segmentHitsBox(rocket.origin, end, box).has_value();
 }
 
+void MotionTree::rocketsNear(const RocketIndex& index) const {
+    if (!m_settings.filter_threats_by_reach) {
+        m_rockets_near.resize(index.rockets().size());
+        for (std::size_t i = 0; i < m_rockets_near.size(); ++i) {
+            m_rockets_near[i] = static_cast<std::uint32_t>(i);
+        }
+        return;
+    }
+    const glm::vec2 margin(m_margin_m);
+    index.near(m_starts_min - margin, m_starts_max + margin, m_rockets_near);
+}
+
 void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     ++m_version;
     m_threat_rockets.reset();
+    m_full_look = true;
+    m_seen_below = 0;
+    m_waiting.clear();
     m_pool.clear();
     m_frontier.clear();
     for (RocketSlot& slot : m_rockets) {
@@ -200,41 +216,91 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
     changes.ended_slots = 0;
     changes.evicted_slots = 0;
     changes.taken.clear();
+    changes.waiting.clear();
     changes.out_of_reach = 0;
     changes.passed_over = 0;
-    // One pass over the live rockets, each looked up among the tracked ids (kept side by side
-    // by refreshActive: the slots themselves stay cold): a tracked one is still alive, an
-    // untracked one is new, within reach or not.
+    // A tracked rocket still alive is among the live ones (the tracked ids are kept side by
+    // side by refreshActive: the slots themselves stay cold).
+    const std::shared_ptr<const RocketIndex> index = rocketIndexOf(threats);
     const std::size_t tracked_count = static_cast<std::size_t>(m_active.count);
     const auto tracked = m_active.id.begin();
     const auto tracked_end = tracked + static_cast<std::ptrdiff_t>(tracked_count);
     std::uint32_t alive_slots = 0;
-    for (std::size_t i = 0; i < threats.rockets.size(); ++i) {
-        const RocketThreat& rocket = threats.rockets[i];
-        const auto it = std::find(tracked, tracked_end, rocket.id);
-        if (it != tracked_end) {
-            alive_slots |=
-                1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(it - tracked)]);
-        } else {
-            if (withinReach(rocket)) {
-                changes.taken.push_back(static_cast<std::uint32_t>(i));
-            } else {
-                ++changes.out_of_reach;
-            }
+    for (std::size_t k = 0; k < tracked_count; ++k) {
+        if (index->contains(m_active.id[k])) {
+            alive_slots |= 1u << static_cast<unsigned>(m_active.slot[k]);
         }
     }
+    changes.seen_below = std::max(m_seen_below, index->endId());
+    // The untracked rockets within reach. Since the last look they are the ones it left
+    // waiting (within reach, slots full) and still alive, and the ones launched since: a rocket
+    // it found out of reach comes within reach only as the tree spreads, and
+    // trackRocketsNowInReach has looked at it then. A first look (and one after a reset) takes
+    // every rocket the index finds near the reach box.
+    std::vector<std::uint32_t>& candidates = m_rockets_near;
+    const auto untrackedWithinReach = [&](std::uint32_t position) {
+        const RocketThreat& rocket = threats.rockets[position];
+        return std::find(tracked, tracked_end, rocket.id) == tracked_end && withinReach(rocket);
+    };
+    bool any_new = false;
+    if (m_full_look) {
+        rocketsNear(*index);
+        for (const std::uint32_t i : candidates) {
+            if (untrackedWithinReach(i)) {
+                changes.taken.push_back(i);
+            }
+        }
+        any_new = !changes.taken.empty();
+    } else {
+        // A few new rockets are looked at one by one; many (a crowd's launchers firing
+        // together) through the grid.
+        if (index->countFrom(m_seen_below) > kNewRocketsByGrid) {
+            rocketsNear(*index);
+        } else {
+            candidates.clear();
+            index->appendFrom(m_seen_below, candidates);
+        }
+        for (const std::uint32_t i : candidates) {
+            if (threats.rockets[i].id >= m_seen_below && untrackedWithinReach(i)) {
+                changes.taken.push_back(i);
+            }
+        }
+        any_new = !changes.taken.empty();
+        // Those that waited are within reach still unless the box of node starts shrank.
+        const bool same_reach = glm::all(glm::lessThanEqual(m_starts_min, m_look_starts_min)) &&
+                                glm::all(glm::greaterThanEqual(m_starts_max, m_look_starts_max));
+        for (const std::uint32_t id : m_waiting) {
+            const std::int64_t position = index->positionOf(id);
+            if (position >= 0 &&
+                (same_reach ? std::find(tracked, tracked_end, id) == tracked_end
+                            : untrackedWithinReach(static_cast<std::uint32_t>(position)))) {
+                changes.taken.push_back(static_cast<std::uint32_t>(position));
+            }
+        }
+        std::sort(changes.taken.begin(), changes.taken.end());
+    }
+    changes.out_of_reach = static_cast<std::int64_t>(threats.rockets.size()) -
+                           popcount(alive_slots) - static_cast<std::int64_t>(changes.taken.size());
     // Rockets that ended: tracked, no longer alive.
     changes.ended_slots = m_active.mask & ~alive_slots;
     // More rockets within reach than slots free: track the nearest, giving up the farthest
     // tracked ones for nearer newcomers (a crowd's sky is full of rockets aimed at others).
     const int active = popcount(alive_slots);
-    if (active + static_cast<int>(changes.taken.size()) > kMaxRocketSlots) {
-        struct Ranked {
-            float approach;
-            int slot;              ///< tracked: its slot; a newcomer: -1
-            std::uint32_t rocket;  ///< a newcomer's position in threats.rockets
-        };
-        std::vector<Ranked> ranked;
+    if (active + static_cast<int>(changes.taken.size()) <= kMaxRocketSlots) {
+        // every one taken
+    } else if (!any_new && changes.ended_slots == 0 && m_look_root == m_root &&
+               m_look_root_generation == m_pool[m_root].generation) {
+        // Nothing new, nothing ended, the same root: the nearest are those tracked, as at the
+        // last look, and the others wait on.
+        changes.passed_over = static_cast<std::int64_t>(changes.taken.size());
+        for (const std::uint32_t r : changes.taken) {
+            changes.waiting.push_back(threats.rockets[r].id);
+        }
+        changes.taken.clear();
+    } else {
+        using Ranked = RankedRocket;
+        std::vector<Ranked>& ranked = m_ranked;
+        ranked.clear();
         for (int k = 0; k < kMaxRocketSlots; ++k) {
             const RocketSlot& s = m_rockets[static_cast<std::size_t>(k)];
             if (s.active && (changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
@@ -252,10 +318,13 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
             const bool kept = i < static_cast<std::size_t>(kMaxRocketSlots);
             if (ranked[i].slot >= 0 && !kept) {
                 changes.evicted_slots |= 1u << static_cast<unsigned>(ranked[i].slot);
+                changes.waiting.push_back(
+                    m_rockets[static_cast<std::size_t>(ranked[i].slot)].rocket.id);
             } else if (ranked[i].slot < 0 && kept) {
                 changes.taken.push_back(ranked[i].rocket);
             } else if (ranked[i].slot < 0) {
                 ++changes.passed_over;
+                changes.waiting.push_back(threats.rockets[ranked[i].rocket].id);
             }
         }
     }
@@ -290,6 +359,13 @@ std::int64_t MotionTree::threatWork(const Threats& threats) const {
 void MotionTree::setThreats(const Threats& threats) {
     const ThreatChanges& changes = changesFor(threats);
     bool changed = false;
+    m_full_look = false;
+    m_seen_below = changes.seen_below;
+    m_waiting = changes.waiting;
+    m_look_root = m_root;
+    m_look_root_generation = m_pool[m_root].generation;
+    m_look_starts_min = m_starts_min;
+    m_look_starts_max = m_starts_max;
     // Rockets that ended, or given up for nearer ones: free their slots (their bits are
     // cleared by the re-score).
     m_counters.rockets_evicted += popcount(changes.evicted_slots);
@@ -313,9 +389,7 @@ void MotionTree::setThreats(const Threats& threats) {
     m_counters.rockets_out_of_reach += changes.out_of_reach;
     m_threat_rockets.reset();
     if (changes.out_of_reach > 0) {
-        m_threat_rockets = threats.shared_rockets
-                               ? threats.shared_rockets
-                               : std::make_shared<const std::vector<RocketThreat>>(threats.rockets);
+        m_threat_rockets = rocketIndexOf(threats);
     }
     for (const std::uint32_t rocket : changes.taken) {
         changed = trackRocket(threats.rockets[rocket]) || changed;
@@ -950,11 +1024,21 @@ void MotionTree::trackRocketsNowInReach() {
     }
     // Every live rocket of the last setThreats not tracked now: those it left out, and those
     // it passed over (slots full: trackRocket takes none of them).
+    // Those it cannot take (slots full) wait for the next look.
     bool changed = false;
-    for (const RocketThreat& rocket : *m_threat_rockets) {
+    m_waiting.clear();
+    m_look_starts_min = m_starts_min;
+    m_look_starts_max = m_starts_max;
+    rocketsNear(*m_threat_rockets);
+    for (const std::uint32_t i : m_rockets_near) {
+        const RocketThreat& rocket = m_threat_rockets->rockets()[i];
         const auto end = m_active.id.begin() + m_active.count;
         if (std::find(m_active.id.begin(), end, rocket.id) == end && withinReach(rocket)) {
-            changed = trackRocket(rocket) || changed;
+            if (trackRocket(rocket)) {
+                changed = true;
+            } else {
+                m_waiting.push_back(rocket.id);
+            }
         }
     }
     if (changed) {

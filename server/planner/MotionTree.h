@@ -7,6 +7,7 @@
 #include "planner/PlanBudget.h"
 #include "planner/PlannerContext.h"
 #include "planner/PlannerSettings.h"
+#include "planner/RocketIndex.h"
 #include "planner/RocketSegments.h"
 #include "planner/Threats.h"
 #include "planner/TreeChoice.h"
@@ -144,6 +145,9 @@ class MotionTree {
     bool dodging() const;
     /// Whether a rocket's flight from launch to its predicted end comes within reach.
     bool withinReach(const RocketThreat& rocket) const;
+    /// Into m_rockets_near: the positions in the index of the rockets that may be within reach (a
+    /// superset; all of them when threats are not filtered by reach), in increasing order.
+    void rocketsNear(const RocketIndex& index) const;
     /// Takes a slot for a rocket and checks every node against it; false when no slot is free.
     bool trackRocket(const RocketThreat& rocket);
     void includeStart(const glm::vec2& position);
@@ -157,6 +161,10 @@ class MotionTree {
         std::vector<std::uint32_t> taken;  ///< positions in Threats::rockets
         std::int64_t out_of_reach = 0;     ///< live rockets neither tracked nor taken
         std::int64_t passed_over = 0;      ///< within reach, but farther than every tracked one
+        /// Ids of the rockets within reach left untracked by these changes (passed over or
+        /// given up): the next look takes them again.
+        std::vector<std::uint32_t> waiting;
+        std::uint32_t seen_below = 0;  ///< every rocket with a lower id has been looked at
         bool cameras_moved = false;
         bool any() const {
             return ended_slots != 0 || evicted_slots != 0 || !taken.empty() || cameras_moved;
@@ -252,8 +260,26 @@ class MotionTree {
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
     /// The live rockets of the last setThreats when it left some out (shared, not copied, when
-    /// the threats share them): trackRocketsNowInReach looks at them again.
-    std::shared_ptr<const std::vector<RocketThreat>> m_threat_rockets;
+    /// the threats carry their index): trackRocketsNowInReach looks at those near it again.
+    std::shared_ptr<const RocketIndex> m_threat_rockets;
+    mutable std::vector<std::uint32_t> m_rockets_near;  ///< scratch: rocketsNear's answer
+    /// A rocket in threatChanges' ranking by approach.
+    struct RankedRocket {
+        float approach;
+        int slot;              ///< tracked: its slot; a newcomer: -1
+        std::uint32_t rocket;  ///< a newcomer's position in Threats::rockets
+    };
+    mutable std::vector<RankedRocket> m_ranked;  ///< scratch: threatChanges'
+    // The last look at the threats that setThreats applied (threatChanges starts from it):
+    bool m_full_look = true;  ///< none since the tree was made or reset: look at every rocket
+    std::uint32_t m_seen_below = 0;        ///< rockets with a lower id have been looked at
+    std::vector<std::uint32_t> m_waiting;  ///< ids: within reach, untracked (slots full)
+    NodeIndex m_look_root = kNoNode;       ///< the root then
+    std::uint16_t m_look_root_generation = 0;
+    glm::vec2 m_look_starts_min{0.0f};  ///< the box of node starts then
+    glm::vec2 m_look_starts_max{0.0f};
+    /// More rockets launched since the last look than this are found through the grid.
+    static constexpr std::size_t kNewRocketsByGrid = 48;
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     world::AvatarHandle m_self;

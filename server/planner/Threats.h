@@ -8,6 +8,8 @@
 
 namespace feint::planner {
 
+class RocketIndex;
+
 /// A live rocket as the planner predicts it: constant velocity from its launch until its
 /// predicted end (its first obstacle contact, or the end of its lifetime).
 struct RocketThreat {
@@ -35,9 +37,10 @@ struct Threats {
     /// Nonzero: these threats and no others in the process carry it (sim::Simulation numbers
     /// every tick's), so a tree asked twice about them works out what changed once.
     std::uint64_t serial = 0;
-    /// The same rockets, for trees to keep without a copy each (sim::Simulation sets it); none:
-    /// a tree that keeps them copies `rockets`.
-    std::shared_ptr<const std::vector<RocketThreat>> shared_rockets;
+    /// The same rockets with a grid over where they fly (sim::Simulation sets it), for trees to
+    /// look only at the rockets near them and to keep without a copy each; none: a tree that
+    /// needs one indexes `rockets` itself (planner::rocketIndexOf).
+    std::shared_ptr<const RocketIndex> index;
 
     bool empty() const { return rockets.empty() && cameras.empty(); }
 };

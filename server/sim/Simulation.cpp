@@ -1,5 +1,6 @@
 #include "sim/Simulation.h"
 
+#include "planner/RocketIndex.h"
 #include "sim/CommandDirection.h"
 #include "world/Scene.h"
 
@@ -363,8 +364,7 @@ planner::Threats Simulation::threatsNow() {
         }
         threats.rockets.push_back({r->id, r->origin, r->velocity, r->launch_time_s, it->second});
     }
-    threats.shared_rockets =
-        std::make_shared<const std::vector<planner::RocketThreat>>(threats.rockets);
+    threats.index = std::make_shared<const planner::RocketIndex>(threats.rockets);
     return threats;
 }
 

@@ -4,5 +4,6 @@ feint_unit_tests(feint_planner_tests
     MotionTreeTest.cpp
     NodePoolTest.cpp
     PriorityTermsTest.cpp
+    RocketIndexTest.cpp
     RocketSegmentsTest.cpp
   LIBS feint::planner)
