@@ -54,6 +54,7 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.launcher.dist_m = l.value("dist_m", r.launcher.dist_m);
         r.launcher.speed_mps = l.value("speed_mps", r.launcher.speed_mps);
         r.launcher.max_alive = l.value("max_alive", r.launcher.max_alive);
+        r.launcher.max_alive_each = l.value("max_alive_each", r.launcher.max_alive_each);
         r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
         r.launcher.lead = l.value("lead", r.launcher.lead);
     }
@@ -86,9 +87,16 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.fire.lifetime_s = f.value("lifetime_s", r.fire.lifetime_s);
         r.fire.origin_tolerance_m = f.value("origin_tolerance_m", r.fire.origin_tolerance_m);
     }
+    // Slots for the launchers' rockets (the room's cap, or every avatar's own when lower), and
+    // for the players' beside them.
+    std::size_t launcher_rockets = static_cast<std::size_t>(r.launcher.max_alive);
+    if (r.launcher.max_alive_each > 0) {
+        launcher_rockets =
+            std::min(launcher_rockets, static_cast<std::size_t>(max_avatars) *
+                                           static_cast<std::size_t>(r.launcher.max_alive_each));
+    }
     r.simulation.world.max_rockets =
-        static_cast<std::size_t>(max_avatars) * static_cast<std::size_t>(r.launcher.max_alive) +
-        1024;
+        launcher_rockets + static_cast<std::size_t>(max_avatars) + 1024;
     return r;
 }
 

@@ -2,6 +2,8 @@
 
 #include "core/RandomRockets.h"
 
+#include <algorithm>
+
 namespace feint::world {
 
 RocketLauncher::RocketLauncher(RocketLauncherSettings settings)
@@ -37,6 +39,14 @@ std::optional<RocketHandle> RocketLauncher::update(World& world, AvatarHandle ta
     if (world.rocketsAlive(m_settings.shooter) >= m_settings.max_alive) {
         return std::nullopt;
     }
+    if (m_settings.max_alive_each > 0) {
+        m_own.erase(std::remove_if(m_own.begin(), m_own.end(),
+                                   [&](RocketHandle h) { return world.rocket(h) == nullptr; }),
+                    m_own.end());
+        if (static_cast<int>(m_own.size()) >= m_settings.max_alive_each) {
+            return std::nullopt;
+        }
+    }
     const core::LaunchDirection d = core::drawLaunchDirection(m_rng, m_settings.pitch_deg);
     const std::optional<RocketAim> a = aim(world, target, d.yaw_deg, d.pitch_deg);
     if (!a) {
@@ -49,6 +59,9 @@ std::optional<RocketHandle> RocketLauncher::update(World& world, AvatarHandle ta
     if (h) {
         m_last_launch_s = world.time();
         ++m_launched;
+        if (m_settings.max_alive_each > 0) {
+            m_own.push_back(*h);
+        }
     }
     return h;
 }

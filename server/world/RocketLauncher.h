@@ -8,14 +8,19 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <vector>
 
 namespace feint::world {
 
 /// Settings of the random-rocket launcher of the thesis' Figure 6.23.
 struct RocketLauncherSettings {
-    double dist_m = 30.0;         ///< launch distance from the aim point (metres)
-    double speed_mps = 20.0;      ///< rocket speed r (metres per second)
-    int max_alive = 7;            ///< no launch while this many of its rockets fly
+    double dist_m = 30.0;     ///< launch distance from the aim point (metres)
+    double speed_mps = 20.0;  ///< rocket speed r (metres per second)
+    /// No launch while this many rockets of its shooter fly: launchers that share a shooter
+    /// (a room's) share the cap.
+    int max_alive = 7;
+    /// No launch while this many of this launcher's own rockets fly; 0: no cap of its own.
+    int max_alive_each = 0;
     double min_interval_s = 0.1;  ///< at least this long between launches (seconds)
     /// Fixed elevation of the launch point seen from the aim point (degrees), as in the
     /// experiments; when empty, drawn like the yaw: k * 20 degrees, k in 0..17, with angles
@@ -47,8 +52,9 @@ class RocketLauncher {
   public:
     explicit RocketLauncher(RocketLauncherSettings settings);
 
-    /// Launches at the avatar when allowed (fewer than max_alive of its rockets fly and the
-    /// interval has passed); the handle of the rocket launched, if any.
+    /// Launches at the avatar when allowed (fewer than max_alive of its shooter's rockets and
+    /// fewer than max_alive_each of its own fly, and the interval has passed); the handle of
+    /// the rocket launched, if any.
     std::optional<RocketHandle> update(World& world, AvatarHandle target);
     /// The aim for given yaw and pitch steps (k * 20 degrees each) at the world's time.
     std::optional<RocketAim> aim(const World& world, AvatarHandle target, double yaw_deg,
@@ -64,6 +70,7 @@ class RocketLauncher {
     std::mt19937 m_rng;
     double m_last_launch_s = -1e30;
     int m_launched = 0;
+    std::vector<RocketHandle> m_own;  ///< its rockets launched and, when last looked, flying
 };
 
 }  // namespace feint::world

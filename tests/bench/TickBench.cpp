@@ -99,7 +99,9 @@ sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_ali
     scenario.launcher.pitch_deg = 0.0;
     scenario.launcher.dist_m = 30.0;
     scenario.launcher.speed_mps = 20.0;
-    scenario.launcher.max_alive = max_alive;
+    // Each avatar's launcher keeps its own rockets flying: no cap shared by the room's.
+    scenario.launcher.max_alive = avatars * max_alive;
+    scenario.launcher.max_alive_each = max_alive;
     scenario.launcher.min_interval_s = interval_s;
     scenario.simulation.tick_hz = 60.0;
     scenario.simulation.count_collisions = false;

@@ -37,3 +37,21 @@ TEST_CASE("Room scenario: a budget in expansions per second is read, a negative 
         CHECK(std::string(e.what()).find("nodes_per_second") != std::string::npos);
     }
 }
+
+TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own beside the room's") {
+    nlohmann::json doc = quietField();
+    doc["avatars"]["max"] = 2000;
+    doc["launcher"] = {{"enabled", true}, {"max_alive", 100000}, {"max_alive_each", 2}};
+    const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+    CHECK(r.launcher.max_alive == 100000);
+    CHECK(r.launcher.max_alive_each == 2);
+    // Slots for every avatar's two rockets, not for the room's cap: 4000 + the players'.
+    CHECK(r.simulation.world.max_rockets == 4000 + 2000 + 1024);
+    doc["launcher"]["max_alive_each"] = -1;
+    try {
+        sim::RoomScenario::parse(doc, "room");
+        FAIL("a negative cap was accepted");
+    } catch (const sim::RoomScenarioError& e) {
+        CHECK(std::string(e.what()).find("max_alive_each") != std::string::npos);
+    }
+}

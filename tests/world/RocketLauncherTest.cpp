@@ -4,9 +4,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
+#include <vector>
 
 using feint::motion::Placement;
 using feint::world::AvatarHandle;
@@ -165,4 +167,45 @@ TEST_CASE("RocketLauncher: yaw in steps of 20 degrees, interval and cap respecte
     }
     CHECK(yaws.size() == 18);
     CHECK(launcher.launched() > 100);
+}
+
+TEST_CASE(
+    "RocketLauncher: launchers that share a shooter share its cap, and each may have its own") {
+    const Scene field = feint::test::shippedScene("open_field");
+    // The most rockets in flight at once over 10 s, three launchers at three standing avatars.
+    const auto flying = [&](int max_alive, int max_alive_each) {
+        World world(field, feint::test::library(), feint::test::volumes());
+        std::vector<AvatarHandle> avatars;
+        for (int i = 0; i < 3; ++i) {
+            avatars.push_back(
+                *world.spawnAvatar(Placement{{4.0f * static_cast<float>(i), 0.0f}, 0.0f}, 13));
+        }
+        std::vector<RocketLauncher> launchers;
+        for (std::uint32_t i = 0; i < 3; ++i) {
+            RocketLauncherSettings s;
+            s.max_alive = max_alive;
+            s.max_alive_each = max_alive_each;
+            s.min_interval_s = 0.1;
+            s.seed = 10 + i;
+            s.shooter = -2;
+            launchers.emplace_back(s);
+        }
+        int most = 0;
+        const double dt = 1.0 / 60.0;
+        for (int t = 0; t < 600; ++t) {
+            for (const AvatarHandle h : world.avatarsNeedingSegment(dt)) {
+                world.appendSegment(h, 13);
+            }
+            for (std::size_t i = 0; i < launchers.size(); ++i) {
+                launchers[i].update(world, avatars[i]);
+            }
+            world.step(dt);
+            world.drainEvents();
+            most = std::max(most, world.rocketsAlive(-2));
+        }
+        return most;
+    };
+    CHECK(flying(2, 0) == 2);    // two between the three of them
+    CHECK(flying(100, 1) == 3);  // one each
+    CHECK(flying(100, 2) == 6);
 }
