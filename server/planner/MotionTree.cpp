@@ -201,10 +201,10 @@ void MotionTree::setHealth(float health) {
     rescoreAll();
 }
 
-const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats) const {
+const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats, bool rank) const {
     if (threats.serial == 0 || threats.serial != m_changes_serial ||
-        m_version != m_changes_version) {
-        threatChanges(threats, m_changes);
+        m_version != m_changes_version || (rank && m_changes.unranked)) {
+        threatChanges(threats, m_changes, rank);
         ++m_counters.threat_looks;
         m_changes_serial = threats.serial;
         m_changes_version = m_version;
@@ -212,7 +212,8 @@ const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats) 
     return m_changes;
 }
 
-void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) const {
+void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes, bool rank) const {
+    changes.unranked = false;
     changes.ended_slots = 0;
     changes.evicted_slots = 0;
     changes.taken.clear();
@@ -297,6 +298,8 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes) c
             changes.waiting.push_back(threats.rockets[r].id);
         }
         changes.taken.clear();
+    } else if (!rank) {
+        changes.unranked = true;  // taken: every candidate, more than the slots
     } else {
         using Ranked = RankedRocket;
         std::vector<Ranked>& ranked = m_ranked;
@@ -348,16 +351,20 @@ float MotionTree::approach(const RocketThreat& rocket) const {
 }
 
 std::int64_t MotionTree::threatWork(const Threats& threats) const {
-    const ThreatChanges& changes = changesFor(threats);
+    // Without the ranking: a tree left waiting is asked again every tick, and the ranking is
+    // most of a look at a crowded sky. At most as many rockets are taken as there are slots.
+    const ThreatChanges& changes = changesFor(threats, false);
     if (!changes.any()) {
         return 0;
     }
     const auto nodes = static_cast<std::int64_t>(m_pool.used());
-    return nodes * (1 + static_cast<std::int64_t>(changes.taken.size()));
+    const auto taken = std::min(static_cast<std::int64_t>(changes.taken.size()),
+                                static_cast<std::int64_t>(kMaxRocketSlots));
+    return nodes * (1 + taken);
 }
 
 void MotionTree::setThreats(const Threats& threats) {
-    const ThreatChanges& changes = changesFor(threats);
+    const ThreatChanges& changes = changesFor(threats, true);
     bool changed = false;
     m_full_look = false;
     m_seen_below = changes.seen_below;

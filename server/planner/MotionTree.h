@@ -165,6 +165,7 @@ class MotionTree {
         /// given up): the next look takes them again.
         std::vector<std::uint32_t> waiting;
         std::uint32_t seen_below = 0;  ///< every rocket with a lower id has been looked at
+        bool unranked = false;         ///< the ranking was left out: see threatChanges
         bool cameras_moved = false;
         bool any() const {
             return ended_slots != 0 || evicted_slots != 0 || !taken.empty() || cameras_moved;
@@ -172,10 +173,13 @@ class MotionTree {
     };
     /// How near a rocket's flight (launch to predicted end) comes to the root's start (metres).
     float approach(const RocketThreat& rocket) const;
-    void threatChanges(const Threats& threats, ThreatChanges& out) const;
+    /// With `rank` false, more rockets within reach than slots free are left unranked: taken
+    /// holds them all (`unranked`), and nothing is evicted.
+    void threatChanges(const Threats& threats, ThreatChanges& out, bool rank) const;
     /// threatChanges(threats), worked out once while the tree stays as it is for threats that
-    /// carry a serial: threatWork and then setThreats of one tick's threats cost one look.
-    const ThreatChanges& changesFor(const Threats& threats) const;
+    /// carry a serial: threatWork and then setThreats of one tick's threats cost one look (and
+    /// a ranking, when setThreats needs one that threatWork did without).
+    const ThreatChanges& changesFor(const Threats& threats, bool rank) const;
     /// Tracks the rockets left out by setThreats that the spread tree now reaches.
     void trackRocketsNowInReach();
     void updateDodging();

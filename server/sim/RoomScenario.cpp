@@ -57,6 +57,7 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.launcher.max_alive_each = l.value("max_alive_each", r.launcher.max_alive_each);
         r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
         r.launcher.lead = l.value("lead", r.launcher.lead);
+        r.launcher.stagger = l.value("stagger", r.launcher.stagger);
     }
     if (doc.contains("wander")) {
         r.wander = doc["wander"].value("enabled", true);

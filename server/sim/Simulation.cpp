@@ -472,10 +472,21 @@ void Simulation::planPhase() {
     std::stable_sort(waiting.begin(), waiting.end(), [&](std::size_t x, std::size_t y) {
         return m_agents[x].waited_ticks > m_agents[y].waited_ticks;
     });
+    // Whatever the allowance, a share of the waiting trees goes each tick, those that waited
+    // longest first, so that none waits much longer than threat_max_wait_ticks and those left
+    // out together do not all go together.
+    const std::size_t min_served =
+        b.threat_max_wait_ticks > 0
+            ? (waiting.size() + static_cast<std::size_t>(b.threat_max_wait_ticks) - 1) /
+                  static_cast<std::size_t>(b.threat_max_wait_ticks)
+            : 0;
+    std::size_t served = 0;
     double spent = 0.0;
     for (const std::size_t i : waiting) {
         Agent& a = m_agents[i];
-        if (spent + static_cast<double>(a.threat_work) <= allowance || spent == 0.0) {
+        if (spent + static_cast<double>(a.threat_work) <= allowance || spent == 0.0 ||
+            served < min_served) {
+            ++served;
             spent += static_cast<double>(a.threat_work);
             a.threats_now = true;
             ++m_profile.threat_trees;
@@ -489,12 +500,19 @@ void Simulation::planPhase() {
         Agent& a = m_agents[i];
         a.last_expansions = 0;
         a.tree->recheckAvatars(m_moved_last);
+        // Whole expansions as they accrue; the tolerance keeps rounding from deferring one (six
+        // ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over. A tree
+        // whose threats wait accrues too (a few ticks' worth at most), and spends it when they
+        // go: waiting delays its growth, it does not take it away.
+        a.accrued_nodes += share;
+        if (!a.threats_now) {
+            const double most =
+                share * static_cast<double>(std::max(1, b.threat_max_wait_ticks)) + 1.0;
+            a.accrued_nodes = std::min(a.accrued_nodes, most);
+        }
         if (a.threats_now) {
             a.waited_ticks = 0;
             a.tree->setThreats(threats);
-            // Whole expansions as they accrue; the tolerance keeps rounding from deferring one
-            // (six ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over.
-            a.accrued_nodes += share;
             const auto own = static_cast<std::int64_t>(a.accrued_nodes + 1e-9);
             a.accrued_nodes -= static_cast<double>(own);
             planner::PlanBudget budget = b.wall_clock_s > 0.0

@@ -44,6 +44,11 @@ struct PlanBudgetSettings {
     /// with an adaptive budget what its model allows, else unbounded. A tree left out neither
     /// takes them nor grows until its turn; one that chooses its clip in the tick never waits.
     std::int64_t threat_nodes_per_tick = 0;
+    /// Whatever the allowance, at least one in this many of the trees whose threats wait goes
+    /// each tick, those that waited longest first: a tree waits about this many ticks at most
+    /// (a crowd under a rocket each otherwise waited seconds, one tree a tick, and stood still
+    /// as rockets hit). 0: the allowance alone.
+    int threat_max_wait_ticks = 6;
     int min_commits_per_tick = 8;
 };
 

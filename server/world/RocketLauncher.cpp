@@ -7,7 +7,12 @@
 namespace feint::world {
 
 RocketLauncher::RocketLauncher(RocketLauncherSettings settings)
-    : m_settings(settings), m_rng(settings.seed) {}
+    : m_settings(settings), m_rng(settings.seed) {
+    if (m_settings.stagger) {
+        const double part = std::uniform_real_distribution<double>(0.0, 1.0)(m_rng);
+        m_last_launch_s = (part - 1.0) * m_settings.min_interval_s;
+    }
+}
 
 std::optional<RocketAim> RocketLauncher::aim(const World& world, AvatarHandle target,
                                              double yaw_deg, double pitch_deg) const {

@@ -34,7 +34,10 @@ struct RocketLauncherSettings {
     /// avatar changes what it planned (a much harder shooter).
     bool lead = false;
     std::uint32_t seed = 1;  ///< seeds the std::mt19937
-    int shooter = -2;        ///< the shooter id its rockets carry
+    /// The first launch waits a part of min_interval_s drawn from the seed (from world time
+    /// 0), so that launchers made together do not fire together ever after.
+    bool stagger = false;
+    int shooter = -2;  ///< the shooter id its rockets carry
 };
 
 /// Where a launcher's rocket starts and how it flies.

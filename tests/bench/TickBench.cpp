@@ -102,6 +102,7 @@ sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_ali
     // Each avatar's launcher keeps its own rockets flying: no cap shared by the room's.
     scenario.launcher.max_alive = avatars * max_alive;
     scenario.launcher.max_alive_each = max_alive;
+    scenario.launcher.stagger = true;  // launchers made together, firing at their own times
     scenario.launcher.min_interval_s = interval_s;
     scenario.simulation.tick_hz = 60.0;
     scenario.simulation.count_collisions = false;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 using namespace feint;
 
@@ -115,8 +116,12 @@ TEST_CASE("Crowd: the threats' work of a tick is bounded, and every tree gets it
         for (int t = 0; t < 600; ++t) {
             crowd.run.sim.tick();
             const sim::TickProfile& p = crowd.run.sim.lastProfile();
-            // Within the bound, or one tree whose work alone is larger.
-            CHECK((p.threat_nodes <= 4000.0 || p.threat_trees == 1));
+            // Within the bound, or one tree whose work alone is larger, or the share of the
+            // waiting trees that goes whatever the bound (one in threat_max_wait_ticks).
+            const std::int64_t waiting = p.threat_trees + p.threats_deferred;
+            const std::int64_t share = (waiting + settings.budget.threat_max_wait_ticks - 1) /
+                                       settings.budget.threat_max_wait_ticks;
+            CHECK((p.threat_nodes <= 4000.0 || p.threat_trees <= std::max<std::int64_t>(1, share)));
             CHECK(p.late_commits == 0);
             deferred += p.threats_deferred;
         }
@@ -131,6 +136,36 @@ TEST_CASE("Crowd: the threats' work of a tick is bounded, and every tree gets it
     }
     // The bound decides by node counts: the same clips with or without workers.
     CHECK(clips[0] == clips[1]);
+}
+
+TEST_CASE(
+    "Crowd: with next to no allowance the waiting trees still go, a share a tick, and "
+    "grow what they accrued while they waited") {
+    const auto run = [](std::int64_t threat_nodes_per_tick) {
+        sim::SimulationSettings settings = crowdSettings();
+        settings.budget.threat_nodes_per_tick = threat_nodes_per_tick;
+        CrowdRun crowd(10, settings, true);  // 100 avatars, each under its own rockets
+        std::int64_t expansions = 0;
+        std::int64_t most_deferred = 0;
+        for (int t = 0; t < 600; ++t) {
+            crowd.run.sim.tick();
+            const sim::TickProfile& p = crowd.run.sim.lastProfile();
+            const std::int64_t waiting = p.threat_trees + p.threats_deferred;
+            CHECK(p.threat_trees * settings.budget.threat_max_wait_ticks >= waiting);
+            most_deferred = std::max(most_deferred, p.threats_deferred);
+            expansions += p.expansions;
+        }
+        for (const world::AvatarHandle h : crowd.avatars) {
+            CHECK(crowd.run.sim.stats(h)->commits >= 5);
+        }
+        return std::make_pair(expansions, most_deferred);
+    };
+    const auto [bounded, deferred] = run(1);  // one tree a tick, were it the only rule
+    const auto [unbounded, none_deferred] = run(0);
+    CHECK(deferred > 0);  // the allowance did bind
+    CHECK(none_deferred == 0);
+    // Waiting delayed the trees' growth; it did not take it away.
+    CHECK(bounded * 100 >= unbounded * 95);
 }
 
 TEST_CASE("Crowd: a run that does not record the clips' sequence keeps none, and counts the same") {

@@ -45,6 +45,9 @@ TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own besid
     const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
     CHECK(r.launcher.max_alive == 100000);
     CHECK(r.launcher.max_alive_each == 2);
+    CHECK_FALSE(r.launcher.stagger);
+    doc["launcher"]["stagger"] = true;
+    CHECK(sim::RoomScenario::parse(doc, "room").launcher.stagger);
     // Slots for every avatar's two rockets, not for the room's cap: 4000 + the players'.
     CHECK(r.simulation.world.max_rockets == 4000 + 2000 + 1024);
     doc["launcher"]["max_alive_each"] = -1;

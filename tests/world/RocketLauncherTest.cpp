@@ -209,3 +209,40 @@ TEST_CASE(
     CHECK(flying(100, 1) == 3);  // one each
     CHECK(flying(100, 2) == 6);
 }
+
+TEST_CASE("RocketLauncher: staggered launchers made together fire at their own times") {
+    const Scene field = feint::test::shippedScene("open_field");
+    World world(field, feint::test::library(), feint::test::volumes());
+    const AvatarHandle a = *world.spawnAvatar(Placement{}, 13);
+    std::vector<RocketLauncher> launchers;
+    for (std::uint32_t i = 0; i < 20; ++i) {
+        RocketLauncherSettings s;
+        s.min_interval_s = 3.0;
+        s.max_alive = 1000;
+        s.max_alive_each = 1;
+        s.seed = 100 + i;
+        s.stagger = true;
+        launchers.emplace_back(s);
+    }
+    std::set<int> launch_ticks;
+    const double dt = 1.0 / 60.0;
+    for (int t = 0; t < 180; ++t) {
+        for (const AvatarHandle h : world.avatarsNeedingSegment(dt)) {
+            world.appendSegment(h, 13);
+        }
+        for (RocketLauncher& l : launchers) {
+            if (l.update(world, a)) {
+                CHECK(world.time() < 3.0);  // each within its first interval
+                launch_ticks.insert(t);
+            }
+        }
+        world.step(dt);
+        world.drainEvents();
+    }
+    int launched = 0;
+    for (const RocketLauncher& l : launchers) {
+        launched += l.launched();
+    }
+    CHECK(launched == 20);
+    CHECK(launch_ticks.size() >= 15);  // spread over the interval, not all in the first tick
+}
