@@ -24,6 +24,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <thread>
 #include <vector>
@@ -286,6 +287,7 @@ int main(int argc, char** argv) {
         Span second;  // the last second, for --trace
         Clock::time_point next = Clock::now();
         std::array<std::size_t, 4> bytes_at_warmup{};
+        std::map<std::string, std::int64_t> ended_at_warmup;  // rockets by outcome
         std::size_t continuation_bytes_at_warmup = 0;
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
@@ -294,6 +296,7 @@ int main(int argc, char** argv) {
                 std::chrono::duration<double, std::milli>(Clock::now() - start).count();
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
+                ended_at_warmup = room->summary().rockets_ended;
                 continuation_bytes_at_warmup = continuation_bytes;
             }
             const sim::TickProfile& p = room->lastProfile();
@@ -348,6 +351,19 @@ int main(int argc, char** argv) {
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
             "avatar-minute (steady state; avoid_avatars %s)\n",
             n, steady.overlap_ticks / n / (measured_s / 60.0), avoid_avatars ? "on" : "off");
+        std::int64_t ended = 0;
+        std::int64_t hit = 0;
+        for (const auto& [outcome, count] : room->summary().rockets_ended) {
+            const auto before = ended_at_warmup.find(outcome);
+            const std::int64_t since =
+                count - (before == ended_at_warmup.end() ? 0 : before->second);
+            ended += since;
+            hit += outcome == "hit" ? since : 0;
+        }
+        std::printf(
+            "%7d rockets: %lld ended, %lld of them hit an avatar (%.1f%%; steady state)\n", n,
+            static_cast<long long>(ended), static_cast<long long>(hit),
+            ended > 0 ? 100.0 * static_cast<double>(hit) / static_cast<double>(ended) : 0.0);
         std::fflush(stdout);
         room.reset();
         if (quality_seconds > 0.0) {
