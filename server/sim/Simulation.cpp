@@ -426,11 +426,20 @@ void Simulation::planPhase() {
     // the share an avatar gets on average (over about two seconds).
     m_mean_share = m_ticks == 0 ? share : m_mean_share + (share - m_mean_share) / 120.0;
     std::size_t node_limit = static_cast<std::size_t>(m_settings.planner.node_capacity);
+    if (b.tree_nodes_total > 0 && !m_agents.empty()) {
+        const std::size_t share_of_total =
+            static_cast<std::size_t>(b.tree_nodes_total) / m_agents.size();
+        node_limit = std::min(node_limit,
+                              std::max(share_of_total, static_cast<std::size_t>(b.min_tree_nodes)));
+    }
     if (b.tree_seconds > 0.0 && b.wall_clock_s <= 0.0) {
         const double wanted = m_mean_share * m_settings.tick_hz * b.tree_seconds *
                               m_mean_successors * m_nodes_per_clip;
-        node_limit = static_cast<std::size_t>(std::clamp(
-            wanted, static_cast<double>(b.min_tree_nodes), static_cast<double>(node_limit)));
+        node_limit = static_cast<std::size_t>(
+            std::clamp(wanted,
+                       static_cast<double>(std::min<std::size_t>(
+                           node_limit, static_cast<std::size_t>(b.min_tree_nodes))),
+                       static_cast<double>(node_limit)));
     }
     // Each tree grows on its own against the read-only world: any thread may take any avatar,
     // and the result does not depend on which (node budgets). First every tree takes its

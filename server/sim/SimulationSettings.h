@@ -36,6 +36,10 @@ struct PlanBudgetSettings {
     /// Node budgets only (a wall-clock budget gets the full capacity).
     double tree_seconds = 0.5;
     int min_tree_nodes = 512;
+    /// The nodes all the trees may hold together (64 bytes a node): a tree's limit is at most
+    /// its share, and at least min_tree_nodes, so that a crowd's memory stays bounded whatever
+    /// its budget (768 a tree at 1024 avatars: 48 KB). 0: no bound but each tree's own.
+    std::int64_t tree_nodes_total = 768 * 1024;
     /// How many ticks before its clip's blend window an avatar may choose its next clip when
     /// many fall due together (CommitSchedule), and the fewest choices a tick may make before
     /// any is made early. An avatar alone always chooses in the tick before it is due.

@@ -4,7 +4,8 @@
 // world phases' p99, the adaptive budget's scale and the expansions an avatar got, the commits
 // and tree nodes visited per tick, the resident memory per avatar, and the bytes per avatar per
 // second that the segment stream costs every client; with --trace, the adaptive budget second by
-// second. A benchmark: it prints, it asserts nothing.
+// second; and how many of the rockets that ended hit an avatar. A benchmark: it prints, it
+// asserts nothing.
 
 #include "TestPaths.h"
 
@@ -87,10 +88,11 @@ struct Span {
     }
 };
 
-/// A room of dodging avatars under Figure 6.23's random rockets (pitch 0, 30 m, 20 m/s); as in
-/// every room, its launchers share one cap of `max_alive` rockets in flight.
+/// A room of dodging avatars under Figure 6.23's random rockets (pitch 0, 30 m, 20 m/s): each
+/// avatar's launcher keeps at most `max_alive` of its own in flight, or with `room_cap` > 0 the
+/// launchers share that many between them (as the shipped rooms do).
 sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_alive,
-                              double interval_s, std::size_t threads) {
+                              double interval_s, int room_cap, std::size_t threads) {
     sim::RoomScenario scenario;
     scenario.name = "bench";
     scenario.scene = scene;
@@ -100,9 +102,8 @@ sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_ali
     scenario.launcher.pitch_deg = 0.0;
     scenario.launcher.dist_m = 30.0;
     scenario.launcher.speed_mps = 20.0;
-    // Each avatar's launcher keeps its own rockets flying: no cap shared by the room's.
-    scenario.launcher.max_alive = avatars * max_alive;
-    scenario.launcher.max_alive_each = max_alive;
+    scenario.launcher.max_alive = room_cap > 0 ? room_cap : avatars * max_alive;
+    scenario.launcher.max_alive_each = room_cap > 0 ? 0 : max_alive;
     scenario.launcher.stagger = true;  // launchers made together, firing at their own times
     scenario.launcher.min_interval_s = interval_s;
     scenario.simulation.tick_hz = 60.0;
@@ -183,6 +184,7 @@ int main(int argc, char** argv) {
     bool trace = false;
     int max_alive = 1;
     double interval_s = 3.0;
+    int room_cap = 0;
     double quality_seconds = 0.0;
     double quality_budget = 60.0;
     int quality_singles = 100;
@@ -206,6 +208,11 @@ int main(int argc, char** argv) {
     app.add_option("--interval", interval_s, "Seconds between a launcher's rockets at least")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--room-cap", room_cap,
+                   "Rockets the room's launchers keep flying between them at most, as the "
+                   "shipped rooms do (0: --max-alive for each launcher instead)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--quality-seconds", quality_seconds,
                    "Also compare each crowd's hit rate with single avatars' under Figure 6.23's "
                    "rockets (at most 5 alive each), this many simulated seconds each, unpaced")
@@ -243,11 +250,23 @@ int main(int argc, char** argv) {
         "spectators join at the start (protocol 1 and 2), so two keyframes are built\n",
         std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
         graph_kind.c_str(), scene_name.c_str(), seconds, startup_s);
+    if (room_cap > 0) {
+        std::printf(
+            "rockets: a launcher an avatar, one every %.1f s at most, %d in flight "
+            "between them all\n",
+            interval_s, room_cap);
+    } else {
+        std::printf(
+            "rockets: a launcher an avatar, one every %.1f s at most, %d of its own in "
+            "flight at most (staggered starts)\n",
+            interval_s, max_alive);
+    }
     std::printf("%7s %-7s %8s %8s %8s %8s %8s %8s %7s %7s %8s %7s %7s %8s %7s %8s\n", "avatars",
                 "span", "p50_ms", "p99_ms", "p999_ms", "max_ms", "plan99", "world99", "scale",
                 "min_sc", "exp/av", "commit", "com_max", "visits", "vis99k", "RSS_KB/av");
     for (int n : counts) {
-        sim::RoomScenario scenario = dodgingRoom(scene_name, n, max_alive, interval_s, threads);
+        sim::RoomScenario scenario =
+            dodgingRoom(scene_name, n, max_alive, interval_s, room_cap, threads);
         scenario.simulation.budget.total_nodes_per_tick = total_nodes;
         scenario.simulation.budget.adaptive = true;
         scenario.simulation.planner.avoid_avatars = avoid_avatars;

@@ -168,6 +168,27 @@ TEST_CASE(
     CHECK(bounded * 100 >= unbounded * 95);
 }
 
+TEST_CASE("Crowd: the trees together hold at most tree_nodes_total nodes, whatever the budget") {
+    sim::SimulationSettings settings = crowdSettings();
+    settings.budget.nodes_per_tick = 40;  // wants 40 * 60 * 0.5 * 5.8 = 7000 nodes a tree
+    settings.budget.tree_nodes_total = 100 * 700;
+    CrowdRun crowd(10, settings);  // 100 avatars: 700 nodes each
+    for (int t = 0; t < 240; ++t) {
+        crowd.run.sim.tick();
+    }
+    std::size_t total = 0;
+    std::size_t largest = 0;
+    for (const world::AvatarHandle h : crowd.avatars) {
+        const planner::NodePool& pool = crowd.run.sim.tree(h)->pool();
+        CHECK(pool.limit() == 700);
+        total += pool.highWater();
+        largest = std::max(largest, pool.highWater());
+    }
+    INFO("largest tree pool " << largest);
+    CHECK(largest > 600);  // the trees filled up to their share
+    CHECK(total <= static_cast<std::size_t>(settings.budget.tree_nodes_total));
+}
+
 TEST_CASE("Crowd: a run that does not record the clips' sequence keeps none, and counts the same") {
     // A room runs for as long as the server does: the sequence would grow by one an avatar a
     // commit. The counts stay.
