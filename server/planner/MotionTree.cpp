@@ -1029,9 +1029,8 @@ void MotionTree::trackRocketsNowInReach() {
     if (!m_threat_rockets) {
         return;
     }
-    // Every live rocket of the last setThreats not tracked now: those it left out, and those
-    // it passed over (slots full: trackRocket takes none of them).
-    // Those it cannot take (slots full) wait for the next look.
+    // Every live rocket of the last setThreats near the box and not tracked now: those it left
+    // out, and those it passed over. Those it cannot take (slots full) wait for the next look.
     bool changed = false;
     m_waiting.clear();
     m_look_starts_min = m_starts_min;
