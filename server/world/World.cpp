@@ -259,6 +259,7 @@ void World::boundAvatarsDuring(double t0, double t1) {
         }
         m_step_bounds[k] = bound;
     }
+    m_step_grid = BoxGrid(m_step_bounds);
 }
 
 void World::sweepRocket(RocketHandle handle, double t0, double t1) {
@@ -283,13 +284,17 @@ void World::sweepRocket(RocketHandle handle, double t0, double t1) {
                 best.contact = *c;
             }
             const motion::Aabb sweep{glm::min(p0, p1), glm::max(p0, p1)};
-            for (std::size_t j = 0; j < avatars.size(); ++j) {
+            // The avatars whose boxes the sweep's box overlaps, in handle order as a scan of
+            // them all would meet them (ties between avatars go the same way).
+            m_step_near.clear();
+            m_step_grid.query(sweep, m_step_near);
+            for (const int near_index : m_step_near) {
+                const std::size_t j = static_cast<std::size_t>(near_index);
                 const AvatarHandle ah = avatars[j];
                 if (m_settings.rockets_hit_only_their_target && r.target && *r.target != ah) {
                     continue;
                 }
-                if (!sweep.overlaps(m_step_bounds[j]) ||
-                    !segmentHitsBox(p0, p1, m_step_bounds[j])) {
+                if (!segmentHitsBox(p0, p1, m_step_bounds[j])) {
                     continue;  // misses every frame it may show over the step
                 }
                 // Frames only: the world plays each segment unblended, clamped at its end.

@@ -3,6 +3,7 @@
 #include "motion/ForwardKinematics.h"
 #include "motion/MotionLibrary.h"
 #include "world/Avatar.h"
+#include "world/BoxGrid.h"
 #include "world/ClipVolumes.h"
 #include "world/HandlePool.h"
 #include "world/Rocket.h"
@@ -132,7 +133,8 @@ class World {
     };
     /// The avatars (m_step_avatars, in handle order) and a box around every part box any of
     /// them may show a rocket's sweep over [t0, t1] (m_step_bounds): a rocket that misses an
-    /// avatar's box cannot hit it, so the sweeps of many rockets skip it at once.
+    /// avatar's box cannot hit it, so the sweeps of many rockets skip it at once; and a grid
+    /// over those boxes (m_step_grid).
     void boundAvatarsDuring(double t0, double t1);
     void sweepRocket(RocketHandle handle, double t0, double t1);
     /// Removes an ended rocket and its shooter's count.
@@ -155,6 +157,10 @@ class World {
     std::vector<WorldEvent> m_events;
     std::vector<AvatarHandle> m_step_avatars;  ///< boundAvatarsDuring's, for the step's sweeps
     std::vector<motion::Aabb> m_step_bounds;
+    /// A ground grid over m_step_bounds, so that a rocket's sweep looks at the avatars near it
+    /// and not at the crowd; and the sweep's scratch: the avatars it may meet.
+    BoxGrid m_step_grid;
+    std::vector<int> m_step_near;
     std::int64_t m_swept_frames = 0;
 };
 
