@@ -157,21 +157,21 @@ std::int64_t RocketIndex::positionOf(std::uint32_t id) const {
     if (!m_position_by_id.empty()) {
         return static_cast<std::int64_t>(m_position_by_id[id - m_by_id.front().first]) - 1;
     }
-    const auto it = std::lower_bound(m_by_id.begin(), m_by_id.end(),
-                                     std::pair<std::uint32_t, std::uint32_t>{id, 0});
+    const auto it = firstFrom(id);
     return it != m_by_id.end() && it->first == id ? static_cast<std::int64_t>(it->second) : -1;
 }
 
+RocketIndex::ById::const_iterator RocketIndex::firstFrom(std::uint32_t id) const {
+    return std::lower_bound(m_by_id.begin(), m_by_id.end(),
+                            std::pair<std::uint32_t, std::uint32_t>{id, 0});
+}
+
 std::size_t RocketIndex::countFrom(std::uint32_t id) const {
-    const auto it = std::lower_bound(m_by_id.begin(), m_by_id.end(),
-                                     std::pair<std::uint32_t, std::uint32_t>{id, 0});
-    return static_cast<std::size_t>(m_by_id.end() - it);
+    return static_cast<std::size_t>(m_by_id.end() - firstFrom(id));
 }
 
 void RocketIndex::appendFrom(std::uint32_t id, std::vector<std::uint32_t>& out) const {
-    auto it = std::lower_bound(m_by_id.begin(), m_by_id.end(),
-                               std::pair<std::uint32_t, std::uint32_t>{id, 0});
-    for (; it != m_by_id.end(); ++it) {
+    for (auto it = firstFrom(id); it != m_by_id.end(); ++it) {
         out.push_back(it->second);
     }
 }

@@ -48,8 +48,12 @@ class RocketIndex {
 
   private:
     std::vector<RocketThreat> m_rockets;
+    using ById = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
+    /// The first entry of m_by_id with an id at or above `id`.
+    ById::const_iterator firstFrom(std::uint32_t id) const;
+
     /// (id, position in m_rockets), by id.
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> m_by_id;
+    ById m_by_id;
     /// Position + 1 by id - m_first_id (0: none), when the ids span a few times their count;
     /// else empty, and positionOf searches m_by_id.
     std::vector<std::uint32_t> m_position_by_id;

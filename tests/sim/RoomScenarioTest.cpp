@@ -22,6 +22,16 @@ nlohmann::json quietField() {
     return nlohmann::json::parse(in);
 }
 
+// Parsing the document fails with an error that names the field.
+void requireRefused(const nlohmann::json& doc, const std::string& field) {
+    try {
+        sim::RoomScenario::parse(doc, "room");
+        FAIL("a bad '" << field << "' was accepted");
+    } catch (const sim::RoomScenarioError& e) {
+        CHECK(std::string(e.what()).find(field) != std::string::npos);
+    }
+}
+
 }  // namespace
 
 TEST_CASE("Room scenario: a budget in expansions per second is read, a negative one refused") {
@@ -30,12 +40,7 @@ TEST_CASE("Room scenario: a budget in expansions per second is read, a negative 
     doc["budget"]["nodes_per_second"] = 12.5;
     CHECK(sim::RoomScenario::parse(doc, "room").simulation.budget.nodes_per_second == 12.5);
     doc["budget"]["nodes_per_second"] = -1;
-    try {
-        sim::RoomScenario::parse(doc, "room");
-        FAIL("a negative budget was accepted");
-    } catch (const sim::RoomScenarioError& e) {
-        CHECK(std::string(e.what()).find("nodes_per_second") != std::string::npos);
-    }
+    requireRefused(doc, "nodes_per_second");
 }
 
 TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own beside the room's") {
@@ -51,10 +56,5 @@ TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own besid
     // Slots for every avatar's two rockets, not for the room's cap: 4000 + the players'.
     CHECK(r.simulation.world.max_rockets == 4000 + 2000 + 1024);
     doc["launcher"]["max_alive_each"] = -1;
-    try {
-        sim::RoomScenario::parse(doc, "room");
-        FAIL("a negative cap was accepted");
-    } catch (const sim::RoomScenarioError& e) {
-        CHECK(std::string(e.what()).find("max_alive_each") != std::string::npos);
-    }
+    requireRefused(doc, "max_alive_each");
 }
