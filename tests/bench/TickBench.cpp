@@ -17,6 +17,7 @@
 #include "world/Scene.h"
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <array>
@@ -125,8 +126,23 @@ struct Hits {
 /// Figure 6.23's random rockets, at most 5 of each avatar's in flight, at a crowd of `side` x
 /// `side` avatars 3 m apart in the open field, run unpaced for `seconds` of simulated time at a
 /// fixed budget of expansions per avatar per second (deterministic); its rockets tallied.
-Hits dodgeRun(int side, double nodes_per_second, double seconds, std::uint32_t seed,
-              bool only_target, std::size_t threads, const world::Scene& scene,
+/// The scene file at `path` with its bounds widened, where needed, to hold a square of
+/// avatars `half_extent_m` from its spawn either way with room to dodge: a crowd spread wide
+/// must not stand at the field's edge, where its dodges are cut short.
+world::Scene fieldHolding(const std::string& path, float half_extent_m) {
+    std::ifstream in(path);
+    nlohmann::json document = nlohmann::json::parse(in);
+    const float margin = 40.0f;
+    nlohmann::json& bounds = document["bounds"];
+    for (int k = 0; k < 2; ++k) {
+        bounds["min"][k] = std::min(bounds["min"][k].get<float>(), -half_extent_m - margin);
+        bounds["max"][k] = std::max(bounds["max"][k].get<float>(), half_extent_m + margin);
+    }
+    return world::Scene::parse(document, path);
+}
+
+Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds,
+              std::uint32_t seed, bool only_target, std::size_t threads, const world::Scene& scene,
               const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
     sim::SimulationSettings settings;
     settings.tick_hz = 60.0;
@@ -142,7 +158,7 @@ Hits dodgeRun(int side, double nodes_per_second, double seconds, std::uint32_t s
     for (int x = 0; x < side; ++x) {
         for (int z = 0; z < side; ++z) {
             motion::Placement p = spawn;
-            p.position += glm::vec2(x - side / 2, z - side / 2) * 3.0f;
+            p.position += glm::vec2(x - side / 2, z - side / 2) * spacing_m;
             const world::AvatarHandle h = *sim.addAvatar(p);
             world::RocketLauncherSettings launcher;
             launcher.pitch_deg = 0.0;
@@ -188,6 +204,9 @@ int main(int argc, char** argv) {
     double quality_seconds = 0.0;
     double quality_budget = 60.0;
     int quality_singles = 100;
+    // Far apart, each avatar's sky holds its own rockets only (what the crowd's machinery
+    // costs the dodge); close, its neighbours' rockets fly by it too.
+    std::vector<float> quality_spacings_m{80.0f, 3.0f};
     app.add_option("--avatars", counts, "Crowd sizes to run")->capture_default_str();
     app.add_option("--seconds", seconds, "Simulated seconds per crowd (run in real time)")
         ->capture_default_str()
@@ -224,6 +243,10 @@ int main(int argc, char** argv) {
         ->check(CLI::PositiveNumber);
     app.add_option("--quality-singles", quality_singles,
                    "Single-avatar runs (seeds) in the quality comparison")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
+    app.add_option("--quality-spacing", quality_spacings_m,
+                   "Metres between neighbours in the quality comparison's crowds, one crowd each")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     std::string graph_kind = "thesis";
@@ -387,31 +410,46 @@ int main(int argc, char** argv) {
         room.reset();
         if (quality_seconds > 0.0) {
             const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
-            const Hits in_crowd = dodgeRun(side, quality_budget, quality_seconds, 1, false, threads,
-                                           scene, graph, volumes);
-            const Hits apart = dodgeRun(side, quality_budget, quality_seconds, 1, true, threads,
-                                        scene, graph, volumes);
+            const float widest =
+                *std::max_element(quality_spacings_m.begin(), quality_spacings_m.end());
+            const std::string scene_path =
+                std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json";
+            const auto half_extent = [&](float spacing_m) {
+                return spacing_m * static_cast<float>(side) / 2.0f;
+            };
             Hits alone;
-            for (int k = 0; k < quality_singles; ++k) {
-                const Hits h =
-                    dodgeRun(1, quality_budget, quality_seconds,
-                             static_cast<std::uint32_t>(100 + k), false, 0, scene, graph, volumes);
-                alone.hit += h.hit;
-                alone.ended += h.ended;
+            {
+                const world::Scene field = fieldHolding(scene_path, half_extent(widest));
+                for (int k = 0; k < quality_singles; ++k) {
+                    const Hits h = dodgeRun(1, widest, quality_budget, quality_seconds,
+                                            static_cast<std::uint32_t>(100 + k), false, 0, field,
+                                            graph, volumes);
+                    alone.hit += h.hit;
+                    alone.ended += h.ended;
+                }
             }
             std::printf(
                 "%7d quality at %.0f expansions/avatar/s, Figure 6.23 rockets (at most 5 "
-                "alive each), %d avatars 3 m apart:\n",
-                n, quality_budget, side * side);
-            std::printf("%7d   crowd, rockets hit whoever they meet: %.1f%% (%lld of %lld)\n", n,
-                        in_crowd.rate(), static_cast<long long>(in_crowd.hit),
-                        static_cast<long long>(in_crowd.ended));
-            std::printf("%7d   crowd, rockets hit only their target: %.1f%% (%lld of %lld)\n", n,
-                        apart.rate(), static_cast<long long>(apart.hit),
-                        static_cast<long long>(apart.ended));
+                "alive each):\n",
+                n, quality_budget);
             std::printf("%7d   alone (%d runs of %.0f s): %.1f%% (%lld of %lld)\n", n,
                         quality_singles, quality_seconds, alone.rate(),
                         static_cast<long long>(alone.hit), static_cast<long long>(alone.ended));
+            for (const float spacing_m : quality_spacings_m) {
+                const world::Scene field = fieldHolding(scene_path, half_extent(spacing_m));
+                const Hits in_crowd = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
+                                               false, threads, field, graph, volumes);
+                const Hits apart = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
+                                            true, threads, field, graph, volumes);
+                std::printf(
+                    "%7d   %d avatars %.0f m apart, rockets hit whoever they meet: %.1f%% "
+                    "(%lld of %lld); only their target: %.1f%% (%lld of %lld)\n",
+                    n, side * side, static_cast<double>(spacing_m), in_crowd.rate(),
+                    static_cast<long long>(in_crowd.hit), static_cast<long long>(in_crowd.ended),
+                    apart.rate(), static_cast<long long>(apart.hit),
+                    static_cast<long long>(apart.ended));
+                std::fflush(stdout);
+            }
             std::fflush(stdout);
         }
     }
