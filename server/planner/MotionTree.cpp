@@ -46,6 +46,15 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
         body = std::max({body, -b.min.x, b.max.x, -b.min.z, b.max.z});
     }
     m_body_reach_m = step + body;
+    m_body_radius_m = body * std::sqrt(2.0f);
+    for (int id = 1; id <= static_cast<int>(lib.clips().size()); ++id) {
+        const double advance_s = lib.advanceSeconds(id);
+        if (advance_s > 0.0) {
+            m_max_start_speed_mps = std::max(
+                m_max_start_speed_mps,
+                static_cast<float>(glm::length(lib.successorPlacement(id).position) / advance_s));
+        }
+    }
     m_margin_m = m_body_reach_m + settings.alert_range_m;
     m_exits = context.graph != nullptr &&
               context.graph->settings().kind == motion::MotionGraphKind::Exits;
@@ -79,6 +88,16 @@ void MotionTree::rocketsNear(const RocketIndex& index) const {
     }
     const glm::vec2 margin(m_margin_m);
     index.near(m_starts_min - margin, m_starts_max + margin, m_rockets_near);
+}
+
+void MotionTree::rocketsNearFrom(const RocketIndex& index, std::uint32_t id) const {
+    m_rockets_near.clear();
+    if (!m_settings.filter_threats_by_reach) {
+        index.appendFrom(id, m_rockets_near);
+        return;
+    }
+    const glm::vec2 margin(m_margin_m);
+    index.appendNearFrom(id, m_starts_min - margin, m_starts_max + margin, m_rockets_near);
 }
 
 void MotionTree::reset(const motion::MotionSegment& playing, float health) {
@@ -255,26 +274,27 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes, b
     } else {
         // A few new rockets are looked at one by one; many (a crowd's launchers firing
         // together) through the grid.
+        // (A rocket launched since cannot be tracked yet.)
         if (index->countFrom(m_seen_below) > kNewRocketsByGrid) {
             rocketsNear(*index);
         } else {
-            candidates.clear();
-            index->appendFrom(m_seen_below, candidates);
+            rocketsNearFrom(*index, m_seen_below);
         }
         for (const std::uint32_t i : candidates) {
-            if (threats.rockets[i].id >= m_seen_below && untrackedWithinReach(i)) {
+            const RocketThreat& rocket = threats.rockets[i];
+            if (rocket.id >= m_seen_below && withinReach(rocket)) {
                 changes.taken.push_back(i);
             }
         }
         any_new = !changes.taken.empty();
-        // Those that waited are within reach still unless the box of node starts shrank.
+        // Those that waited (never tracked ones) are within reach still unless the box of node
+        // starts shrank.
         const bool same_reach = glm::all(glm::lessThanEqual(m_starts_min, m_look_starts_min)) &&
                                 glm::all(glm::greaterThanEqual(m_starts_max, m_look_starts_max));
         for (const std::uint32_t id : m_waiting) {
             const std::int64_t position = index->positionOf(id);
             if (position >= 0 &&
-                (same_reach ? std::find(tracked, tracked_end, id) == tracked_end
-                            : untrackedWithinReach(static_cast<std::uint32_t>(position)))) {
+                (same_reach || withinReach(threats.rockets[static_cast<std::size_t>(position)]))) {
                 changes.taken.push_back(static_cast<std::uint32_t>(position));
             }
         }
@@ -419,6 +439,7 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
     if (free_slot == m_rockets.end()) {
         return false;  // more live rockets than slots: the nearest 32 are enough to dodge
     }
+    ++m_counters.rockets_tracked;
     free_slot->active = true;
     free_slot->rocket = rocket;
     free_slot->end = rocket.positionAt(rocket.end_time_s);
@@ -438,12 +459,14 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
         }
         const TreeNode& first = m_pool[n.first_child];
         const double start_s = m_root_time_s + first.t_rel_s;
-        if (rocket.end_time_s < start_s) {
+        if (rocket.end_time_s < start_s ||
+            rocketMissesSubtree(rocket, first.placement.position, start_s)) {
             continue;
         }
         const motion::PlacementTransform start(first.placement);
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
             TreeNode& child = m_pool[c];
+            ++m_counters.rocket_checked_nodes;
             if (!child.dead()) {
                 const motion::Aabb bound = m_context.volumes->clipBox(
                     child.clip, start, 0, lib.clip(child.clip).frameCount());
@@ -453,6 +476,35 @@ bool MotionTree::trackRocket(const RocketThreat& rocket) {
         }
     }
     return true;
+}
+
+bool MotionTree::rocketMissesSubtree(const RocketThreat& rocket, const glm::vec2& start,
+                                     double start_s) const {
+    // A clip of the subtree starting t after start_s starts within m_max_start_speed_mps * t
+    // of `start` and keeps its parts within m_body_radius_m of its own start while it plays.
+    // So at any time t after start_s every part is within s * (t - start_s) + r of `start`
+    // (s the start speed, r the body radius), and the rocket cannot meet one if it stays
+    // farther than that from `start` for all its flight from then on.
+    const double from_s = std::max(start_s, rocket.launch_time_s);
+    const glm::vec3 at = rocket.positionAt(from_s);
+    const glm::vec2 q(at.x - start.x, at.z - start.y);
+    const glm::vec2 v(rocket.velocity.x, rocket.velocity.z);
+    const float speed = glm::length(v);
+    const float s = m_max_start_speed_mps;
+    const float reach_then = s * static_cast<float>(from_s - start_s) + m_body_radius_m;
+    constexpr float kSlack = 0.01f;  // metres, against rounding
+    if (speed <= 0.0f) {
+        return glm::length(q) >
+               reach_then + s * static_cast<float>(rocket.end_time_s - from_s) + kSlack;
+    }
+    const glm::vec2 u = v / speed;
+    // Past `start` and outrunning the subtree: along its flight the rocket gains on every part.
+    if (speed >= s && glm::dot(q, u) > reach_then + kSlack) {
+        return true;
+    }
+    // Or its line stays beside `start`, farther than any part gets before the rocket ends.
+    const float beside = std::abs(q.x * u.y - q.y * u.x);
+    return beside > reach_then + s * static_cast<float>(rocket.end_time_s - from_s) + kSlack;
 }
 
 std::uint32_t MotionTree::predictHits(int clip, const motion::PlacementTransform& placement,

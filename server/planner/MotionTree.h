@@ -148,8 +148,16 @@ class MotionTree {
     /// Into m_rockets_near: the positions in the index of the rockets that may be within reach (a
     /// superset; all of them when threats are not filtered by reach), in increasing order.
     void rocketsNear(const RocketIndex& index) const;
+    /// The same for the rockets with an id at or above `id` only (launched since a look), in
+    /// increasing id order.
+    void rocketsNearFrom(const RocketIndex& index, std::uint32_t id) const;
     /// Takes a slot for a rocket and checks every node against it; false when no slot is free.
     bool trackRocket(const RocketThreat& rocket);
+    /// Whether no clip of a subtree whose first clips start at `start` (ground) at `start_s`
+    /// can meet the rocket: the rocket is past it and outruns it, or it flies by too far for
+    /// the subtree to reach its line before it ends.
+    bool rocketMissesSubtree(const RocketThreat& rocket, const glm::vec2& start,
+                             double start_s) const;
     void includeStart(const glm::vec2& position);
     /// What setThreats would change: the slots of rockets that ended, the rockets it would take
     /// (within reach, not tracked yet) and whether a camera moved noticeably.
@@ -258,8 +266,13 @@ class MotionTree {
     /// Where the root's clip ends: the first place a choice can change, from which M_position
     /// measures the way a node makes.
     glm::vec2 m_origin{0.0f};
-    float m_margin_m = 0.0f;       ///< see reachMarginM()
-    float m_body_reach_m = 0.0f;   ///< the margin without alert_range_m: a clip's parts' reach
+    float m_margin_m = 0.0f;      ///< see reachMarginM()
+    float m_body_reach_m = 0.0f;  ///< the margin without alert_range_m: a clip's parts' reach
+    /// How far a clip's parts come from its start at most (metres, on the ground, any yaw).
+    float m_body_radius_m = 0.0f;
+    /// The fastest a chain of clips moves its starts over the ground: the most any clip moves
+    /// its successors' start, per second of its advance (metres per second).
+    float m_max_start_speed_mps = 0.0f;
     bool m_exits = false;          ///< the library holds the pieces of an exits graph
     glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
@@ -276,14 +289,17 @@ class MotionTree {
     mutable std::vector<RankedRocket> m_ranked;  ///< scratch: threatChanges'
     // The last look at the threats that setThreats applied (threatChanges starts from it):
     bool m_full_look = true;  ///< none since the tree was made or reset: look at every rocket
-    std::uint32_t m_seen_below = 0;        ///< rockets with a lower id have been looked at
-    std::vector<std::uint32_t> m_waiting;  ///< ids: within reach, untracked (slots full)
-    NodeIndex m_look_root = kNoNode;       ///< the root then
+    std::uint32_t m_seen_below = 0;  ///< rockets with a lower id have been looked at
+    /// Ids: within reach, untracked (slots full). Never a tracked one: a rocket is tracked only
+    /// by setThreats and trackRocketsNowInReach, and each rebuilds this list without those.
+    std::vector<std::uint32_t> m_waiting;
+    NodeIndex m_look_root = kNoNode;  ///< the root then
     std::uint16_t m_look_root_generation = 0;
     glm::vec2 m_look_starts_min{0.0f};  ///< the box of node starts then
     glm::vec2 m_look_starts_max{0.0f};
-    /// More rockets launched since the last look than this are found through the grid.
-    static constexpr std::size_t kNewRocketsByGrid = 48;
+    /// More rockets launched since the last look than this are found through the grid (fewer:
+    /// by a scan of their bounds).
+    static constexpr std::size_t kNewRocketsByGrid = 256;
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     world::AvatarHandle m_self;

@@ -24,6 +24,15 @@ RocketIndex::RocketIndex(std::vector<RocketThreat> rockets) : m_rockets(std::mov
         m_by_id.emplace_back(m_rockets[i].id, static_cast<std::uint32_t>(i));
     }
     std::sort(m_by_id.begin(), m_by_id.end());
+    m_bounds_by_id.reserve(m_by_id.size());
+    for (const auto& [id, position] : m_by_id) {
+        const RocketThreat& r = m_rockets[position];
+        const glm::vec2 a = ground(r.origin);
+        const glm::vec2 b = ground(r.positionAt(r.end_time_s));
+        const glm::vec2 lo = glm::min(a, b) - glm::vec2(kWiden);
+        const glm::vec2 hi = glm::max(a, b) + glm::vec2(kWiden);
+        m_bounds_by_id.emplace_back(lo.x, lo.y, hi.x, hi.y);
+    }
     if (!m_by_id.empty()) {
         const std::size_t span = std::size_t{m_by_id.back().first} - m_by_id.front().first + 1;
         if (span <= 16 * m_by_id.size() + 1024) {
@@ -173,6 +182,17 @@ std::size_t RocketIndex::countFrom(std::uint32_t id) const {
 void RocketIndex::appendFrom(std::uint32_t id, std::vector<std::uint32_t>& out) const {
     for (auto it = firstFrom(id); it != m_by_id.end(); ++it) {
         out.push_back(it->second);
+    }
+}
+
+void RocketIndex::appendNearFrom(std::uint32_t id, const glm::vec2& lo, const glm::vec2& hi,
+                                 std::vector<std::uint32_t>& out) const {
+    const std::size_t first = static_cast<std::size_t>(firstFrom(id) - m_by_id.begin());
+    for (std::size_t k = first; k < m_by_id.size(); ++k) {
+        const glm::vec4& b = m_bounds_by_id[k];
+        if (b.x <= hi.x && b.z >= lo.x && b.y <= hi.y && b.w >= lo.y) {
+            out.push_back(m_by_id[k].second);
+        }
     }
 }
 

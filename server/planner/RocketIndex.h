@@ -3,6 +3,7 @@
 #include "planner/Threats.h"
 
 #include <glm/vec2.hpp>
+#include <glm/vec4.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -38,6 +39,12 @@ class RocketIndex {
     std::size_t countFrom(std::uint32_t id) const;
     /// Appends the positions in rockets() of the rockets with an id at or above `id`.
     void appendFrom(std::uint32_t id, std::vector<std::uint32_t>& out) const;
+    /// Appends the positions in rockets(), by id, of the rockets with an id at or above `id`
+    /// whose flight's ground bounds meet the rectangle [lo, hi]: as near() does for those
+    /// launched since a tree last looked, by a scan of their bounds instead of the grid (a few
+    /// compares a rocket, the bounds side by side).
+    void appendNearFrom(std::uint32_t id, const glm::vec2& lo, const glm::vec2& hi,
+                        std::vector<std::uint32_t>& out) const;
     /// One past the largest id held (0 when empty).
     std::uint32_t endId() const { return m_by_id.empty() ? 0 : m_by_id.back().first + 1; }
 
@@ -54,6 +61,9 @@ class RocketIndex {
 
     /// (id, position in m_rockets), by id.
     ById m_by_id;
+    /// The ground bounds of each flight, widened a millimetre, in m_by_id's order: (lo.x,
+    /// lo.z, hi.x, hi.z).
+    std::vector<glm::vec4> m_bounds_by_id;
     /// Position + 1 by id - m_first_id (0: none), when the ids span a few times their count;
     /// else empty, and positionOf searches m_by_id.
     std::vector<std::uint32_t> m_position_by_id;

@@ -25,6 +25,8 @@ struct TreeCounters {
     std::int64_t rockets_out_of_reach = 0;  ///< rockets left out by reach, summed over calls
     std::int64_t rockets_evicted = 0;       ///< tracked rockets given up for nearer ones
     std::int64_t rockets_passed_over = 0;   ///< within reach, farther than all 32 tracked
+    std::int64_t rockets_tracked = 0;       ///< rockets given a slot, summed
+    std::int64_t rocket_checked_nodes = 0;  ///< nodes checked against those rockets, summed
     std::int64_t threat_looks = 0;  ///< times the live rockets were matched against the slots
     // At the last commit:
     std::int64_t last_remaining = 0;   ///< nodes kept under the new root

@@ -1,11 +1,13 @@
 #include "planner/MotionTree.h"
 
 #include "TinyWorld.h"
+#include "world/SegmentHitsBox.h"
 
 #include <catch2/catch.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <functional>
 
 using namespace feint;
@@ -229,6 +231,59 @@ TEST_CASE("MotionTree: rockets predict hits, whether known before or after expan
     // The rocket ends: its predictions are cleared.
     after.setThreats(Threats{});
     CHECK(hitChildren(after).empty());
+}
+
+TEST_CASE(
+    "MotionTree: a rocket taken late marks every node it meets, and skips what it flew past") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(80);
+    tree.grow(budget);
+    // Along x at chest height, past x = 0 at z = 0.5 at t = 1 s and at z = 1.5 at t = 2 s,
+    // then away at 20 m/s: the nodes there meet them, and those that start later are behind
+    // them.
+    Threats threats;
+    threats.rockets.push_back({7, {-20.0f, 1.2f, 0.5f}, {20.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    threats.rockets.push_back({8, {-40.0f, 1.2f, 1.5f}, {20.0f, 0.0f, 0.0f}, 0.0, 4.0});
+    // Far to the side, flying along z: no node comes near it.
+    threats.rockets.push_back({9, {6.0f, 1.2f, -20.0f}, {0.0f, 0.0f, 20.0f}, 0.0, 2.0});
+    tree.setThreats(threats);
+
+    // Every node against both rockets, frame by frame, part by part (the reference).
+    const double dt = 1.0 / f.library.fps();
+    const auto meets = [&](const TreeNode& n, const RocketThreat& r) {
+        const motion::PlacementTransform placement(n.placement);
+        const int frames = f.library.clip(n.clip).frameCount();
+        for (int frame = 0; frame < frames; ++frame) {
+            const double t0 = std::max(r.launch_time_s, n.t_rel_s + frame * dt);
+            const double t1 = std::min(r.end_time_s, n.t_rel_s + (frame + 1) * dt);
+            for (std::size_t part = 0; t0 <= t1 && part < motion::kBodyPartCount; ++part) {
+                if (world::segmentHitsBox(r.positionAt(t0), r.positionAt(t1),
+                                          f.volumes.partBox(n.clip, frame, part, placement))) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    };
+    int met = 0;
+    for (NodeIndex i = 0; i < static_cast<NodeIndex>(tree.pool().highWater()); ++i) {
+        const TreeNode& n = tree.pool()[i];
+        if ((n.flags & TreeNode::kInUse) == 0 || i == tree.root() || n.dead()) {
+            continue;
+        }
+        const bool expected = std::any_of(threats.rockets.begin(), threats.rockets.end(),
+                                          [&](const RocketThreat& r) { return meets(n, r); });
+        met += expected ? 1 : 0;
+        CHECK((n.own_hits != 0) == expected);
+    }
+    CHECK(met >= 2);
+    const auto below_root = static_cast<std::int64_t>(tree.nodeCount()) - 1;
+    CHECK(tree.counters().rockets_tracked == 3);
+    // Each rocket checks the nodes that start before it has passed them, the third none.
+    CHECK(tree.counters().rocket_checked_nodes > 0);
+    CHECK(tree.counters().rocket_checked_nodes < below_root / 2);
 }
 
 TEST_CASE("MotionTree: rockets out of the tree's reach are left out until the tree spreads") {

@@ -77,6 +77,48 @@ TEST_CASE(
     CHECK(found_total < 2000 * rockets.size() / 10);
 }
 
+TEST_CASE(
+    "RocketIndex: appendNearFrom() finds every flight since an id that crosses a rectangle "
+    "(seeded)") {
+    std::mt19937 rng(23u);
+    const std::vector<RocketThreat> rockets = randomSky(rng, 400, 80.0f);
+    const RocketIndex index(rockets);
+    std::uniform_real_distribution<float> where(-120.0f, 120.0f);
+    std::uniform_real_distribution<float> size(0.0f, 12.0f);
+    std::uniform_int_distribution<std::uint32_t> since(0u, index.endId());
+    std::vector<std::uint32_t> found;
+    std::size_t crossing_total = 0;
+    std::size_t found_total = 0;
+    std::size_t later_total = 0;
+    for (int q = 0; q < 1000; ++q) {
+        const glm::vec2 lo{where(rng), where(rng)};
+        const glm::vec2 hi = lo + glm::vec2(size(rng), size(rng));
+        const std::uint32_t from = since(rng);
+        found.assign(1, 12345u);  // appended after what is there
+        index.appendNearFrom(from, lo, hi, found);
+        REQUIRE(!found.empty());
+        CHECK(found.front() == 12345u);
+        found.erase(found.begin());
+        for (std::size_t k = 0; k < found.size(); ++k) {
+            CHECK(rockets[found[k]].id >= from);
+            if (k > 0) {
+                CHECK(rockets[found[k - 1]].id < rockets[found[k]].id);
+            }
+        }
+        for (std::uint32_t i = 0; i < rockets.size(); ++i) {
+            later_total += rockets[i].id >= from ? 1 : 0;
+            if (rockets[i].id >= from && crosses(rockets[i], lo, hi)) {
+                ++crossing_total;
+                CHECK(std::find(found.begin(), found.end(), i) != found.end());
+            }
+        }
+        found_total += found.size();
+    }
+    CHECK(crossing_total > 300);
+    // The flights' bounds leave out most of those launched since.
+    CHECK(found_total < later_total / 4);
+}
+
 TEST_CASE("RocketIndex: a rectangle past the sky, or an empty sky, finds nothing") {
     std::mt19937 rng(3u);
     const RocketIndex index(randomSky(rng, 50, 20.0f));
