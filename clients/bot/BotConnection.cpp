@@ -123,6 +123,7 @@ void BotConnection::onClose(bool failed) {
     m_pings.clear();
     m_stats.unacked += static_cast<long long>(m_pending_acks.size());
     m_pending_acks.clear();
+    m_pending_sent_ms.clear();
     if (m_we_closed) {
         m_state = State::Done;
         return;
@@ -361,11 +362,13 @@ void BotConnection::onEvents(const protocol::Events& events) {
         m_last_launch_t_ms = std::max(m_last_launch_t_ms, static_cast<double>(events.time_ms));
         auto it = m_outstanding.find(l.rocket);
         if (it == m_outstanding.end()) {
-            m_launched_early.insert(l.rocket);
+            m_launched_early.emplace(l.rocket, m_now_ms);
             continue;
         }
         if (it->second.launched) {
             m_stats.protocolError("rocket " + std::to_string(l.rocket) + " launched twice");
+        } else {
+            m_stats.fire_to_launch_ms.add(m_now_ms - it->second.sent_ms);
         }
         it->second.launched = true;
         // On the server's clock: a bot that reads late (a busy machine) still waits until the
@@ -405,6 +408,8 @@ void BotConnection::onFireResult(const protocol::FireResult& result) {
         return;
     }
     m_pending_acks.pop_front();
+    const double sent_ms = m_pending_sent_ms.front();
+    m_pending_sent_ms.pop_front();
     if (!result.accepted) {
         ++m_stats.rejected[result.reason.value_or("unknown")];
         return;
@@ -416,8 +421,11 @@ void BotConnection::onFireResult(const protocol::FireResult& result) {
     }
     Outstanding o;
     o.deadline_ms = m_latest_t_ms + 60000.0;  // the launch event tells the real lifetime
-    if (m_launched_early.erase(*result.rocket) != 0) {
+    o.sent_ms = sent_ms;
+    if (const auto early = m_launched_early.find(*result.rocket); early != m_launched_early.end()) {
         o.launched = true;
+        m_stats.fire_to_launch_ms.add(early->second - sent_ms);
+        m_launched_early.erase(early);
     }
     if (!m_outstanding.emplace(*result.rocket, o).second) {
         m_stats.protocolError("rocket id " + std::to_string(*result.rocket) + " given twice");
@@ -622,6 +630,7 @@ void BotConnection::sendFire(const glm::vec3& origin, float yaw, float pitch, bo
     fire.pitch_rad = pitch;
     send(fire);
     m_pending_acks.push_back(fire.seq);
+    m_pending_sent_ms.push_back(clockMs());
     ++m_stats.requested;
 }
 

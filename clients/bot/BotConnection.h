@@ -65,6 +65,7 @@ class BotConnection {
     struct Outstanding {
         double deadline_ms = 0.0;  ///< server time: no outcome heard by then is a lost one
         bool launched = false;
+        double sent_ms = 0.0;  ///< this bot's clock when its fire was sent
     };
 
     void onOpen();
@@ -131,12 +132,14 @@ class BotConnection {
 
     // shooting
     std::deque<std::uint32_t> m_pending_acks;  // fire seqs, in order
+    std::deque<double> m_pending_sent_ms;      // when each was sent (this bot's clock)
     std::map<protocol::RocketId, Outstanding> m_outstanding;
     std::set<protocol::RocketId> m_ended;
-    std::set<protocol::RocketId> m_launched_early;  // own launches seen before their ack
-    double m_last_launch_t_ms = -1e30;              // server time of the last own launch event
-    double m_last_stream_ms = -1.0;                 // when the last stream frame came (local ms)
-    std::int64_t m_last_stream_t_ms = 0;            // and its server time
+    /// Own launches seen before their ack, with when their events came (this bot's clock).
+    std::map<protocol::RocketId, double> m_launched_early;
+    double m_last_launch_t_ms = -1e30;    // server time of the last own launch event
+    double m_last_stream_ms = -1.0;       // when the last stream frame came (local ms)
+    std::int64_t m_last_stream_t_ms = 0;  // and its server time
     double m_latest_t_ms = -1e30;  // server time of the latest events, continuations or keyframe
     std::size_t m_round_robin = 0;
     std::optional<protocol::AvatarId> m_aim_target;

@@ -19,6 +19,7 @@ void ConnectionStats::merge(const ConnectionStats& o) {
     speed_used_mps = std::max(speed_used_mps, o.speed_used_mps);
     speed_observed_mps = std::max(speed_observed_mps, o.speed_observed_mps);
     miss_m.merge(o.miss_m);
+    fire_to_launch_ms.merge(o.fire_to_launch_ms);
     rtt_ms.merge(o.rtt_ms);
     event_latency_ms.merge(o.event_latency_ms);
     max_event_gap_ms = std::max(max_event_gap_ms, o.max_event_gap_ms);

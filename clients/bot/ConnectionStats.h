@@ -23,6 +23,8 @@ struct ConnectionStats {
     double speed_used_mps = 0.0;  ///< the speed the last prediction used
     double speed_observed_mps = 0.0;  ///< measured on own launch events
     SampleSet miss_m{20000};  ///< fire: distance of the predicted aim point from the aim at launch
+    /// From sending a fire to receiving its rocket's launch event (this bot's clock).
+    SampleSet fire_to_launch_ms;
 
     // every mode
     SampleSet rtt_ms;               ///< ping/pong round trips

@@ -90,7 +90,8 @@ def case_fire(bin_dir, tmp, lead=False):
     r = load_report(out)
     print(json.dumps({k: r[k] for k in ("requested", "accepted", "rejected", "hit", "obstacle",
                                         "expired", "lost", "hit_rate", "hit_rate_ci95",
-                                        "rtt_ms", "event_latency_ms")}, indent=1))
+                                        "rtt_ms", "event_latency_ms", "fire_to_launch_ms")},
+                     indent=1))
     print("server:", json.dumps({k: room[k] for k in ("fire_requested", "fire_accepted",
                                                        "fire_rejected", "player_rockets_ended")}))
     if code != 0:
@@ -112,6 +113,12 @@ def case_fire(bin_dir, tmp, lead=False):
         fail("outcomes do not add up to the accepted rockets")
     if r["accepted"] < 20:
         fail("too few rockets to judge (%d)" % r["accepted"])
+    # Every accepted rocket's launch was timed from its fire, and none came before it was sent.
+    latency = r["fire_to_launch_ms"]
+    if latency["n"] != r["accepted"]:
+        fail("fire to launch timed for %d rockets of %d" % (latency["n"], r["accepted"]))
+    if not 0.0 < latency["p50"] <= latency["p99"] <= latency["max"]:
+        fail("fire to launch figures out of order: %s" % latency)
     # Band: aimed at the chest where the avatar is at launch, the rocket hits unless the avatar
     # moves; at 20 m and 20 m/s the avatars have 1 s to react. Some must hit (else the aim is
     # wrong) and some must miss (else nobody dodges): 1 <= hits <= 90 % of the outcomes.
