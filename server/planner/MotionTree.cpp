@@ -875,8 +875,9 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved) {
     gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s);
     std::size_t kept = 0;
     for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
+        // (A crowd that commits in step moves hundreds in one tick: searched, not scanned.)
         if (moved == nullptr ||
-            std::find(moved->begin(), moved->end(), grid.avatar(m_neighbours[k])) != moved->end()) {
+            std::binary_search(moved->begin(), moved->end(), grid.avatar(m_neighbours[k]))) {
             m_neighbours[kept] = m_neighbours[k];
             m_neighbour_bounds[kept] = m_neighbour_bounds[k];
             m_neighbour_until[kept] = m_neighbour_until[k];

@@ -79,11 +79,12 @@ class MotionTree {
     void breakLoop(int source_a, int source_b);
     /// The avatar this tree plans for: not an obstacle to itself (PlannerSettings::avoid_avatars).
     void setSelf(world::AvatarHandle self) { m_self = self; }
-    /// Avatars that committed new motion since the last call (PlannerSettings::avoid_avatars):
-    /// the nodes within the avoidance horizon are checked again against those of them near
-    /// enough; a node that now meets one collides (its subtree is freed) and the tree is
-    /// re-scored. A node is checked against a neighbour's motion when it is created, so only a
-    /// commit made since can make it stale (or frames then beyond the horizon: see commit()).
+    /// Avatars that committed new motion since the last call, sorted (Handle's <), each once
+    /// (PlannerSettings::avoid_avatars): the nodes within the avoidance horizon are checked again
+    /// against those of them near enough; a node that now meets one collides (its subtree is freed)
+    /// and the tree is re-scored. A node is checked against a neighbour's motion when it is
+    /// created, so only a commit made since can make it stale (or frames then beyond the horizon:
+    /// see commit()).
     void recheckAvatars(const std::vector<world::AvatarHandle>& moved) { recheckNodes(&moved); }
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's

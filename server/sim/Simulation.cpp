@@ -374,6 +374,21 @@ void Simulation::planPhase() {
     // their nodes against it again (PlannerSettings::avoid_avatars).
     m_moved_last.swap(m_moved);
     m_moved.clear();
+    std::sort(m_moved_last.begin(), m_moved_last.end());
+    m_moved_last.erase(std::unique(m_moved_last.begin(), m_moved_last.end()), m_moved_last.end());
+    const std::size_t recheck_ticks =
+        static_cast<std::size_t>(std::max(1, m_settings.budget.avatar_recheck_ticks));
+    m_moved_recent.push_back(m_moved_last);
+    while (m_moved_recent.size() > recheck_ticks) {
+        m_moved_recent.pop_front();
+    }
+    m_moved_window.clear();
+    for (const std::vector<world::AvatarHandle>& moved : m_moved_recent) {
+        m_moved_window.insert(m_moved_window.end(), moved.begin(), moved.end());
+    }
+    std::sort(m_moved_window.begin(), m_moved_window.end());
+    m_moved_window.erase(std::unique(m_moved_window.begin(), m_moved_window.end()),
+                         m_moved_window.end());
     // Who chooses this tick: everyone whose clip the next world phase must append (due before
     // its step's end), and early, some of those due soon when many fall due together.
     const double dt = 1.0 / m_settings.tick_hz;
@@ -508,7 +523,15 @@ void Simulation::planPhase() {
     run([&](std::size_t i) {
         Agent& a = m_agents[i];
         a.last_expansions = 0;
-        a.tree->recheckAvatars(m_moved_last);
+        // Trees in turn: each takes the commits of the last recheck_ticks plan phases, so every
+        // commit reaches every tree once, at most recheck_ticks - 1 ticks late.
+        a.rechecked =
+            m_settings.planner.avoid_avatars && !m_moved_window.empty() &&
+            (m_ticks + static_cast<std::int64_t>(i)) % static_cast<std::int64_t>(recheck_ticks) ==
+                0;
+        if (a.rechecked) {
+            a.tree->recheckAvatars(m_moved_window);
+        }
         // Whole expansions as they accrue; the tolerance keeps rounding from deferring one (six
         // ticks of 1/6 sum to just under 1). A whole share per tick leaves nothing over. A tree
         // whose threats wait accrues too (a few ticks' worth at most), and spends it when they
@@ -542,7 +565,9 @@ void Simulation::planPhase() {
     m_profile.rescored_nodes = 0;
     m_profile.analysed_nodes = 0;
     m_profile.freed_nodes = 0;
+    m_profile.recheck_trees = 0;
     for (const Agent& a : m_agents) {
+        m_profile.recheck_trees += a.rechecked ? 1 : 0;
         m_profile.expansions += a.last_expansions;
         m_expansions += a.last_expansions;
         m_profile.rescored_nodes += a.work_since[0];

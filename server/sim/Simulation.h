@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <functional>
 #include <map>
 #include <memory>
@@ -105,6 +106,7 @@ class Simulation {
         bool threats_now = true;       ///< its tree takes the threats and grows this tick
         int waited_ticks = 0;          ///< ticks its threats' work has waited
         std::int64_t last_expansions = 0;
+        bool rechecked = false;  ///< its turn to re-check against neighbours this tick
         /// Its tree's re-scored, analysed and freed nodes at the last plan phase, and since the
         /// one before (TickProfile's sums).
         std::array<std::int64_t, 3> work_seen{};
@@ -171,6 +173,10 @@ class Simulation {
     std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
     std::vector<world::AvatarHandle> m_moved;    // avatars that committed this world phase
     std::vector<world::AvatarHandle> m_moved_last;  // the same, handed to the plan phase
+    // The last avatar_recheck_ticks plan phases' m_moved_last, and their union (sorted): what a
+    // tree whose turn it is to re-check takes.
+    std::deque<std::vector<world::AvatarHandle>> m_moved_recent;
+    std::vector<world::AvatarHandle> m_moved_window;
 };
 
 }  // namespace feint::sim

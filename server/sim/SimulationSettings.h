@@ -54,6 +54,13 @@ struct PlanBudgetSettings {
     /// as rockets hit). 0: the allowance alone.
     int threat_max_wait_ticks = 6;
     int min_commits_per_tick = 8;
+    /// With avoid_avatars: a tree checks its nodes again against the neighbours that committed
+    /// new motion in one plan phase of this many, trees in turn (agent index + tick), taking
+    /// every commit since its last turn. A crowd that commits in step (avatars held by their
+    /// neighbours stand together) had every tree re-check in the same tick, every half second.
+    /// A tree's own choice always checks every node against every neighbour first, so a later
+    /// re-check changes what it grows next, never what it plays. 1: every tree every tick.
+    int avatar_recheck_ticks = 4;
 };
 
 /// Settings of a simulation: the world's, the planner's, the tick rate and the budget.

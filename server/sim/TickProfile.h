@@ -21,9 +21,12 @@ struct TickProfile {
     double threat_nodes = 0.0;          ///< tree nodes the threats' work that waited took this tick
     std::int64_t threat_trees = 0;      ///< trees whose threats' work waited its turn and took it
     std::int64_t threats_deferred = 0;  ///< trees whose threats' work waited for a later tick
-    std::int64_t rescored_nodes = 0;    ///< nodes re-scored (plan phase), all trees
-    std::int64_t analysed_nodes = 0;    ///< nodes the commit analyses visited, all trees
-    std::int64_t freed_nodes = 0;       ///< nodes freed by commits, all trees
+    /// Trees whose turn it was to check their nodes again against neighbours' new commits
+    /// (PlanBudgetSettings::avatar_recheck_ticks), and some had come.
+    std::int64_t recheck_trees = 0;
+    std::int64_t rescored_nodes = 0;  ///< nodes re-scored (plan phase), all trees
+    std::int64_t analysed_nodes = 0;  ///< nodes the commit analyses visited, all trees
+    std::int64_t freed_nodes = 0;     ///< nodes freed by commits, all trees
     /// Tree nodes visited on the tick thread (late commits): 0 when every commit was prepared.
     std::int64_t tick_thread_nodes = 0;
     std::int64_t nodes_per_avatar = 0;  ///< the node budget each avatar had (node budgets per

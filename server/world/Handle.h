@@ -16,6 +16,10 @@ struct Handle {
         return index == o.index && generation == o.generation;
     }
     bool operator!=(const Handle& o) const { return !(*this == o); }
+    /// By index, then generation: sorted handles are searched (std::binary_search).
+    bool operator<(const Handle& o) const {
+        return index < o.index || (index == o.index && generation < o.generation);
+    }
 };
 
 }  // namespace feint::world

@@ -221,6 +221,11 @@ int main(int argc, char** argv) {
     app.add_option("--planner-threads", threads, "Planner worker threads")->capture_default_str();
     app.add_option("--scene", scene_name, "Scene")->capture_default_str();
     app.add_flag("--trace", trace, "Print the adaptive budget and the tick, second by second");
+    double slow_tick_ms = 0.0;
+    app.add_option("--slow-ticks", slow_tick_ms,
+                   "Print every tick longer than this (ms) with its phases and work (0: none)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--max-alive", max_alive, "Rockets each avatar's launcher keeps flying at most")
         ->capture_default_str()
         ->check(CLI::Range(1, 32));
@@ -343,7 +348,7 @@ int main(int argc, char** argv) {
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
-            if (std::getenv("FEINT_BENCH_SLOW") != nullptr && ms > 10.0) {
+            if (slow_tick_ms > 0.0 && ms > slow_tick_ms) {
                 std::printf(
                     "  slow tick %d: %.2f ms inputs %.2f plan %.2f world %.2f publish %.2f exp "
                     "%lld "

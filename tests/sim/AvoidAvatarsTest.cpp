@@ -9,7 +9,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <string>
+#include <utility>
 
 using namespace feint;
 
@@ -123,4 +125,39 @@ TEST_CASE("Avoid avatars: in a corridor too narrow to pass, they stop, never ins
                          << " m, south walker at " << m.south_walker_z << " m");
     CHECK(m.overlap_ticks == 0);
     CHECK(m.north_walker_z < m.south_walker_z);
+}
+
+TEST_CASE("Avoid avatars: a crowd that commits in step re-checks its trees in turns") {
+    // 16 avatars 2 m apart, all told forward: they play the same clips and commit together.
+    // How many trees re-check against their neighbours' new commits, at most in one tick.
+    const auto largestTurn = [](int recheck_ticks) {
+        static const world::Scene scene =
+            world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+        sim::SimulationSettings settings;
+        settings.budget.nodes_per_tick = 20;
+        settings.budget.avatar_recheck_ticks = recheck_ticks;
+        settings.planner.avoid_avatars = true;
+        sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
+        for (int x = 0; x < 4; ++x) {
+            for (int z = 0; z < 4; ++z) {
+                const auto h = *sim.addAvatar({{2.0f * x, 2.0f * z}, 0.0f});
+                sim.setCommand(h, world::Command::Forward);
+            }
+        }
+        std::int64_t largest = 0;
+        std::int64_t total = 0;
+        while (sim.world().time() < 8.0) {
+            sim.tick();
+            largest = std::max(largest, sim.lastProfile().recheck_trees);
+            total += sim.lastProfile().recheck_trees;
+        }
+        return std::make_pair(largest, total);
+    };
+    const auto [every_tick, every_tick_total] = largestTurn(1);
+    const auto [in_turns, in_turns_total] = largestTurn(4);
+    INFO("every tick: at most " << every_tick << " (" << every_tick_total << " in all); in turns: "
+                                << in_turns << " (" << in_turns_total << ")");
+    CHECK(every_tick == 16);  // in step: all of them at once
+    CHECK(in_turns <= 4);     // a quarter of the trees a tick
+    CHECK(in_turns > 0);
 }
