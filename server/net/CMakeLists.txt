@@ -12,6 +12,7 @@ add_library(feint_net STATIC
   Stream.cpp
   Server.cpp
   ServerConfig.cpp
+  SlowConsumer.cpp
   StaticFiles.cpp
 )
 add_library(feint::net ALIAS feint_net)

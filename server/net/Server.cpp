@@ -2,6 +2,7 @@
 
 #include "net/AgonesSdk.h"
 #include "net/RecordFile.h"
+#include "net/SlowConsumer.h"
 
 #include "motion/MotionLibraryFile.h"
 #include "protocol/JsonCodec.h"
@@ -44,6 +45,8 @@ std::string resolveScenario(const std::string& dir, const std::string& name) {
 
 /// One WebSocket connection, owned by the network thread.
 struct Session {
+    explicit Session(SlowConsumer b) : backlog(b) {}
+
     std::uint64_t id = 0;
     Hdl hdl;
     std::string room;         // set by a successful hello
@@ -55,9 +58,7 @@ struct Session {
     Clock::time_point refill = Clock::now();
     int refused_this_second = 0;
     Clock::time_point refused_window = Clock::now();
-    bool behind = false;   // skipped state updates: needs a keyframe when it catches up
-    bool skipped = false;  // a state update was skipped since its last keyframe: skip them all
-    Clock::time_point behind_since{};
+    SlowConsumer backlog;        // what its send queue lets it be sent
     bool server_closed = false;  // the server closed or cut it: its end is no client fault
     // The seq of the last cmd and cam taken from this connection: older ones are stale.
     std::optional<std::uint32_t> last_cmd_seq;
@@ -205,17 +206,8 @@ struct Server::Impl {
         if (ec || !con || con->get_state() != websocketpp::session::state::open) {
             return;
         }
-        if (droppable && con->get_buffered_amount() > config.send_backlog_bytes) {
-            s.skipped = true;
-            if (!s.behind) {
-                s.behind = true;
-                s.behind_since = Clock::now();
-            }
+        if (droppable && !s.backlog.sendUpdate(con->get_buffered_amount(), Clock::now())) {
             metrics.addSlowClient("skipped");
-            return;
-        }
-        if (droppable && s.skipped) {
-            metrics.addSlowClient("skipped");  // caught up: its keyframe is on the way
             return;
         }
         // The raw-buffer overload: sent as is (no per-message deflate), one copy into the queue.
@@ -254,9 +246,9 @@ struct Server::Impl {
                 if (it == by_id.end()) {
                     continue;
                 }
-                Session& s = sessions[it->second];
+                Session& s = sessions.at(it->second);
                 if (out.keyframe) {
-                    s.skipped = false;
+                    s.backlog.keyframeSent();
                 }
                 send(s, out.payload, out.binary, out.droppable);
                 if (out.joined) {
@@ -571,12 +563,12 @@ struct Server::Impl {
     }
 
     void onOpen(Hdl hdl) {
-        Session s;
+        Session s(SlowConsumer(config.send_backlog_bytes, config.slow_close_s));
         s.id = next_session++;
         s.hdl = hdl;
         s.tokens = config.input_burst;
         by_id[s.id] = hdl;
-        sessions[hdl] = s;
+        sessions.insert_or_assign(hdl, s);
         max_clients_seen = std::max(max_clients_seen, sessions.size());
         metrics.addConnectionOpened();
         metrics.setClients(static_cast<double>(sessions.size()));
@@ -639,7 +631,7 @@ struct Server::Impl {
             releaseFreedMemory(now);
             std::vector<Hdl> too_slow;
             for (auto& [hdl, s] : sessions) {
-                if (!s.behind) {
+                if (!s.backlog.behind()) {
                     continue;
                 }
                 std::error_code e2;
@@ -647,18 +639,21 @@ struct Server::Impl {
                 if (e2 || !con) {
                     continue;
                 }
-                if (con->get_buffered_amount() <= config.send_backlog_bytes / 2) {
-                    s.behind = false;
-                    rooms.at(s.room)->post({RoomInput::Kind::Resync, s.id, {}});
-                } else if (std::chrono::duration<double>(now - s.behind_since).count() >
-                           config.slow_close_s) {
-                    too_slow.push_back(hdl);
+                switch (s.backlog.check(con->get_buffered_amount(), now)) {
+                    case SlowConsumer::Verdict::Resync:
+                        rooms.at(s.room)->post({RoomInput::Kind::Resync, s.id, {}});
+                        break;
+                    case SlowConsumer::Verdict::Close:
+                        too_slow.push_back(hdl);
+                        break;
+                    case SlowConsumer::Verdict::Nothing:
+                        break;
                 }
             }
             for (const Hdl& hdl : too_slow) {
                 metrics.addSlowClient("closed");
                 metrics.addFault("slow_client_closed");
-                sessions[hdl].server_closed = true;
+                sessions.at(hdl).server_closed = true;
                 std::error_code e3;
                 // A client that does not read cannot take a close handshake either.
                 ws.get_con_from_hdl(hdl, e3)->terminate(e3);
