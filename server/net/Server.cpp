@@ -93,6 +93,7 @@ struct Server::Impl {
     StaticFiles protocol_files;  // the JS codec, for the browser client
     StaticFiles lab_results;     // the lab's JSON results, for the lab page
     std::string library_path;
+    std::string library_document;  // the library file's bytes, served at /motions/default.json
 
     asio::io_service io;
     WsServer ws;
@@ -165,8 +166,16 @@ struct Server::Impl {
     }
 
     void load() {
-        library_path = config.scenarios_dir + "/motions/default.json";
+        library_path = config.motions_file.empty() ? config.scenarios_dir + "/motions/default.json"
+                                                   : config.motions_file;
         library = std::make_unique<motion::MotionLibrary>(motion::loadMotionLibrary(library_path));
+        {
+            // Served as read (clients validate it themselves): what the rooms play.
+            std::ifstream in(library_path, std::ios::binary);
+            std::ostringstream bytes;
+            bytes << in.rdbuf();
+            library_document = bytes.str();
+        }
         motion::MotionGraphSettings graph_settings;
         graph_settings.kind = motion::parseMotionGraphKind(config.motion_graph);
         graph = std::make_unique<motion::MotionGraph>(*library, graph_settings);
@@ -190,6 +199,7 @@ struct Server::Impl {
                                     {"scenario", resolveScenario(config.scenarios_dir, s)},
                                     {"tick_hz", config.tick_hz},
                                     {"motion_graph", config.motion_graph},
+                                    {"motions", library_path},
                                     {"budget_nodes", config.budget_nodes.value_or(0)}})
                         .dump());
             }
@@ -487,11 +497,8 @@ struct Server::Impl {
             return;
         }
         if (path == "/motions/default.json") {
-            const StaticFiles motions(config.scenarios_dir + "/motions");
-            if (auto f = motions.serve("default.json")) {
-                reply(websocketpp::http::status_code::ok, f->body, f->content_type);
-                return;
-            }
+            reply(websocketpp::http::status_code::ok, library_document, "application/json");
+            return;
         }
         if (path.rfind("/protocol/", 0) == 0) {
             if (auto f = protocol_files.serve(path.substr(10))) {

@@ -35,6 +35,10 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "for feint-motion quality --log)");
     app.add_option("--summary", summary_file, "Write a JSON summary here at exit");
     app.add_option("--scenarios-dir", scenarios_dir, "Data folder (motions/, scenes/, rooms/)");
+    app.add_option("--motions", motions_file,
+                   "Motion library file every room plays, served at /motions/default.json "
+                   "(default: motions/default.json of the data folder)")
+        ->check(CLI::ExistingFile);
     app.add_option("--web-dir", web_dir, "Folder of the browser client served at /");
     app.add_option("--protocol-js-dir", protocol_js_dir,
                    "Folder of the JS protocol codec served at /protocol/");

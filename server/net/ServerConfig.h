@@ -27,7 +27,9 @@ struct ServerConfig {
     std::string replay_file;
     std::string motion_log_file;  ///< --replay: write what the avatars played here
     std::string summary_file;
-    std::string scenarios_dir;    ///< data root (motions/, scenes/, rooms/)
+    std::string scenarios_dir;  ///< data root (motions/, scenes/, rooms/)
+    /// The motion library every room plays; empty: scenarios_dir/motions/default.json.
+    std::string motions_file;
     std::string web_dir;          ///< the browser client's files
     std::string protocol_js_dir;  ///< the JS protocol codec, served at /protocol/
     std::size_t max_clients = 4096;

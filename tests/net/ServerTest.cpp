@@ -13,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <memory>
 #include <thread>
@@ -101,6 +102,46 @@ TEST_CASE("Server: HTTP routes on the WebSocket's port") {
     CHECK(metrics.find("feint_planner_expansions_total") != std::string::npos);
     CHECK(httpGet(server.port(), "/scenes/../motions/default.json").status == 404);
     CHECK(httpGet(server.port(), "/nothing-here").status == 404);
+}
+
+TEST_CASE("Server: --motions runs and serves another library, and a broken one is refused") {
+    // The shipped library with its first clip renamed: another file, the same motion.
+    json library;
+    {
+        std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
+        library = json::parse(in);
+    }
+    library["clips"][0]["name"] = "Stop to Walk, another library";
+    const std::string path = scratch("server-test-motions.json");
+    {
+        std::ofstream out(path);
+        out << library.dump();
+    }
+    {
+        ServerProcess server(quiet({"--motions", path}));
+        const json served = json::parse(httpGet(server.port(), "/motions/default.json").body);
+        CHECK(served["clips"][0]["name"] == "Stop to Walk, another library");
+        const json graph = json::parse(httpGet(server.port(), "/motions/graph.json").body);
+        CHECK(graph["clips"][0]["name"] == "Stop to Walk, another library");
+        TestClient c(server.wsUrl());
+        joined(c, "spectator");
+        CHECK(server.stop() == 0);
+    }
+    // A clip without its fields: the server names the file and the field, and does not start.
+    library["clips"][1].erase("frames");
+    {
+        std::ofstream out(path);
+        out << library.dump();
+    }
+    const std::string errors = scratch("server-test-motions.err");
+    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --port 0 --motions " +
+                            path + " > " + errors + " 2>&1";
+    CHECK(std::system(cmd.c_str()) != 0);
+    std::ifstream in(errors);
+    const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(said);
+    CHECK(said.find(path) != std::string::npos);
+    CHECK(said.find("/clips/1") != std::string::npos);
 }
 
 TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refused and closed") {
