@@ -272,9 +272,8 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes, b
         }
         any_new = !changes.taken.empty();
     } else {
-        // A few new rockets are looked at one by one; many (a crowd's launchers firing
-        // together) through the grid.
-        // (A rocket launched since cannot be tracked yet.)
+        // The rockets launched since: a few by a scan of their flights' bounds, many (a
+        // crowd's launchers firing together) through the grid. None of them is tracked yet.
         if (index->countFrom(m_seen_below) > kNewRocketsByGrid) {
             rocketsNear(*index);
         } else {

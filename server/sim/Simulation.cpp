@@ -370,25 +370,25 @@ planner::Threats Simulation::threatsNow() {
 
 void Simulation::planPhase() {
     const planner::Threats threats = threatsNow();
-    // The avatars that committed new motion since the last plan phase: neighbours' trees check
-    // their nodes against it again (PlannerSettings::avoid_avatars).
-    m_moved_last.swap(m_moved);
-    m_moved.clear();
-    std::sort(m_moved_last.begin(), m_moved_last.end());
-    m_moved_last.erase(std::unique(m_moved_last.begin(), m_moved_last.end()), m_moved_last.end());
+    // The avatars that committed new motion in each of the last avatar_recheck_ticks world
+    // phases, and (with avoid_avatars) their union: what a tree whose turn it is to check its
+    // nodes against its neighbours again takes.
     const std::size_t recheck_ticks =
         static_cast<std::size_t>(std::max(1, m_settings.budget.avatar_recheck_ticks));
-    m_moved_recent.push_back(m_moved_last);
+    m_moved_recent.push_back(std::move(m_moved));
+    m_moved.clear();
     while (m_moved_recent.size() > recheck_ticks) {
         m_moved_recent.pop_front();
     }
     m_moved_window.clear();
-    for (const std::vector<world::AvatarHandle>& moved : m_moved_recent) {
-        m_moved_window.insert(m_moved_window.end(), moved.begin(), moved.end());
+    if (m_settings.planner.avoid_avatars) {
+        for (const std::vector<world::AvatarHandle>& moved : m_moved_recent) {
+            m_moved_window.insert(m_moved_window.end(), moved.begin(), moved.end());
+        }
+        std::sort(m_moved_window.begin(), m_moved_window.end());
+        m_moved_window.erase(std::unique(m_moved_window.begin(), m_moved_window.end()),
+                             m_moved_window.end());
     }
-    std::sort(m_moved_window.begin(), m_moved_window.end());
-    m_moved_window.erase(std::unique(m_moved_window.begin(), m_moved_window.end()),
-                         m_moved_window.end());
     // Who chooses this tick: everyone whose clip the next world phase must append (due before
     // its step's end), and early, some of those due soon when many fall due together.
     const double dt = 1.0 / m_settings.tick_hz;
@@ -525,10 +525,9 @@ void Simulation::planPhase() {
         a.last_expansions = 0;
         // Trees in turn: each takes the commits of the last recheck_ticks plan phases, so every
         // commit reaches every tree once, at most recheck_ticks - 1 ticks late.
-        a.rechecked =
-            m_settings.planner.avoid_avatars && !m_moved_window.empty() &&
-            (m_ticks + static_cast<std::int64_t>(i)) % static_cast<std::int64_t>(recheck_ticks) ==
-                0;
+        a.rechecked = !m_moved_window.empty() && (m_ticks + static_cast<std::int64_t>(i)) %
+                                                         static_cast<std::int64_t>(recheck_ticks) ==
+                                                     0;
         if (a.rechecked) {
             a.tree->recheckAvatars(m_moved_window);
         }

@@ -172,9 +172,8 @@ class Simulation {
     std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
     std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
     std::vector<world::AvatarHandle> m_moved;    // avatars that committed this world phase
-    std::vector<world::AvatarHandle> m_moved_last;  // the same, handed to the plan phase
-    // The last avatar_recheck_ticks plan phases' m_moved_last, and their union (sorted): what a
-    // tree whose turn it is to re-check takes.
+    // The last avatar_recheck_ticks world phases' m_moved, and their union (sorted, with
+    // avoid_avatars): what a tree whose turn it is to re-check takes.
     std::deque<std::vector<world::AvatarHandle>> m_moved_recent;
     std::vector<world::AvatarHandle> m_moved_window;
 };

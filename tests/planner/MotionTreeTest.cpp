@@ -251,10 +251,10 @@ TEST_CASE(
     tree.setThreats(threats);
 
     // Every node against both rockets, frame by frame, part by part (the reference).
-    const double dt = 1.0 / f.library.fps();
+    const double dt = 1.0 / f.volumes.fps();
     const auto meets = [&](const TreeNode& n, const RocketThreat& r) {
         const motion::PlacementTransform placement(n.placement);
-        const int frames = f.library.clip(n.clip).frameCount();
+        const int frames = f.volumes.frameCount(n.clip);
         for (int frame = 0; frame < frames; ++frame) {
             const double t0 = std::max(r.launch_time_s, n.t_rel_s + frame * dt);
             const double t1 = std::min(r.end_time_s, n.t_rel_s + (frame + 1) * dt);
