@@ -12,6 +12,8 @@
 #include <stdexcept>
 #include <string>
 
+#include <unistd.h>
+
 namespace feint::test {
 
 /// The shipped experiment file of a name.
@@ -20,10 +22,12 @@ inline std::string experimentFile(const std::string& name) {
 }
 
 /// Runs `feint-lab run FILE --quick --jobs N --motion-graph GRAPH --out TMP/TAG` and returns
-/// the result document; throws when the program fails.
+/// the result document; throws when the program fails. The folder is the test process's own
+/// (tests that run at once may run the same experiment), and is removed once read.
 inline nlohmann::json runQuick(const std::string& name, int jobs = 2, const std::string& tag = "",
                                const std::string& graph = "thesis") {
-    const std::filesystem::path out = std::filesystem::temp_directory_path() / "feint-lab-trends" /
+    const std::filesystem::path out = std::filesystem::temp_directory_path() /
+                                      ("feint-lab-trends-" + std::to_string(::getpid())) /
                                       (name + tag + "-" + graph + "-j" + std::to_string(jobs));
     std::filesystem::remove_all(out);
     const std::string command = std::string("\"") + FEINT_BIN_DIR + "/feint-lab\" run \"" +
@@ -33,11 +37,16 @@ inline nlohmann::json runQuick(const std::string& name, int jobs = 2, const std:
     if (std::system(command.c_str()) != 0) {
         throw std::runtime_error("failed: " + command);
     }
-    std::ifstream in(out / (name + (graph == "thesis" ? "" : "." + graph) + ".json"));
-    if (!in) {
-        throw std::runtime_error("no result for " + name);
+    nlohmann::json result;
+    {
+        std::ifstream in(out / (name + (graph == "thesis" ? "" : "." + graph) + ".json"));
+        if (!in) {
+            throw std::runtime_error("no result for " + name);
+        }
+        result = nlohmann::json::parse(in);
     }
-    return nlohmann::json::parse(in);
+    std::filesystem::remove_all(out.parent_path());
+    return result;
 }
 
 }  // namespace feint::test
