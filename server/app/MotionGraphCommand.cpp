@@ -56,7 +56,7 @@ void addGraphCommand(CLI::App& app) {
     cmd->add_option("--library", options->library, "Motion library file")->capture_default_str();
     cmd->add_option("--graph", options->kind, "thesis or exits")
         ->capture_default_str()
-        ->check(CLI::IsMember({"thesis", "exits"}));
+        ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     cmd->add_option("--exit-spacing", options->settings.exit_spacing_frames,
                     "Largest distance between two exits of a clip (frames)")
         ->capture_default_str()

@@ -80,7 +80,7 @@ void addQualityCommand(CLI::App& app) {
     cmd->add_option("--library", options->library, "Motion library file")->capture_default_str();
     cmd->add_option("--graph", options->kind, "thesis or exits: whose transitions are measured")
         ->capture_default_str()
-        ->check(CLI::IsMember({"thesis", "exits"}));
+        ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     cmd->add_option("--log", options->logs,
                     "Motion log of a run (feint-lab run --motion-logs, feint-server --replay "
                     "--motion-log); repeatable")
@@ -100,6 +100,25 @@ void addQualityCommand(CLI::App& app) {
             for (const motion::Clip& clip : source.clips()) {
                 const motion::QualityMeasures q = motion::clipQuality(source, clip.id);
                 own_roughness[clip.id] = q.max_roughness_cm;
+                nlohmann::json row = measuresJson(q);
+                row["id"] = clip.id;
+                row["name"] = clip.name;
+                clips.push_back(row);
+                all_clips.breakSequence();
+                for (const motion::Pose& pose : clip.frames) {
+                    all_clips.add(pose);
+                }
+            }
+            // A warps graph's variants, each played through as well: a warp must keep the
+            // feet planted, and its blends are measured against the roughest of its source's.
+            const motion::MotionLibrary& played = graph.pieces();
+            for (const motion::Clip& clip : played.clips()) {
+                const motion::PieceSource& from = graph.piece(clip.id);
+                if (from.warp < 0) {
+                    continue;
+                }
+                const motion::QualityMeasures q = motion::clipQuality(played, clip.id);
+                own_roughness[from.clip] = std::max(own_roughness[from.clip], q.max_roughness_cm);
                 nlohmann::json row = measuresJson(q);
                 row["id"] = clip.id;
                 row["name"] = clip.name;
@@ -202,6 +221,12 @@ void addQualityCommand(CLI::App& app) {
             for (const motion::Clip& clip : source.clips()) {
                 const std::string label = std::to_string(clip.id) + " " + clip.name;
                 printRow(label.c_str(), motion::clipQuality(source, clip.id));
+            }
+            for (const motion::Clip& clip : played.clips()) {
+                if (graph.piece(clip.id).warp >= 0) {
+                    const std::string label = std::to_string(clip.id) + " " + clip.name;
+                    printRow(label.c_str(), motion::clipQuality(played, clip.id));
+                }
             }
             printRow("all clips", clips_total);
             const std::string blends = std::to_string(all_blends.count) + " transitions (worst)";

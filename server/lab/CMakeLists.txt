@@ -6,6 +6,7 @@ add_library(feint_lab STATIC
   ExperimentSpec.cpp
   PilotProbe.cpp
   PointRunner.cpp
+  SceneVariant.cpp
   Progress.cpp
   RunCommand.cpp
   RunTally.cpp

@@ -65,6 +65,11 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
             throw std::invalid_argument("expected true or false");
         }
         p.lead = value.get<bool>();
+    } else if (name == "vary_scene") {
+        if (!value.is_boolean()) {
+            throw std::invalid_argument("expected true or false");
+        }
+        p.vary_scene = value.get<bool>();
     } else if (name == "fire_distance_m") {
         p.fire_distance_m = number(value, 0.5, 1000.0, "metres in [0.5, 1000]");
     } else if (name == "shot_speed_mps") {

@@ -25,6 +25,8 @@ struct ExperimentPoint {
     /// Random rockets lead the avatar (aim where its committed motion takes it) instead of
     /// aiming where it is at launch (the thesis).
     bool lead = false;
+    /// scenes: each repeat plays a variant of the scene drawn from its seed (lab::sceneVariant)
+    bool vary_scene = false;
     double fire_distance_m = 20.0;  ///< scripted shooter: distance it fires from (metres)
     double shot_speed_mps = 25.0;   ///< scripted shooter: rocket speed (metres per second)
     double reload_s = 0.5;          ///< scripted shooter: pause after a rocket ends (seconds)

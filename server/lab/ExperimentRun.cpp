@@ -67,9 +67,17 @@ nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint&
         case ExperimentKind::Scenes: {
             row["scene_index"] = static_cast<std::int64_t>(index + 1);
             row["passed"] = t.passed == t.runs;
+            if (p.vary_scene) {
+                row["runs"] = t.runs;
+                row["passed_runs"] = t.passed;
+                row["pass_rate"] = estimateJson(proportion(t.passed, t.runs));
+            }
             row["collisions"] = t.collision_ticks;
             row["beyond_m"] = estimateJson(t.beyond_m.estimate(), false);
             row["time_s"] = round6(t.sim_s);
+            if (data.graph.settings().kind == motion::MotionGraphKind::Warps) {
+                row["warped_clips"] = t.warped_clips;
+            }
             row["clips_used"] = clipsUsedJson(t, data);
             break;
         }

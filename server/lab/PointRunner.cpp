@@ -1,6 +1,7 @@
 #include "lab/PointRunner.h"
 
 #include "lab/PilotProbe.h"
+#include "lab/SceneVariant.h"
 #include "lab/Shooter.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
@@ -10,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <optional>
 #include <stdexcept>
 
 namespace feint::lab {
@@ -107,6 +109,7 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
         t.commits = stats->commits;
         t.collision_ticks = stats->collision_ticks;
         t.clips_used = stats->clips_used;
+        t.warped_clips = stats->warped_clips;
     }
     t.expansions = sim.expansions();
     t.sim_s = sim.world().time();
@@ -116,7 +119,17 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
 
 RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const LabData& data,
                   std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder) {
-    const world::Scene& scene = sceneOf(data, p.scene);
+    std::optional<world::Scene> variant;
+    if (p.vary_scene) {
+        const auto doc = data.scene_documents.find(p.scene);
+        if (doc == data.scene_documents.end()) {
+            throw std::invalid_argument("scene '" + p.scene + "' was not loaded");
+        }
+        variant.emplace(
+            world::Scene::parse(sceneVariant(doc->second, seed),
+                                p.scene + " (variant of seed " + std::to_string(seed) + ")"));
+    }
+    const world::Scene& scene = variant ? *variant : sceneOf(data, p.scene);
     if (scene.spawnPoints().empty()) {
         throw std::invalid_argument("scene '" + p.scene + "' has no spawn point");
     }

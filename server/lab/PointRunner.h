@@ -7,6 +7,8 @@
 #include "world/MotionLogRecorder.h"
 #include "world/Scene.h"
 
+#include <nlohmann/json.hpp>
+
 #include <cstdint>
 #include <map>
 #include <string>
@@ -17,7 +19,8 @@ namespace feint::lab {
 struct LabData {
     const motion::MotionGraph& graph;   ///< what the avatars play (source() is the library)
     const world::ClipVolumes& volumes;  ///< of the graph's library
-    std::map<std::string, world::Scene> scenes;  ///< by name
+    std::map<std::string, world::Scene> scenes;             ///< by name
+    std::map<std::string, nlohmann::json> scene_documents;  ///< the same, as read
 };
 
 /// Runs one point of an experiment once, headless (a sim::Simulation, no network), for

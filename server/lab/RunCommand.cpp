@@ -43,7 +43,7 @@ std::unique_ptr<LoadedData> loadData(const std::string& scenarios,
     graph_settings.kind = graph_kind;
     d->graph = std::make_unique<motion::MotionGraph>(*d->library, graph_settings);
     d->volumes = std::make_unique<world::ClipVolumes>(d->graph->pieces());
-    d->data = std::make_unique<LabData>(LabData{*d->graph, *d->volumes, {}});
+    d->data = std::make_unique<LabData>(LabData{*d->graph, *d->volumes, {}, {}});
     const auto need = [&](const std::string& name, const std::string& where) {
         if (d->data->scenes.count(name) != 0) {
             return;
@@ -54,6 +54,8 @@ std::unique_ptr<LoadedData> loadData(const std::string& scenarios,
                                   ".json in the scenes folder)");
         }
         d->data->scenes.emplace(name, world::Scene::load(path));
+        std::ifstream in(path);  // valid: it loaded
+        d->data->scene_documents.emplace(name, nlohmann::json::parse(in));
     };
     need("maze", "calibration");
     need("open_field", "calibration");
@@ -99,7 +101,9 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
         const motion::MotionGraphKind graph_kind = motion::parseMotionGraphKind(args.motion_graph);
         const std::unique_ptr<LoadedData> data =
             loadData(scenariosFor(args), pointers, args.files, graph_kind);
-        const std::string suffix = graph_kind == motion::MotionGraphKind::Exits ? ".exits" : "";
+        const std::string suffix = graph_kind == motion::MotionGraphKind::Thesis
+                                       ? std::string()
+                                       : std::string(".") + motion::motionGraphKindName(graph_kind);
         fs::create_directories(args.out_dir);
         RunOptions options;
         options.quick = args.quick;
@@ -211,7 +215,7 @@ void addExperimentCommands(CLI::App& app) {
                     "Motion graph: thesis (clips left at their ends; NAME.json) or exits "
                     "(transitions inside clips; NAME.exits.json)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"thesis", "exits"}));
+        ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     run->add_flag("--motion-logs", args->motion_logs,
                   "Also write NAME.motion.jsonl: what each point's first repeat played");
     run->callback([args]() {

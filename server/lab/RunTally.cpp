@@ -18,6 +18,7 @@ void RunTally::merge(const RunTally& o) {
     collision_ticks += o.collision_ticks;
     beyond_m.merge(o.beyond_m);
     time_to_pass_s.merge(o.time_to_pass_s);
+    warped_clips += o.warped_clips;
     for (const auto& [clip, n] : o.clips_used) {
         clips_used[clip] += n;
     }

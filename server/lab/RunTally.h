@@ -29,6 +29,7 @@ struct RunTally {
     SampleSums beyond_m;               ///< scenes: how far past the obstacles' far edge (metres)
     SampleSums time_to_pass_s;         ///< runs that passed: when (seconds)
     std::map<int, std::int64_t> clips_used;  ///< clip id -> commits
+    std::int64_t warped_clips = 0;           ///< of those, started as a warped variant
     // A pilot's new directions (response): seconds from each command to the first frame of a
     // clip that serves it, in the order given.
     std::vector<double> reversal_s;  ///< the direction reversed

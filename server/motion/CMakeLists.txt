@@ -8,6 +8,7 @@ add_library(feint_motion STATIC
   BvhSkeletonMap.cpp
   Clip.cpp
   ClipAnalysis.cpp
+  ClipWarp.cpp
   ForwardKinematics.cpp
   MotionLibrary.cpp
   MotionGraph.cpp

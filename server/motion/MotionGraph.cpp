@@ -1,5 +1,6 @@
 #include "motion/MotionGraph.h"
 
+#include "motion/ClipWarp.h"
 #include "motion/ForwardKinematics.h"
 #include "motion/MotionLibraryFile.h"
 #include "motion/PlacedPose.h"
@@ -94,11 +95,22 @@ MotionGraphKind parseMotionGraphKind(const std::string& name) {
     if (name == "exits") {
         return MotionGraphKind::Exits;
     }
-    throw std::invalid_argument("unknown motion graph '" + name + "' (thesis or exits)");
+    if (name == "warps") {
+        return MotionGraphKind::Warps;
+    }
+    throw std::invalid_argument("unknown motion graph '" + name + "' (thesis, exits or warps)");
 }
 
 const char* motionGraphKindName(MotionGraphKind kind) {
-    return kind == MotionGraphKind::Thesis ? "thesis" : "exits";
+    switch (kind) {
+        case MotionGraphKind::Thesis:
+            return "thesis";
+        case MotionGraphKind::Exits:
+            return "exits";
+        case MotionGraphKind::Warps:
+            return "warps";
+    }
+    return "thesis";
 }
 
 MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings& settings)
@@ -227,15 +239,65 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
             rebasedFrames(std::vector<Pose>(first, first + (s.exit_frame - s.first_frame + n)));
         clips.push_back(std::move(piece));
     }
-    if (!exits) {
+    if (settings.kind == MotionGraphKind::Thesis) {
         // The pieces are the clips: play the source itself, numbers and all.
         m_library = m_source;
         return;
+    }
+    if (settings.kind == MotionGraphKind::Warps) {
+        addWarps(clips);
     }
     // Through the document and back, so that the server plays exactly the numbers clients get.
     const MotionLibrary built(lib.fps(), n, std::move(clips));
     const nlohmann::json doc = motionLibraryToJson(built, "motion graph");
     m_library = std::make_shared<const MotionLibrary>(parseMotionLibrary(doc, "motion graph"));
+}
+
+void MotionGraph::addWarps(std::vector<Clip>& clips) {
+    const MotionLibrary& lib = *m_source;
+    const Skeleton& skeleton = lib.skeleton();
+    const std::vector<ClipWarp> warps = standardWarps();
+    const int count = static_cast<int>(lib.clips().size());
+    constexpr float kSameEndM = 0.02f;
+    constexpr float kSameEndRad = 2.0f / kDegreesPerRadian;
+    std::vector<std::vector<int>> variants(static_cast<std::size_t>(count));
+    for (int c = 1; c <= count; ++c) {
+        const Clip& src = lib.clip(c);
+        const int end = lib.advanceFrames(c);
+        if (!warpable(src, skeleton, end)) {
+            continue;
+        }
+        for (std::size_t w = 0; w < warps.size(); ++w) {
+            Clip v;
+            v.frames = warpedFrames(src, skeleton, warps[w], end);
+            // A warp that barely moves where the clip ends (a stride scaled on a turn in
+            // place) adds nothing but branches.
+            const Placement a = groundOf(src.frames[static_cast<std::size_t>(end)]);
+            const Placement b = groundOf(v.frames[static_cast<std::size_t>(end)]);
+            if (glm::distance(a.position, b.position) < kSameEndM &&
+                std::fabs(wrapAngle(b.yaw - a.yaw)) < kSameEndRad) {
+                continue;
+            }
+            v.id = static_cast<int>(clips.size()) + 1;
+            v.name = src.name + " (" + warps[w].describe() + ")";
+            v.preference = src.preference;
+            variants[static_cast<std::size_t>(c - 1)].push_back(v.id);
+            m_pieces.push_back({c, 0, end, static_cast<int>(w)});
+            m_core.push_back(static_cast<int>(src.next.size()));
+            clips.push_back(std::move(v));
+        }
+    }
+    // Every clip, as recorded or warped, goes on into its source's own successors and then
+    // into their variants.
+    for (Clip& clip : clips) {
+        const Clip& src = lib.clip(m_pieces[static_cast<std::size_t>(clip.id - 1)].clip);
+        clip.next = src.next;
+        for (int b : src.next) {
+            for (int v : variants[static_cast<std::size_t>(b - 1)]) {
+                clip.next.push_back(v);
+            }
+        }
+    }
 }
 
 std::string MotionGraph::document() const {

@@ -16,9 +16,13 @@ enum class MotionGraphKind {
     /// apart, and at each cut the avatar may go on with the clip or blend into any clip whose
     /// frames there are close enough by the pose distance (Kovar, Gleicher and Pighin 2002).
     Exits,
+    /// The thesis' graph, and beside each walking clip its variants with bounded warps
+    /// (motion/ClipWarp: stride, drift, turn) wherever the clip may be played: a clip's
+    /// successors are its own `next` (core) and then their variants.
+    Warps,
 };
 
-/// Parses "thesis" or "exits"; throws std::invalid_argument naming the value otherwise.
+/// Parses "thesis", "exits" or "warps"; throws std::invalid_argument naming the value otherwise.
 MotionGraphKind parseMotionGraphKind(const std::string& name);
 const char* motionGraphKindName(MotionGraphKind kind);
 
@@ -40,6 +44,7 @@ struct PieceSource {
     int clip = 0;
     int first_frame = 0;
     int exit_frame = 0;
+    int warp = -1;  ///< a warps graph's variant: index into standardWarps(); -1: as recorded
 };
 
 /// One transition of the graph that is not a clip going on: from frame `from_frame` of a
@@ -93,6 +98,10 @@ class MotionGraph {
     std::string document() const;
 
   private:
+    /// Appends the warped variants of every warpable clip (a warps graph) and gives every
+    /// clip its successors and their variants.
+    void addWarps(std::vector<Clip>& clips);
+
     MotionGraphSettings m_settings;
     std::shared_ptr<const MotionLibrary> m_source;
     std::shared_ptr<const MotionLibrary> m_library;

@@ -24,7 +24,7 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "Motion graph the avatars play: exits (transitions inside clips) or thesis "
                    "(clips left only at their ends, as in the thesis)")
         ->capture_default_str()
-        ->check(CLI::IsMember({"exits", "thesis"}));
+        ->check(CLI::IsMember({"exits", "thesis", "warps"}));
     app.add_option("--operator-token", operator_token,
                    "Token that operator requests must carry (empty: refuse them all)");
     app.add_option("--record", record_file, "Write the seed and every input with its tick here");

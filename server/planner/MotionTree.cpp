@@ -58,6 +58,8 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
     m_margin_m = m_body_reach_m + settings.alert_range_m;
     m_exits = context.graph != nullptr &&
               context.graph->settings().kind == motion::MotionGraphKind::Exits;
+    m_warps = context.graph != nullptr &&
+              context.graph->settings().kind == motion::MotionGraphKind::Warps;
 }
 
 void MotionTree::includeStart(const glm::vec2& position) {
@@ -772,18 +774,23 @@ std::size_t MotionTree::successorsOf(const TreeNode& n) const {
         return all;
     }
     const float t_rel = n.t_rel_s + static_cast<float>(m_context.library->advanceSeconds(n.clip));
-    return t_rel < m_settings.exits_horizon_s
-               ? all
-               : static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
+    const bool near_root =
+        m_warps ? n.depth + 1 <= m_settings.warp_depth : t_rel < m_settings.exits_horizon_s;
+    return near_root ? all : static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
 }
 
-void MotionTree::expand(NodeIndex index) {
+void MotionTree::expand(NodeIndex index, std::size_t from) {
     const motion::MotionLibrary& lib = *m_context.library;
     const world::ClipVolumes& volumes = *m_context.volumes;
     TreeNode& n = m_pool[index];
     const motion::Clip& clip = lib.clip(n.clip);
     const std::size_t successors = successorsOf(n);
-    m_pool.prefetchNext(successors);
+    if (successors < clip.next.size()) {
+        n.flags |= TreeNode::kCoreOnly;
+    } else {
+        n.flags &= static_cast<std::uint8_t>(~TreeNode::kCoreOnly);
+    }
+    m_pool.prefetchNext(successors - from);
     const motion::Placement next_placement = n.placement.compose(lib.successorPlacement(n.clip));
     const motion::PlacementTransform start(next_placement);  // shared by every successor
     const float t_rel = n.t_rel_s + static_cast<float>(lib.advanceSeconds(n.clip));
@@ -792,7 +799,7 @@ void MotionTree::expand(NodeIndex index) {
     // One broadphase query for all successors, over the union of their bounds.
     m_bounds.clear();
     motion::Aabb region = motion::Aabb::empty();
-    for (std::size_t k = 0; k < successors; ++k) {
+    for (std::size_t k = from; k < successors; ++k) {
         const int next = clip.next[k];
         m_bounds.push_back(volumes.clipBox(next, start, 0, lib.clip(next).frameCount()));
         region.merge(m_bounds.back());
@@ -809,12 +816,15 @@ void MotionTree::expand(NodeIndex index) {
         }
     }
     double longest_s = 0.0;
-    for (std::size_t k = 0; k < successors; ++k) {
+    for (std::size_t k = from; k < successors; ++k) {
         longest_s = std::max(longest_s, lib.advanceSeconds(clip.next[k]));
     }
     gatherNeighbours(region, start_s, longest_s);
-    NodeIndex last_child = kNoNode;
-    for (std::size_t k = 0; k < successors; ++k) {
+    NodeIndex last_child = n.first_child;
+    while (last_child != kNoNode && m_pool[last_child].next_sibling != kNoNode) {
+        last_child = m_pool[last_child].next_sibling;
+    }
+    for (std::size_t k = from; k < successors; ++k) {
         const int next = clip.next[k];
         const NodeIndex ci = m_pool.allocate();
         TreeNode& c = m_pool[ci];
@@ -833,13 +843,13 @@ void MotionTree::expand(NodeIndex index) {
                                      : world::firstCollidingFrame(*m_context.scene, volumes, m_near,
                                                                   next, start, start_s, 0, frames);
         if (!hit && !m_neighbours.empty()) {
-            hit = firstAvatarContact(next, start, m_bounds[k], start_s);
+            hit = firstAvatarContact(next, start, m_bounds[k - from], start_s);
         }
         if (hit) {
             c.flags |= TreeNode::kCollided;
             c.collision_frame = static_cast<std::uint8_t>(std::min(*hit, 255));
         } else if (rockets != 0) {
-            c.own_hits = predictHits(next, start, m_bounds[k], start_s, rockets);
+            c.own_hits = predictHits(next, start, m_bounds[k - from], start_s, rockets);
         }
         if (last_child == kNoNode) {
             n.first_child = ci;

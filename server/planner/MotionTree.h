@@ -198,7 +198,13 @@ class MotionTree {
     /// How many of a node's successors (the first ones of its clip's `next`) it expands into:
     /// all, or beyond PlannerSettings::exits_horizon_s of a graph's pieces only the core ones.
     std::size_t successorsOf(const TreeNode& n) const;
-    void expand(NodeIndex index);
+    /// Instantiates a node's successors from the `from`-th on (all of them: 0), appended to
+    /// the children it has.
+    void expand(NodeIndex index, std::size_t from = 0);
+    /// With a warps graph: a node expanded deep, into the clips as recorded only, that a commit
+    /// brought within PlannerSettings::warp_depth of the root gets its warped successors now
+    /// (most of a tree was grown before the commits that bring it near the root).
+    void widenNearRoot();
     void propagateDoom(NodeIndex index);
     /// The neighbours (other avatars, by their index in the context's grid and forecast) whose
     /// committed motion may meet `region` over [start_s, start_s + duration_s], into
@@ -274,8 +280,10 @@ class MotionTree {
     /// The fastest a chain of clips moves its starts over the ground: the most any clip moves
     /// its successors' start, per second of its advance (metres per second).
     float m_max_start_speed_mps = 0.0f;
-    bool m_exits = false;          ///< the library holds the pieces of an exits graph
-    glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
+    bool m_exits = false;            ///< the library holds the pieces of an exits graph
+    bool m_warps = false;            ///< the library holds a warps graph's variants
+    std::vector<NodeIndex> m_widen;  ///< widenNearRoot's walk
+    glm::vec2 m_starts_min{0.0f};    ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
     /// The live rockets of the last setThreats when it left some out (shared, not copied, when
     /// the threats carry their index): trackRocketsNowInReach looks at those near it again.

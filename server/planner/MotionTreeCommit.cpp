@@ -3,6 +3,8 @@
 
 #include "planner/MotionTree.h"
 
+#include "motion/MotionGraph.h"
+
 #include <algorithm>
 
 namespace feint::planner {
@@ -94,8 +96,42 @@ motion::MotionSegment MotionTree::commit() {
     m_counters.last_depth = max_depth;
     m_counters.last_expansions = m_counters.expansions_since_commit;
     m_counters.expansions_since_commit = 0;
+    widenNearRoot();
     rescoreAll();
     return playing();
+}
+
+void MotionTree::widenNearRoot() {
+    if (!m_warps) {
+        return;
+    }
+    bool widened = false;
+    m_widen.assign(1, m_root);
+    while (!m_widen.empty()) {
+        const NodeIndex i = m_widen.back();
+        m_widen.pop_back();
+        TreeNode& n = m_pool[i];
+        if (n.depth + 1 > m_settings.warp_depth) {
+            continue;  // its children are deeper than warps go
+        }
+        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+            m_widen.push_back(c);
+        }
+        if ((n.flags & TreeNode::kCoreOnly) == 0) {
+            continue;
+        }
+        const auto core = static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
+        if (m_pool.available() < successorsOf(n) - core) {
+            ++m_counters.pool_full;
+            continue;
+        }
+        expand(i, core);
+        ++m_counters.widened_nodes;
+        widened = true;
+    }
+    if (widened) {
+        trackRocketsNowInReach();
+    }
 }
 
 }  // namespace feint::planner

@@ -110,6 +110,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.analysis = *parsed;
         } else if (key == "max_depth") {
             s.max_depth = integer(v, key, 0, 1000);
+        } else if (key == "warp_depth") {
+            s.warp_depth = integer(v, key, 0, 1000);
         } else if (key == "node_capacity") {
             s.node_capacity = integer(v, key, 16, 1 << 22);
         } else if (key == "idle_match") {

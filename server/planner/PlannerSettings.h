@@ -54,6 +54,11 @@ struct PlannerSettings {
     /// transition costs a path as a less preferred clip would, so the avatar leaves a clip early
     /// where that gains something (a rocket dodged, a command answered), not for nothing.
     float found_transition_preference = 0.9f;
+    /// With a warps graph, the depth down to which a node may play a warped variant of a clip
+    /// (1: the root's children only). Deeper nodes play the clips as recorded: the tree tries
+    /// the small changes where they place the avatar for what it meets next, and still sees as
+    /// far ahead as the thesis' graph. A variant costs found_transition_preference too.
+    int warp_depth = 2;
     /// A factor on mu_motion of both clips of a loop the avatar is caught in under one command
     /// (MotionTree::breakLoop), until the command changes.
     float loop_preference = 0.5f;

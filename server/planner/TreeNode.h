@@ -41,6 +41,9 @@ struct TreeNode {
     /// Reached by a transition found inside a clip (MotionGraph), not the clip going on or one
     /// of the clips' own: its preference is lowered by found_transition_preference.
     static constexpr std::uint8_t kFoundTransition = 16;
+    /// Expanded into its core successors only (too deep then for the others; see
+    /// MotionTree::widenNearRoot).
+    static constexpr std::uint8_t kCoreOnly = 32;
 
     bool collided() const { return (flags & kCollided) != 0; }
     bool doomed() const { return (flags & kDoomed) != 0; }

@@ -34,6 +34,7 @@ struct AvatarStats {
     std::vector<int> clip_sequence;          ///< every source clip started, in order (when
                                              ///< SimulationSettings::record_clip_sequence)
     std::int64_t loops = 0;  ///< loops between two opposite clips under one command (DitherWatch)
+    std::int64_t warped_clips = 0;  ///< clips started as a warps graph's variant
 };
 
 /// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.

@@ -257,7 +257,7 @@ int main(int argc, char** argv) {
     std::string graph_kind = "thesis";
     app.add_option("--motion-graph", graph_kind, "Motion graph: exits or thesis")
         ->capture_default_str()
-        ->check(CLI::IsMember({"exits", "thesis"}));
+        ->check(CLI::IsMember({"exits", "thesis", "warps"}));
     bool avoid_avatars = false;
     app.add_flag("--avoid-avatars", avoid_avatars,
                  "Avatars are obstacles to each other's trees (the planner's avoid_avatars); "

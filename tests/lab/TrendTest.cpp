@@ -232,3 +232,33 @@ TEST_CASE("Lab: the rows do not depend on --jobs") {
     CHECK(two["jobs"] == 2);
     CHECK(one["rows"] == two["rows"]);
 }
+
+TEST_CASE("Lab, scene variants: the warps graph passes where the thesis' graph cannot") {
+    // The four scenes moved, mirrored and strewn with crates (five variants each, the same
+    // ones for both graphs). C's gap leaves about 5 cm either side of the body side-on: the
+    // thesis' steps of 0.4-0.8 m rarely line up with it once it has moved; warped steps can.
+    const nlohmann::json thesis = feint::test::runQuick("scene_variants");
+    const nlohmann::json warps = feint::test::runQuick("scene_variants", 2, "", "warps");
+    CHECK(warps["motion_graph"] == "warps");
+    const auto passed = [](const nlohmann::json& r, const std::string& scene) {
+        for (const auto& row : r["rows"]) {
+            if (row["scene"] == scene) {
+                CHECK(row["runs"] == 5);
+                CHECK(row["collisions"] == 0);
+                return row["passed_runs"].get<int>();
+            }
+        }
+        FAIL("no row " << scene);
+        return 0;
+    };
+    INFO("thesis " << thesis["rows"].dump() << "\nwarps " << warps["rows"].dump());
+    int thesis_total = 0;
+    int warps_total = 0;
+    for (const std::string scene : {"table_chair", "revolving_door", "narrow_gap", "office_desk"}) {
+        thesis_total += passed(thesis, scene);
+        warps_total += passed(warps, scene);
+    }
+    CHECK(warps_total >= thesis_total);
+    CHECK(passed(warps, "narrow_gap") > passed(thesis, "narrow_gap"));
+    CHECK(passed(warps, "table_chair") == 5);
+}

@@ -3,6 +3,7 @@ feint_unit_tests(feint_motion_tests
     BvhImporterTest.cpp
     BvhParserTest.cpp
     ClipAnalysisTest.cpp
+    ClipWarpTest.cpp
     DefaultLibraryTest.cpp
     MotionGraphTest.cpp
     MotionLibraryFileTest.cpp

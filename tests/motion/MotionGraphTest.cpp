@@ -147,3 +147,36 @@ TEST_CASE("MotionGraph: settings out of range are refused by name") {
     CHECK_THROWS_WITH(MotionGraph(defaultLibrary(), s), Catch::Contains("max_joint_gap_m"));
     CHECK_THROWS_WITH(parseMotionGraphKind("kovar"), Catch::Contains("kovar"));
 }
+
+TEST_CASE("MotionGraph: the warps graph is the thesis' with warped variants beside its walks") {
+    const MotionLibrary& lib = defaultLibrary();
+    const MotionGraph graph(lib, MotionGraphSettings{MotionGraphKind::Warps});
+    const MotionLibrary& played = graph.pieces();
+    const int count = static_cast<int>(lib.clips().size());
+    REQUIRE(static_cast<int>(played.clips().size()) > count);
+    CHECK(parseMotionGraphKind("warps") == MotionGraphKind::Warps);
+    CHECK(std::string(motionGraphKindName(MotionGraphKind::Warps)) == "warps");
+    for (const Clip& clip : played.clips()) {
+        INFO(clip.id << " " << clip.name);
+        const PieceSource& from = graph.piece(clip.id);
+        const Clip& src = lib.clip(from.clip);
+        // The source clips first, as they are; then the variants, each of a warpable clip.
+        CHECK((from.warp < 0) == (clip.id <= count));
+        CHECK(clip.frameCount() == src.frameCount());
+        CHECK(clip.preference == src.preference);
+        // Successors: the source's own (the core), then their variants only.
+        REQUIRE(graph.coreSuccessors(clip.id) == static_cast<int>(src.next.size()));
+        CHECK(std::equal(src.next.begin(), src.next.end(), clip.next.begin()));
+        for (std::size_t k = src.next.size(); k < clip.next.size(); ++k) {
+            const PieceSource& v = graph.piece(clip.next[k]);
+            CHECK(v.warp >= 0);
+            CHECK(std::find(src.next.begin(), src.next.end(), v.clip) != src.next.end());
+        }
+        if (from.warp < 0) {
+            CHECK(jointGap(clip.frames.back(), src.frames.back()) < 1e-5f);
+        } else {
+            CHECK(clip.name.find(src.name + " (") == 0);
+            CHECK(jointGap(clip.frames.front(), src.frames.front()) < 1e-4f);
+        }
+    }
+}

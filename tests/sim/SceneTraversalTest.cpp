@@ -3,11 +3,15 @@
 // goal, with zero collisions. Node budgets: the results are deterministic.
 
 #include "SceneFixture.h"
+#include "motion/MotionGraph.h"
 #include "sim/RouteFollower.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <fstream>
+#include <tuple>
 
 using namespace feint;
 using feint::test::clipsUsed;
@@ -125,4 +129,51 @@ TEST_CASE("Maze: following the fixed route by the four commands reaches the goal
     INFO("clips: " << clipsUsed(*run.sim.stats(avatar)));
     CHECK(reached);
     CHECK(run.sim.stats(avatar)->collision_ticks == 0);
+}
+
+namespace {
+
+/// Scene C with its gap (and walls) moved across the forward line.
+world::Scene narrowGapMoved(float dx) {
+    std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/scenes/narrow_gap.json");
+    nlohmann::json doc = nlohmann::json::parse(in);
+    for (auto& object : doc["objects"]) {
+        for (auto& box : object["boxes"]) {
+            box["min"][0] = std::max(-12.0f, box["min"][0].get<float>() + dx);
+            box["max"][0] = std::min(12.0f, box["max"][0].get<float>() + dx);
+        }
+    }
+    return world::Scene::parse(doc, "narrow gap moved");
+}
+
+}  // namespace
+
+TEST_CASE("Scene C moved 0.2 m: warped steps line the body up with the gap, the thesis' cannot") {
+    const world::Scene scene = narrowGapMoved(0.2f);
+    const auto run = [&](motion::MotionGraphKind kind) {
+        const motion::MotionGraph graph(test::defaultLibrary(), motion::MotionGraphSettings{kind});
+        const world::ClipVolumes volumes(graph.pieces());
+        sim::SimulationSettings settings = commandSettings();
+        settings.budget.nodes_per_tick = 1075;  // the lab's scenes budget
+        sim::Simulation sim(scene, graph, volumes, settings);
+        const world::AvatarHandle avatar = *sim.addAvatar(scene.spawnPoints().front().placement);
+        sim.setCommand(avatar, world::Command::Forward);
+        bool reached = false;
+        while (!reached && sim.world().time() < 60.0) {
+            sim.tick();
+            reached = sim.placementOf(avatar)->position.y > 9.0f;
+        }
+        const sim::AvatarStats stats = *sim.stats(avatar);
+        const planner::MotionTree* tree = sim.tree(avatar);
+        return std::make_tuple(reached, stats, tree->counters().widened_nodes);
+    };
+    const auto [thesis_passed, thesis_stats, thesis_widened] = run(motion::MotionGraphKind::Thesis);
+    const auto [warps_passed, warps_stats, warps_widened] = run(motion::MotionGraphKind::Warps);
+    CHECK_FALSE(thesis_passed);
+    CHECK(thesis_widened == 0);
+    CHECK(thesis_stats.warped_clips == 0);
+    CHECK(warps_passed);
+    CHECK(warps_stats.collision_ticks == 0);
+    CHECK(warps_stats.warped_clips > 0);
+    CHECK(warps_widened > 0);
 }
