@@ -1,7 +1,9 @@
 // feint-lab: the experiment lab's command line. Each subcommand is one function that adds
-// itself to the app: check (data files), run, list and calibrate (the thesis' experiments).
+// itself to the app: check (data files), run, list and calibrate (the thesis' experiments),
+// variant (a scene variant as a file).
 #include "lab/CheckCommand.h"
 #include "lab/RunCommand.h"
+#include "lab/VariantCommand.h"
 
 #include <CLI/CLI.hpp>
 
@@ -10,6 +12,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     feint::lab::addCheckCommand(app);
     feint::lab::addExperimentCommands(app);
+    feint::lab::addVariantCommand(app);
     CLI11_PARSE(app, argc, argv);
     return 0;
 }

@@ -11,7 +11,8 @@ add_library(feint_lab STATIC
   RunCommand.cpp
   RunTally.cpp
   Shooter.cpp
-  Statistics.cpp)
+  Statistics.cpp
+  VariantCommand.cpp)
 add_library(feint::lab ALIAS feint_lab)
 target_include_directories(feint_lab PUBLIC ${PROJECT_SOURCE_DIR}/server)
 target_link_libraries(feint_lab PUBLIC feint::sim feint::world feint::motion feint::core

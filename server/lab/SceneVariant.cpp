@@ -30,11 +30,12 @@ bool near(const Footprint& a, const Footprint& b, float clearance) {
 
 nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
                             const SceneVariantRanges& ranges) {
-    const auto& spawns = scene.at("spawns");
-    const auto& goals = scene.at("goals");
-    if (spawns.empty() || goals.empty()) {
+    if (!scene.contains("spawns") || !scene.contains("goals") || scene["spawns"].empty() ||
+        scene["goals"].empty()) {
         throw std::invalid_argument("a scene variant needs a spawn and a goal");
     }
+    const auto& spawns = scene.at("spawns");
+    const auto& goals = scene.at("goals");
     const float line_x = spawns[0].at("position")[0].get<float>();
     const float start_z = spawns[0].at("position")[1].get<float>();
     if (std::fabs(goals[0].at("position")[0].get<float>() - line_x) > 1e-3f ||
@@ -124,6 +125,13 @@ nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
     }
     out["objects"] = objects;
     out["name"] = scene.at("name").get<std::string>() + "_variant_" + std::to_string(seed);
+    out["description"] = "A variant (seed " + std::to_string(seed) + ") of " +
+                         scene.at("name").get<std::string>() + ": " +
+                         (mirror ? "mirrored, " : "") + "obstacles moved " +
+                         std::to_string(dx).substr(0, 5) + " m across and " +
+                         std::to_string(dz).substr(0, 5) + " m along the line, " +
+                         std::to_string(crates) + " crate(s) added. " +
+                         scene.value("description", std::string());
     return out;
 }
 

@@ -60,6 +60,7 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
               context.graph->settings().kind == motion::MotionGraphKind::Exits;
     m_warps = context.graph != nullptr &&
               context.graph->settings().kind == motion::MotionGraphKind::Warps;
+    m_warps_now = m_warps;
 }
 
 void MotionTree::includeStart(const glm::vec2& position) {
@@ -172,9 +173,14 @@ void MotionTree::updateDodging() {
 
 bool MotionTree::expandable(const TreeNode& n) const {
     const float horizon = m_settings.horizonS(following());
-    return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && !n.expanded() &&
+    return (n.flags & TreeNode::kInUse) != 0 && !n.dead() && (!n.expanded() || widenable(n)) &&
            (m_settings.max_depth == 0 || n.depth < m_settings.max_depth) &&
            (horizon <= 0.0f || n.t_rel_s < horizon);
+}
+
+bool MotionTree::widenable(const TreeNode& n) const {
+    return m_warps_now && (n.flags & TreeNode::kCoreOnly) != 0 &&
+           n.depth + 1 <= m_settings.warp_depth;
 }
 
 void MotionTree::setCommand(std::optional<glm::vec2> direction) {
@@ -774,17 +780,21 @@ std::size_t MotionTree::successorsOf(const TreeNode& n) const {
         return all;
     }
     const float t_rel = n.t_rel_s + static_cast<float>(m_context.library->advanceSeconds(n.clip));
-    const bool near_root =
-        m_warps ? n.depth + 1 <= m_settings.warp_depth : t_rel < m_settings.exits_horizon_s;
+    const bool near_root = m_warps ? m_warps_now && n.depth + 1 <= m_settings.warp_depth
+                                   : t_rel < m_settings.exits_horizon_s;
     return near_root ? all : static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
 }
 
-void MotionTree::expand(NodeIndex index, std::size_t from) {
+void MotionTree::expand(NodeIndex index, std::size_t from, bool core_only) {
     const motion::MotionLibrary& lib = *m_context.library;
     const world::ClipVolumes& volumes = *m_context.volumes;
     TreeNode& n = m_pool[index];
     const motion::Clip& clip = lib.clip(n.clip);
-    const std::size_t successors = successorsOf(n);
+    const std::size_t successors =
+        core_only && m_context.graph != nullptr
+            ? std::min(successorsOf(n),
+                       static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip)))
+            : successorsOf(n);
     if (successors < clip.next.size()) {
         n.flags |= TreeNode::kCoreOnly;
     } else {
@@ -1072,7 +1082,13 @@ std::int64_t MotionTree::grow(PlanBudget& budget) {
             continue;
         }
         m_frontier.pop();
-        expand(top.index);
+        if (n.expanded()) {
+            // Grown deep into the clips as recorded, and near the root now: its warps.
+            ++m_counters.widened_nodes;
+            expand(top.index, static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip)));
+        } else {
+            expand(top.index);
+        }
         budget.spend();
         ++done;
     }

@@ -53,6 +53,9 @@ class MotionTree {
 
     /// The commanded direction on the ground (world x, z; normalised here), or none.
     void setCommand(std::optional<glm::vec2> direction);
+    /// Whether warps are tried now (a warps graph only): the simulation allows them while the
+    /// tree's budget affords them (PlannerSettings::warp_min_expansions_per_s).
+    void allowWarps(bool allowed) { m_warps_now = m_warps && allowed; }
     /// The threats now; rockets are matched by id to what the tree already knows. A rocket the
     /// tree does not track yet is taken only if its flight (from launch to its predicted end)
     /// passes within `reachMarginM()` of the ground box around every node's start: no body part
@@ -199,12 +202,13 @@ class MotionTree {
     /// all, or beyond PlannerSettings::exits_horizon_s of a graph's pieces only the core ones.
     std::size_t successorsOf(const TreeNode& n) const;
     /// Instantiates a node's successors from the `from`-th on (all of them: 0), appended to
-    /// the children it has.
-    void expand(NodeIndex index, std::size_t from = 0);
-    /// With a warps graph: a node expanded deep, into the clips as recorded only, that a commit
-    /// brought within PlannerSettings::warp_depth of the root gets its warped successors now
-    /// (most of a tree was grown before the commits that bring it near the root).
-    void widenNearRoot();
+    /// the children it has; with `core_only`, not the warped ones (it may widen later).
+    void expand(NodeIndex index, std::size_t from = 0, bool core_only = false);
+    /// With a warps graph: a node expanded deep, into the clips as recorded only, that commits
+    /// have brought within PlannerSettings::warp_depth of the root. It is expandable again,
+    /// into its warped successors, in its turn and within the budget like any other (most of a
+    /// tree was grown before the commits that bring it near the root).
+    bool widenable(const TreeNode& n) const;
     void propagateDoom(NodeIndex index);
     /// The neighbours (other avatars, by their index in the context's grid and forecast) whose
     /// committed motion may meet `region` over [start_s, start_s + duration_s], into
@@ -280,10 +284,10 @@ class MotionTree {
     /// The fastest a chain of clips moves its starts over the ground: the most any clip moves
     /// its successors' start, per second of its advance (metres per second).
     float m_max_start_speed_mps = 0.0f;
-    bool m_exits = false;            ///< the library holds the pieces of an exits graph
-    bool m_warps = false;            ///< the library holds a warps graph's variants
-    std::vector<NodeIndex> m_widen;  ///< widenNearRoot's walk
-    glm::vec2 m_starts_min{0.0f};    ///< ground box around every node's start (x, z)
+    bool m_exits = false;          ///< the library holds the pieces of an exits graph
+    bool m_warps = false;          ///< the library holds a warps graph's variants
+    bool m_warps_now = false;      ///< and the budget affords them (allowWarps)
+    glm::vec2 m_starts_min{0.0f};  ///< ground box around every node's start (x, z)
     glm::vec2 m_starts_max{0.0f};
     /// The live rockets of the last setThreats when it left some out (shared, not copied, when
     /// the threats carry their index): trackRocketsNowInReach looks at those near it again.

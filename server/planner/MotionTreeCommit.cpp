@@ -3,8 +3,6 @@
 
 #include "planner/MotionTree.h"
 
-#include "motion/MotionGraph.h"
-
 #include <algorithm>
 
 namespace feint::planner {
@@ -16,7 +14,9 @@ motion::MotionSegment MotionTree::commit() {
         // beyond the budget, so the avatar always has a next clip.
         ++m_counters.forced_expansions;
         m_pool[m_root].flags &= static_cast<std::uint8_t>(~TreeNode::kCollided);
-        expand(m_root);
+        // Beyond the budget: the clips as recorded only (a starved crowd would otherwise pay
+        // for every warp of every next clip); the root widens in its turn if budget comes.
+        expand(m_root, 0, true);
         trackRocketsNowInReach();
     }
     // Every node was checked against the neighbours when it was made, up to the horizon as it
@@ -96,42 +96,8 @@ motion::MotionSegment MotionTree::commit() {
     m_counters.last_depth = max_depth;
     m_counters.last_expansions = m_counters.expansions_since_commit;
     m_counters.expansions_since_commit = 0;
-    widenNearRoot();
     rescoreAll();
     return playing();
-}
-
-void MotionTree::widenNearRoot() {
-    if (!m_warps) {
-        return;
-    }
-    bool widened = false;
-    m_widen.assign(1, m_root);
-    while (!m_widen.empty()) {
-        const NodeIndex i = m_widen.back();
-        m_widen.pop_back();
-        TreeNode& n = m_pool[i];
-        if (n.depth + 1 > m_settings.warp_depth) {
-            continue;  // its children are deeper than warps go
-        }
-        for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
-            m_widen.push_back(c);
-        }
-        if ((n.flags & TreeNode::kCoreOnly) == 0) {
-            continue;
-        }
-        const auto core = static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip));
-        if (m_pool.available() < successorsOf(n) - core) {
-            ++m_counters.pool_full;
-            continue;
-        }
-        expand(i, core);
-        ++m_counters.widened_nodes;
-        widened = true;
-    }
-    if (widened) {
-        trackRocketsNowInReach();
-    }
 }
 
 }  // namespace feint::planner

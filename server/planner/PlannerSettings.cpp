@@ -130,6 +130,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.mu_blood = number(v, key, 0.0f, 1.0f);
         } else if (key == "alert_range_m") {
             s.alert_range_m = number(v, key, 0.01f, 100.0f);
+        } else if (key == "warp_min_expansions_per_s") {
+            s.warp_min_expansions_per_s = number(v, key, 0.0f, 1e9f);
         } else if (key == "exits_horizon_s") {
             s.exits_horizon_s = number(v, key, 0.0f, 60.0f);
         } else if (key == "found_transition_preference") {

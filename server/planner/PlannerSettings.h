@@ -59,6 +59,10 @@ struct PlannerSettings {
     /// the small changes where they place the avatar for what it meets next, and still sees as
     /// far ahead as the thesis' graph. A variant costs found_transition_preference too.
     int warp_depth = 2;
+    /// Warps are tried only by a tree that gets at least this many expansions a second on
+    /// average (Simulation): each expansion near the root makes seven times the children, which
+    /// a starved crowd cannot afford and from which it would gain nothing.
+    float warp_min_expansions_per_s = 300.0f;
     /// A factor on mu_motion of both clips of a loop the avatar is caught in under one command
     /// (MotionTree::breakLoop), until the command changes.
     float loop_preference = 0.5f;

@@ -19,7 +19,7 @@ struct TreeCounters {
     std::int64_t freed_nodes = 0;           ///< nodes freed by commits and prunes, summed
     std::int64_t command_prunes = 0;        ///< command changes that cut a full tree back
     std::int64_t full_prunes = 0;           ///< full pools cut back to the root's children
-    std::int64_t widened_nodes = 0;         ///< nodes given their warped successors at a commit
+    std::int64_t widened_nodes = 0;         ///< expansions into a node's warped successors
     std::int64_t loops_broken = 0;          ///< loops between two opposite clips broken
     std::int64_t avatar_rechecks = 0;       ///< nodes checked again after neighbours' commits
     std::int64_t avatar_contacts = 0;       ///< of them, found to meet a neighbour now

@@ -47,13 +47,17 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_adaptive(1.0 / settings.tick_hz, settings.budget.adaptive_plan_share),
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
     m_context.avatars = &m_overlaps.grid();  // m_overlaps is made after m_context
+    // A warps graph's trees branch as the thesis' beyond warp_depth: their size follows the
+    // source clips' successors, not the variants'.
+    const motion::MotionLibrary& branching =
+        m_graph.settings().kind == motion::MotionGraphKind::Warps ? m_graph.source() : library;
     std::size_t successors = 0;
-    for (const motion::Clip& clip : library.clips()) {
+    for (const motion::Clip& clip : branching.clips()) {
         successors += clip.next.size();
     }
-    if (!library.clips().empty()) {
+    if (!branching.clips().empty()) {
         m_mean_successors =
-            static_cast<double>(successors) / static_cast<double>(library.clips().size());
+            static_cast<double>(successors) / static_cast<double>(branching.clips().size());
     }
     // Shorter pieces than clips: a tree needs that many more nodes to see as far ahead.
     const auto meanAdvance = [](const motion::MotionLibrary& lib) {
@@ -457,6 +461,12 @@ void Simulation::planPhase() {
                            node_limit, static_cast<std::size_t>(b.min_tree_nodes))),
                        static_cast<double>(node_limit)));
     }
+    // Warps multiply the children of the nodes near the root: only a tree with budget for them
+    // tries them.
+    const bool warps_affordable =
+        b.wall_clock_s > 0.0 ||
+        m_mean_share * m_settings.tick_hz >=
+            static_cast<double>(m_settings.planner.warp_min_expansions_per_s);
     // Each tree grows on its own against the read-only world: any thread may take any avatar,
     // and the result does not depend on which (node budgets). First every tree takes its
     // command and health and tells what taking the threats would cost it.
@@ -542,6 +552,7 @@ void Simulation::planPhase() {
                 share * static_cast<double>(std::max(1, b.threat_max_wait_ticks)) + 1.0;
             a.accrued_nodes = std::min(a.accrued_nodes, most);
         }
+        a.tree->allowWarps(warps_affordable);
         if (a.threats_now) {
             a.waited_ticks = 0;
             a.tree->setThreats(threats);

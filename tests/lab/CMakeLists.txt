@@ -32,3 +32,12 @@ add_test(NAME feint-lab.list COMMAND feint-lab list ${PROJECT_SOURCE_DIR}/scenar
 set_tests_properties(feint-lab.list PROPERTIES LABELS unit)
 add_test(NAME feint-lab.list.names COMMAND feint-lab list ${PROJECT_SOURCE_DIR}/scenarios/experiments)
 set_tests_properties(feint-lab.list.names PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "fig6_27b")
+# A scene variant as a file: the name and the description say what was done to the scene.
+add_test(NAME feint-lab.variant COMMAND feint-lab variant
+         ${PROJECT_SOURCE_DIR}/scenarios/scenes/narrow_gap.json --seed 7003)
+set_tests_properties(feint-lab.variant PROPERTIES LABELS unit
+                     PASS_REGULAR_EXPRESSION "narrow_gap_variant_7003.*")
+# A scene with no goal straight ahead cannot be varied: exit 1, with the reason.
+add_test(NAME feint-lab.variant.refuses COMMAND feint-lab variant
+         ${PROJECT_SOURCE_DIR}/scenarios/scenes/arena.json --seed 1)
+set_tests_properties(feint-lab.variant.refuses PROPERTIES LABELS unit WILL_FAIL TRUE)

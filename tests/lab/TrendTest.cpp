@@ -234,7 +234,7 @@ TEST_CASE("Lab: the rows do not depend on --jobs") {
 }
 
 TEST_CASE("Lab, scene variants: the warps graph passes where the thesis' graph cannot") {
-    // The four scenes moved, mirrored and strewn with crates (five variants each, the same
+    // The four scenes moved, mirrored and strewn with crates (ten variants each, the same
     // ones for both graphs). C's gap leaves about 5 cm either side of the body side-on: the
     // thesis' steps of 0.4-0.8 m rarely line up with it once it has moved; warped steps can.
     const nlohmann::json thesis = feint::test::runQuick("scene_variants");
@@ -243,7 +243,7 @@ TEST_CASE("Lab, scene variants: the warps graph passes where the thesis' graph c
     const auto passed = [](const nlohmann::json& r, const std::string& scene) {
         for (const auto& row : r["rows"]) {
             if (row["scene"] == scene) {
-                CHECK(row["runs"] == 5);
+                CHECK(row["runs"] == 10);
                 CHECK(row["collisions"] == 0);
                 return row["passed_runs"].get<int>();
             }
@@ -260,5 +260,5 @@ TEST_CASE("Lab, scene variants: the warps graph passes where the thesis' graph c
     }
     CHECK(warps_total >= thesis_total);
     CHECK(passed(warps, "narrow_gap") > passed(thesis, "narrow_gap"));
-    CHECK(passed(warps, "table_chair") == 5);
+    CHECK(passed(warps, "table_chair") == 10);
 }
