@@ -125,13 +125,11 @@ nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
     }
     out["objects"] = objects;
     out["name"] = scene.at("name").get<std::string>() + "_variant_" + std::to_string(seed);
-    out["description"] = "A variant (seed " + std::to_string(seed) + ") of " +
-                         scene.at("name").get<std::string>() + ": " +
-                         (mirror ? "mirrored, " : "") + "obstacles moved " +
-                         std::to_string(dx).substr(0, 5) + " m across and " +
-                         std::to_string(dz).substr(0, 5) + " m along the line, " +
-                         std::to_string(crates) + " crate(s) added. " +
-                         scene.value("description", std::string());
+    out["description"] =
+        "A variant (seed " + std::to_string(seed) + ") of " + scene.at("name").get<std::string>() +
+        ": " + (mirror ? "mirrored, " : "") + "obstacles moved " + std::to_string(dx).substr(0, 5) +
+        " m across and " + std::to_string(dz).substr(0, 5) + " m along the line, " +
+        std::to_string(crates) + " crate(s) added. " + scene.value("description", std::string());
     return out;
 }
 

@@ -48,6 +48,10 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                        "Avatars caught alternating between two opposite clips under one "
                        "command for 3 s or more (each loop once; the tree then breaks it)")
                    .Register(*m_registry);
+    m_warped_clips = &BuildCounter()
+                          .Name("feint_warped_clips_total")
+                          .Help("Clips started as a warped variant (the warps motion graph)")
+                          .Register(*m_registry);
     m_ticks = &BuildCounter().Name("feint_ticks_total").Help("Ticks run").Register(*m_registry);
     m_budget_scale = &BuildGauge()
                           .Name("feint_planner_budget_scale")
@@ -119,6 +123,7 @@ void Metrics::recordTick(const std::string& room, const sim::TickProfile& p) {
     m_expansions->Add({{"room", room}}).Increment(static_cast<double>(p.expansions));
     m_commits->Add({{"room", room}}).Increment(static_cast<double>(p.commits));
     m_loops->Add({{"room", room}}).Increment(static_cast<double>(p.loops));
+    m_warped_clips->Add({{"room", room}}).Increment(static_cast<double>(p.warped_clips));
     m_overlaps->Add({{"room", room}}).Increment(static_cast<double>(p.overlap_ticks));
     m_ticks->Add({{"room", room}}).Increment();
     m_budget_scale->Add({{"room", room}}).Set(p.budget_scale);

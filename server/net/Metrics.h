@@ -59,6 +59,7 @@ class Metrics {
     prometheus::Family<prometheus::Counter>* m_expansions = nullptr;
     prometheus::Family<prometheus::Counter>* m_commits = nullptr;
     prometheus::Family<prometheus::Counter>* m_loops = nullptr;
+    prometheus::Family<prometheus::Counter>* m_warped_clips = nullptr;
     prometheus::Family<prometheus::Counter>* m_overlaps = nullptr;
     prometheus::Family<prometheus::Counter>* m_ticks = nullptr;
     prometheus::Family<prometheus::Gauge>* m_budget_scale = nullptr;

@@ -201,7 +201,10 @@ void Simulation::applyCommits(Agent& a) {
         if (!m_graph.continues(last, clip)) {
             const int source = m_graph.piece(clip).clip;
             ++a.stats.clips_used[source];
-            a.stats.warped_clips += m_graph.piece(clip).warp >= 0 ? 1 : 0;
+            if (m_graph.piece(clip).warp >= 0) {
+                ++a.stats.warped_clips;
+                ++m_profile.warped_clips;
+            }
             if (m_settings.record_clip_sequence) {
                 a.stats.clip_sequence.push_back(source);
             }

@@ -14,6 +14,7 @@ struct TickProfile {
     std::int64_t commits = 0;        ///< segments committed in the world phase
     std::int64_t overlap_ticks = 0;  ///< avatars whose played frame overlapped another's
     std::int64_t loops = 0;  ///< avatars caught looping between two opposite clips (DitherWatch)
+    std::int64_t warped_clips = 0;            ///< clips started as a warps graph's variant
     std::int64_t late_commits = 0;            ///< of them, chosen on the tick thread (no plan phase
                                               ///< had prepared them: a just-added avatar)
     std::int64_t prepared_commits = 0;        ///< avatars that chose their next clip (plan phase)

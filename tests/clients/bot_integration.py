@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """End-to-end tests of feint-bot against the real feint-server on an ephemeral port.
 
-Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, fire_lead, watch, load, flood)
+Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, fire_lead, watch, watch_warps, load,
+flood)
 Every wait is on a condition (a line of output, a process exit) with a timeout; no sleeps.
 """
 import json
@@ -11,6 +12,8 @@ import subprocess
 import sys
 import tempfile
 import threading
+import urllib.parse
+import urllib.request
 
 
 def fail(msg):
@@ -128,11 +131,26 @@ def case_fire(bin_dir, tmp, lead=False):
     print("PASS")
 
 
-def case_watch(bin_dir, tmp):
-    srv = Server(bin_dir, "arena_crowd", tmp)
+def case_watch(bin_dir, tmp, graph="thesis"):
+    srv = Server(bin_dir, "arena_crowd", tmp, ("--motion-graph", graph))
+    if graph == "warps":
+        # What the avatars play, warped variants and all, as the bot's mirror fetches it.
+        host = urllib.parse.urlsplit(srv.url).netloc
+        with urllib.request.urlopen("http://%s/motions/graph.json" % host, timeout=10) as f:
+            clips = json.load(f)["clips"]
+        if len(clips) <= 22 or not any("(stride 115%)" in c["name"] for c in clips):
+            fail("graph.json does not hold the warped variants (%d clips)" % len(clips))
     out = os.path.join(tmp, "watch.json")
     code = wait(bot(bin_dir, "watch", srv.url, out, "--duration", "12", "--pose-hz", "10",
                     "--pose-tolerance", "0.02"), "watch bot", 60)
+    warped = 0
+    if graph == "warps":
+        host = urllib.parse.urlsplit(srv.url).netloc
+        with urllib.request.urlopen("http://%s/metrics" % host, timeout=10) as f:
+            for line in f.read().decode().splitlines():
+                if line.startswith("feint_warped_clips_total{"):
+                    warped += float(line.rsplit(" ", 1)[1])
+        print("warped clips started: %d" % warped)
     srv.stop()
     r = load_report(out)
     print(json.dumps(r["pose_check"], indent=1))
@@ -141,6 +159,8 @@ def case_watch(bin_dir, tmp):
     pc = r["pose_check"]
     if pc["failures"] != 0 or pc["checks"] < 12 * 50:
         fail("pose checks: %d failures of %d" % (pc["failures"], pc["checks"]))
+    if graph == "warps" and warped == 0:
+        fail("no avatar played a warped clip")
     print("PASS")
 
 
@@ -203,7 +223,8 @@ def main():
     if len(sys.argv) != 3:
         fail(__doc__)
     cases = {"fire": case_fire, "fire_lead": lambda b, t: case_fire(b, t, lead=True),
-             "watch": case_watch, "load": case_load, "flood": case_flood}
+             "watch": case_watch, "watch_warps": lambda b, t: case_watch(b, t, "warps"),
+             "load": case_load, "flood": case_flood}
     with tempfile.TemporaryDirectory() as tmp:
         cases[sys.argv[2]](sys.argv[1], tmp)
 
