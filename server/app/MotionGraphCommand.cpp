@@ -54,7 +54,7 @@ void addGraphCommand(CLI::App& app) {
     CLI::App* cmd = app.add_subcommand(
         "graph", "The motion graph the avatars play: exits per clip and the gaps of transitions");
     cmd->add_option("--library", options->library, "Motion library file")->capture_default_str();
-    cmd->add_option("--graph", options->kind, "thesis or exits")
+    cmd->add_option("--graph", options->kind, "thesis, exits or warps")
         ->capture_default_str()
         ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     cmd->add_option("--exit-spacing", options->settings.exit_spacing_frames,

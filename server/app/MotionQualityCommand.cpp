@@ -78,7 +78,8 @@ void addQualityCommand(CLI::App& app) {
         "Foot skating, ground penetration, blend roughness and hyperextension of every "
         "clip, every transition of the motion graph and the motion logs given");
     cmd->add_option("--library", options->library, "Motion library file")->capture_default_str();
-    cmd->add_option("--graph", options->kind, "thesis or exits: whose transitions are measured")
+    cmd->add_option("--graph", options->kind,
+                    "thesis, exits or warps: whose clips and transitions are measured")
         ->capture_default_str()
         ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     cmd->add_option("--log", options->logs,

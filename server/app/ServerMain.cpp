@@ -1,4 +1,5 @@
 // feint-server: the authoritative simulation server (see server/net/Server.h).
+#include "motion/MotionGraph.h"
 #include "net/Server.h"
 
 #include <spdlog/spdlog.h>
@@ -7,6 +8,7 @@
 
 #include <fstream>
 #include <iostream>
+#include <stdexcept>
 
 namespace {
 
@@ -34,9 +36,10 @@ bool applyRecordingHeader(feint::net::ServerConfig& config) {
         config.tick_hz = h.value("tick_hz", 0.0);
         // Recordings made before graphs were a setting played the thesis' graph.
         config.motion_graph = h.value("motion_graph", std::string("thesis"));
-        if (config.motion_graph != "thesis" && config.motion_graph != "exits") {
-            std::cerr << "feint-server: " << config.replay_file << ": motion_graph '"
-                      << config.motion_graph << "' is neither thesis nor exits\n";
+        try {
+            feint::motion::parseMotionGraphKind(config.motion_graph);
+        } catch (const std::invalid_argument& e) {
+            std::cerr << "feint-server: " << config.replay_file << ": " << e.what() << "\n";
             return false;
         }
         const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});

@@ -212,8 +212,9 @@ void addExperimentCommands(CLI::App& app) {
                     "Scenarios folder (default: the experiment folder's parent)");
     run->add_flag("--quiet", args->quiet, "No progress lines on stderr");
     run->add_option("--motion-graph", args->motion_graph,
-                    "Motion graph: thesis (clips left at their ends; NAME.json) or exits "
-                    "(transitions inside clips; NAME.exits.json)")
+                    "Motion graph: thesis (clips left at their ends; NAME.json), exits "
+                    "(transitions inside clips; NAME.exits.json) or warps (the thesis' with "
+                    "bounded warps; NAME.warps.json)")
         ->capture_default_str()
         ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     run->add_flag("--motion-logs", args->motion_logs,

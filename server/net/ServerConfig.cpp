@@ -21,8 +21,9 @@ void ServerConfig::addFlags(CLI::App& app) {
                    "budget off)")
         ->check(CLI::Range(static_cast<std::int64_t>(1), static_cast<std::int64_t>(1000000)));
     app.add_option("--motion-graph", motion_graph,
-                   "Motion graph the avatars play: exits (transitions inside clips) or thesis "
-                   "(clips left only at their ends, as in the thesis)")
+                   "Motion graph the avatars play: warps (the thesis' graph with bounded warps "
+                   "of its walking clips), thesis (clips left only at their ends, as in the "
+                   "thesis) or exits (transitions inside clips)")
         ->capture_default_str()
         ->check(CLI::IsMember({"exits", "thesis", "warps"}));
     app.add_option("--operator-token", operator_token,

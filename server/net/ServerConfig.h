@@ -20,9 +20,9 @@ struct ServerConfig {
     double duration_s = 0.0;                               ///< 0: run until SIGINT/SIGTERM
     std::uint32_t seed = 1;
     std::optional<std::int64_t>
-        budget_nodes;                     ///< fixed node budget per avatar per tick (deterministic)
-    std::string operator_token;           ///< empty: operator requests are refused
-    std::string motion_graph = "thesis";  ///< exits: transitions inside clips too
+        budget_nodes;                    ///< fixed node budget per avatar per tick (deterministic)
+    std::string operator_token;          ///< empty: operator requests are refused
+    std::string motion_graph = "warps";  ///< thesis, exits (transitions inside clips) or warps
     std::string record_file;
     std::string replay_file;
     std::string motion_log_file;  ///< --replay: write what the avatars played here

@@ -255,7 +255,7 @@ int main(int argc, char** argv) {
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
     std::string graph_kind = "thesis";
-    app.add_option("--motion-graph", graph_kind, "Motion graph: exits or thesis")
+    app.add_option("--motion-graph", graph_kind, "Motion graph: thesis, exits or warps")
         ->capture_default_str()
         ->check(CLI::IsMember({"exits", "thesis", "warps"}));
     bool avoid_avatars = false;
