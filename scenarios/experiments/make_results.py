@@ -4,7 +4,7 @@
 Usage: python3 scenarios/experiments/make_results.py [RESULTS_DIR]
 
 Reads RESULTS_DIR/NAME.json (default: results/ beside this script) for every experiment file
-NAME.json of this folder, and readings/readings.json (a sentence per experiment on where we agree with
+NAME.json of this folder (and NAME.warps.json, the same run on the warps graph, when present), and readings/readings.json (a sentence per experiment on where we agree with
 the thesis and why not). Python 3 standard library only.
 """
 import json
@@ -112,6 +112,13 @@ def main():
                  f"- Machine: {m['cpu']}, {m['hardware_threads']} hardware threads, {m['compiler']}.",
                  ""]
         body += [table(r), ""]
+        # The same points on the server's graph, when they were run (results/NAME.warps.json).
+        warps_path = os.path.join(results_dir, name + ".warps.json")
+        if os.path.exists(warps_path):
+            rw = json.load(open(warps_path))
+            body += ["On the warps graph (`--motion-graph warps`: the thesis' graph with bounded "
+                     "warps of its walking clips, server/motion/README.md), "
+                     f"{rw['elapsed_s']:.1f} s wall clock:", "", table(rw), ""]
         claims = r.get("thesis_claims", [])
         if claims:
             body += ["The thesis says: " + " ".join(claims), ""]
