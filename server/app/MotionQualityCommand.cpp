@@ -17,7 +17,10 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <string>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 namespace feint::app {
 namespace {
@@ -94,39 +97,36 @@ void addQualityCommand(CLI::App& app) {
             settings.kind = motion::parseMotionGraphKind(options->kind);
             const motion::MotionGraph graph(source, settings);
 
-            // Every clip played through, each its own sequence.
+            // Every clip played through, each its own sequence: the library's, then a warps
+            // graph's variants (a warp must keep the feet planted; a variant's blends are
+            // measured against the roughest of its source's clips).
             nlohmann::json clips = nlohmann::json::array();
+            std::vector<std::pair<std::string, motion::QualityMeasures>> clip_rows;
             std::map<int, float> own_roughness;
             motion::QualityMeter all_clips(source.skeleton(), source.fps());
-            for (const motion::Clip& clip : source.clips()) {
-                const motion::QualityMeasures q = motion::clipQuality(source, clip.id);
-                own_roughness[clip.id] = q.max_roughness_cm;
+            const auto addClip = [&](const motion::MotionLibrary& lib, const motion::Clip& clip,
+                                     int source_clip) {
+                const motion::QualityMeasures q = motion::clipQuality(lib, clip.id);
+                own_roughness[source_clip] =
+                    std::max(own_roughness[source_clip], q.max_roughness_cm);
                 nlohmann::json row = measuresJson(q);
                 row["id"] = clip.id;
                 row["name"] = clip.name;
                 clips.push_back(row);
+                clip_rows.emplace_back(std::to_string(clip.id) + " " + clip.name, q);
                 all_clips.breakSequence();
                 for (const motion::Pose& pose : clip.frames) {
                     all_clips.add(pose);
                 }
+            };
+            for (const motion::Clip& clip : source.clips()) {
+                addClip(source, clip, clip.id);
             }
-            // A warps graph's variants, each played through as well: a warp must keep the
-            // feet planted, and its blends are measured against the roughest of its source's.
             const motion::MotionLibrary& played = graph.pieces();
             for (const motion::Clip& clip : played.clips()) {
                 const motion::PieceSource& from = graph.piece(clip.id);
-                if (from.warp < 0) {
-                    continue;
-                }
-                const motion::QualityMeasures q = motion::clipQuality(played, clip.id);
-                own_roughness[from.clip] = std::max(own_roughness[from.clip], q.max_roughness_cm);
-                nlohmann::json row = measuresJson(q);
-                row["id"] = clip.id;
-                row["name"] = clip.name;
-                clips.push_back(row);
-                all_clips.breakSequence();
-                for (const motion::Pose& pose : clip.frames) {
-                    all_clips.add(pose);
+                if (from.warp >= 0) {
+                    addClip(played, clip, from.clip);
                 }
             }
             const motion::QualityMeasures clips_total = all_clips.measures();
@@ -219,15 +219,8 @@ void addQualityCommand(CLI::App& app) {
             }
             std::printf("%-40s %7s %8s %7s %7s %7s %6s %6s\n", "", "frames", "mann_cm", "ratio",
                         "pen_cm", "rough", "knee", "elbow");
-            for (const motion::Clip& clip : source.clips()) {
-                const std::string label = std::to_string(clip.id) + " " + clip.name;
-                printRow(label.c_str(), motion::clipQuality(source, clip.id));
-            }
-            for (const motion::Clip& clip : played.clips()) {
-                if (graph.piece(clip.id).warp >= 0) {
-                    const std::string label = std::to_string(clip.id) + " " + clip.name;
-                    printRow(label.c_str(), motion::clipQuality(played, clip.id));
-                }
+            for (const auto& [label, q] : clip_rows) {
+                printRow(label.c_str(), q);
             }
             printRow("all clips", clips_total);
             const std::string blends = std::to_string(all_blends.count) + " transitions (worst)";

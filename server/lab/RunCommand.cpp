@@ -15,6 +15,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <utility>
 
 #ifndef FEINT_SCENARIOS_DIR
 #error "FEINT_SCENARIOS_DIR must name the scenarios folder"
@@ -53,9 +54,9 @@ std::unique_ptr<LoadedData> loadData(const std::string& scenarios,
             throw ExperimentError(where + ": scene '" + name + "' not found (no " + name +
                                   ".json in the scenes folder)");
         }
-        d->data->scenes.emplace(name, world::Scene::load(path));
-        std::ifstream in(path);  // valid: it loaded
-        d->data->scene_documents.emplace(name, nlohmann::json::parse(in));
+        nlohmann::json doc = world::Scene::readDocument(path);
+        d->data->scenes.emplace(name, world::Scene::parse(doc, path));
+        d->data->scene_documents.emplace(name, std::move(doc));
     };
     need("maze", "calibration");
     need("open_field", "calibration");

@@ -1,8 +1,8 @@
 #include "lab/SceneVariant.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
+#include <cstdio>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -125,11 +125,14 @@ nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
     }
     out["objects"] = objects;
     out["name"] = scene.at("name").get<std::string>() + "_variant_" + std::to_string(seed);
-    out["description"] =
-        "A variant (seed " + std::to_string(seed) + ") of " + scene.at("name").get<std::string>() +
-        ": " + (mirror ? "mirrored, " : "") + "obstacles moved " + std::to_string(dx).substr(0, 5) +
-        " m across and " + std::to_string(dz).substr(0, 5) + " m along the line, " +
-        std::to_string(crates) + " crate(s) added. " + scene.value("description", std::string());
+    char what[160];
+    std::snprintf(what, sizeof what,
+                  "A variant (seed %u) of %s: %sobstacles moved %.2f m across and %.2f m along "
+                  "the line, %d crate(s) added. ",
+                  static_cast<unsigned>(seed), scene.at("name").get<std::string>().c_str(),
+                  mirror ? "mirrored, " : "", static_cast<double>(dx), static_cast<double>(dz),
+                  crates);
+    out["description"] = what + scene.value("description", std::string());
     return out;
 }
 

@@ -6,7 +6,6 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -30,11 +29,11 @@ void addVariantCommand(CLI::App& app) {
                      "Seed of the run (an experiment's repeat r of seed S plays S*1000+r)")
         ->required();
     variant->callback([args]() {
-        // Loading first validates the file and names what is wrong with it.
+        // The file is validated first, so that an error names what is wrong with it.
         try {
-            world::Scene::load(args->scene);
-            std::ifstream in(args->scene);
-            const nlohmann::json out = sceneVariant(nlohmann::json::parse(in), args->seed);
+            const nlohmann::json doc = world::Scene::readDocument(args->scene);
+            world::Scene::parse(doc, args->scene);
+            const nlohmann::json out = sceneVariant(doc, args->seed);
             world::Scene::parse(out, args->scene + " (variant)");
             std::cout << out.dump(2) << "\n";
         } catch (const std::exception& e) {

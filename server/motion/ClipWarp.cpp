@@ -16,11 +16,9 @@ namespace {
 
 constexpr float kDegree = 0.017453293f;
 
-/// A direction of a clip's frame turned by a yaw (as Placement turns its local frame).
+/// A direction of a clip's frame turned by a yaw, as a placement turns its local frame.
 glm::vec3 turned(const glm::vec3& v, float yaw) {
-    const float c = std::cos(yaw);
-    const float s = std::sin(yaw);
-    return {c * v.x + s * v.z, v.y, -s * v.x + c * v.z};
+    return PlacementTransform(Placement{glm::vec2(0.0f), yaw}).rotate(v);
 }
 
 /// The shortest rotation taking direction a to direction b.
@@ -222,44 +220,26 @@ std::vector<Pose> warpedFrames(const Clip& clip, const Skeleton& skeleton, const
                 held[k] = true;
             }
         }
-        // Between holds the offset moves from one to the next; it is none at frame 0 and at
-        // end_frame unless a hold is there.
-        for (int i = 0; i < count; ++i) {
-            const std::size_t k = static_cast<std::size_t>(i);
-            if (held[k]) {
+        // Between holds the offset moves from one to the next. Frame 0 and end_frame are
+        // holds of no offset unless a stance holds them (the predecessor and the successor
+        // play there as the body goes); past the last hold the foot goes with the body.
+        held[0] = true;
+        held[static_cast<std::size_t>(end_frame)] = true;
+        int previous = 0;
+        for (int i = 1; i < count; ++i) {
+            if (!held[static_cast<std::size_t>(i)]) {
                 continue;
             }
-            int before = i - 1;
-            while (before >= 0 && !held[static_cast<std::size_t>(before)]) {
-                --before;
+            const std::size_t a = static_cast<std::size_t>(previous);
+            const std::size_t b = static_cast<std::size_t>(i);
+            for (int f = previous + 1; f < i; ++f) {
+                const float t = static_cast<float>(f - previous) / static_cast<float>(i - previous);
+                hold.offset[static_cast<std::size_t>(f)] =
+                    hold.offset[a] + t * (hold.offset[b] - hold.offset[a]);
+                hold.yaw[static_cast<std::size_t>(f)] =
+                    hold.yaw[a] + t * (hold.yaw[b] - hold.yaw[a]);
             }
-            int after = i + 1;
-            while (after < count && !held[static_cast<std::size_t>(after)]) {
-                ++after;
-            }
-            glm::vec3 o0(0.0f);
-            float y0 = 0.0f;
-            int f0 = 0;
-            if (before >= 0) {
-                f0 = before;
-                o0 = hold.offset[static_cast<std::size_t>(before)];
-                y0 = hold.yaw[static_cast<std::size_t>(before)];
-            }
-            glm::vec3 o1(0.0f);
-            float y1 = 0.0f;
-            int f1 = std::max(end_frame, i);
-            if (after < count && (after <= end_frame || i > end_frame)) {
-                f1 = after;
-                o1 = hold.offset[static_cast<std::size_t>(after)];
-                y1 = hold.yaw[static_cast<std::size_t>(after)];
-            }
-            if (i >= end_frame && f1 == i) {
-                continue;  // past the successor's start with no hold ahead: as the body goes
-            }
-            const float t =
-                f1 > f0 ? static_cast<float>(i - f0) / static_cast<float>(f1 - f0) : 1.0f;
-            hold.offset[k] = o0 + t * (o1 - o0);
-            hold.yaw[k] = y0 + t * (y1 - y0);
+            previous = i;
         }
         for (int i = 0; i < count; ++i) {
             const std::size_t k = static_cast<std::size_t>(i);

@@ -792,10 +792,9 @@ void MotionTree::expand(NodeIndex index, std::size_t from, bool core_only) {
     const motion::Clip& clip = lib.clip(n.clip);
     const std::size_t successors =
         core_only && m_context.graph != nullptr
-            ? std::min(successorsOf(n),
-                       static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip)))
+            ? static_cast<std::size_t>(m_context.graph->coreSuccessors(n.clip))
             : successorsOf(n);
-    if (successors < clip.next.size()) {
+    if (m_warps && successors < clip.next.size()) {
         n.flags |= TreeNode::kCoreOnly;
     } else {
         n.flags &= static_cast<std::uint8_t>(~TreeNode::kCoreOnly);

@@ -199,7 +199,8 @@ class MotionTree {
     void refreshActive();
     bool expandable(const TreeNode& n) const;
     /// How many of a node's successors (the first ones of its clip's `next`) it expands into:
-    /// all, or beyond PlannerSettings::exits_horizon_s of a graph's pieces only the core ones.
+    /// all, or only the core ones beyond PlannerSettings::exits_horizon_s of an exits graph's
+    /// pieces, or beyond warp_depth (or while warps are not allowed) of a warps graph.
     std::size_t successorsOf(const TreeNode& n) const;
     /// Instantiates a node's successors from the `from`-th on (all of them: 0), appended to
     /// the children it has; with `core_only`, not the warped ones (it may widen later).

@@ -41,8 +41,8 @@ struct TreeNode {
     /// Reached by a transition found inside a clip (MotionGraph), not the clip going on or one
     /// of the clips' own: its preference is lowered by found_transition_preference.
     static constexpr std::uint8_t kFoundTransition = 16;
-    /// Expanded into its core successors only (too deep then for the others; see
-    /// MotionTree::widenNearRoot).
+    /// A warps graph's node expanded into its clips as recorded only (too deep then, or on a
+    /// starved budget, for the variants); see MotionTree::widenable.
     static constexpr std::uint8_t kCoreOnly = 32;
 
     bool collided() const { return (flags & kCollided) != 0; }

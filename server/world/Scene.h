@@ -35,6 +35,9 @@ class Scene {
     /// Reads a scene file (scenarios/scenes/NAME.json); throws SceneError whose message starts
     /// with the path and names the object and the field at fault. Nothing loads half.
     static Scene load(const std::string& path);
+    /// The JSON document of a scene file, not yet validated (load is parse of it); throws
+    /// SceneError naming the path, and the line of a number out of range.
+    static nlohmann::json readDocument(const std::string& path);
     /// Validates a parsed document against the scene schema, then semantically (finite numbers
     /// within +-10 km, positive extents, known object kinds, unique names); `origin` starts
     /// every error message.

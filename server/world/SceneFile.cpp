@@ -356,6 +356,10 @@ Scene Scene::parse(const nlohmann::json& doc, const std::string& origin) {
 }
 
 Scene Scene::load(const std::string& path) {
+    return parse(readDocument(path), path);
+}
+
+nlohmann::json Scene::readDocument(const std::string& path) {
     std::ifstream in(path);
     if (!in) {
         throw SceneError(path + ": cannot be read");
@@ -385,7 +389,7 @@ Scene Scene::load(const std::string& path) {
         }
         throw SceneError(message);
     }
-    return parse(doc, path);
+    return doc;
 }
 
 }  // namespace feint::world
