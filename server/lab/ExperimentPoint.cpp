@@ -28,6 +28,21 @@ std::string text(const nlohmann::json& v) {
     return v.get<std::string>();
 }
 
+const std::string kPlannerPrefix = "planner.";
+
+// Checks an object of planner settings (naming the bad field) and returns it.
+nlohmann::json plannerObject(const nlohmann::json& value) {
+    for (const char* own : {"command_strategy", "dodge_strategy", "analysis", "max_depth"}) {
+        if (value.contains(own)) {
+            throw std::invalid_argument(std::string("'") + own +
+                                        "' has a parameter of its own (strategy, analysis, "
+                                        "max_depth)");
+        }
+    }
+    planner::plannerSettingsFromJson(value);  // validates: names the bad field
+    return value;
+}
+
 }  // namespace
 
 void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann::json& value) {
@@ -78,19 +93,20 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
         p.reload_s = number(value, 0.0, 60.0, "seconds in [0, 60]");
     } else if (name == "route") {
         p.route = text(value);
+    } else if (name == "nodes_per_s") {
+        p.nodes_per_s = number(value, 0.1, 1.0e6, "expansions a second in [0.1, 1e6]");
     } else if (name == "planner") {
         if (!value.is_object()) {
             throw std::invalid_argument("expected an object of planner settings");
         }
-        for (const char* own : {"command_strategy", "dodge_strategy", "analysis", "max_depth"}) {
-            if (value.contains(own)) {
-                throw std::invalid_argument(std::string("'") + own +
-                                            "' has a parameter of its own (strategy, analysis, "
-                                            "max_depth)");
-            }
+        p.planner = plannerObject(value);
+    } else if (name.rfind(kPlannerPrefix, 0) == 0 && name.size() > kPlannerPrefix.size()) {
+        if (value.is_object() || value.is_array()) {
+            throw std::invalid_argument("expected one value (a number, a boolean or a name)");
         }
-        planner::plannerSettingsFromJson(value);  // validates: names the bad field
-        p.planner = value;
+        nlohmann::json merged = p.planner;
+        merged[name.substr(kPlannerPrefix.size())] = value;
+        p.planner = plannerObject(merged);
     } else {
         throw std::invalid_argument("unknown parameter");
     }

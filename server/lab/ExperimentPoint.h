@@ -12,8 +12,11 @@ namespace feint::lab {
 /// The parameters of one measured point of an experiment: the experiment's `base` with one
 /// value of each swept parameter applied (field names as in the experiment file).
 struct ExperimentPoint {
-    std::string scene;                          ///< a scene of scenarios/scenes/
-    double ms_per_frame = 10.0;                 ///< the thesis' thinking time per frame (ms)
+    std::string scene;           ///< a scene of scenarios/scenes/
+    double ms_per_frame = 10.0;  ///< the thesis' thinking time per frame (ms)
+    /// When set: the budget in expansions a second (PlanBudgetSettings::nodes_per_second)
+    /// instead of ms_per_frame's, reaching below one a tick (the scarce-budget panels).
+    std::optional<double> nodes_per_s;
     std::optional<planner::Strategy> strategy;  ///< the strategy under test (default: Feint's)
     planner::Analysis analysis = planner::Analysis::BestPath;
     int max_depth = 0;            ///< 0: unlimited
@@ -40,7 +43,8 @@ struct ExperimentPoint {
 };
 
 /// Applies one parameter (a field of `base` or a swept value) to a point; throws
-/// std::invalid_argument saying what is wrong with the value.
+/// std::invalid_argument saying what is wrong with the value. `planner.FIELD` sets one
+/// planner setting (a scalar, as in `planner`), so that a sweep can vary it.
 void applyParameter(ExperimentPoint& point, const std::string& name, const nlohmann::json& value);
 
 }  // namespace feint::lab

@@ -58,7 +58,9 @@ nlohmann::ordered_json clipsUsedJson(const RunTally& t, const LabData& data) {
 nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint& p,
                               std::size_t index, const RunTally& t, const LabData& data) {
     nlohmann::ordered_json row = p.swept;
-    if (spec.budget.wall_clock) {
+    if (p.nodes_per_s) {
+        row["nodes_per_second"] = *p.nodes_per_s;
+    } else if (spec.budget.wall_clock) {
         row["wall_clock_ms_per_tick"] = round6(spec.budget.msPerTick(p.ms_per_frame));
     } else {
         row["nodes_per_tick"] = spec.budget.nodesPerTick(p.ms_per_frame);

@@ -27,7 +27,9 @@ sim::SimulationSettings settingsFor(const ExperimentSpec& spec, const Experiment
     s.world.initial_health = kInitialHealth;
     s.planner_threads = 0;
     s.planner = planner::plannerSettingsFromJson(p.planner, s.planner);
-    if (spec.budget.wall_clock) {
+    if (p.nodes_per_s) {
+        s.budget.nodes_per_second = *p.nodes_per_s;
+    } else if (spec.budget.wall_clock) {
         s.budget.wall_clock_s = spec.budget.msPerTick(p.ms_per_frame) / 1000.0;
     } else {
         s.budget.nodes_per_tick = spec.budget.nodesPerTick(p.ms_per_frame);

@@ -33,9 +33,22 @@ std::string errorOf(const nlohmann::ordered_json& doc) {
 }  // namespace
 
 TEST_CASE("Experiment files: every shipped one loads, points are the sweep's product") {
-    const std::vector<std::string> names = {"scenes",   "fig6_15",  "fig6_21",  "fig6_25a",
-                                            "fig6_25b", "fig6_25c", "fig6_25d", "fig6_26",
-                                            "fig6_27a", "fig6_27b"};
+    const std::vector<std::string> names = {"scenes",
+                                            "fig6_15",
+                                            "fig6_21",
+                                            "fig6_25a",
+                                            "fig6_25b",
+                                            "fig6_25c",
+                                            "fig6_25d",
+                                            "fig6_26",
+                                            "fig6_27a",
+                                            "fig6_27b",
+                                            "fig6_21_scarce_leaves",
+                                            "fig6_21_scarce_common",
+                                            "fig6_26_scarce_leaves",
+                                            "fig6_26_scarce_common",
+                                            "fig6_25d_ties",
+                                            "fig6_25d_sky"};
     for (const std::string& name : names) {
         INFO(name);
         const ExperimentSpec spec = ExperimentSpec::load(feint::test::experimentFile(name));
@@ -96,6 +109,44 @@ TEST_CASE("Experiment files: planner settings reach every point") {
         CHECK(s.command_horizon_s == 0.0f);
         CHECK(s.node_capacity == 262144);
     }
+}
+
+TEST_CASE("Experiment files: a sweep varies one planner setting, a budget in expansions a second") {
+    const ExperimentSpec spec =
+        ExperimentSpec::parse(shipped("fig6_26_scarce_leaves"), "fig6_26_scarce_leaves.json");
+    REQUIRE(spec.points.size() == 28);
+    for (const auto& p : spec.points) {
+        // base's planner.common_horizon merged into the point's planner settings
+        CHECK_FALSE(feint::planner::plannerSettingsFromJson(p.planner).common_horizon);
+        REQUIRE(p.nodes_per_s.has_value());
+    }
+    CHECK(*spec.points[3].nodes_per_s == 6.0);
+    CHECK(spec.points[3].swept.dump() == R"({"strategy":"goal_depth","nodes_per_s":6})");
+
+    const ExperimentSpec ties = ExperimentSpec::parse(shipped("fig6_25d_ties"), "ties.json");
+    REQUIRE(ties.points.size() == 10);
+    CHECK(feint::planner::plannerSettingsFromJson(ties.points[0].planner)
+              .prefer_short_clips_when_dodging);
+    CHECK_FALSE(feint::planner::plannerSettingsFromJson(ties.points[5].planner)
+                    .prefer_short_clips_when_dodging);
+
+    nlohmann::ordered_json doc = shipped("fig6_25d_ties");
+    doc["sweep"][0]["values"][1] = 3;
+    CHECK_THAT(errorOf(doc),
+               Contains("sweep[0].values[1]") && Contains("prefer_short_clips_when_dodging"));
+    doc = shipped("fig6_25d_ties");
+    doc["sweep"][0]["param"] = "planner.no_such_setting";
+    CHECK_THAT(errorOf(doc), Contains("sweep[0].values[0]") && Contains("no_such_setting"));
+    doc = shipped("fig6_25d_ties");
+    doc["sweep"][0]["param"] = "planner.dodge_strategy";
+    doc["sweep"][0]["values"] = {"goal_only"};
+    CHECK_THAT(errorOf(doc), Contains("parameter of its own"));
+    doc = shipped("fig6_26_scarce_leaves");
+    doc["sweep"][1]["values"][0] = 0;
+    CHECK_THAT(errorOf(doc), Contains("sweep[1].values[0]") && Contains("expansions a second"));
+    doc = shipped("fig6_26_scarce_leaves");
+    doc["base"]["planner.common_horizon"] = nlohmann::ordered_json::array({true});
+    CHECK_THAT(errorOf(doc), Contains("planner.common_horizon"));
 }
 
 TEST_CASE("Experiment files: broken JSON is named by line, nothing runs half") {

@@ -7,6 +7,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cmath>
+#include <initializer_list>
 #include <map>
 #include <string>
 
@@ -261,4 +263,103 @@ TEST_CASE("Lab, scene variants: the warps graph passes where the thesis' graph c
     CHECK(warps_total >= thesis_total);
     CHECK(passed(warps, "narrow_gap") > passed(thesis, "narrow_gap"));
     CHECK(passed(warps, "table_chair") == 10);
+}
+
+namespace {
+
+// Hit rate of the one row of a strategy at a budget (expansions a second).
+Rate strategyAt(const nlohmann::json& result, const std::string& strategy, int nodes_per_s) {
+    return at(result, "strategy", strategy, "nodes_per_s", nodes_per_s);
+}
+
+// Hit rate pooled over the rows at the given budgets and firing distances.
+Rate budgetAndDistance(const nlohmann::json& result, std::initializer_list<int> budgets,
+                       std::initializer_list<int> distances) {
+    Rate pooled_rate;
+    for (const int b : budgets) {
+        for (const int d : distances) {
+            const Rate x = at(result, "nodes_per_s", b, "fire_distance_m", d);
+            pooled_rate.hits += x.hits;
+            pooled_rate.n += x.n;
+        }
+    }
+    return pooled_rate;
+}
+
+constexpr int kScarceBudgets[] = {1, 2, 3, 6, 12, 24, 60};
+
+}  // namespace
+
+TEST_CASE("Lab trend 6.26, scarce budgets: judged at the leaves, breadth-first is hit most") {
+    // Where breadth-first and goal+depth differ (their 95% intervals apart), breadth-first is
+    // hit most of the four and goal+depth least (the goal-directed three tie within 3 points:
+    // they grow the same trees). They differ only while the budget is scarce.
+    const nlohmann::json r = feint::test::runQuick("fig6_26_scarce_leaves");
+    INFO(r["rows"].dump());
+    int differ = 0;
+    for (const int b : kScarceBudgets) {
+        const Rate depth = strategyAt(r, "goal_depth", b);
+        const Rate breadth = strategyAt(r, "breadth_first", b);
+        if (breadth.lo <= depth.hi) {
+            continue;
+        }
+        ++differ;
+        INFO("at " << b << " expansions a second");
+        for (const std::string other : {"goal_only", "goal_depth_aging"}) {
+            const Rate o = strategyAt(r, other, b);
+            CHECK(breadth.rate() > o.rate());
+            CHECK(depth.rate() <= o.rate() + 0.03);
+        }
+    }
+    CHECK(differ >= 2);
+    // With budget to spare every order holds the same tree.
+    CHECK(strategyAt(r, "breadth_first", 60).rate() == strategyAt(r, "goal_depth", 60).rate());
+}
+
+TEST_CASE("Lab trend 6.26, scarce budgets: at the common horizon the strategies tie") {
+    // Judged at the common horizon a shallow leaf no longer looks safe, so even at one
+    // expansion a second the orders dodge alike.
+    const nlohmann::json r = feint::test::runQuick("fig6_26_scarce_common");
+    INFO(r["rows"].dump());
+    for (const int b : kScarceBudgets) {
+        const double depth = strategyAt(r, "goal_depth", b).rate();
+        for (const std::string other : {"goal_only", "goal_depth_aging", "breadth_first"}) {
+            CHECK(std::abs(strategyAt(r, other, b).rate() - depth) <= 0.03);
+        }
+    }
+}
+
+TEST_CASE("Lab trend 6.21, scarce budgets: more budget lowers the hit rate from 15 m out") {
+    // From 15-25 m and more so from 30-40 m, 1-3 expansions a second are hit far more often
+    // than 12-60. From 5-10 m a 25 m/s rocket arrives in 0.2-0.4 s, before the clip playing
+    // ends: every budget is hit alike (the thesis saw budget help from 5 m on).
+    for (const std::string panel : {"fig6_21_scarce_leaves", "fig6_21_scarce_common"}) {
+        const nlohmann::json r = feint::test::runQuick(panel);
+        INFO(panel << ": " << r["rows"].dump());
+        const Rate scarce_mid = budgetAndDistance(r, {1, 2, 3}, {15, 20, 25});
+        const Rate ample_mid = budgetAndDistance(r, {12, 24, 60}, {15, 20, 25});
+        CHECK(scarce_mid.rate() > ample_mid.rate() + 0.1);
+        const Rate scarce_far = budgetAndDistance(r, {1, 2, 3}, {30, 35, 40});
+        const Rate ample_far = budgetAndDistance(r, {12, 24, 60}, {30, 35, 40});
+        CHECK(scarce_far.rate() > ample_far.rate() + 0.4);
+        const Rate scarce_near = budgetAndDistance(r, {1, 2, 3}, {5, 10});
+        const Rate ample_near = budgetAndDistance(r, {12, 24, 60}, {5, 10});
+        CHECK(std::abs(scarce_near.rate() - ample_near.rate()) <= 0.05);
+    }
+}
+
+TEST_CASE("Lab, Figure 6.25 D both ways: the thesis' tie-break dodges from near") {
+    // From 5 and 10 m every rocket in the air hits every path alike, so a tie decides: the
+    // shorter clip (Feint's default) is Stand, and a standing avatar is where each rocket was
+    // aimed; the path's avoid rate (the thesis) keeps it moving, and about a third miss.
+    const nlohmann::json r = feint::test::runQuick("fig6_25d_ties");
+    INFO(r["rows"].dump());
+    const std::string tie = "planner.prefer_short_clips_when_dodging";
+    for (const int dist : {5, 10}) {
+        const Rate shorter = at(r, tie, true, "dist_m", dist);
+        const Rate avoid = at(r, tie, false, "dist_m", dist);
+        CHECK(shorter.rate() >= 0.95);
+        CHECK(avoid.hi < shorter.lo);
+        CHECK(avoid.rate() <= 0.85);
+    }
 }
