@@ -1,16 +1,23 @@
 // The lab page: one chart per experiment of the lab's results (index.json lists them), the
-// measured mean with its 95% interval as a band, the thesis' numbers dashed beside it.
+// measured mean with its 95% interval as a band, the thesis' numbers dashed beside it. An
+// experiment run on more than one motion graph gets a chart per graph, side by side on one
+// y range.
 // ?results=PREFIX reads the files from another folder of the site (the tests' fixtures).
 
-import { ResultError, readIndex, readResult } from './labResults.js';
+import {
+  DEFAULT_GRAPH, GRAPHS, ResultError, chartName, readIndex, readResult, resultFile, valueRange,
+} from './labResults.js';
 
 const COLOURS = ['#1f77b4', '#d62728', '#2ca02c', '#9467bd', '#ff7f0e', '#17becf'];
 const params = new URLSearchParams(location.search);
 const prefix = params.get('results') ?? 'lab/results/';
 const status = document.getElementById('status');
 const charts = document.getElementById('charts');
-/** For the tests: names drawn and errors met. */
-const lab = { drawn: [], errors: [], done: false };
+/**
+ * For the tests: the experiments drawn (each once, in the index's order), the charts drawn
+ * (NAME, or NAME.GRAPH off the thesis' graph), each chart's y range and the errors met.
+ */
+const lab = { drawn: [], charts: [], yRanges: {}, errors: [], done: false };
 window.feintLab = lab;
 
 async function fetchJson(url) {
@@ -46,12 +53,12 @@ function datasets(result) {
   return out;
 }
 
-function draw(result) {
-  const card = document.createElement('section');
-  card.className = 'experiment';
-  card.dataset.name = result.name;
+/** A chart card: its title, the result's note and a canvas; returns {card, canvas}. */
+function chartCard(result, title) {
+  const card = document.createElement('div');
+  card.className = 'graph';
   const h = document.createElement('h2');
-  h.textContent = result.title;
+  h.textContent = title;
   card.appendChild(h);
   if (result.note) {
     const p = document.createElement('p');
@@ -63,8 +70,12 @@ function draw(result) {
   const canvas = document.createElement('canvas');
   box.appendChild(canvas);
   card.appendChild(box);
-  charts.appendChild(card);
-  new window.Chart(canvas, {
+  return { card, canvas };
+}
+
+/** Draws one result on a canvas already in the page, its y axis spanning at least `range`. */
+function drawChart(canvas, result, range) {
+  return new window.Chart(canvas, {
     type: 'line',
     data: { datasets: datasets(result) },
     options: {
@@ -74,7 +85,8 @@ function draw(result) {
       parsing: true,
       scales: {
         x: { type: 'linear', title: { display: true, text: result.x_label } },
-        y: { beginAtZero: true, title: { display: true, text: result.percent ? `${result.metric} (%)` : result.metric } },
+        y: { beginAtZero: true, suggestedMin: range[0], suggestedMax: range[1],
+          title: { display: true, text: result.percent ? `${result.metric} (%)` : result.metric } },
       },
       plugins: {
         legend: { labels: { filter: (item, data) => !data.datasets[item.datasetIndex].ci || item.text.endsWith('CI'), boxWidth: 12, font: { size: 10 } } },
@@ -82,34 +94,87 @@ function draw(result) {
       },
     },
   });
-  lab.drawn.push(result.name);
 }
 
-function drawError(name, message) {
-  const card = document.createElement('section');
-  card.className = 'experiment';
+/** Gives charts side by side one y range (the widest of theirs) should their ticks differ. */
+function alignY(drawnCharts) {
+  const lo = Math.min(...drawnCharts.map((c) => c.scales.y.min));
+  const hi = Math.max(...drawnCharts.map((c) => c.scales.y.max));
+  for (const c of drawnCharts) {
+    if (c.scales.y.min === lo && c.scales.y.max === hi) continue;
+    c.options.scales.y.min = lo;
+    c.options.scales.y.max = hi;
+    c.update();
+  }
+}
+
+/** An error in place of a chart: a title, and the message in red. */
+function errorCard(title, message) {
+  const card = document.createElement('div');
+  card.className = 'graph';
   const h = document.createElement('h2');
-  h.textContent = name;
+  h.textContent = title;
   const p = document.createElement('p');
   p.className = 'error';
   p.textContent = message;
   card.append(h, p);
-  charts.appendChild(card);
   lab.errors.push(message);
+  return card;
+}
+
+/** Reads an experiment's result on each of its graphs: [{graph, result}] or [{graph, error}]. */
+async function readGraphs(name, graphs) {
+  const out = [];
+  for (const graph of graphs) {
+    const file = `${prefix}${resultFile(name, graph)}`;
+    try {
+      out.push({ graph, result: readResult(await fetchJson(file), file, graph) });
+    } catch (e) {
+      out.push({ graph, error: e.message });
+    }
+  }
+  return out;
+}
+
+/**
+ * Draws one experiment: its chart as before when the thesis' graph is its only one, else one
+ * chart per graph side by side in one row, every chart on the same y range. A graph whose file
+ * cannot be drawn shows its error in its place; the others still draw.
+ */
+async function drawExperiment({ name, graphs }) {
+  const read = await readGraphs(name, graphs);
+  const single = graphs.length === 1 && graphs[0] === DEFAULT_GRAPH;
+  const section = document.createElement('section');
+  section.className = graphs.length > 1 ? 'experiment row' : 'experiment';
+  section.dataset.name = name;
+  charts.appendChild(section);
+  const range = valueRange(read.filter((r) => r.result).map((r) => r.result));
+  const drawn = [];
+  for (const { graph, result, error } of read) {
+    const title = (base) => (single ? base : `${base}: ${GRAPHS[graph]}`);
+    if (error) {
+      section.appendChild(errorCard(title(name), error));
+      continue;
+    }
+    const { card, canvas } = chartCard(result, title(result.title));
+    card.dataset.chart = chartName(name, graph);
+    section.appendChild(card);
+    drawn.push({ id: chartName(name, graph), chart: drawChart(canvas, result, range) });
+  }
+  if (drawn.length === 0) return;
+  alignY(drawn.map((d) => d.chart));
+  lab.drawn.push(name);
+  for (const { id, chart } of drawn) {
+    lab.charts.push(id);
+    lab.yRanges[id] = [chart.scales.y.min, chart.scales.y.max];
+  }
 }
 
 async function main() {
   if (!window.Chart) throw new ResultError('the chart library did not load');
-  const names = readIndex(await fetchJson(`${prefix}index.json`), `${prefix}index.json`);
-  status.textContent = `${names.length} experiment(s) from ${prefix}`;
-  for (const name of names) {
-    const file = `${prefix}${name}.json`;
-    try {
-      draw(readResult(await fetchJson(file), file));
-    } catch (e) {
-      drawError(name, e.message);
-    }
-  }
+  const experiments = readIndex(await fetchJson(`${prefix}index.json`), `${prefix}index.json`);
+  status.textContent = `${experiments.length} experiment(s) from ${prefix}`;
+  for (const experiment of experiments) await drawExperiment(experiment);
 }
 
 main().catch((e) => {

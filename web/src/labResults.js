@@ -31,7 +31,41 @@ function readValue(v, file, field) {
   return { mean: v.mean, lo, hi, n: v.n };
 }
 
-/** Validates index.json: {experiments: [names]}; returns the names. */
+/** The motion graphs an experiment may have been run on, each with what its chart's title says. */
+export const GRAPHS = Object.freeze({
+  thesis: "thesis' graph",
+  warps: 'warps graph (bounded warps)',
+  exits: 'exits graph (transitions inside clips)',
+});
+
+/** The graph of an experiment the index does not say otherwise of. */
+export const DEFAULT_GRAPH = 'thesis';
+
+/** The result file of experiment `name` run on `graph`: NAME.json for the thesis' graph, else NAME.GRAPH.json. */
+export function resultFile(name, graph = DEFAULT_GRAPH) {
+  return graph === DEFAULT_GRAPH ? `${name}.json` : `${name}.${graph}.json`;
+}
+
+/** What the page calls one chart: NAME for the thesis' graph, else NAME.GRAPH. */
+export function chartName(name, graph = DEFAULT_GRAPH) {
+  return graph === DEFAULT_GRAPH ? name : `${name}.${graph}`;
+}
+
+/** One experiment's entry of the index's optional `graphs`: a list of distinct graph names. */
+function readGraphs(list, file, field) {
+  if (!Array.isArray(list) || list.length === 0) fail(file, field, 'expected a list of graph names');
+  list.forEach((graph, i) => {
+    if (!Object.hasOwn(GRAPHS, graph)) fail(file, `${field}/${i}`, `expected one of ${Object.keys(GRAPHS).join(', ')}`);
+    if (list.indexOf(graph) !== i) fail(file, `${field}/${i}`, `${graph} is listed twice`);
+  });
+  return list.slice();
+}
+
+/**
+ * Validates index.json: {experiments: [names], graphs?: {name: [graph names]}}; returns
+ * [{name, graphs}] in the index's order. An experiment the optional `graphs` does not list was
+ * run on the thesis' graph only.
+ */
 export function readIndex(doc, file = 'index.json') {
   if (!isObject(doc) || !Array.isArray(doc.experiments)) fail(file, 'experiments', 'expected a list of names');
   doc.experiments.forEach((name, i) => {
@@ -39,7 +73,15 @@ export function readIndex(doc, file = 'index.json') {
       fail(file, `experiments/${i}`, 'expected a name of [A-Za-z0-9_.-]');
     }
   });
-  return doc.experiments.slice();
+  const graphs = doc.graphs ?? {};
+  if (!isObject(graphs)) fail(file, 'graphs', 'expected an object of experiment name: [graph names]');
+  for (const name of Object.keys(graphs)) {
+    if (!doc.experiments.includes(name)) fail(file, `graphs/${name}`, 'not an experiment of the index');
+  }
+  return doc.experiments.map((name) => ({
+    name,
+    graphs: Object.hasOwn(graphs, name) ? readGraphs(graphs[name], file, `graphs/${name}`) : [DEFAULT_GRAPH],
+  }));
 }
 
 /**
@@ -47,10 +89,14 @@ export function readIndex(doc, file = 'index.json') {
  * unit, percent, series: [{label, points: [{x, mean, lo, hi, n}]}], thesis: [{label, points}]}.
  * The swept parameter is `x` if given, else the first numeric field of the first row that is
  * not the metric; rows may be grouped into series by a string field named in `series`.
+ * With `graph` given, a file that names another graph in its `motion_graph` is refused.
  */
-export function readResult(doc, file) {
+export function readResult(doc, file, graph) {
   if (!isObject(doc)) fail(file, '', 'expected an object');
   if (typeof doc.name !== 'string' || doc.name === '') fail(file, 'name', 'expected a name');
+  if (graph !== undefined && doc.motion_graph !== undefined && doc.motion_graph !== graph) {
+    fail(file, 'motion_graph', `expected ${JSON.stringify(graph)}, the graph the index gives this file`);
+  }
   const metric = doc.metric ?? DEFAULT_METRIC;
   if (typeof metric !== 'string') fail(file, 'metric', 'expected a field name');
   if (!Array.isArray(doc.rows) || doc.rows.length === 0) fail(file, 'rows', 'expected at least one row');
@@ -90,4 +136,23 @@ export function readResult(doc, file) {
     series: group(doc.rows, 'rows'),
     thesis: group(thesis, 'thesis'),
   };
+}
+
+/**
+ * The y values the charts of `results` draw (means, 95% bounds and the thesis' numbers, in
+ * percent where a result says so), with 0: [lo, hi], so charts side by side can share a range.
+ */
+export function valueRange(results) {
+  let lo = 0;
+  let hi = 0;
+  for (const r of results) {
+    const scale = r.percent ? 100 : 1;
+    for (const s of [...r.series, ...r.thesis]) {
+      for (const p of s.points) {
+        lo = Math.min(lo, p.lo * scale, p.mean * scale);
+        hi = Math.max(hi, p.hi * scale, p.mean * scale);
+      }
+    }
+  }
+  return [lo, hi];
 }

@@ -2,12 +2,58 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { ResultError, readIndex, readResult } from '../../src/labResults.js';
+import { ResultError, chartName, readIndex, readResult, resultFile, valueRange } from '../../src/labResults.js';
 
 const fixture = (name) => JSON.parse(readFileSync(new URL(`../fixtures/results/${name}.json`, import.meta.url), 'utf8'));
 
-test('the fixture index lists the fixture experiments', () => {
-  assert.deepEqual(readIndex(fixture('index')), ['max_rockets', 'rocket_speed', 'analysis_methods']);
+test('the fixture index lists the fixture experiments and their graphs', () => {
+  assert.deepEqual(readIndex(fixture('index')), [
+    { name: 'max_rockets', graphs: ['thesis'] },
+    { name: 'rocket_speed', graphs: ['thesis', 'warps'] },
+    { name: 'analysis_methods', graphs: ['thesis'] },
+  ]);
+});
+
+test('an index without "graphs" has every experiment on the thesis\' graph only', () => {
+  assert.deepEqual(readIndex({ experiments: ['fig6_21', 'fig6_15'] }), [
+    { name: 'fig6_21', graphs: ['thesis'] },
+    { name: 'fig6_15', graphs: ['thesis'] },
+  ]);
+  const some = readIndex({ experiments: ['fig6_21', 'fig6_15'], graphs: { fig6_21: ['thesis', 'warps', 'exits'] } });
+  assert.deepEqual(some.map((e) => e.graphs), [['thesis', 'warps', 'exits'], ['thesis']]);
+});
+
+test('a result file is NAME.json on the thesis\' graph and NAME.GRAPH.json on another', () => {
+  assert.equal(resultFile('fig6_21', 'thesis'), 'fig6_21.json');
+  assert.equal(resultFile('fig6_21', 'warps'), 'fig6_21.warps.json');
+  assert.equal(chartName('fig6_21', 'thesis'), 'fig6_21');
+  assert.equal(chartName('fig6_21', 'exits'), 'fig6_21.exits');
+});
+
+test('bad "graphs" values are refused naming the file and the field', () => {
+  const index = (graphs) => ({ experiments: ['fig6_21', 'fig6_15'], graphs });
+  const refused = (graphs, field, what) => assert.throws(() => readIndex(index(graphs), 'index.json'),
+    (e) => e instanceof ResultError && e.message === `index.json: field '${field}': ${what}`);
+  refused({ fig6_21: 'warps' }, 'graphs/fig6_21', 'expected a list of graph names');
+  refused({ fig6_21: [] }, 'graphs/fig6_21', 'expected a list of graph names');
+  refused({ fig6_21: ['thesis', 'bumpy'] }, 'graphs/fig6_21/1', 'expected one of thesis, warps, exits');
+  refused({ fig6_21: ['warps', 'warps'] }, 'graphs/fig6_21/1', 'warps is listed twice');
+  refused({ fig6_99: ['thesis'] }, 'graphs/fig6_99', 'not an experiment of the index');
+  refused(['thesis', 'warps'], 'graphs', 'expected an object of experiment name: [graph names]');
+});
+
+test('a file off another graph is refused by its "motion_graph"; one without it is read', () => {
+  const warps = fixture('rocket_speed.warps');
+  assert.equal(readResult(warps, 'rocket_speed.warps.json', 'warps').series[0].points.length, 5);
+  assert.throws(() => readResult(warps, 'rocket_speed.json', 'thesis'), /rocket_speed\.json: field 'motion_graph'/);
+  assert.equal(readResult(fixture('rocket_speed'), 'rocket_speed.json', 'thesis').name, 'rocket_speed');
+});
+
+test('charts side by side share the range of all their values and the thesis\' numbers', () => {
+  const results = [fixture('rocket_speed'), fixture('rocket_speed.warps')].map((d) => readResult(d, 'r.json'));
+  const [lo, hi] = valueRange(results);
+  assert.equal(lo, 0);
+  assert.ok(Math.abs(hi - 48) < 1e-9, `hi ${hi}: the warps file's top 95% bound, in percent`);
 });
 
 test('a result with an explicit swept field gives one measured and one thesis series', () => {
