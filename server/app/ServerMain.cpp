@@ -55,6 +55,25 @@ bool applyRecordingHeader(feint::net::ServerConfig& config) {
     return true;
 }
 
+// A recording --watch can play live: its rooms take no inputs (a lab run's record), since a
+// live room takes its inputs from clients.
+bool watchable(const std::string& path) {
+    std::ifstream in(path);
+    std::string line;
+    int line_no = 0;
+    while (std::getline(in, line)) {
+        ++line_no;
+        const nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_object() && j.contains("tick")) {
+            std::cerr << "feint-server: " << path << ":" << line_no
+                      << ": an input: --watch plays recordings without inputs (feint-lab run "
+                         "--record); check this one with --replay\n";
+            return false;
+        }
+    }
+    return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -72,12 +91,29 @@ int main(int argc, char** argv) {
         std::cerr << "feint-server: --motion-log needs --replay\n";
         return 1;
     }
+    if (!config.watch_file.empty()) {
+        if (!config.replay_file.empty() || !config.record_file.empty()) {
+            std::cerr << "feint-server: --watch plays a recording live: not with --replay or "
+                         "--record\n";
+            return 1;
+        }
+        if (!watchable(config.watch_file)) {
+            return 1;
+        }
+        config.replay_file = config.watch_file;
+        const bool read = applyRecordingHeader(config);
+        config.replay_file.clear();
+        if (!read) {
+            return 1;
+        }
+    }
     if (!config.replay_file.empty()) {
         if (!applyRecordingHeader(config)) {
             return 1;
         }
     }
-    config.deterministic = !config.record_file.empty() || !config.replay_file.empty();
+    config.deterministic =
+        !config.record_file.empty() || !config.replay_file.empty() || !config.watch_file.empty();
     try {
         feint::net::Server server(config);
         return config.replay_file.empty() ? server.run() : server.replay();

@@ -9,6 +9,7 @@ add_library(feint_lab STATIC
   SceneVariant.cpp
   Progress.cpp
   RunCommand.cpp
+  RunRecord.cpp
   RunTally.cpp
   Shooter.cpp
   Statistics.cpp

@@ -1,5 +1,7 @@
 #include "lab/ExperimentRun.h"
 
+#include "lab/RunRecord.h"
+
 #include "lab/Progress.h"
 
 #include <algorithm>
@@ -53,6 +55,26 @@ nlohmann::ordered_json clipsUsedJson(const RunTally& t, const LabData& data) {
         clips[std::to_string(clip) + " " + name] = n;
     }
     return clips;
+}
+
+// The first repeat of every point that a room can play, as run records (RunRecord).
+void writeRecords(const ExperimentSpec& spec, const LabData& data, const RunOptions& options,
+                  std::uint32_t seed, const std::vector<RunTally>& tallies, std::size_t repeats) {
+    std::size_t skipped = 0;
+    std::string why;
+    for (std::size_t p = 0; p < spec.points.size(); ++p) {
+        if (const std::optional<std::string> no = unrecordable(spec, spec.points[p])) {
+            ++skipped;
+            why = *no;
+            continue;
+        }
+        writeRunRecord(options.record_dir, runRecord(spec, p, seed), tallies[p * repeats],
+                       data.graph.settings().kind, spec.budget.tick_hz);
+    }
+    if (skipped > 0 && options.progress != nullptr) {
+        *options.progress << spec.name << ": " << skipped << " point(s) not recorded: " << why
+                          << "\n";
+    }
 }
 
 nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint& p,
@@ -257,6 +279,9 @@ nlohmann::ordered_json runExperiment(const ExperimentSpec& spec, const LabData& 
         for (std::optional<world::MotionLogRecorder>& r : recorders) {
             r->moveInto(*options.motion_log);
         }
+    }
+    if (!options.record_dir.empty()) {
+        writeRecords(spec, data, options, seed * 1000U, tallies, repeats);
     }
 
     nlohmann::ordered_json out;

@@ -115,6 +115,8 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
     }
     t.expansions = sim.expansions();
     t.sim_s = sim.world().time();
+    t.ticks = sim.ticks();
+    t.world_hash = sim.world().hash();
 }
 
 }  // namespace

@@ -124,6 +124,7 @@ int runExperiments(const RunArguments& args, const std::string& command_line, st
             log.graph = data->data->graph.settings();
             log.pieces = static_cast<int>(data->data->graph.pieces().clips().size());
             options.motion_log = args.motion_logs ? &log : nullptr;
+            options.record_dir = args.record_dir;
             const nlohmann::ordered_json result = runExperiment(spec, *data->data, options);
             if (args.motion_logs) {
                 const fs::path log_path =
@@ -220,6 +221,10 @@ void addExperimentCommands(CLI::App& app) {
         ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     run->add_flag("--motion-logs", args->motion_logs,
                   "Also write NAME.motion.jsonl: what each point's first repeat played");
+    run->add_option("--record", args->record_dir,
+                    "Also write each point's first repeat as a run the server plays again: "
+                    "DIR/NAME_pK.json (a room) and DIR/NAME_pK.recording (feint-server --replay "
+                    "checks it, --watch shows it in the browser); scenes and random rockets");
     run->callback([args]() {
         std::string command = "feint-lab run";
         for (const std::string& f : args->files) {

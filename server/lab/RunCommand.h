@@ -26,6 +26,7 @@ struct RunArguments {
     /// Also write DIR/NAME.motion.jsonl (NAME.exits.motion.jsonl): the motion log of every
     /// point's first repeat, for `feint-motion quality --log`.
     bool motion_logs = false;
+    std::string record_dir;  ///< --record
 };
 
 /// Runs experiments and writes DIR/NAME.csv and DIR/NAME.json for each (NAME.exits.* with the

@@ -30,6 +30,9 @@ struct RunTally {
     SampleSums time_to_pass_s;         ///< runs that passed: when (seconds)
     std::map<int, std::int64_t> clips_used;  ///< clip id -> commits
     std::int64_t warped_clips = 0;           ///< of those, started as a warped variant
+    // One run's end (not merged): its ticks and the world's hash then (a run record's end).
+    std::int64_t ticks = 0;
+    std::uint64_t world_hash = 0;
     // A pilot's new directions (response): seconds from each command to the first frame of a
     // clip that serves it, in the order given.
     std::vector<double> reversal_s;  ///< the direction reversed

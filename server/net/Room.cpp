@@ -145,9 +145,12 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     m_id_of_slot[h->index] = static_cast<int>(id);
     if (m_scenario.launcher_enabled) {
         world::RocketLauncherSettings l = m_scenario.launcher;
-        l.seed = m_seed * 1000003u + id;
+        l.seed = m_scenario.launcher_seed ? *m_scenario.launcher_seed + id : m_seed * 1000003u + id;
         l.shooter = kLauncherShooter;
         m_sim->addLauncher(l, *h);
+    }
+    if (m_scenario.avatar_command) {
+        m_sim->setCommand(*h, m_scenario.avatar_command);
     }
     const world::Avatar* avatar = m_sim->world().avatar(*h);
     m_pending.spawned.push_back({id, static_cast<float>(avatar->health), std::nullopt});

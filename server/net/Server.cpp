@@ -850,6 +850,12 @@ int Server::run() {
     }
     std::cout << " at http://" << s.config.host << ":" << s.port << "/  (WebSocket ws://"
               << s.config.host << ":" << s.port << "/ws)" << std::endl;
+    if (!s.config.watch_file.empty()) {
+        for (const std::string& name : s.room_order) {
+            std::cout << "feint-server: watch " << name << " at http://" << s.config.host << ":"
+                      << s.port << "/?room=" << name << "&role=spectator&follow=0" << std::endl;
+        }
+    }
     s.io.run();
     for (const std::string& name : s.room_order) {
         s.rooms.at(name)->stop();

@@ -31,6 +31,11 @@ void ServerConfig::addFlags(CLI::App& app) {
     app.add_option("--record", record_file, "Write the seed and every input with its tick here");
     app.add_option("--replay", replay_file,
                    "Re-simulate a recording headless and check each room's final world hash");
+    app.add_option("--watch", watch_file,
+                   "Serve a recording without inputs (feint-lab run --record) live: its rooms "
+                   "run as recorded (seed, scenarios, graph and budget from its header) for "
+                   "spectators, and print where to watch each")
+        ->check(CLI::ExistingFile);
     app.add_option("--motion-log", motion_log_file,
                    "With --replay: write every avatar's committed motion here (a motion log, "
                    "for feint-motion quality --log)");

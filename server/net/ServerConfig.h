@@ -25,6 +25,9 @@ struct ServerConfig {
     std::string motion_graph = "warps";  ///< thesis, exits (transitions inside clips) or warps
     std::string record_file;
     std::string replay_file;
+    /// --watch: a recording without inputs (feint-lab run --record) whose rooms are served live
+    /// as recorded, for spectators; set by main from the recording's header.
+    std::string watch_file;
     std::string motion_log_file;  ///< --replay: write what the avatars played here
     std::string summary_file;
     std::string scenarios_dir;  ///< data root (motions/, scenes/, rooms/)

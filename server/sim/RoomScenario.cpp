@@ -35,6 +35,9 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.avatar_count = a.value("count", 0);
         r.avatar_spacing_m = a.value("spacing_m", 3.0);
         r.simulation.world.initial_health = a.value("health", 100.0);
+        if (a.contains("command")) {
+            r.avatar_command = world::commandFromName(a["command"].get<std::string>());
+        }
     }
     const int max_avatars = doc.contains("avatars") && doc["avatars"].contains("max")
                                 ? doc["avatars"]["max"].get<int>()
@@ -58,6 +61,9 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
         r.launcher.lead = l.value("lead", r.launcher.lead);
         r.launcher.stagger = l.value("stagger", r.launcher.stagger);
+        if (l.contains("seed")) {
+            r.launcher_seed = l["seed"].get<std::uint32_t>();
+        }
     }
     if (doc.contains("wander")) {
         r.wander = doc["wander"].value("enabled", true);

@@ -1,10 +1,13 @@
 #pragma once
 
 #include "sim/SimulationSettings.h"
+#include "world/Command.h"
 #include "world/RocketLauncher.h"
 
 #include <nlohmann/json_fwd.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -38,6 +41,12 @@ struct RoomScenario {
     bool wander = false;
     double wander_change_s = 6.0;
     world::RocketLauncherSettings launcher;  ///< per avatar (its seed is derived per avatar)
+    /// When set, avatar i's launcher is seeded launcher_seed + i instead of from the server's
+    /// seed: a room that re-runs a lab run (feint-lab run --record) fires its rockets.
+    std::optional<std::uint32_t> launcher_seed;
+    /// When set, every avatar keeps this command from its spawn until a pilot steers it (a lab
+    /// scene's "forward").
+    std::optional<world::Command> avatar_command;
     SimulationSettings simulation;
     FireRules fire;
 

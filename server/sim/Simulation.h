@@ -93,6 +93,8 @@ class Simulation {
     std::vector<world::WorldEvent>& events() { return m_events; }
     /// Total node expansions so far, all avatars.
     std::int64_t expansions() const { return m_expansions; }
+    /// Ticks run so far.
+    std::int64_t ticks() const { return m_ticks; }
 
   private:
     struct Agent {

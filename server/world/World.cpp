@@ -381,11 +381,29 @@ std::vector<WorldEvent> World::drainEvents() {
     return out;
 }
 
+namespace {
+
+// One past the last slot of a pool that is alive or was ever used (its generation moved on).
+template <typename Pool>
+std::size_t usedSlots(const Pool& pool) {
+    std::size_t used = 0;
+    for (std::size_t i = 0; i < pool.capacity(); ++i) {
+        if (pool.aliveAt(i) || pool.generationAt(i) != 0) {
+            used = i + 1;
+        }
+    }
+    return used;
+}
+
+}  // namespace
+
 std::uint64_t World::hash() const {
     Fnv1a h;
     h.real(m_time);
     h.integer(m_next_rocket_id);
-    for (std::size_t i = 0; i < m_avatars.capacity(); ++i) {
+    // Slots never used are left out, so that the hash does not depend on the pools' capacities
+    // (slots are taken lowest first): a room and the lab agree on a run whatever their sizes.
+    for (std::size_t i = 0; i < usedSlots(m_avatars); ++i) {
         h.integer(m_avatars.aliveAt(i) ? 1 : 0);
         h.integer(m_avatars.generationAt(i));
         if (!m_avatars.aliveAt(i)) {
@@ -404,7 +422,7 @@ std::uint64_t World::hash() const {
             h.real(s.placement.yaw);
         }
     }
-    for (std::size_t i = 0; i < m_rockets.capacity(); ++i) {
+    for (std::size_t i = 0; i < usedSlots(m_rockets); ++i) {
         h.integer(m_rockets.aliveAt(i) ? 1 : 0);
         h.integer(m_rockets.generationAt(i));
         if (!m_rockets.aliveAt(i)) {

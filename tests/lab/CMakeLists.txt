@@ -9,12 +9,12 @@ feint_unit_tests(feint_lab_tests
 # As feint_unit_tests, but labelled "lab" rather than "unit": the release workflow runs them,
 # the sanitizer workflow (labels unit, integration, browser) does not, where the simulations
 # would take many minutes.
-add_executable(feint_lab_trend_tests TrendTest.cpp MotionLogsTest.cpp)
+add_executable(feint_lab_trend_tests TrendTest.cpp MotionLogsTest.cpp RunRecordTest.cpp)
 target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_main nlohmann_json::nlohmann_json
                                                     feint::warnings)
 target_link_libraries(feint_lab_trend_tests PRIVATE feint_test_paths)
 target_include_directories(feint_lab_trend_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-add_dependencies(feint_lab_trend_tests feint-lab feint-motion)
+add_dependencies(feint_lab_trend_tests feint-lab feint-motion feint-server)
 catch_discover_tests(feint_lab_trend_tests PROPERTIES LABELS lab)
 
 # The program itself, on the shipped scenes: every one must pass `feint-lab check`.

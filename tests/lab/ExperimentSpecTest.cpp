@@ -1,6 +1,8 @@
 #include "lab/ExperimentSpec.h"
 #include "lab/RunCommand.h"
+#include "lab/RunRecord.h"
 #include "lab/Statistics.h"
+#include "sim/RoomScenario.h"
 
 #include "LabRunFixture.h"
 
@@ -193,4 +195,45 @@ TEST_CASE("Statistics: Wilson interval and sample means") {
     CHECK(e.mean == Approx(5.0));
     CHECK(e.sd == Approx(2.13809).epsilon(1e-4));
     CHECK(e.hi - e.mean == Approx(1.959964 * 2.13809 / std::sqrt(8.0)).epsilon(1e-4));
+}
+
+TEST_CASE("Run records: the room re-runs the point as the lab set it up") {
+    const ExperimentSpec spec = ExperimentSpec::parse(shipped("fig6_25d"), "fig6_25d.json");
+    const feint::lab::RunRecord r = feint::lab::runRecord(spec, 1, 1000);
+    CHECK(r.room == "fig6_25d_p1");
+    const feint::sim::RoomScenario room = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(r.scenario.dump()), "fig6_25d_p1.json");
+    CHECK(room.name == "fig6_25d_p1");
+    CHECK(room.scene == "open_field");
+    CHECK(room.avatar_count == 1);
+    CHECK(room.simulation.world.initial_health == 100000.0);
+    CHECK(room.launcher_enabled);
+    CHECK(room.launcher_seed == 1000u);
+    CHECK(room.launcher.dist_m == 10.0);
+    CHECK(room.launcher.max_alive == 20);
+    CHECK(room.simulation.budget.nodes_per_tick == spec.budget.nodesPerTick(12.5));
+    CHECK_FALSE(room.simulation.budget.adaptive);
+    CHECK_FALSE(room.avatar_command.has_value());
+
+    const ExperimentSpec scenes = ExperimentSpec::parse(shipped("scenes"), "scenes.json");
+    const feint::sim::RoomScenario desk = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(scenes, 3, 1000).scenario.dump()), "d");
+    CHECK(desk.scene == "office_desk");
+    CHECK(desk.avatar_command == feint::world::Command::Forward);
+    CHECK_FALSE(desk.launcher_enabled);
+
+    // A budget in expansions a second stays one.
+    const ExperimentSpec scarce =
+        ExperimentSpec::parse(shipped("fig6_26_scarce_leaves"), "scarce.json");
+    const feint::sim::RoomScenario s = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(scarce, 3, 1000).scenario.dump()), "s");
+    CHECK(s.simulation.budget.nodes_per_second == 6.0);
+    CHECK_FALSE(s.simulation.planner.common_horizon);
+
+    CHECK(feint::lab::unrecordable(spec, spec.points[0]) == std::nullopt);
+    const ExperimentSpec shooter = ExperimentSpec::parse(shipped("fig6_21"), "fig6_21.json");
+    CHECK(feint::lab::unrecordable(shooter, shooter.points[0]).has_value());
+    const ExperimentSpec variants =
+        ExperimentSpec::parse(shipped("scene_variants"), "scene_variants.json");
+    CHECK(feint::lab::unrecordable(variants, variants.points[0]).has_value());
 }

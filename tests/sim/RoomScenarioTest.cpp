@@ -58,3 +58,21 @@ TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own besid
     doc["launcher"]["max_alive_each"] = -1;
     requireRefused(doc, "max_alive_each");
 }
+
+TEST_CASE("Room scenario: a command the avatars keep and a launcher seed of its own") {
+    // What a lab run needs of a room to be played again (feint-lab run --record).
+    nlohmann::json doc = quietField();
+    const sim::RoomScenario plain = sim::RoomScenario::parse(doc, "room");
+    CHECK_FALSE(plain.avatar_command.has_value());
+    CHECK_FALSE(plain.launcher_seed.has_value());
+    doc["avatars"]["command"] = "forward";
+    doc["launcher"] = {{"enabled", true}, {"seed", 1003}};
+    const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+    CHECK(r.avatar_command == world::Command::Forward);
+    CHECK(r.launcher_seed == 1003u);
+    doc["avatars"]["command"] = "sideways";
+    requireRefused(doc, "command");
+    doc["avatars"]["command"] = "back";
+    doc["launcher"]["seed"] = -4;
+    requireRefused(doc, "seed");
+}

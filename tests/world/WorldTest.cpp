@@ -38,9 +38,10 @@ void feed(World& world, const std::map<std::uint32_t, bool>& walking, double hor
 
 // The golden scenario: the arena, a walker and a stander, a random launcher at each and
 // random pitch; n steps of 1/60 s.
-std::uint64_t runScenario(std::uint32_t seed, int steps, std::vector<std::uint64_t>* trace) {
+std::uint64_t runScenario(std::uint32_t seed, int steps, std::vector<std::uint64_t>* trace,
+                          const feint::world::WorldSettings& settings = {}) {
     static const Scene arena = feint::test::shippedScene("arena");
-    World world(arena, feint::test::library(), feint::test::volumes());
+    World world(arena, feint::test::library(), feint::test::volumes(), settings);
     const AvatarHandle walker = *world.spawnAvatar(arena.spawnPoint("center")->placement, 1);
     const AvatarHandle stander = *world.spawnAvatar(arena.spawnPoint("east")->placement, 13);
     const std::map<std::uint32_t, bool> walking = {{walker.index, true}, {stander.index, false}};
@@ -265,6 +266,21 @@ TEST_CASE("World: a rocket's sweep places only the avatars whose box for the ste
     CHECK(world.sweptFrames() <= 2 * steps);  // the row's nearest one or two, not the crowd
 }
 
+TEST_CASE("World: the hash does not depend on the pools' capacities") {
+    // A room sizes its pools from its scenario, the lab keeps the defaults: the same run must
+    // hash alike in both (feint-lab run --record, feint-server --replay).
+    feint::world::WorldSettings small;
+    small.max_avatars = 4;
+    small.max_rockets = 16;
+    feint::world::WorldSettings large;
+    large.max_avatars = 1024;
+    large.max_rockets = 5000;
+    const std::uint64_t h = runScenario(2024u, 300, nullptr);
+    CHECK(runScenario(2024u, 300, nullptr, small) == h);
+    CHECK(runScenario(2024u, 300, nullptr, large) == h);
+    CHECK(runScenario(2025u, 300, nullptr, large) != h);
+}
+
 TEST_CASE("World: the same seed and inputs give the same hash, side by side and golden") {
     std::vector<std::uint64_t> a;
     std::vector<std::uint64_t> b;
@@ -275,7 +291,7 @@ TEST_CASE("World: the same seed and inputs give the same hash, side by side and 
     runScenario(2025u, 900, &c);
     CHECK(a.back() != c.back());
     // Golden: recorded on the release build; the asan build must agree. Changing the world's
-    // rules, the arena, the synthetic library or the launcher changes it on purpose (last: the
-    // segment before the one playing is kept, and hashed, through the blend).
-    CHECK(a.back() == 0x097585423668faa3ull);
+    // rules, the arena, the synthetic library or the launcher changes it on purpose (last: slots
+    // never used are not hashed, so the hash does not depend on the pools' capacities).
+    CHECK(a.back() == 0x54febd37b1db3123ull);
 }

@@ -15,9 +15,10 @@ const status = document.getElementById('status');
 const charts = document.getElementById('charts');
 /**
  * For the tests: the experiments drawn (each once, in the index's order), the charts drawn
- * (NAME, or NAME.GRAPH off the thesis' graph), each chart's y range and the errors met.
+ * (NAME, or NAME.GRAPH off the thesis' graph), each chart's y range, the links to recorded
+ * runs this server plays (watch) and the errors met.
  */
-const lab = { drawn: [], charts: [], yRanges: {}, errors: [], done: false };
+const lab = { drawn: [], charts: [], yRanges: {}, watch: [], errors: [], done: false };
 window.feintLab = lab;
 
 async function fetchJson(url) {
@@ -141,7 +142,36 @@ async function readGraphs(name, graphs) {
  * chart per graph side by side in one row, every chart on the same y range. A graph whose file
  * cannot be drawn shows its error in its place; the others still draw.
  */
-async function drawExperiment({ name, graphs }) {
+/**
+ * The runs of an experiment that this server plays live (feint-server --watch of a run that
+ * feint-lab run --record wrote: rooms named NAME_pK), as links to a spectator who follows the
+ * avatar and its tree; [] when there are none.
+ */
+function watchLinks(name, rooms) {
+  const links = [];
+  for (const room of rooms) {
+    const m = /^(.*)_p(\d+)$/.exec(room);
+    if (!m || m[1] !== name) continue;
+    const a = document.createElement('a');
+    a.href = `/?room=${encodeURIComponent(room)}&role=spectator&follow=0`;
+    a.textContent = `point ${m[2]}`;
+    a.className = 'watch';
+    links.push(a);
+  }
+  return links;
+}
+
+/** The names of the rooms this server runs ([] when it does not say). */
+async function serverRooms() {
+  try {
+    const list = await fetchJson('/rooms');
+    return Array.isArray(list) ? list.map((r) => String(r.name)) : [];
+  } catch {
+    return [];
+  }
+}
+
+async function drawExperiment({ name, graphs }, rooms) {
   const read = await readGraphs(name, graphs);
   const single = graphs.length === 1 && graphs[0] === DEFAULT_GRAPH;
   const section = document.createElement('section');
@@ -161,6 +191,15 @@ async function drawExperiment({ name, graphs }) {
     section.appendChild(card);
     drawn.push({ id: chartName(name, graph), chart: drawChart(canvas, result, range) });
   }
+  const links = watchLinks(name, rooms);
+  if (links.length > 0) {
+    const p = document.createElement('p');
+    p.className = 'watch-runs';
+    p.append('Watch a recorded run, tree and all: ');
+    links.forEach((a, i) => p.append(...(i > 0 ? [', ', a] : [a])));
+    section.appendChild(p);
+    lab.watch.push(...links.map((a) => a.getAttribute('href')));
+  }
   if (drawn.length === 0) return;
   alignY(drawn.map((d) => d.chart));
   lab.drawn.push(name);
@@ -174,7 +213,8 @@ async function main() {
   if (!window.Chart) throw new ResultError('the chart library did not load');
   const experiments = readIndex(await fetchJson(`${prefix}index.json`), `${prefix}index.json`);
   status.textContent = `${experiments.length} experiment(s) from ${prefix}`;
-  for (const experiment of experiments) await drawExperiment(experiment);
+  const rooms = await serverRooms();
+  for (const experiment of experiments) await drawExperiment(experiment, rooms);
 }
 
 main().catch((e) => {

@@ -83,6 +83,7 @@ function startRoom(settings) {
   const role = ROLES[settings.role]({
     conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay,
     get player() { return me; },
+    follow: settings.follow,
   });
 
   async function loadAssets(welcome) {
@@ -220,12 +221,15 @@ const room = params.get('room');
 const role = params.get('role');
 if (room && PAGE_ROLES.includes(role)) {
   const avatar = params.get('avatar');
+  const follow = params.get('follow');
   startRoom({
     room,
     role,
     name: params.get('name') || role,
     token: params.get('token') || undefined,
     avatar: avatar !== null && /^\d+$/.test(avatar) ? Number(avatar) : undefined,
+    // A spectator's ?follow=ID: follows that avatar, tree and all, once it is in the room.
+    follow: follow !== null && /^\d+$/.test(follow) ? Number(follow) : undefined,
   });
 } else {
   showJoinForm();

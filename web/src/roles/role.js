@@ -3,8 +3,9 @@
 // a role module exports one factory, createNAME(view), returning defineRole({...}).
 //
 // view, what a factory is given: {conn, room, input, hud, stats, camera, canvas, avatars,
-// overlay, player}; player is a getter (our player id, 0 before the first welcome) and stats
-// the page's counters, to which a role adds its own.
+// overlay, player, follow}; player is a getter (our player id, 0 before the first welcome),
+// stats the page's counters, to which a role adds its own, and follow the avatar the page's
+// ?follow= names (a spectator follows it; undefined when none).
 
 const nothing = () => {};
 

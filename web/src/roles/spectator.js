@@ -1,6 +1,7 @@
 // The spectator: an orbit camera; a click on an avatar follows it and subscribes to its motion
 // tree (drawn by the overlay, counted in the tree panel), Esc stops. The subscription is renewed
-// on every welcome, and following stops when the avatar leaves the room.
+// on every welcome, and following stops when the avatar leaves the room. `view.follow` (the
+// page's ?follow=ID) is followed as soon as that avatar is in the room.
 
 import { OrbitCamera } from '../cameras.js';
 import { MAX_TREE_NODES, TREE_HZ } from '../overlay.js';
@@ -13,6 +14,7 @@ export function createSpectator(view) {
   Object.assign(stats, { trees: 0 });
 
   let following = null;
+  let pending = view.follow ?? null;  // to follow once it is in the room
   function subscribeTree(id) {
     conn.send({ type: 'sub_tree', avatar: id, rate_hz: id === null ? 0 : TREE_HZ, max_nodes: MAX_TREE_NODES });
   }
@@ -56,6 +58,10 @@ export function createSpectator(view) {
       if (code === 'Escape') follow(null);
     },
     update() {
+      if (pending !== null && room.avatars.has(pending)) {
+        follow(pending);
+        pending = null;
+      }
       if (following !== null && !room.avatars.has(following)) follow(null);
       orbit.update(following !== null ? avatars.pelvis.get(following) : null);
     },

@@ -1,0 +1,40 @@
+#pragma once
+
+#include "lab/ExperimentSpec.h"
+#include "lab/RunTally.h"
+#include "motion/MotionGraph.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace feint::lab {
+
+/// A lab run that the server can play again (`feint-lab run --record DIR`): a room scenario
+/// that sets up the point as the lab did (its scene, one avatar with the lab's health and
+/// command, the point's launcher and its seed, the budget and the planner settings) and a
+/// recording of the server's format with no inputs, whose end line is the lab run's tick count
+/// and world hash. `feint-server --replay DIR/NAME_pK.recording` re-runs it headless and
+/// checks the hash; `feint-server --watch DIR/NAME_pK.recording` runs it live for the browser,
+/// trees and all.
+struct RunRecord {
+    std::string room;                 ///< NAME_pK: the room's name
+    nlohmann::ordered_json scenario;  ///< a feint-room document
+};
+
+/// Why a point cannot be played by a room (the scripted shooter, the maze's route follower,
+/// the pilot probe and scene variants live in the lab only), or nothing when it can.
+std::optional<std::string> unrecordable(const ExperimentSpec& spec, const ExperimentPoint& point);
+
+/// The room that re-runs point `index` of `spec` with `seed` (the seed runPoint was given).
+RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t seed);
+
+/// Writes DIR/ROOM.json (the scenario) and DIR/ROOM.recording (header and end line) for a run
+/// of `record` that made `tally`; throws std::runtime_error when a file cannot be written.
+void writeRunRecord(const std::string& dir, const RunRecord& record, const RunTally& tally,
+                    motion::MotionGraphKind graph, double tick_hz);
+
+}  // namespace feint::lab

@@ -1,0 +1,112 @@
+// Runs the lab writes for the server (feint-lab run --record): the room re-runs the lab's run
+// exactly (feint-server --replay checks the world hash at the recorded end), for a scene and
+// for random rockets; kinds a room cannot play are named and not written.
+
+#include "LabRunFixture.h"
+
+#include <catch2/catch.hpp>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <sys/wait.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// Runs a shell command; returns its exit status and what it printed (stdout and stderr).
+std::pair<int, std::string> run(const std::string& command) {
+    std::string out;
+    FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::array<char, 4096> buffer{};
+    while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+        out += buffer.data();
+    }
+    const int status = ::pclose(pipe);
+    return {WEXITSTATUS(status), out};
+}
+
+std::string bin(const std::string& name) {
+    return std::string("\"") + FEINT_BIN_DIR + "/" + name + "\"";
+}
+
+fs::path scratch(const std::string& tag) {
+    const fs::path dir =
+        fs::temp_directory_path() / ("feint-lab-record-" + std::to_string(::getpid()) + "-" + tag);
+    fs::remove_all(dir);
+    return dir;
+}
+
+}  // namespace
+
+TEST_CASE("Lab: a recorded run replays on the server to the same world hash") {
+    const fs::path dir = scratch("replay");
+    const auto [status, out] =
+        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("scenes") + "\" \"" +
+            feint::test::experimentFile("fig6_25d") + "\" --quick --quiet --jobs 2 --out \"" +
+            (dir / "out").string() + "\" --record \"" + dir.string() + "\"");
+    INFO(out);
+    REQUIRE(status == 0);
+    // Scene D's crawl (a command held from the spawn) and rockets from 10 m (a seeded launcher).
+    for (const std::string room : {"scenes_p3", "fig6_25d_p1"}) {
+        INFO(room);
+        const fs::path recording = dir / (room + ".recording");
+        REQUIRE(fs::exists(dir / (room + ".json")));
+        REQUIRE(fs::exists(recording));
+        const auto [replayed, report] =
+            run(bin("feint-server") + " --port 0 --replay \"" + recording.string() + "\"");
+        INFO(report);
+        CHECK(replayed == 0);
+        CHECK(report.find("\"match\":true") != std::string::npos);
+        CHECK(report.find("\"room\":\"" + room + "\"") != std::string::npos);
+    }
+    // A recording that names another hash is told apart.
+    {
+        std::ifstream in(dir / "fig6_25d_p1.recording");
+        std::string header;
+        std::string end;
+        std::getline(in, header);
+        std::getline(in, end);
+        nlohmann::json e = nlohmann::json::parse(end);
+        e["world_hash"] = e["world_hash"].get<std::uint64_t>() + 1;
+        std::ofstream(dir / "tampered.recording") << header << "\n" << e.dump() << "\n";
+    }
+    const auto [tampered, report] = run(bin("feint-server") + " --port 0 --replay \"" +
+                                        (dir / "tampered.recording").string() + "\"");
+    CHECK(tampered != 0);
+    CHECK(report.find("\"match\":false") != std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("Lab: --record names the points a room cannot play, and --watch refuses inputs") {
+    const fs::path dir = scratch("refuse");
+    const auto [status, out] =
+        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("fig6_21") +
+            "\" --quick --jobs 2 --out \"" + (dir / "out").string() + "\" --record \"" +
+            dir.string() + "\"");
+    INFO(out);
+    REQUIRE(status == 0);
+    CHECK(out.find("fig6_21: 32 point(s) not recorded") != std::string::npos);
+    CHECK(out.find("scripted shooter") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "fig6_21_p0.recording"));
+    // A server recording with an input cannot be played live (a live room's inputs are its
+    // clients'): the line is named.
+    fs::create_directories(dir);
+    std::ofstream(dir / "inputs.recording")
+        << R"({"format":"feint-recording","version":1,"seed":1,"scenario":"quiet_field"})"
+        << "\n"
+        << R"({"tick":3,"room":"quiet_field","session":1,"kind":0,"message":{}})"
+        << "\n"
+        << R"({"end":true,"room":"quiet_field","ticks":10,"world_hash":1})"
+        << "\n";
+    const auto [watched, report] = run(bin("feint-server") + " --port 0 --watch \"" +
+                                       (dir / "inputs.recording").string() + "\"");
+    CHECK(watched == 1);
+    CHECK(report.find("inputs.recording:2: an input") != std::string::npos);
+    fs::remove_all(dir);
+}
