@@ -134,8 +134,13 @@ def main():
         # side by side with the thesis' graph in one table.
         warps_path = os.path.join(results_dir, name + ".warps.json")
         rw = json.load(open(warps_path)) if os.path.exists(warps_path) else None
+        # Every graph the experiment was run on is listed for the lab page (which draws each);
+        # the table sets the warps graph beside the thesis'.
+        others = [g for g in ("warps", "exits")
+                  if os.path.exists(os.path.join(results_dir, f"{name}.{g}.json"))]
+        if others:
+            graphs[name] = ["thesis"] + others
         if rw:
-            graphs[name] = ["thesis", "warps"]
             body += ["Beside the thesis' graph, the same points on the warps graph "
                      "(`--motion-graph warps`: the thesis' graph with bounded warps of its walking "
                      f"clips, server/motion/README.md; {rw['elapsed_s']:.1f} s wall clock).", ""]
