@@ -11,7 +11,6 @@ add_library(feint_lab STATIC
   RunCommand.cpp
   RunRecord.cpp
   RunTally.cpp
-  Shooter.cpp
   Statistics.cpp
   VariantCommand.cpp)
 add_library(feint::lab ALIAS feint_lab)

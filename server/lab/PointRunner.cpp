@@ -2,9 +2,9 @@
 
 #include "lab/PilotProbe.h"
 #include "lab/SceneVariant.h"
-#include "lab/Shooter.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
+#include "world/Shooter.h"
 
 #include <glm/geometric.hpp>
 
@@ -219,12 +219,12 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             break;
         }
         case ExperimentKind::Shooter: {
-            ShooterSettings s;
+            world::ShooterSettings s;
             s.distance_m = p.fire_distance_m;
             s.speed_mps = p.shot_speed_mps;
             s.reload_s = p.reload_s;
             s.seed = seed;
-            Shooter shooter(s);
+            world::Shooter shooter(s);
             while (sim.world().time() < duration_s) {
                 // The shooter acts in the input phase, before the world steps, like a client.
                 tick([&]() { shooter.update(sim.world(), avatar); });

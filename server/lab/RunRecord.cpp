@@ -17,9 +17,8 @@ constexpr double kLabHealth = 100000.0;
 }  // namespace
 
 std::optional<std::string> unrecordable(const ExperimentSpec& spec, const ExperimentPoint& point) {
-    if (spec.kind != ExperimentKind::Scenes && spec.kind != ExperimentKind::RandomRockets) {
-        return "a room plays scenes and random rockets only (the scripted shooter, the maze's "
-               "route and the pilot probe are the lab's)";
+    if (spec.kind == ExperimentKind::Response) {
+        return "the pilot probe measures the lab's avatar; a room has no probe";
     }
     if (point.vary_scene) {
         return "a scene variant is not a scene file a room can load";
@@ -44,11 +43,22 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
     s["scene"] = p.scene;
     s["tick_hz"] = spec.budget.tick_hz;
     nlohmann::ordered_json avatars = {{"count", 1}, {"health", kLabHealth}};
-    const bool commands = spec.kind == ExperimentKind::Scenes;
-    if (commands) {
+    // As PointRunner: the strategy under test is the command strategy where a command is
+    // followed (a scene's forward, the maze's route), else the dodge strategy.
+    const bool commands = spec.kind == ExperimentKind::Scenes || spec.kind == ExperimentKind::Maze;
+    if (spec.kind == ExperimentKind::Scenes) {
         avatars["command"] = std::string(world::commandName(world::Command::Forward));
     }
     s["avatars"] = avatars;
+    if (spec.kind == ExperimentKind::Shooter) {
+        s["script"] = {{"shooter",
+                        {{"distance_m", p.fire_distance_m},
+                         {"speed_mps", p.shot_speed_mps},
+                         {"reload_s", p.reload_s},
+                         {"seed", seed}}}};
+    } else if (spec.kind == ExperimentKind::Maze) {
+        s["script"] = {{"route", p.route}};
+    }
     if (spec.kind == ExperimentKind::RandomRockets) {
         s["launcher"] = {{"enabled", true},          {"pitch_deg", p.pitch_deg},
                          {"dist_m", p.dist_m},       {"speed_mps", p.speed_mps},

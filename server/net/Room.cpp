@@ -89,6 +89,21 @@ void Room::build() {
     m_id_of_slot.clear();
     m_wander_next_s.clear();
     m_fill_next = 0;
+    m_shooter.reset();
+    if (m_scenario.script_shooter) {
+        m_shooter.emplace(*m_scenario.script_shooter);
+    }
+    m_follower.reset();
+    m_route_command.reset();
+    if (m_scenario.script_route) {
+        const world::Route* route = m_scene.route(*m_scenario.script_route);
+        if (route == nullptr) {
+            throw std::runtime_error("room " + m_name + ": script.route '" +
+                                     *m_scenario.script_route + "' is not a route of scene '" +
+                                     m_scene.name() + "'");
+        }
+        m_follower.emplace(*route, m_scene.forward());
+    }
     for (auto& [session, player] : m_players) {
         player.avatar.reset();
     }
@@ -739,6 +754,25 @@ void Room::sendTrees() {
     }
 }
 
+void Room::scriptPhase() {
+    if (m_avatar_by_id.empty() || (!m_shooter && !m_follower)) {
+        return;
+    }
+    const world::AvatarHandle first = m_avatar_by_id.front();
+    if (m_follower) {
+        if (const std::optional<motion::Placement> at = m_sim->placementOf(first)) {
+            const std::optional<world::Command> command = m_follower->update(at->position);
+            if (command != m_route_command) {
+                m_sim->setCommand(first, command);
+                m_route_command = command;
+            }
+        }
+    }
+    if (m_shooter) {
+        m_shooter->update(m_sim->world(), first);
+    }
+}
+
 void Room::wanderPhase() {
     if (!m_scenario.wander) {
         return;
@@ -841,6 +875,7 @@ void Room::tickOnce() {
                 std::make_move_iterator(inputs.end()));
         }
         wanderPhase();
+        scriptPhase();
         flushKeyframes();
     });
     if (m_reset_by) {

@@ -5,7 +5,9 @@
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/RoomScenario.h"
+#include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
+#include "world/Shooter.h"
 
 #include <atomic>
 #include <cstdint>
@@ -138,6 +140,8 @@ class Room {
                 const std::string& field);
     std::optional<protocol::AvatarId> spawnAvatar(const motion::Placement& placement);
     void wanderPhase();
+    /// The scenario's scripted agents act on the first avatar (RoomScenario::script_*).
+    void scriptPhase();
     void publish();
     void sendTrees();
     void sendPoses();
@@ -172,7 +176,10 @@ class Room {
     /// pilots' joins look every avatar up).
     std::unordered_map<std::uint32_t, std::uint64_t> m_pilot_by_slot;
     protocol::PlayerId m_next_player = 1;
-    std::size_t m_fill_next = 0;          // where the operator's fill spiral goes on
+    std::size_t m_fill_next = 0;                    // where the operator's fill spiral goes on
+    std::optional<world::Shooter> m_shooter;        // script.shooter, from build()
+    std::optional<sim::RouteFollower> m_follower;   // script.route, from build()
+    std::optional<world::Command> m_route_command;  // the follower's last command
     std::mt19937 m_wander_rng;            // the wandering commands, seeded by the room's seed
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
     protocol::Events m_pending;           // this tick's joined/left/spawned/health

@@ -65,6 +65,21 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
             r.launcher_seed = l["seed"].get<std::uint32_t>();
         }
     }
+    if (doc.contains("script")) {
+        const nlohmann::json& sc = doc["script"];
+        if (sc.contains("shooter")) {
+            const nlohmann::json& sh = sc["shooter"];
+            world::ShooterSettings shooter;
+            shooter.distance_m = sh.value("distance_m", shooter.distance_m);
+            shooter.speed_mps = sh.value("speed_mps", shooter.speed_mps);
+            shooter.reload_s = sh.value("reload_s", shooter.reload_s);
+            shooter.seed = sh.value("seed", shooter.seed);
+            r.script_shooter = shooter;
+        }
+        if (sc.contains("route")) {
+            r.script_route = sc["route"].get<std::string>();
+        }
+    }
     if (doc.contains("wander")) {
         r.wander = doc["wander"].value("enabled", true);
         r.wander_change_s = doc["wander"].value("change_s", r.wander_change_s);

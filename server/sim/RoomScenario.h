@@ -3,6 +3,7 @@
 #include "sim/SimulationSettings.h"
 #include "world/Command.h"
 #include "world/RocketLauncher.h"
+#include "world/Shooter.h"
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -47,6 +48,11 @@ struct RoomScenario {
     /// When set, every avatar keeps this command from its spawn until a pilot steers it (a lab
     /// scene's "forward").
     std::optional<world::Command> avatar_command;
+    /// The lab's scripted agents, for a room that re-runs a lab run: a shooter firing at the
+    /// first avatar (fig6_21), and the name of a scene route the first avatar follows by
+    /// commands (the maze of fig6_15).
+    std::optional<world::ShooterSettings> script_shooter;
+    std::optional<std::string> script_route;
     SimulationSettings simulation;
     FireRules fire;
 

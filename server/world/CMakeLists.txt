@@ -15,6 +15,7 @@ add_library(feint_world STATIC
   Scene.cpp
   SceneFile.cpp
   SegmentHitsBox.cpp
+  Shooter.cpp
   World.cpp
   WorldEvent.cpp
 )

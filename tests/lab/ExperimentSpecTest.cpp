@@ -230,9 +230,26 @@ TEST_CASE("Run records: the room re-runs the point as the lab set it up") {
     CHECK(s.simulation.budget.nodes_per_second == 6.0);
     CHECK_FALSE(s.simulation.planner.common_horizon);
 
-    CHECK(feint::lab::unrecordable(spec, spec.points[0]) == std::nullopt);
+    // The lab's scripted agents go with the room: the shooter with the run's seed, the route.
     const ExperimentSpec shooter = ExperimentSpec::parse(shipped("fig6_21"), "fig6_21.json");
-    CHECK(feint::lab::unrecordable(shooter, shooter.points[0]).has_value());
+    const feint::sim::RoomScenario fire = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(shooter, 9, 1000).scenario.dump()), "f");
+    REQUIRE(fire.script_shooter.has_value());
+    CHECK(fire.script_shooter->distance_m == 10.0);
+    CHECK(fire.script_shooter->speed_mps == 25.0);
+    CHECK(fire.script_shooter->seed == 1000u);
+    CHECK_FALSE(fire.launcher_enabled);
+    const ExperimentSpec maze = ExperimentSpec::parse(shipped("fig6_15"), "fig6_15.json");
+    const feint::sim::RoomScenario route = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(maze, 4, 1000).scenario.dump()), "m");
+    CHECK(route.script_route == std::string("fixed"));
+    CHECK(route.simulation.planner.command_strategy == feint::planner::Strategy::GoalOnly);
+
+    CHECK(feint::lab::unrecordable(spec, spec.points[0]) == std::nullopt);
+    CHECK(feint::lab::unrecordable(shooter, shooter.points[0]) == std::nullopt);
+    CHECK(feint::lab::unrecordable(maze, maze.points[0]) == std::nullopt);
+    const ExperimentSpec probe = ExperimentSpec::parse(shipped("response"), "response.json");
+    CHECK(feint::lab::unrecordable(probe, probe.points[0]).has_value());
     const ExperimentSpec variants =
         ExperimentSpec::parse(shipped("scene_variants"), "scene_variants.json");
     CHECK(feint::lab::unrecordable(variants, variants.points[0]).has_value());

@@ -1,6 +1,6 @@
 // Runs the lab writes for the server (feint-lab run --record): the room re-runs the lab's run
-// exactly (feint-server --replay checks the world hash at the recorded end), for a scene and
-// for random rockets; kinds a room cannot play are named and not written.
+// exactly (feint-server --replay checks the world hash at the recorded end), for a scene, random
+// rockets, the scripted shooter and the maze; a kind a room cannot play is named, not written.
 
 #include "LabRunFixture.h"
 
@@ -83,17 +83,37 @@ TEST_CASE("Lab: a recorded run replays on the server to the same world hash") {
     fs::remove_all(dir);
 }
 
+TEST_CASE("Lab: the scripted shooter and the maze's route replay in a room too") {
+    // fig6_21's shooter from 10 m at 0.05 ms a frame, and fig6_15's maze at 15 ms goal only.
+    const fs::path dir = scratch("scripts");
+    const auto [status, out] =
+        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("fig6_21") + "\" \"" +
+            feint::test::experimentFile("fig6_15") + "\" --quick --quiet --jobs 2 --out \"" +
+            (dir / "out").string() + "\" --record \"" + dir.string() + "\"");
+    INFO(out);
+    REQUIRE(status == 0);
+    for (const std::string room : {"fig6_21_p9", "fig6_15_p4"}) {
+        INFO(room);
+        const auto [replayed, report] = run(bin("feint-server") + " --port 0 --replay \"" +
+                                            (dir / (room + ".recording")).string() + "\"");
+        INFO(report);
+        CHECK(replayed == 0);
+        CHECK(report.find("\"match\":true") != std::string::npos);
+    }
+    fs::remove_all(dir);
+}
+
 TEST_CASE("Lab: --record names the points a room cannot play, and --watch refuses inputs") {
     const fs::path dir = scratch("refuse");
     const auto [status, out] =
-        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("fig6_21") +
+        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("response") +
             "\" --quick --jobs 2 --out \"" + (dir / "out").string() + "\" --record \"" +
             dir.string() + "\"");
     INFO(out);
     REQUIRE(status == 0);
-    CHECK(out.find("fig6_21: 32 point(s) not recorded") != std::string::npos);
-    CHECK(out.find("scripted shooter") != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "fig6_21_p0.recording"));
+    CHECK(out.find("response: 2 point(s) not recorded") != std::string::npos);
+    CHECK(out.find("pilot probe") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "response_p0.recording"));
     // A server recording with an input cannot be played live (a live room's inputs are its
     // clients'): the line is named.
     fs::create_directories(dir);

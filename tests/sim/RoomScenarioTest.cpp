@@ -76,3 +76,20 @@ TEST_CASE("Room scenario: a command the avatars keep and a launcher seed of its 
     doc["launcher"]["seed"] = -4;
     requireRefused(doc, "seed");
 }
+
+TEST_CASE("Room scenario: the lab's scripted shooter and route") {
+    nlohmann::json doc = quietField();
+    CHECK_FALSE(sim::RoomScenario::parse(doc, "room").script_shooter.has_value());
+    doc["script"] = {{"shooter", {{"distance_m", 15}, {"speed_mps", 25}, {"seed", 7}}},
+                     {"route", "fixed"}};
+    const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+    REQUIRE(r.script_shooter.has_value());
+    CHECK(r.script_shooter->distance_m == 15.0);
+    CHECK(r.script_shooter->reload_s == 0.5);  // the default
+    CHECK(r.script_shooter->seed == 7u);
+    CHECK(r.script_route == std::string("fixed"));
+    doc["script"]["shooter"]["distance_m"] = 0;
+    requireRefused(doc, "distance_m");
+    doc["script"] = {{"route", "no route!"}};
+    requireRefused(doc, "route");
+}

@@ -1,15 +1,14 @@
-#include "lab/Shooter.h"
+#include "world/Shooter.h"
 
 #include <glm/geometric.hpp>
 
 #include <cmath>
 
-namespace feint::lab {
+namespace feint::world {
 
 Shooter::Shooter(ShooterSettings settings) : m_settings(settings), m_rng(settings.seed) {}
 
-std::optional<world::RocketHandle> Shooter::update(world::World& world,
-                                                   world::AvatarHandle target) {
+std::optional<RocketHandle> Shooter::update(World& world, AvatarHandle target) {
     const double now = world.time();
     if (m_in_flight) {
         if (world.rocketsAlive(m_settings.shooter_id) > 0) {
@@ -54,4 +53,4 @@ std::optional<world::RocketHandle> Shooter::update(world::World& world,
     return std::nullopt;
 }
 
-}  // namespace feint::lab
+}  // namespace feint::world

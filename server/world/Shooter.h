@@ -7,9 +7,10 @@
 #include <optional>
 #include <random>
 
-namespace feint::lab {
+namespace feint::world {
 
-/// Settings of the scripted shooter that stands in for the thesis' human in 6.3.2.
+/// Settings of the scripted shooter that stands in for the thesis' human in 6.3.2 (the lab's
+/// fig6_21, and a room that re-runs one of its runs).
 struct ShooterSettings {
     double distance_m = 20.0;   ///< horizontal distance it fires from (metres)
     double speed_mps = 25.0;    ///< rocket speed (thesis 6.3.2: 25 m/s)
@@ -29,7 +30,7 @@ class Shooter {
     explicit Shooter(ShooterSettings settings);
 
     /// Fires when allowed; the rocket launched, if any.
-    std::optional<world::RocketHandle> update(world::World& world, world::AvatarHandle target);
+    std::optional<RocketHandle> update(World& world, AvatarHandle target);
     /// Rockets fired so far.
     int fired() const { return m_fired; }
     /// Shots skipped because no heading had a clear line of fire.
@@ -44,4 +45,4 @@ class Shooter {
     int m_blocked = 0;
 };
 
-}  // namespace feint::lab
+}  // namespace feint::world
