@@ -4,9 +4,7 @@ add_library(feint_lab STATIC
   ExperimentPoint.cpp
   ExperimentRun.cpp
   ExperimentSpec.cpp
-  PilotProbe.cpp
   PointRunner.cpp
-  SceneVariant.cpp
   Progress.cpp
   RunCommand.cpp
   RunRecord.cpp

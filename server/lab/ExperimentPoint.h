@@ -28,7 +28,7 @@ struct ExperimentPoint {
     /// Random rockets lead the avatar (aim where its committed motion takes it) instead of
     /// aiming where it is at launch (the thesis).
     bool lead = false;
-    /// scenes: each repeat plays a variant of the scene drawn from its seed (lab::sceneVariant)
+    /// scenes: each repeat plays a variant of the scene drawn from its seed (world::sceneVariant)
     bool vary_scene = false;
     double fire_distance_m = 20.0;  ///< scripted shooter: distance it fires from (metres)
     double shot_speed_mps = 25.0;   ///< scripted shooter: rocket speed (metres per second)

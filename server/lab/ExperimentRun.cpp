@@ -60,20 +60,15 @@ nlohmann::ordered_json clipsUsedJson(const RunTally& t, const LabData& data) {
 // The first repeat of every point that a room can play, as run records (RunRecord).
 void writeRecords(const ExperimentSpec& spec, const LabData& data, const RunOptions& options,
                   std::uint32_t seed, const std::vector<RunTally>& tallies, std::size_t repeats) {
-    std::size_t skipped = 0;
-    std::string why;
-    for (std::size_t p = 0; p < spec.points.size(); ++p) {
-        if (const std::optional<std::string> no = unrecordable(spec, spec.points[p])) {
-            ++skipped;
-            why = *no;
-            continue;
+    if (const std::optional<std::string> no = unrecordable(spec)) {
+        if (options.progress != nullptr) {
+            *options.progress << spec.name << ": not recorded: " << *no << "\n";
         }
+        return;
+    }
+    for (std::size_t p = 0; p < spec.points.size(); ++p) {
         writeRunRecord(options.record_dir, runRecord(spec, p, seed), tallies[p * repeats],
                        data.graph.settings().kind, spec.budget.tick_hz);
-    }
-    if (skipped > 0 && options.progress != nullptr) {
-        *options.progress << spec.name << ": " << skipped << " point(s) not recorded: " << why
-                          << "\n";
     }
 }
 

@@ -25,9 +25,9 @@ struct RunOptions {
     /// If set, gets the committed motion of every point's first repeat, one run per point
     /// named "NAME/pK" (K from 0, the rows' order).
     motion::MotionLog* motion_log = nullptr;
-    /// If set, every point's first repeat that a room can play is written there as a run
-    /// record (lab::RunRecord: NAME_pK.json and NAME_pK.recording); the others are named on
-    /// `progress`.
+    /// If set, every point's first repeat is written there as a run record (lab::RunRecord:
+    /// NAME_pK.json and NAME_pK.recording), unless the experiment cannot be (said on
+    /// `progress`).
     std::string record_dir;
 };
 

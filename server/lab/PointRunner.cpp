@@ -1,9 +1,9 @@
 #include "lab/PointRunner.h"
 
-#include "lab/PilotProbe.h"
-#include "lab/SceneVariant.h"
+#include "sim/PilotProbe.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
+#include "world/SceneVariant.h"
 #include "world/Shooter.h"
 
 #include <glm/geometric.hpp>
@@ -130,7 +130,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             throw std::invalid_argument("scene '" + p.scene + "' was not loaded");
         }
         variant.emplace(
-            world::Scene::parse(sceneVariant(doc->second, seed),
+            world::Scene::parse(world::sceneVariant(doc->second, seed),
                                 p.scene + " (variant of seed " + std::to_string(seed) + ")"));
     }
     const world::Scene& scene = variant ? *variant : sceneOf(data, p.scene);
@@ -234,10 +234,10 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             break;
         }
         case ExperimentKind::Response: {
-            PilotProbe::Settings s;
+            sim::PilotProbe::Settings s;
             s.seed = seed;
             const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
-            PilotProbe probe(s, data.graph, scene.forward(), centre);
+            sim::PilotProbe probe(s, data.graph, scene.forward(), centre);
             while (sim.world().time() < duration_s) {
                 probe.beforeTick(sim, avatar);
                 tick();

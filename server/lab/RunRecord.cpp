@@ -16,13 +16,7 @@ constexpr double kLabHealth = 100000.0;
 
 }  // namespace
 
-std::optional<std::string> unrecordable(const ExperimentSpec& spec, const ExperimentPoint& point) {
-    if (spec.kind == ExperimentKind::Response) {
-        return "the pilot probe measures the lab's avatar; a room has no probe";
-    }
-    if (point.vary_scene) {
-        return "a scene variant is not a scene file a room can load";
-    }
+std::optional<std::string> unrecordable(const ExperimentSpec& spec) {
     if (spec.budget.wall_clock) {
         return "a wall-clock budget does not run the same twice";
     }
@@ -41,6 +35,9 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
                        p.swept.dump() + "), seed " + std::to_string(seed) +
                        ", as feint-lab run --record wrote it: " + spec.title;
     s["scene"] = p.scene;
+    if (p.vary_scene) {
+        s["scene_variant"] = seed;  // runPoint's variant of the repeat's seed
+    }
     s["tick_hz"] = spec.budget.tick_hz;
     nlohmann::ordered_json avatars = {{"count", 1}, {"health", kLabHealth}};
     // As PointRunner: the strategy under test is the command strategy where a command is
@@ -58,6 +55,8 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
                          {"seed", seed}}}};
     } else if (spec.kind == ExperimentKind::Maze) {
         s["script"] = {{"route", p.route}};
+    } else if (spec.kind == ExperimentKind::Response) {
+        s["script"] = {{"probe", {{"seed", seed}}}};
     }
     if (spec.kind == ExperimentKind::RandomRockets) {
         s["launcher"] = {{"enabled", true},          {"pitch_deg", p.pitch_deg},

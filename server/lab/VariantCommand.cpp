@@ -1,7 +1,7 @@
 #include "lab/VariantCommand.h"
 
-#include "lab/SceneVariant.h"
 #include "world/Scene.h"
+#include "world/SceneVariant.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -33,7 +33,7 @@ void addVariantCommand(CLI::App& app) {
         try {
             const nlohmann::json doc = world::Scene::readDocument(args->scene);
             world::Scene::parse(doc, args->scene);
-            const nlohmann::json out = sceneVariant(doc, args->seed);
+            const nlohmann::json out = world::sceneVariant(doc, args->seed);
             world::Scene::parse(out, args->scene + " (variant)");
             std::cout << out.dump(2) << "\n";
         } catch (const std::exception& e) {

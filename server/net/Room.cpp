@@ -104,6 +104,13 @@ void Room::build() {
         }
         m_follower.emplace(*route, m_scene.forward());
     }
+    m_probe.reset();
+    if (m_scenario.script_probe_seed) {
+        sim::PilotProbe::Settings settings;
+        settings.seed = *m_scenario.script_probe_seed;
+        const glm::vec2 centre = 0.5f * (m_scene.bounds().min + m_scene.bounds().max);
+        m_probe.emplace(settings, m_graph, m_scene.forward(), centre);
+    }
     for (auto& [session, player] : m_players) {
         player.avatar.reset();
     }
@@ -755,10 +762,13 @@ void Room::sendTrees() {
 }
 
 void Room::scriptPhase() {
-    if (m_avatar_by_id.empty() || (!m_shooter && !m_follower)) {
+    if (m_avatar_by_id.empty() || (!m_shooter && !m_follower && !m_probe)) {
         return;
     }
     const world::AvatarHandle first = m_avatar_by_id.front();
+    if (m_probe) {
+        m_probe->beforeTick(*m_sim, first);
+    }
     if (m_follower) {
         if (const std::optional<motion::Placement> at = m_sim->placementOf(first)) {
             const std::optional<world::Command> command = m_follower->update(at->position);
@@ -878,6 +888,9 @@ void Room::tickOnce() {
         scriptPhase();
         flushKeyframes();
     });
+    if (m_probe && !m_avatar_by_id.empty()) {
+        m_probe->afterTick(*m_sim, m_avatar_by_id.front());  // reads the segments just appended
+    }
     if (m_reset_by) {
         const std::uint64_t by = *m_reset_by;
         m_reset_by.reset();

@@ -4,6 +4,7 @@
 #include "net/RoomInput.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
+#include "sim/PilotProbe.h"
 #include "sim/RoomScenario.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
@@ -180,6 +181,7 @@ class Room {
     std::optional<world::Shooter> m_shooter;        // script.shooter, from build()
     std::optional<sim::RouteFollower> m_follower;   // script.route, from build()
     std::optional<world::Command> m_route_command;  // the follower's last command
+    std::optional<sim::PilotProbe> m_probe;         // script.probe, from build()
     std::mt19937 m_wander_rng;            // the wandering commands, seeded by the room's seed
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
     protocol::Events m_pending;           // this tick's joined/left/spawned/health

@@ -10,6 +10,7 @@
 #include "world/ClipVolumes.h"
 #include "world/MotionLogRecorder.h"
 #include "world/Scene.h"
+#include "world/SceneVariant.h"
 
 #include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
@@ -84,6 +85,7 @@ struct Server::Impl {
     std::string graph_document;                   // served at /motions/graph.json
     std::unique_ptr<world::ClipVolumes> volumes;  // of the graph's library
     std::map<std::string, std::unique_ptr<world::Scene>> scenes;
+    std::map<std::string, std::string> generated_scenes;  // file name -> JSON: scene variants
     std::unique_ptr<RecordFile> record;  // --record; outlives the rooms, whose ticks write to it
     std::map<std::string, std::unique_ptr<Room>> rooms;
     std::vector<std::string> room_order;
@@ -117,11 +119,27 @@ struct Server::Impl {
           protocol_files(config.protocol_js_dir),
           lab_results(config.scenarios_dir + "/experiments/results") {}
 
-    const world::Scene& scene(const std::string& name) {
+    const world::Scene& scene(const std::string& name,
+                              std::optional<std::uint32_t> variant = std::nullopt) {
+        const std::string path = config.scenarios_dir + "/scenes/" + name + ".json";
+        if (variant) {
+            // A variant of the scene drawn from its seed (a lab run's, feint-lab run --record),
+            // served at /scenes/NAME_variant_SEED.json for the clients to draw.
+            nlohmann::json doc = world::sceneVariant(world::Scene::readDocument(path), *variant);
+            const std::string key = doc.at("name").get<std::string>();
+            auto it = scenes.find(key);
+            if (it == scenes.end()) {
+                it =
+                    scenes
+                        .emplace(key, std::make_unique<world::Scene>(world::Scene::parse(doc, key)))
+                        .first;
+                generated_scenes.emplace(key + ".json", doc.dump());
+            }
+            return *it->second;
+        }
         auto it = scenes.find(name);
         if (it == scenes.end()) {
-            auto s = std::make_unique<world::Scene>(
-                world::Scene::load(config.scenarios_dir + "/scenes/" + name + ".json"));
+            auto s = std::make_unique<world::Scene>(world::Scene::load(path));
             it = scenes.emplace(name, std::move(s)).first;
         }
         return *it->second;
@@ -144,7 +162,7 @@ struct Server::Impl {
         }
         scenario.simulation.planner_threads =
             config.planner_threads > 0 ? config.planner_threads : sim::WorkerPool::defaultThreads();
-        const world::Scene& s = scene(scenario.scene);
+        const world::Scene& s = scene(scenario.scene, scenario.scene_variant);
         auto room = std::make_unique<Room>(
             name, std::move(scenario), s, *graph, *volumes, config.seed, &metrics,
             [this, name](std::vector<RoomOutput> outs) {
@@ -513,6 +531,10 @@ struct Server::Impl {
             }
         }
         if (path.rfind("/scenes/", 0) == 0) {
+            if (const auto g = generated_scenes.find(path.substr(8)); g != generated_scenes.end()) {
+                reply(websocketpp::http::status_code::ok, g->second, "application/json");
+                return;
+            }
             if (auto f = scene_files.serve(path.substr(8))) {
                 reply(websocketpp::http::status_code::ok, f->body, f->content_type);
                 return;

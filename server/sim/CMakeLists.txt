@@ -1,5 +1,5 @@
-add_library(feint_sim STATIC AdaptiveBudget.cpp AvatarOverlaps.cpp CommandDirection.cpp CommitSchedule.cpp DitherWatch.cpp RoomScenario.cpp
-  RouteFollower.cpp Simulation.cpp WorkerPool.cpp)
+add_library(feint_sim STATIC AdaptiveBudget.cpp AvatarOverlaps.cpp CommandDirection.cpp CommitSchedule.cpp DitherWatch.cpp PilotProbe.cpp
+  RoomScenario.cpp RouteFollower.cpp Simulation.cpp WorkerPool.cpp)
 find_package(Threads REQUIRED)
 add_library(feint::sim ALIAS feint_sim)
 target_include_directories(feint_sim PUBLIC ${PROJECT_SOURCE_DIR}/server)

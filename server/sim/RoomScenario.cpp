@@ -28,6 +28,9 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
     r.name = doc["name"].get<std::string>();
     r.description = doc.value("description", "");
     r.scene = doc["scene"].get<std::string>();
+    if (doc.contains("scene_variant")) {
+        r.scene_variant = doc["scene_variant"].get<std::uint32_t>();
+    }
     r.simulation.tick_hz = doc.value("tick_hz", 60.0);
     r.simulation.count_collisions = false;
     if (doc.contains("avatars")) {
@@ -78,6 +81,9 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         }
         if (sc.contains("route")) {
             r.script_route = sc["route"].get<std::string>();
+        }
+        if (sc.contains("probe")) {
+            r.script_probe_seed = sc["probe"].value("seed", 1u);
         }
     }
     if (doc.contains("wander")) {

@@ -34,6 +34,9 @@ struct RoomScenario {
     std::string name;
     std::string description;
     std::string scene = "arena";  ///< a scene of scenarios/scenes/
+    /// When set, the room plays the variant of its scene drawn from this seed
+    /// (world::sceneVariant), as a lab run of scene variants did.
+    std::optional<std::uint32_t> scene_variant;
     int avatar_count = 0;
     double avatar_spacing_m = 3.0;  ///< grid spacing of the crowd around the spawn points
     bool launcher_enabled = false;
@@ -49,10 +52,12 @@ struct RoomScenario {
     /// scene's "forward").
     std::optional<world::Command> avatar_command;
     /// The lab's scripted agents, for a room that re-runs a lab run: a shooter firing at the
-    /// first avatar (fig6_21), and the name of a scene route the first avatar follows by
-    /// commands (the maze of fig6_15).
+    /// first avatar (fig6_21), the name of a scene route the first avatar follows by commands
+    /// (the maze of fig6_15), and the pilot probe that steers it (the response experiment).
     std::optional<world::ShooterSettings> script_shooter;
     std::optional<std::string> script_route;
+    /// The lab's pilot probe on the first avatar (the response experiment), seeded so.
+    std::optional<std::uint32_t> script_probe_seed;
     SimulationSettings simulation;
     FireRules fire;
 

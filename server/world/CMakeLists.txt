@@ -14,6 +14,7 @@ add_library(feint_world STATIC
   Route.cpp
   Scene.cpp
   SceneFile.cpp
+  SceneVariant.cpp
   SegmentHitsBox.cpp
   Shooter.cpp
   World.cpp

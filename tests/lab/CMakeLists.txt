@@ -2,7 +2,6 @@ feint_unit_tests(feint_lab_tests
   SOURCES
     CheckCommandTest.cpp
     ExperimentSpecTest.cpp
-    SceneVariantTest.cpp
   LIBS feint::lab)
 
 # The thesis' trends through the real program (feint-lab run ... --quick, about 40 s in all).

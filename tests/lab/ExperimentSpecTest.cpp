@@ -245,12 +245,21 @@ TEST_CASE("Run records: the room re-runs the point as the lab set it up") {
     CHECK(route.script_route == std::string("fixed"));
     CHECK(route.simulation.planner.command_strategy == feint::planner::Strategy::GoalOnly);
 
-    CHECK(feint::lab::unrecordable(spec, spec.points[0]) == std::nullopt);
-    CHECK(feint::lab::unrecordable(shooter, shooter.points[0]) == std::nullopt);
-    CHECK(feint::lab::unrecordable(maze, maze.points[0]) == std::nullopt);
+    // Every kind records: the probe and scene variants go with the room too.
     const ExperimentSpec probe = ExperimentSpec::parse(shipped("response"), "response.json");
-    CHECK(feint::lab::unrecordable(probe, probe.points[0]).has_value());
+    const feint::sim::RoomScenario steer = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(probe, 0, 1000).scenario.dump()), "r");
+    CHECK(steer.script_probe_seed == 1000u);
     const ExperimentSpec variants =
         ExperimentSpec::parse(shipped("scene_variants"), "scene_variants.json");
-    CHECK(feint::lab::unrecordable(variants, variants.points[0]).has_value());
+    const feint::sim::RoomScenario varied = feint::sim::RoomScenario::parse(
+        nlohmann::json::parse(feint::lab::runRecord(variants, 2, 1000).scenario.dump()), "v");
+    CHECK(varied.scene == "narrow_gap");
+    CHECK(varied.scene_variant == 1000u);
+    for (const ExperimentSpec* each : {&spec, &shooter, &maze, &probe, &variants}) {
+        CHECK(feint::lab::unrecordable(*each) == std::nullopt);
+    }
+    nlohmann::ordered_json doc = shipped("fig6_25d");
+    doc["budget"]["mode"] = "wall_clock";
+    CHECK(feint::lab::unrecordable(ExperimentSpec::parse(doc, "w")).has_value());
 }

@@ -1,6 +1,7 @@
 // Runs the lab writes for the server (feint-lab run --record): the room re-runs the lab's run
 // exactly (feint-server --replay checks the world hash at the recorded end), for a scene, random
-// rockets, the scripted shooter and the maze; a kind a room cannot play is named, not written.
+// rockets, the scripted shooter, the maze, the pilot probe and scene variants; a wall-clock
+// budget is named and not written.
 
 #include "LabRunFixture.h"
 
@@ -83,16 +84,20 @@ TEST_CASE("Lab: a recorded run replays on the server to the same world hash") {
     fs::remove_all(dir);
 }
 
-TEST_CASE("Lab: the scripted shooter and the maze's route replay in a room too") {
-    // fig6_21's shooter from 10 m at 0.05 ms a frame, and fig6_15's maze at 15 ms goal only.
+TEST_CASE("Lab: the shooter, the maze's route, the pilot probe and scene variants replay too") {
+    // fig6_21's shooter from 10 m at 0.05 ms a frame, fig6_15's maze at 15 ms goal only, the
+    // response experiment's pilot probe and a variant of scene C.
     const fs::path dir = scratch("scripts");
     const auto [status, out] =
         run(bin("feint-lab") + " run \"" + feint::test::experimentFile("fig6_21") + "\" \"" +
-            feint::test::experimentFile("fig6_15") + "\" --quick --quiet --jobs 2 --out \"" +
+            feint::test::experimentFile("fig6_15") + "\" \"" +
+            feint::test::experimentFile("response") + "\" \"" +
+            feint::test::experimentFile("scene_variants") + "\" --quick --quiet --jobs 2 --out \"" +
             (dir / "out").string() + "\" --record \"" + dir.string() + "\"");
     INFO(out);
     REQUIRE(status == 0);
-    for (const std::string room : {"fig6_21_p9", "fig6_15_p4"}) {
+    for (const std::string room :
+         {"fig6_21_p9", "fig6_15_p4", "response_p0", "scene_variants_p2"}) {
         INFO(room);
         const auto [replayed, report] = run(bin("feint-server") + " --port 0 --replay \"" +
                                             (dir / (room + ".recording")).string() + "\"");
@@ -103,17 +108,24 @@ TEST_CASE("Lab: the scripted shooter and the maze's route replay in a room too")
     fs::remove_all(dir);
 }
 
-TEST_CASE("Lab: --record names the points a room cannot play, and --watch refuses inputs") {
+TEST_CASE("Lab: --record refuses a wall-clock budget, and --watch refuses inputs") {
     const fs::path dir = scratch("refuse");
+    fs::create_directories(dir);
+    // The same rockets with a wall-clock budget: its runs do not come out the same twice.
+    {
+        std::ifstream in(feint::test::experimentFile("fig6_25a"));
+        nlohmann::json doc = nlohmann::json::parse(in);
+        doc["budget"]["mode"] = "wall_clock";
+        std::ofstream(dir / "fig6_25a.json") << doc.dump(2);
+    }
     const auto [status, out] =
-        run(bin("feint-lab") + " run \"" + feint::test::experimentFile("response") +
-            "\" --quick --jobs 2 --out \"" + (dir / "out").string() + "\" --record \"" +
-            dir.string() + "\"");
+        run(bin("feint-lab") + " run \"" + (dir / "fig6_25a.json").string() + "\" --scenarios \"" +
+            FEINT_SCENARIOS_DIR + "\" --quick --jobs 2 --out \"" + (dir / "out").string() +
+            "\" --record \"" + dir.string() + "\"");
     INFO(out);
     REQUIRE(status == 0);
-    CHECK(out.find("response: 2 point(s) not recorded") != std::string::npos);
-    CHECK(out.find("pilot probe") != std::string::npos);
-    CHECK_FALSE(fs::exists(dir / "response_p0.recording"));
+    CHECK(out.find("fig6_25a: not recorded: a wall-clock budget") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "fig6_25a_p0.recording"));
     // A server recording with an input cannot be played live (a live room's inputs are its
     // clients'): the line is named.
     fs::create_directories(dir);

@@ -18,6 +18,7 @@ feint_unit_tests(feint_world_tests
     SceneErrorsTest.cpp
     SceneSizingTest.cpp
     SceneTest.cpp
+    SceneVariantTest.cpp
     SegmentHitsBoxTest.cpp
     WorldTest.cpp
   LIBS feint_world_test_support feint::world)

@@ -1,10 +1,11 @@
 // A lab run watched in the browser: feint-lab run --record writes the points of Figure 6.25 D as
 // runs the server plays again, feint-server --watch serves one live, the lab page links to it,
-// and the link opens a spectator who follows the avatar and draws its tree while rockets fly.
+// and the link opens a spectator who follows the avatar and draws its tree while rockets fly. A
+// recorded run of a scene variant serves the variant's scene for the page to draw.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, mkdtempSync, rmSync } from 'node:fs';
+import { existsSync, mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import {
@@ -54,4 +55,29 @@ test('the lab page links to a recorded run, which plays live with the avatar fol
   await screenshot(page, 'replay');
   assert.deepEqual(page.errors, []);
   await page.close();
+});
+
+test('a recorded run of a scene variant serves the variant it plays', { skip: skip || false }, async () => {
+  const variants = mkdtempSync(path.join(os.tmpdir(), 'feint-watch-variant-'));
+  try {
+    execFileSync(LAB_BIN, ['run', path.join(REPO_DIR, 'scenarios/experiments/scene_variants.json'), '--quick',
+      '--quiet', '--jobs', '2', '--out', path.join(variants, 'out'), '--record', variants]);
+    // Point 2: scene C, its first repeat's variant (the seed the room file names).
+    const room = JSON.parse(readFileSync(path.join(variants, 'scene_variants_p2.json'), 'utf8'));
+    assert.equal(room.scene, 'narrow_gap');
+    const watched = await startServer(['--watch', path.join(variants, 'scene_variants_p2.recording')]);
+    try {
+      const expected = JSON.parse(execFileSync(LAB_BIN, ['variant',
+        path.join(REPO_DIR, 'scenarios/scenes/narrow_gap.json'), '--seed', String(room.scene_variant)]).toString());
+      const rooms = await (await fetch(`${watched.url}rooms`)).json();
+      assert.deepEqual(rooms.map((r) => [r.name, r.scene]), [['scene_variants_p2', expected.name]]);
+      const served = await fetch(`${watched.url}scenes/${expected.name}.json`);
+      assert.equal(served.status, 200);
+      assert.deepEqual(await served.json(), expected);
+    } finally {
+      await watched.stop();
+    }
+  } finally {
+    rmSync(variants, { recursive: true, force: true });
+  }
 });

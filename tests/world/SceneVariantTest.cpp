@@ -1,14 +1,14 @@
 #include "TestPaths.h"
 
-#include "lab/SceneVariant.h"
 #include "world/Scene.h"
+#include "world/SceneVariant.h"
 
 #include <catch2/catch.hpp>
 
 #include <fstream>
 #include <string>
 
-using feint::lab::sceneVariant;
+using feint::world::sceneVariant;
 
 namespace {
 

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-namespace feint::lab {
+namespace feint::sim {
 
 /// A pilot measuring how soon the avatar answers a new direction, the way an outside client
 /// measures it. It steers in a direction until the avatar walks on: over the last `steady_s`
@@ -38,9 +38,9 @@ class PilotProbe {
                glm::vec2 centre);
 
     /// Gives the command due now; call before each tick.
-    void beforeTick(sim::Simulation& sim, world::AvatarHandle avatar);
+    void beforeTick(Simulation& sim, world::AvatarHandle avatar);
     /// Reads the segments the tick appended; call after each tick.
-    void afterTick(sim::Simulation& sim, world::AvatarHandle avatar);
+    void afterTick(Simulation& sim, world::AvatarHandle avatar);
 
     /// Seconds from each reversal's command to its response, in order.
     const std::vector<double>& reversals() const { return m_reversals; }
@@ -68,4 +68,4 @@ class PilotProbe {
     std::vector<double> m_turns;
 };
 
-}  // namespace feint::lab
+}  // namespace feint::sim

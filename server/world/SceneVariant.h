@@ -4,7 +4,7 @@
 
 #include <cstdint>
 
-namespace feint::lab {
+namespace feint::world {
 
 /// How far a scene variant may move, and what it may add.
 struct SceneVariantRanges {
@@ -24,4 +24,4 @@ struct SceneVariantRanges {
 nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
                             const SceneVariantRanges& ranges = {});
 
-}  // namespace feint::lab
+}  // namespace feint::world

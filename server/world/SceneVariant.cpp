@@ -1,4 +1,4 @@
-#include "lab/SceneVariant.h"
+#include "world/SceneVariant.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace feint::lab {
+namespace feint::world {
 namespace {
 
 /// A uniform number in [lo, hi) from the generator's bits (the same on every standard library).
@@ -136,4 +136,4 @@ nlohmann::json sceneVariant(const nlohmann::json& scene, std::uint32_t seed,
     return out;
 }
 
-}  // namespace feint::lab
+}  // namespace feint::world

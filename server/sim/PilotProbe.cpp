@@ -1,10 +1,10 @@
-#include "lab/PilotProbe.h"
+#include "sim/PilotProbe.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 
-namespace feint::lab {
+namespace feint::sim {
 namespace {
 
 /// Walking on: at least this fast (m/s; the library walks at 0.95)...
@@ -22,7 +22,7 @@ PilotProbe::PilotProbe(const Settings& settings, const motion::MotionGraph& grap
       m_centre(centre),
       m_rng(settings.seed) {}
 
-void PilotProbe::beforeTick(sim::Simulation& sim, world::AvatarHandle avatar) {
+void PilotProbe::beforeTick(Simulation& sim, world::AvatarHandle avatar) {
     const double now = sim.world().time();
     if (!m_started) {
         m_started = true;
@@ -66,7 +66,7 @@ void PilotProbe::beforeTick(sim::Simulation& sim, world::AvatarHandle avatar) {
     }
 }
 
-void PilotProbe::afterTick(sim::Simulation& sim, world::AvatarHandle avatar) {
+void PilotProbe::afterTick(Simulation& sim, world::AvatarHandle avatar) {
     const motion::MotionLibrary& source = m_graph.source();
     const world::Avatar* a = sim.world().avatar(avatar);
     for (const world::WorldEvent& e : sim.events()) {
@@ -113,4 +113,4 @@ void PilotProbe::record(double seconds) {
     m_track.clear();
 }
 
-}  // namespace feint::lab
+}  // namespace feint::sim
