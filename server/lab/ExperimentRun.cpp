@@ -1,8 +1,7 @@
 #include "lab/ExperimentRun.h"
 
-#include "lab/RunRecord.h"
-
 #include "lab/Progress.h"
+#include "lab/RunRecord.h"
 
 #include <algorithm>
 #include <atomic>
@@ -57,7 +56,8 @@ nlohmann::ordered_json clipsUsedJson(const RunTally& t, const LabData& data) {
     return clips;
 }
 
-// The first repeat of every point that a room can play, as run records (RunRecord).
+// The first repeat of every point as a run a room plays again (RunRecord), unless the
+// experiment's runs cannot be (said on the progress stream).
 void writeRecords(const ExperimentSpec& spec, const LabData& data, const RunOptions& options,
                   std::uint32_t seed, const std::vector<RunTally>& tallies, std::size_t repeats) {
     if (const std::optional<std::string> no = unrecordable(spec)) {
