@@ -132,14 +132,14 @@ def main():
                  ""]
         # The same points on the server's graph, when they were run (results/NAME.warps.json):
         # side by side with the thesis' graph in one table.
-        warps_path = os.path.join(results_dir, name + ".warps.json")
-        rw = json.load(open(warps_path)) if os.path.exists(warps_path) else None
         # Every graph the experiment was run on is listed for the lab page (which draws each);
         # the table sets the warps graph beside the thesis'.
         others = [g for g in ("warps", "exits")
                   if os.path.exists(os.path.join(results_dir, f"{name}.{g}.json"))]
         if others:
             graphs[name] = ["thesis"] + others
+        rw = (json.load(open(os.path.join(results_dir, name + ".warps.json")))
+              if "warps" in others else None)
         if rw:
             body += ["Beside the thesis' graph, the same points on the warps graph "
                      "(`--motion-graph warps`: the thesis' graph with bounded warps of its walking "

@@ -17,14 +17,10 @@
 namespace feint::lab {
 namespace {
 
-// Health large enough that no run ends the avatar (a hit takes 10); the planner's M_blood
-// looks at health differences only. Kept within float precision (the tree stores floats).
-constexpr double kInitialHealth = 100000.0;
-
 sim::SimulationSettings settingsFor(const ExperimentSpec& spec, const ExperimentPoint& p) {
     sim::SimulationSettings s;
     s.tick_hz = spec.budget.tick_hz;
-    s.world.initial_health = kInitialHealth;
+    s.world.initial_health = kLabHealth;
     s.planner_threads = 0;
     s.planner = planner::plannerSettingsFromJson(p.planner, s.planner);
     if (p.nodes_per_s) {
@@ -34,7 +30,7 @@ sim::SimulationSettings settingsFor(const ExperimentSpec& spec, const Experiment
     } else {
         s.budget.nodes_per_tick = spec.budget.nodesPerTick(p.ms_per_frame);
     }
-    const bool commands = spec.kind == ExperimentKind::Scenes || spec.kind == ExperimentKind::Maze;
+    const bool commands = followsCommand(spec.kind);
     if (p.strategy) {
         if (commands) {
             s.planner.command_strategy = *p.strategy;
@@ -121,6 +117,27 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
 
 }  // namespace
 
+world::RocketLauncherSettings launcherFor(const ExperimentPoint& p, std::uint32_t seed) {
+    world::RocketLauncherSettings l;
+    l.pitch_deg = p.pitch_deg;
+    l.dist_m = p.dist_m;
+    l.speed_mps = p.speed_mps;
+    l.max_alive = p.max_alive;
+    l.min_interval_s = p.min_interval_s;
+    l.lead = p.lead;
+    l.seed = seed;
+    return l;
+}
+
+world::ShooterSettings shooterFor(const ExperimentPoint& p, std::uint32_t seed) {
+    world::ShooterSettings s;
+    s.distance_m = p.fire_distance_m;
+    s.speed_mps = p.shot_speed_mps;
+    s.reload_s = p.reload_s;
+    s.seed = seed;
+    return s;
+}
+
 RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const LabData& data,
                   std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder) {
     std::optional<world::Scene> variant;
@@ -203,15 +220,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             break;
         }
         case ExperimentKind::RandomRockets: {
-            world::RocketLauncherSettings l;
-            l.pitch_deg = p.pitch_deg;
-            l.dist_m = p.dist_m;
-            l.speed_mps = p.speed_mps;
-            l.max_alive = p.max_alive;
-            l.min_interval_s = p.min_interval_s;
-            l.lead = p.lead;
-            l.seed = seed;
-            sim.addLauncher(l, avatar);
+            sim.addLauncher(launcherFor(p, seed), avatar);
             while (sim.world().time() < duration_s) {
                 tick();
                 tallyTick(sim, avatar, seen_commits, t);
@@ -219,12 +228,7 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             break;
         }
         case ExperimentKind::Shooter: {
-            world::ShooterSettings s;
-            s.distance_m = p.fire_distance_m;
-            s.speed_mps = p.shot_speed_mps;
-            s.reload_s = p.reload_s;
-            s.seed = seed;
-            world::Shooter shooter(s);
+            world::Shooter shooter(shooterFor(p, seed));
             while (sim.world().time() < duration_s) {
                 // The shooter acts in the input phase, before the world steps, like a client.
                 tick([&]() { shooter.update(sim.world(), avatar); });

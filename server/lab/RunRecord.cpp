@@ -1,5 +1,6 @@
 #include "lab/RunRecord.h"
 
+#include "lab/PointRunner.h"
 #include "world/Command.h"
 
 #include <filesystem>
@@ -10,9 +11,6 @@ namespace feint::lab {
 namespace {
 
 namespace fs = std::filesystem;
-
-// The lab's avatar health (PointRunner): no run ends it.
-constexpr double kLabHealth = 100000.0;
 
 }  // namespace
 
@@ -40,29 +38,33 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
     }
     s["tick_hz"] = spec.budget.tick_hz;
     nlohmann::ordered_json avatars = {{"count", 1}, {"health", kLabHealth}};
-    // As PointRunner: the strategy under test is the command strategy where a command is
-    // followed (a scene's forward, the maze's route), else the dodge strategy.
-    const bool commands = spec.kind == ExperimentKind::Scenes || spec.kind == ExperimentKind::Maze;
     if (spec.kind == ExperimentKind::Scenes) {
         avatars["command"] = std::string(world::commandName(world::Command::Forward));
     }
     s["avatars"] = avatars;
+    // The launcher and the shooter as runPoint sets them up, written field by field.
     if (spec.kind == ExperimentKind::Shooter) {
+        const world::ShooterSettings sh = shooterFor(p, seed);
         s["script"] = {{"shooter",
-                        {{"distance_m", p.fire_distance_m},
-                         {"speed_mps", p.shot_speed_mps},
-                         {"reload_s", p.reload_s},
-                         {"seed", seed}}}};
+                        {{"distance_m", sh.distance_m},
+                         {"speed_mps", sh.speed_mps},
+                         {"reload_s", sh.reload_s},
+                         {"seed", sh.seed}}}};
     } else if (spec.kind == ExperimentKind::Maze) {
         s["script"] = {{"route", p.route}};
     } else if (spec.kind == ExperimentKind::Response) {
         s["script"] = {{"probe", {{"seed", seed}}}};
     }
     if (spec.kind == ExperimentKind::RandomRockets) {
-        s["launcher"] = {{"enabled", true},          {"pitch_deg", p.pitch_deg},
-                         {"dist_m", p.dist_m},       {"speed_mps", p.speed_mps},
-                         {"max_alive", p.max_alive}, {"min_interval_s", p.min_interval_s},
-                         {"lead", p.lead},           {"seed", seed}};
+        const world::RocketLauncherSettings l = launcherFor(p, seed);
+        nlohmann::ordered_json pitch = nullptr;
+        if (l.pitch_deg) {
+            pitch = *l.pitch_deg;
+        }
+        s["launcher"] = {{"enabled", true},          {"pitch_deg", pitch},
+                         {"dist_m", l.dist_m},       {"speed_mps", l.speed_mps},
+                         {"max_alive", l.max_alive}, {"min_interval_s", l.min_interval_s},
+                         {"lead", l.lead},           {"seed", l.seed}};
     } else {
         s["launcher"] = {{"enabled", false}};
     }
@@ -74,7 +76,7 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
     }
     nlohmann::ordered_json planner = nlohmann::ordered_json::parse(p.planner.dump());
     if (p.strategy) {
-        planner[commands ? "command_strategy" : "dodge_strategy"] =
+        planner[followsCommand(spec.kind) ? "command_strategy" : "dodge_strategy"] =
             planner::strategyName(*p.strategy);
     }
     planner["analysis"] = planner::analysisName(p.analysis);
