@@ -93,6 +93,29 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
         p.reload_s = number(value, 0.0, 60.0, "seconds in [0, 60]");
     } else if (name == "route") {
         p.route = text(value);
+    } else if (name == "avoidance") {
+        // Shorthand for the planner's two settings of avatars as obstacles.
+        const std::string v = value.is_string() ? value.get<std::string>() : std::string();
+        if (v != "off" && v != "priorities" && v != "reservations") {
+            throw std::invalid_argument("expected off, priorities or reservations");
+        }
+        nlohmann::json merged = p.planner;
+        merged["avoid_avatars"] = v != "off";
+        merged["avoid_avatars_reserve"] = v == "reservations";
+        p.planner = plannerObject(merged);
+    } else if (name == "group_size") {
+        p.group_size = integer(value, 1, 500, "an integer in [1, 500]");
+    } else if (name == "abreast") {
+        p.abreast = integer(value, 1, 100, "an integer in [1, 100]");
+    } else if (name == "spacing_m") {
+        p.spacing_m = number(value, 0.5, 100.0, "metres in [0.5, 100]");
+    } else if (name == "gap_m") {
+        p.gap_m = number(value, 1.0, 1000.0, "metres in [1, 1000]");
+    } else if (name == "rockets") {
+        if (!value.is_boolean()) {
+            throw std::invalid_argument("expected true or false");
+        }
+        p.rockets = value.get<bool>();
     } else if (name == "nodes_per_s") {
         p.nodes_per_s = number(value, 0.1, 1.0e6, "expansions a second in [0.1, 1e6]");
     } else if (name == "planner") {

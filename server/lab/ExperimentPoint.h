@@ -34,6 +34,13 @@ struct ExperimentPoint {
     double shot_speed_mps = 25.0;   ///< scripted shooter: rocket speed (metres per second)
     double reload_s = 0.5;          ///< scripted shooter: pause after a rocket ends (seconds)
     std::string route = "fixed";    ///< maze: the scene's route to follow
+    int group_size = 20;            ///< crossing: avatars a group
+    int abreast = 4;                ///< crossing: a group's width in avatars
+    double spacing_m = 1.5;         ///< crossing: between neighbours of a group (metres)
+    double gap_m = 12.0;            ///< crossing: between the groups' fronts (metres)
+    /// crossing: every avatar has a random-rocket launcher of its own (the point's launcher
+    /// settings, as random_rockets)
+    bool rockets = false;
     /// Planner settings the experiment changes from Feint's defaults (fields of
     /// PlannerSettings as in scenario JSON, e.g. the thesis' tree without a horizon), applied
     /// before strategy, analysis and max_depth, which have parameters of their own.

@@ -123,6 +123,22 @@ nlohmann::ordered_json rowFor(const ExperimentSpec& spec, const ExperimentPoint&
             row["simulated_s"] = round6(t.sim_s);
             break;
         }
+        case ExperimentKind::Crossing: {
+            const double minutes = t.avatar_s / 60.0;
+            row["overlap_ticks"] = t.overlap_ticks;
+            row["overlaps_per_avatar_minute"] =
+                round6(minutes > 0.0 ? static_cast<double>(t.overlap_ticks) / minutes : 0.0);
+            row["crossings"] = t.crossings;
+            row["crossings_per_avatar_minute"] =
+                round6(minutes > 0.0 ? static_cast<double>(t.crossings) / minutes : 0.0);
+            nlohmann::ordered_json hit = estimateJson(proportion(t.hits, t.ended()));
+            hit["hits"] = t.hits;
+            row["hit_rate"] = hit;
+            row["rockets_launched"] = t.launched;
+            row["runs"] = t.runs;
+            row["simulated_s"] = round6(t.sim_s);
+            break;
+        }
         case ExperimentKind::Response: {
             std::vector<double> all = t.reversal_s;
             all.insert(all.end(), t.turn_s.begin(), t.turn_s.end());
@@ -149,6 +165,8 @@ std::string defaultMetric(ExperimentKind kind) {
             return "remaining_nodes";
         case ExperimentKind::Response:
             return "response_p50_ms";
+        case ExperimentKind::Crossing:
+            return "overlaps_per_avatar_minute";
         default:
             return "hit_rate";
     }

@@ -27,6 +27,9 @@ ExperimentKind kindFromName(const std::string& name) {
     if (name == "response") {
         return ExperimentKind::Response;
     }
+    if (name == "crossing") {
+        return ExperimentKind::Crossing;
+    }
     return ExperimentKind::RandomRockets;  // the schema allows nothing else
 }
 
@@ -55,6 +58,8 @@ std::string experimentKindName(ExperimentKind kind) {
             return "shooter";
         case ExperimentKind::Response:
             return "response";
+        case ExperimentKind::Crossing:
+            return "crossing";
     }
     return "random_rockets";
 }

@@ -23,7 +23,8 @@ enum class ExperimentKind {
     Maze,           ///< 6.2.3: the route follower through the maze; remaining nodes
     RandomRockets,  ///< 6.3.3-6.3.5: Figure 6.23's launcher; hit rate
     Shooter,        ///< 6.3.2: the scripted shooter; hit rate
-    Response        ///< a pilot's new directions: command to the first clip serving it
+    Response,       ///< a pilot's new directions: command to the first clip serving it
+    Crossing        ///< two groups walking through each other (sim::CrossingGroups)
 };
 
 /// How a thesis budget in milliseconds per frame becomes the planner's budget per tick.

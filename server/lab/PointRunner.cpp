@@ -1,5 +1,6 @@
 #include "lab/PointRunner.h"
 
+#include "sim/CrossingGroups.h"
 #include "sim/PilotProbe.h"
 #include "sim/RouteFollower.h"
 #include "sim/Simulation.h"
@@ -115,6 +116,12 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
     t.world_hash = sim.world().hash();
 }
 
+// crossing: the two groups in the middle of the scene, shuttling for the run; with rockets,
+// each avatar has a launcher of its own, seeded apart.
+void runCrossing(sim::Simulation& sim, const world::Scene& scene, const ExperimentPoint& p,
+                 std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder,
+                 RunTally& t);
+
 }  // namespace
 
 world::RocketLauncherSettings launcherFor(const ExperimentPoint& p, std::uint32_t seed) {
@@ -155,6 +162,11 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
         throw std::invalid_argument("scene '" + p.scene + "' has no spawn point");
     }
     sim::Simulation sim(scene, data.graph, data.volumes, settingsFor(spec, p));
+    if (spec.kind == ExperimentKind::Crossing) {
+        RunTally t;
+        runCrossing(sim, scene, p, seed, duration_s, recorder, t);
+        return t;
+    }
     // One tick, seen by the recorder if any; `inputs` runs in the tick's input phase.
     const auto tick = [&sim, recorder](const std::function<void()>& inputs = {}) {
         sim.tick(inputs);
@@ -237,6 +249,8 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
             t.blocked_shots = shooter.blocked();
             break;
         }
+        case ExperimentKind::Crossing:
+            break;  // runCrossing
         case ExperimentKind::Response: {
             sim::PilotProbe::Settings s;
             s.seed = seed;
@@ -256,5 +270,46 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
     finish(sim, avatar, t);
     return t;
 }
+
+namespace {
+
+void runCrossing(sim::Simulation& sim, const world::Scene& scene, const ExperimentPoint& p,
+                 std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder,
+                 RunTally& t) {
+    sim::CrossingGroups::Settings g;
+    g.size = p.group_size;
+    g.abreast = p.abreast;
+    g.spacing_m = static_cast<float>(p.spacing_m);
+    g.gap_m = static_cast<float>(p.gap_m);
+    const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
+    const glm::vec2 forward = scene.forward();
+    sim::CrossingGroups groups(sim, g, centre - 0.5f * g.gap_m * forward, forward);
+    if (p.rockets) {
+        std::uint32_t k = 0;
+        for (const world::AvatarHandle a : groups.avatars()) {
+            sim.addLauncher(launcherFor(p, seed * 1000u + k++), a);
+        }
+    }
+    if (recorder != nullptr) {
+        recorder->observe(sim.world());
+    }
+    t.runs = 1;
+    const world::AvatarHandle first = groups.avatars().front();
+    std::int64_t seen_commits = 0;
+    while (sim.world().time() < duration_s) {
+        sim.tick();
+        if (recorder != nullptr) {
+            recorder->observe(sim.world());
+        }
+        groups.afterTick(sim);
+        tallyTick(sim, first, seen_commits, t);
+        t.overlap_ticks += sim.lastProfile().overlap_ticks;
+    }
+    t.crossings = groups.crossings();
+    t.avatar_s = sim.world().time() * static_cast<double>(groups.avatars().size());
+    finish(sim, first, t);
+}
+
+}  // namespace
 
 }  // namespace feint::lab

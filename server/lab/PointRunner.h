@@ -33,7 +33,8 @@ constexpr double kLabHealth = 100000.0;
 /// Whether the strategy under test is the command strategy (a scene's forward, the maze's
 /// route) rather than the dodge strategy.
 inline bool followsCommand(ExperimentKind kind) {
-    return kind == ExperimentKind::Scenes || kind == ExperimentKind::Maze;
+    return kind == ExperimentKind::Scenes || kind == ExperimentKind::Maze ||
+           kind == ExperimentKind::Crossing;
 }
 
 /// The random-rocket launcher of a point, seeded (random_rockets).

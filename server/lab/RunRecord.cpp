@@ -18,6 +18,9 @@ std::optional<std::string> unrecordable(const ExperimentSpec& spec) {
     if (spec.budget.wall_clock) {
         return "a wall-clock budget does not run the same twice";
     }
+    if (spec.kind == ExperimentKind::Crossing) {
+        return "a room has no crossing groups yet";
+    }
     return std::nullopt;
 }
 

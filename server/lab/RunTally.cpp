@@ -24,6 +24,9 @@ void RunTally::merge(const RunTally& o) {
     }
     reversal_s.insert(reversal_s.end(), o.reversal_s.begin(), o.reversal_s.end());
     turn_s.insert(turn_s.end(), o.turn_s.begin(), o.turn_s.end());
+    overlap_ticks += o.overlap_ticks;
+    avatar_s += o.avatar_s;
+    crossings += o.crossings;
 }
 
 }  // namespace feint::lab

@@ -37,6 +37,10 @@ struct RunTally {
     // clip that serves it, in the order given.
     std::vector<double> reversal_s;  ///< the direction reversed
     std::vector<double> turn_s;      ///< a quarter turn
+    // Avatars among avatars (crossing).
+    std::int64_t overlap_ticks = 0;  ///< avatar-ticks with a part inside another avatar
+    double avatar_s = 0.0;           ///< avatars times simulated seconds
+    std::int64_t crossings = 0;      ///< ends of their walks reached (sim::CrossingGroups)
 
     /// Rockets that ended (hit, exploded or expired); still flying at the end do not count.
     std::int64_t ended() const { return hits + exploded + expired; }

@@ -19,6 +19,7 @@ add_library(feint_motion STATIC
   PoseVectors.cpp
   Placement.cpp
   SegmentPlayback.cpp
+  StopPaths.cpp
   Skeleton.cpp
   synth/ClipRecipes.cpp
   synth/CrawlBuilder.cpp

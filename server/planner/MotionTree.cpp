@@ -32,6 +32,9 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
     : m_context(context),
       m_settings(settings),
       m_pool(static_cast<std::size_t>(std::max(settings.node_capacity, 16))) {
+    m_reserve = settings.avoid_avatars && settings.avoid_avatars_reserve &&
+                context.stops != nullptr && context.forecast != nullptr &&
+                context.avatars != nullptr;
     // The margin (see reachMarginM()): a node's frames stay within the farthest ground point
     // of its clip from its start, and its parts within the clip's bound around it.
     const motion::MotionLibrary& lib = *context.library;
@@ -131,6 +134,12 @@ void MotionTree::reset(const motion::MotionSegment& playing, float health) {
     m_cameras.clear();
     updateDodging();
     pushFrontier(m_root, root.priority);
+}
+
+void MotionTree::restart(const motion::MotionSegment& playing) {
+    const TreeCounters kept = m_counters;
+    reset(playing, m_root_health);
+    m_counters = kept;
 }
 
 motion::MotionSegment MotionTree::playing() const {

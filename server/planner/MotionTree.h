@@ -50,6 +50,10 @@ class MotionTree {
 
     /// Starts over from the clip being played now.
     void reset(const motion::MotionSegment& playing, float health);
+    /// Starts over from another clip than the one it committed last, which the simulation
+    /// played instead (sim::Simulation's reservations): the health, the command and the
+    /// counters are kept; rockets are looked at again at the next setThreats.
+    void restart(const motion::MotionSegment& playing);
 
     /// The commanded direction on the ground (world x, z; normalised here), or none.
     void setCommand(std::optional<glm::vec2> direction);
@@ -220,9 +224,13 @@ class MotionTree {
     /// (only those in `moved` when given) as the forecast has them now; a node that meets one
     /// collides and loses its subtree, and the tree is re-scored.
     void recheckNodes(const std::vector<world::AvatarHandle>* moved);
+    /// The root child to commit instead of `chosen` if its clip and the way to rest from there
+    /// meet a neighbour's reservation: the next best clear one, else the first clip of the
+    /// root's own way to rest (PlannerSettings::avoid_avatars_reserve).
+    NodeIndex clearOfReservations(NodeIndex chosen);
     /// Whether this avatar yields to `other` (PlannerSettings::avoid_avatars_by_priority).
     bool yieldsTo(world::AvatarHandle other) const {
-        return !m_settings.avoid_avatars_by_priority || other.index < m_self.index;
+        return m_reserve || !m_settings.avoid_avatars_by_priority || other.index < m_self.index;
     }
     /// The first frame of a clip instance at which a part box overlaps a gathered neighbour's
     /// (at that frame's time), within the avoidance horizon; nullopt when clear. `clip_box`
@@ -317,6 +325,10 @@ class MotionTree {
     std::optional<glm::vec2> m_command;
     std::pair<int, int> m_loop{0, 0};  ///< source clips of a loop being broken, or none
     world::AvatarHandle m_self;
+    /// Reservations (PlannerSettings::avoid_avatars_reserve, with stop paths in the context).
+    bool m_reserve = false;
+    std::size_t m_self_hint = 0;  ///< where m_self was in the forecast last time
+    std::vector<motion::MotionSegment> m_reserve_motion;  ///< clearOfReservations()'s scratch
     // scratch: gatherNeighbours' answer (forecast indices, their boxes over the span), and
     // those of them whose box meets one clip instance's
     std::vector<std::uint32_t> m_neighbours;

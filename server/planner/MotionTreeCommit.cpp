@@ -3,6 +3,10 @@
 
 #include "planner/MotionTree.h"
 
+#include "motion/StopPaths.h"
+#include "world/AvatarForecast.h"
+#include "world/AvatarGrid.h"
+
 #include <algorithm>
 
 namespace feint::planner {
@@ -35,6 +39,9 @@ motion::MotionSegment MotionTree::commit() {
         chosen = choice.child;
     } else {
         ++m_counters.single_child_commits;
+    }
+    if (m_reserve) {
+        chosen = clearOfReservations(chosen);
     }
     if (m_pool[chosen].dead()) {
         ++m_counters.all_collided_commits;
@@ -98,6 +105,50 @@ motion::MotionSegment MotionTree::commit() {
     m_counters.expansions_since_commit = 0;
     rescoreAll();
     return playing();
+}
+
+NodeIndex MotionTree::clearOfReservations(NodeIndex chosen) {
+    const world::AvatarForecast& forecast = *m_context.forecast;
+    const world::AvatarGrid& grid = *m_context.avatars;
+    const motion::StopPaths& stops = *m_context.stops;
+    const motion::MotionLibrary& lib = *m_context.library;
+    const std::optional<std::size_t> self = forecast.indexOf(m_self, m_self_hint);
+    if (forecast.size() == 0 || grid.size() != forecast.size()) {
+        return chosen;  // no neighbours this tick
+    }
+    m_self_hint = self.value_or(0);
+    const std::size_t me = self.value_or(forecast.size());
+    // Each root child found to meet a reservation is marked collided, so that the analysis
+    // chooses among the others; the first clear one is taken.
+    while (!m_pool[chosen].dead()) {
+        TreeNode& n = m_pool[chosen];
+        m_reserve_motion.clear();
+        m_reserve_motion.push_back({n.clip, m_root_time_s + n.t_rel_s, n.placement});
+        world::AvatarForecast::appendWayToRest(
+            lib, stops, m_reserve_motion, forecast.time() + world::AvatarForecast::kMaxWindowS);
+        const std::optional<double> contact = forecast.firstContact(grid, me, m_reserve_motion);
+        if (!contact) {
+            return chosen;
+        }
+        ++m_counters.reserve_refusals;
+        n.flags |= TreeNode::kCollided;
+        const double into_s = *contact - (m_root_time_s + n.t_rel_s);
+        n.collision_frame = static_cast<std::uint8_t>(std::clamp(
+            static_cast<int>(into_s * lib.fps()), 0, std::min(255, lib.clip(n.clip).frameCount())));
+        n.priority = 0.0f;
+        chosen = chooseChild().child;
+    }
+    // Nothing is clear: the root's own way to rest is, as every neighbour's commit kept clear
+    // of it (only a clip the simulation forced, or avatars placed inside one another, break
+    // that).
+    const int stop = stops.next(m_pool[m_root].clip);
+    for (NodeIndex c = m_pool[m_root].first_child; c != kNoNode; c = m_pool[c].next_sibling) {
+        if (m_pool[c].clip == stop) {
+            ++m_counters.reserve_stops;
+            return c;
+        }
+    }
+    return chosen;
 }
 
 }  // namespace feint::planner

@@ -3,6 +3,7 @@
 namespace feint::motion {
 class MotionGraph;
 class MotionLibrary;
+class StopPaths;
 }  // namespace feint::motion
 namespace feint::world {
 class AvatarForecast;
@@ -27,6 +28,8 @@ struct PlannerContext {
     /// avatars are obstacles to a tree's nodes. Read-only while trees grow.
     const world::AvatarGrid* avatars = nullptr;
     const world::AvatarForecast* forecast = nullptr;
+    /// Every piece's quickest way to rest (PlannerSettings::avoid_avatars_reserve).
+    const motion::StopPaths* stops = nullptr;
 };
 
 }  // namespace feint::planner

@@ -148,7 +148,8 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
             s.still_radius_m = number(v, key, 0.0f, 10.0f);
         } else if (key == "common_horizon" || key == "prefer_short_clips_when_dodging" ||
                    key == "filter_threats_by_reach" || key == "prune_when_full" ||
-                   key == "avoid_avatars" || key == "avoid_avatars_by_priority") {
+                   key == "avoid_avatars" || key == "avoid_avatars_by_priority" ||
+                   key == "avoid_avatars_reserve") {
             if (!v.is_boolean()) {
                 throw std::invalid_argument("planner field '" + key + "': expected a boolean");
             }
@@ -158,6 +159,7 @@ PlannerSettings plannerSettingsFromJson(const nlohmann::json& object, PlannerSet
                           : key == "filter_threats_by_reach" ? s.filter_threats_by_reach
                           : key == "prune_when_full"         ? s.prune_when_full
                           : key == "avoid_avatars"           ? s.avoid_avatars
+                          : key == "avoid_avatars_reserve"   ? s.avoid_avatars_reserve
                                                              : s.avoid_avatars_by_priority;
             field = v.get<bool>();
         } else {

@@ -76,6 +76,12 @@ struct PlannerSettings {
     /// last clip as played on past their queue (the way they are going), and those that yield
     /// to it as holding their last committed pose there. Off: every neighbour played on.
     bool avoid_avatars_by_priority = true;
+    /// Reservations (world::AvatarForecast): past a neighbour's committed motion, it stops the
+    /// quickest way and stands (motion::StopPaths), and a tree commits a clip only when the
+    /// clip and its own way to rest from there keep clear of every neighbour's reservation
+    /// (else it takes the next best, and at last the first clip of its own way to rest). With
+    /// it, avoid_avatars_by_priority decides nothing: every avatar assumes the same of all.
+    bool avoid_avatars_reserve = true;
     float command_mu_aging = 0.125f;  ///< eq. 7.5 while following a command, per second
     float mu_aging = 0.25f;           ///< eq. 7.5 otherwise (idle; dodging's goal_depth_aging)
     float mu_depth = 0.5f;            ///< eq. 7.12, per second

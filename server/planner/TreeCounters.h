@@ -23,6 +23,10 @@ struct TreeCounters {
     std::int64_t loops_broken = 0;          ///< loops between two opposite clips broken
     std::int64_t avatar_rechecks = 0;       ///< nodes checked again after neighbours' commits
     std::int64_t avatar_contacts = 0;       ///< of them, found to meet a neighbour now
+    /// Root children refused at commit: their way to rest met a neighbour's reservation.
+    std::int64_t reserve_refusals = 0;
+    /// Commits that took the first clip of the root's way to rest, nothing else being clear.
+    std::int64_t reserve_stops = 0;
     std::int64_t rockets_out_of_reach = 0;  ///< rockets left out by reach, summed over calls
     std::int64_t rockets_evicted = 0;       ///< tracked rockets given up for nearer ones
     std::int64_t rockets_passed_over = 0;   ///< within reach, farther than all 32 tracked

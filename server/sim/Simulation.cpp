@@ -1,5 +1,6 @@
 #include "sim/Simulation.h"
 
+#include "motion/SegmentPlayback.h"
 #include "planner/RocketIndex.h"
 #include "sim/CommandDirection.h"
 #include "world/Scene.h"
@@ -68,6 +69,11 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
         return sum / static_cast<double>(std::max<std::size_t>(1, lib.clips().size()));
     };
     m_nodes_per_clip = std::max(1.0, meanAdvance(m_graph.source()) / meanAdvance(m_library));
+    if (settings.planner.avoid_avatars && settings.planner.avoid_avatars_reserve) {
+        m_stops = std::make_unique<const motion::StopPaths>(library);
+        m_context.stops = m_stops.get();
+        m_forecast.setStopPaths(m_stops.get());
+    }
     m_agents.reserve(settings.world.max_avatars);
     if (settings.planner_threads > 0) {
         m_pool = std::make_unique<WorkerPool>(settings.planner_threads);
@@ -190,14 +196,17 @@ void Simulation::runUntil(double t_s) {
     }
 }
 
-void Simulation::applyCommits(Agent& a) {
+void Simulation::applyCommits(std::size_t i) {
+    Agent& a = m_agents[i];
     const auto append = [&](int clip) {
         const int last = m_world.avatar(a.handle)->segments.back().clip;
         if (m_world.appendSegment(a.handle, clip) != world::AppendResult::Appended) {
             return false;  // cannot happen: the tree only holds successors of its root
         }
         ++a.stats.commits;
-        m_moved.push_back(a.handle);
+        if (!m_stops) {
+            m_moved.push_back(a.handle);  // with reservations: when it chose (reserve())
+        }
         if (!m_graph.continues(last, clip)) {
             const int source = m_graph.piece(clip).clip;
             ++a.stats.clips_used[source];
@@ -242,8 +251,57 @@ void Simulation::applyCommits(Agent& a) {
                                        (after.rescored_nodes - before.rescored_nodes) +
                                        (after.freed_nodes - before.freed_nodes);
         ++m_profile.late_commits;
-        if (!append(next.clip)) {
+        a.prepared.push_back(next.clip);
+        reserve(i, a.prepared.size() - 1);
+        const int clip = a.prepared.front();
+        a.prepared.erase(a.prepared.begin());
+        if (!append(clip)) {
             break;
+        }
+    }
+}
+
+void Simulation::reserve(std::size_t i, std::size_t first) {
+    Agent& a = m_agents[i];
+    const world::Avatar* avatar = m_world.avatar(a.handle);
+    if (!m_stops || avatar == nullptr || first >= a.prepared.size() ||
+        m_forecast.indexOf(a.handle, i) != std::optional<std::size_t>(i) ||
+        m_overlaps.grid().size() != m_forecast.size()) {
+        return;  // alone, or joined since the forecast was built: nothing to keep clear of
+    }
+    motion::MotionSegment before = avatar->segments.back();
+    for (std::size_t k = 0; k < first; ++k) {
+        before = motion::followingSegment(m_library, before, a.prepared[k]);
+    }
+    m_reserve_motion.clear();
+    motion::MotionSegment s = before;
+    for (std::size_t k = first; k < a.prepared.size(); ++k) {
+        s = motion::followingSegment(m_library, s, a.prepared[k]);
+        m_reserve_motion.push_back(s);
+    }
+    world::AvatarForecast::appendWayToRest(m_library, *m_stops, m_reserve_motion,
+                                           m_forecast.time() + world::AvatarForecast::kMaxWindowS);
+    if (m_forecast.firstContact(m_overlaps.grid(), i, m_reserve_motion)) {
+        // Its old reservation is clear (every commit since kept clear of it): play its way to
+        // rest instead, as many clips as it chose.
+        const std::size_t chosen = a.prepared.size() - first;
+        a.prepared.resize(first);
+        s = before;
+        for (std::size_t k = 0; k < chosen && m_stops->reachesRest(s.clip); ++k) {
+            s = motion::followingSegment(m_library, s, m_stops->next(s.clip));
+            a.prepared.push_back(s.clip);
+        }
+        a.tree->restart(s);
+        ++m_profile.reserve_overrides;
+    }
+    m_forecast.retake(i, m_world, &a.prepared);
+    m_moved.push_back(a.handle);
+}
+
+void Simulation::keepReservationsApart() {
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        if (m_agents[i].prepared.size() > m_agents[i].prepared_before) {
+            reserve(i, m_agents[i].prepared_before);
         }
     }
 }
@@ -302,8 +360,9 @@ void Simulation::worldPhase() {
         }
     }
     // Every avatar whose clip reaches its blend window before the next tick ends plays on.
-    for (Agent& a : m_agents) {
-        applyCommits(a);
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        Agent& a = m_agents[i];
+        applyCommits(i);
         if (m_settings.count_collisions) {
             motion::PartBoxes boxes{};
             if (m_world.partBoxesAt(a.handle, m_world.time(), boxes)) {
@@ -326,17 +385,18 @@ void Simulation::worldPhase() {
         }
         m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
         if (m_settings.planner.avoid_avatars) {
-            m_forecast.build(m_world, m_handles, m_world.time(),
-                             m_settings.planner.avoid_avatars_horizon_s,
-                             [&](std::size_t n, const std::function<void(std::size_t)>& body) {
-                                 if (m_pool) {
-                                     m_pool->run(n, body);
-                                 } else {
-                                     for (std::size_t i = 0; i < n; ++i) {
-                                         body(i);
-                                     }
-                                 }
-                             });
+            m_forecast.build(
+                m_world, m_handles, m_world.time(), m_settings.planner.avoid_avatars_horizon_s,
+                [&](std::size_t n, const std::function<void(std::size_t)>& body) {
+                    if (m_pool) {
+                        m_pool->run(n, body);
+                    } else {
+                        for (std::size_t i = 0; i < n; ++i) {
+                            body(i);
+                        }
+                    }
+                },
+                [&](std::size_t i) { return &m_agents[i].prepared; });
         }
         for (std::size_t i = 0; i < m_agents.size(); ++i) {
             if (m_settings.count_overlaps && m_overlapping[i]) {
@@ -534,6 +594,9 @@ void Simulation::planPhase() {
         }
     }
     m_profile.threat_nodes = spent;
+    for (Agent& a : m_agents) {
+        a.prepared_before = a.prepared.size();
+    }
     run([&](std::size_t i) {
         Agent& a = m_agents[i];
         a.last_expansions = 0;
@@ -576,6 +639,8 @@ void Simulation::planPhase() {
         }
         a.work_seen = now;
     });
+    // The trees chose each on its own, blind to what the others chose in the same tick.
+    keepReservationsApart();
     m_profile.rescored_nodes = 0;
     m_profile.analysed_nodes = 0;
     m_profile.freed_nodes = 0;

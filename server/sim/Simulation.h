@@ -1,6 +1,7 @@
 #pragma once
 
 #include "motion/MotionGraph.h"
+#include "motion/StopPaths.h"
 #include "planner/MotionTree.h"
 #include "sim/AdaptiveBudget.h"
 #include "sim/AvatarOverlaps.h"
@@ -101,13 +102,14 @@ class Simulation {
         world::AvatarHandle handle;
         std::unique_ptr<planner::MotionTree> tree;
         std::optional<glm::vec2> command;
-        bool command_dirty = false;    ///< the tree has not had `command` yet
-        std::optional<float> health;   ///< a hit's health, for the tree in the plan phase
-        std::vector<int> prepared;     ///< clips chosen in a plan phase, for the world phase
-        double prepare_by = -1e300;    ///< this plan phase chooses the clips due by then
-        std::int64_t threat_work = 0;  ///< what taking this tick's threats costs its tree
-        bool threats_now = true;       ///< its tree takes the threats and grows this tick
-        int waited_ticks = 0;          ///< ticks its threats' work has waited
+        bool command_dirty = false;       ///< the tree has not had `command` yet
+        std::optional<float> health;      ///< a hit's health, for the tree in the plan phase
+        std::vector<int> prepared;        ///< clips chosen in a plan phase, for the world phase
+        std::size_t prepared_before = 0;  ///< prepared's size when this plan phase began
+        double prepare_by = -1e300;       ///< this plan phase chooses the clips due by then
+        std::int64_t threat_work = 0;     ///< what taking this tick's threats costs its tree
+        bool threats_now = true;          ///< its tree takes the threats and grows this tick
+        int waited_ticks = 0;             ///< ticks its threats' work has waited
         std::int64_t last_expansions = 0;
         bool rechecked = false;  ///< its turn to re-check against neighbours this tick
         /// Its tree's re-scored, analysed and freed nodes at the last plan phase, and since the
@@ -136,7 +138,16 @@ class Simulation {
     /// Appends the avatar's prepared clips that are due before the next tick ends, and chooses
     /// on the tick thread whatever is due and was not prepared (an avatar that no plan phase
     /// has seen yet): counted as a late commit.
-    void applyCommits(Agent& a);
+    void applyCommits(std::size_t i);
+    /// Keeps avatar i's reservation clear of every other's (PlannerSettings::
+    /// avoid_avatars_reserve): the clips it chose from prepared[first] on, with its way to rest
+    /// after them, are checked against the reservations as they stand now, the avatars
+    /// checked before it this tick included. Clips that meet one are replaced by the way to
+    /// rest from before them, and the tree starts over from there. Either way the forecast
+    /// takes the avatar's reservation again. Runs on the tick thread, avatar after avatar.
+    void reserve(std::size_t i, std::size_t first);
+    /// The plan phase's last step: reserve() for every avatar that chose clips in it.
+    void keepReservationsApart();
     void publishPhase();
     Agent* agent(world::AvatarHandle avatar);
     const Agent* agent(world::AvatarHandle avatar) const;
@@ -171,10 +182,12 @@ class Simulation {
     double m_mean_share = 0.0;       // expansions an avatar gets a tick, smoothed
     std::unique_ptr<WorkerPool> m_pool;
     AvatarOverlaps m_overlaps;
-    world::AvatarForecast m_forecast;            // where the avatars' committed motion takes them
-    std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
-    std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
-    std::vector<world::AvatarHandle> m_moved;    // avatars that committed this world phase
+    world::AvatarForecast m_forecast;  // where the avatars' committed motion takes them
+    std::unique_ptr<const motion::StopPaths> m_stops;     // with reservations: ways to rest
+    std::vector<motion::MotionSegment> m_reserve_motion;  // reserve()'s scratch
+    std::vector<world::AvatarHandle> m_handles;           // scratch: the agents' avatars, in order
+    std::vector<bool> m_overlapping;                      // scratch: AvatarOverlaps' answer
+    std::vector<world::AvatarHandle> m_moved;             // avatars that committed this world phase
     // The last avatar_recheck_ticks world phases' m_moved, and their union (sorted, with
     // avoid_avatars): what a tree whose turn it is to re-check takes.
     std::deque<std::vector<world::AvatarHandle>> m_moved_recent;

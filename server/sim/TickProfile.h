@@ -25,6 +25,9 @@ struct TickProfile {
     /// Trees whose turn it was to check their nodes again against neighbours' new commits
     /// (PlanBudgetSettings::avatar_recheck_ticks), and some had come.
     std::int64_t recheck_trees = 0;
+    /// Clips a tree chose that met a reservation chosen in the same tick by an avatar checked
+    /// before it, replaced by its way to rest (PlannerSettings::avoid_avatars_reserve).
+    std::int64_t reserve_overrides = 0;
     std::int64_t rescored_nodes = 0;  ///< nodes re-scored (plan phase), all trees
     std::int64_t analysed_nodes = 0;  ///< nodes the commit analyses visited, all trees
     std::int64_t freed_nodes = 0;     ///< nodes freed by commits, all trees

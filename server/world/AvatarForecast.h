@@ -3,13 +3,17 @@
 #include "motion/Aabb.h"
 #include "motion/MotionSegment.h"
 #include "motion/Placement.h"
+#include "motion/StopPaths.h"
 #include "world/World.h"
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 namespace feint::world {
+
+class AvatarGrid;
 
 /// Where the avatars' committed motion takes their bodies over the next horizon_s seconds,
 /// kept for every tree that avoids them (read by many threads): for each avatar, the segments
@@ -22,14 +26,24 @@ namespace feint::world {
 /// avatar has committed since (its motion past its queue changed), it is a new avatar, or the
 /// horizon has moved past the window's end: an avatar that commits every second is taken about
 /// once a second, not every tick.
+///
+/// With stop paths (setStopPaths: PlannerSettings::avoid_avatars_reserve), an avatar's window
+/// holds its reservation: its queue, the clips it has chosen but not yet handed to the world
+/// (build's `planned`), then the quickest way from there to rest (motion::StopPaths) and the
+/// resting clip played on for ever. That is what every avatar may assume of a neighbour past
+/// what it has committed: it stops and stands. An avatar commits only motion whose own way to
+/// rest keeps clear of every neighbour's reservation (firstContact), so the reservations never
+/// meet, and none of the avatars walking them can meet another.
 class AvatarForecast {
   public:
-    static constexpr int kSlots = 8;
+    static constexpr int kSlots = 16;
     /// How far beyond the horizon an avatar's window reaches when it is taken (seconds).
     static constexpr double kSlackS = 0.5;
     /// Segments kept an avatar: a window of 2.5 s holds 25 of the shortest pieces (0.1 s); were
     /// there more, the later ones' frames are in the span boxes but not sampled (at()).
-    static constexpr std::size_t kMaxPieces = 32;
+    static constexpr std::size_t kMaxPieces = 96;
+    /// The longest a reservation's window reaches (seconds): a flip and a way to rest fit.
+    static constexpr double kMaxWindowS = 8.0;
 
     /// What plays for one avatar at a time: the clip, its unblended frame and its placement.
     struct Sample {
@@ -41,11 +55,40 @@ class AvatarForecast {
     /// Runs body(i) for every i in [0, count), on any threads, returning when all are done.
     using ParallelFor =
         std::function<void(std::size_t count, const std::function<void(std::size_t)>& body)>;
+    /// The clips avatar i has chosen beyond its queue, in order (nullptr: none).
+    using Planned = std::function<const std::vector<int>*(std::size_t i)>;
+
+    /// Reservations (see the class comment) when `stops` is given, built from the library the
+    /// world plays; nullptr: past its queue an avatar plays its last clip on.
+    void setStopPaths(const motion::StopPaths* stops) { m_stops = stops; }
+    bool reserves() const { return m_stops != nullptr; }
 
     /// The motion of `avatars` over [t_s, t_s + horizon_s]: what is kept of each avatar, and
     /// the others taken again, each on its own (through `each` when given, a worker pool).
+    /// `planned` is read only with stop paths.
     void build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
-               double horizon_s, const ParallelFor& each = {});
+               double horizon_s, const ParallelFor& each = {}, const Planned& planned = {});
+    /// Takes avatar i's window again (after it chose more clips: `planned`, all of them).
+    void retake(std::size_t i, const World& world, const std::vector<int>* planned);
+
+    /// Avatar `avatar`'s index (as built), looked for from `hint` on; nullopt when absent.
+    std::optional<std::size_t> indexOf(AvatarHandle avatar, std::size_t hint = 0) const;
+
+    /// The first time at which `motion` (segments in order, each played until the next one
+    /// starts; the last, a resting clip, played on until kMaxWindowS past time()) meets
+    /// another avatar's reservation: a part box of one inside a part box of the other, at
+    /// every frame of either. `self` (an index, or size() for none) is not an obstacle to
+    /// itself. Exact against the overlaps the simulation counts (part boxes at unblended
+    /// frames, sim::AvatarOverlaps): each frame
+    /// of `motion` is compared with both frames a neighbour shows while it plays.
+    std::optional<double> firstContact(const AvatarGrid& grid, std::size_t self,
+                                       const std::vector<motion::MotionSegment>& motion) const;
+    /// Appends to `motion` the quickest way from its last segment to rest, ending with one
+    /// resting clip (or, when none can be reached or the way starts past limit_s, where it
+    /// stops).
+    static void appendWayToRest(const motion::MotionLibrary& library,
+                                const motion::StopPaths& stops,
+                                std::vector<motion::MotionSegment>& motion, double limit_s);
 
     std::size_t size() const { return m_avatars.size(); }
     double time() const { return m_time_s; }
@@ -58,9 +101,10 @@ class AvatarForecast {
     std::size_t taken() const { return m_taken; }
 
     /// A box holding every part box of avatar i over [t0_s, t1_s] (clamped to its window;
-    /// empty for a span outside the horizon or an avatar gone).
+    /// empty for a span before time() or an avatar gone; past the window, its last span's).
     motion::Aabb bound(std::size_t i, double t0_s, double t1_s) const;
-    /// What avatar i plays at t_s (within the horizon); clip 0 when it is gone.
+    /// What avatar i plays at t_s (within its window; past it, the last clip: a resting clip
+    /// played on, another held at its last frame); clip 0 when it is gone.
     Sample at(std::size_t i, double t_s) const;
     /// When avatar i's committed motion ends: its queue's last clip's successor is due then,
     /// and what plays after it is that clip played on (World::sampleMotion's prediction).
@@ -85,7 +129,13 @@ class AvatarForecast {
     int slotOf(const Window& w, double t_s) const;
     /// Takes avatar i's motion over [time(), time() + horizon + kSlackS].
     void take(std::size_t i, const World& world, AvatarHandle avatar,
-              std::vector<motion::MotionSegment>& scratch);
+              const std::vector<int>* planned, std::vector<motion::MotionSegment>& scratch);
+    /// The reservation's segments: the queue from the one playing at from_s, the planned clips
+    /// and the way to rest.
+    void reservation(const World& world, const Avatar& a, const std::vector<int>* planned,
+                     double from_s, std::vector<motion::MotionSegment>& out) const;
+    /// The frame a segment shows at t_s, a resting clip played on past its end.
+    int frameAt(const motion::MotionSegment& s, double t_s) const;
     /// How far avatar i's parts stray over its window from where it stands at time().
     float strays(std::size_t i) const;
 
@@ -94,6 +144,8 @@ class AvatarForecast {
     float m_reach_m = 0.0f;
     std::size_t m_taken = 0;
     const motion::MotionLibrary* m_library = nullptr;
+    const ClipVolumes* m_volumes = nullptr;
+    const motion::StopPaths* m_stops = nullptr;
     std::vector<AvatarHandle> m_avatars;
     std::vector<Window> m_windows;
     std::vector<Piece> m_pieces;        ///< avatar i's: [i * kMaxPieces, .. + pieces)

@@ -10,6 +10,7 @@ feint_unit_tests(feint_motion_tests
     MotionLogTest.cpp
     MotionQualityTest.cpp
     SegmentPlaybackTest.cpp
+    StopPathsTest.cpp
     PlacementTest.cpp
     PoseVectorsTest.cpp
     TransitionTest.cpp

@@ -3,6 +3,7 @@
 
 #include "SceneFixture.h"
 
+#include "sim/CrossingGroups.h"
 #include "sim/Simulation.h"
 
 #include <catch2/catch.hpp>
@@ -160,4 +161,53 @@ TEST_CASE("Avoid avatars: a crowd that commits in step re-checks its trees in tu
     CHECK(every_tick == 16);  // in step: all of them at once
     CHECK(in_turns <= 4);     // a quarter of the trees a tick
     CHECK(in_turns > 0);
+}
+
+namespace {
+
+struct Crossing {
+    std::int64_t overlap_ticks = 0;  ///< avatar-ticks with a part inside another avatar
+    std::int64_t crossings = 0;      ///< walks' ends reached (sim::CrossingGroups)
+    std::int64_t overrides = 0;      ///< clips replaced by a way to rest (same-tick choices)
+    std::int64_t stops = 0;          ///< commits that took the way to rest, nothing being clear
+};
+
+// Two groups of 20 (4 abreast, 5 deep, 1.5 m apart) walking head-on through each other in the
+// open field, and back, 40 nodes a tick.
+Crossing crossGroups(bool reserve, double seconds) {
+    static const world::Scene scene =
+        world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 40;
+    settings.planner.avoid_avatars = true;
+    settings.planner.avoid_avatars_reserve = reserve;
+    sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
+    sim::CrossingGroups groups(sim, sim::CrossingGroups::Settings{}, {0.0f, 0.0f}, scene.forward());
+    Crossing c;
+    while (sim.world().time() < seconds) {
+        sim.tick();
+        groups.afterTick(sim);
+        c.overrides += sim.lastProfile().reserve_overrides;
+        c.overlap_ticks += sim.lastProfile().overlap_ticks;
+    }
+    c.crossings = groups.crossings();
+    for (const auto h : groups.avatars()) {
+        c.stops += sim.tree(h)->counters().reserve_stops;
+    }
+    return c;
+}
+
+}  // namespace
+
+TEST_CASE("Avoid avatars: two groups of 20 walk through each other, never inside one another") {
+    const Crossing reserved = crossGroups(true, 60.0);
+    const Crossing held = crossGroups(false, 60.0);
+    INFO("reservations: " << reserved.overlap_ticks << " avatar-ticks inside, "
+                          << reserved.crossings << " crossings, " << reserved.overrides
+                          << " overrides, " << reserved.stops << " stops");
+    INFO("priorities only: " << held.overlap_ticks << " avatar-ticks inside, " << held.crossings
+                             << " crossings");
+    CHECK(held.overlap_ticks > 0);
+    CHECK(reserved.overlap_ticks == 0);
+    CHECK(reserved.crossings >= 36);  // nine in ten got through in a minute
 }
