@@ -287,7 +287,9 @@ void runCrossing(sim::Simulation& sim, const world::Scene& scene, const Experime
     if (p.rockets) {
         std::uint32_t k = 0;
         for (const world::AvatarHandle a : groups.avatars()) {
-            sim.addLauncher(launcherFor(p, seed * 1000u + k++), a);
+            world::RocketLauncherSettings l = launcherFor(p, seed * 1000u + k);
+            l.shooter = -2 - static_cast<int>(k++);  // max_alive of its own
+            sim.addLauncher(l, a);
         }
     }
     if (recorder != nullptr) {

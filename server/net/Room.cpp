@@ -918,6 +918,7 @@ void Room::tickOnce() {
         std::lock_guard<std::mutex> lock(m_summary_mutex);
         ++m_summary.ticks;
         m_summary.expansions += profile.expansions;
+        m_summary.overlap_ticks += profile.overlap_ticks;
         m_summary.min_budget_scale = std::min(m_summary.min_budget_scale, profile.budget_scale);
         m_summary.avatars = static_cast<std::int64_t>(m_sim->world().avatars().size());
         m_summary.time_s = m_sim->world().time();

@@ -53,6 +53,8 @@ struct RoomSummary {
     std::int64_t rockets_in_flight = 0;
     std::int64_t player_rockets_in_flight = 0;
     std::int64_t expansions = 0;
+    /// Avatar-ticks in which a part box of one avatar overlapped another's.
+    std::int64_t overlap_ticks = 0;
     /// World::hash, taken once a second while ticking (it walks the whole world) and at stop()
     /// or hashWorld(): exact for the last tick once the room no longer ticks.
     std::uint64_t world_hash = 0;

@@ -775,6 +775,7 @@ struct Server::Impl {
                                   {"inputs_p99_ms", s.inputs_p99_ms},
                                   {"min_budget_scale", s.min_budget_scale},
                                   {"expansions", s.expansions},
+                                  {"overlap_ticks", s.overlap_ticks},
                                   {"fire_requested", s.fire_requested},
                                   {"fire_accepted", s.fire_accepted},
                                   {"fire_rejected", s.fire_rejected},

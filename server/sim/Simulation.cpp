@@ -261,7 +261,7 @@ void Simulation::applyCommits(std::size_t i) {
     }
 }
 
-void Simulation::reserve(std::size_t i, std::size_t first) {
+void Simulation::reserve(std::size_t i, std::size_t first, const std::vector<std::uint8_t>* only) {
     Agent& a = m_agents[i];
     const world::Avatar* avatar = m_world.avatar(a.handle);
     if (!m_stops || avatar == nullptr || first >= a.prepared.size() ||
@@ -281,7 +281,8 @@ void Simulation::reserve(std::size_t i, std::size_t first) {
     }
     world::AvatarForecast::appendWayToRest(m_library, *m_stops, m_reserve_motion,
                                            m_forecast.time() + world::AvatarForecast::kMaxWindowS);
-    if (m_forecast.firstContact(m_overlaps.grid(), i, m_reserve_motion)) {
+    const bool taken = only != nullptr;  // keepReservationsApart took it already
+    if (m_forecast.firstContact(m_overlaps.grid(), i, m_reserve_motion, only)) {
         // Its old reservation is clear (every commit since kept clear of it): play its way to
         // rest instead, as many clips as it chose.
         const std::size_t chosen = a.prepared.size() - first;
@@ -293,17 +294,49 @@ void Simulation::reserve(std::size_t i, std::size_t first) {
         }
         a.tree->restart(s);
         ++m_profile.reserve_overrides;
+        m_forecast.retake(i, m_world, &a.prepared);
+    } else if (!taken) {
+        m_forecast.retake(i, m_world, &a.prepared);
     }
-    m_forecast.retake(i, m_world, &a.prepared);
     m_moved.push_back(a.handle);
 }
 
 void Simulation::keepReservationsApart() {
+    if (!m_stops) {
+        return;
+    }
+    m_committers.clear();
     for (std::size_t i = 0; i < m_agents.size(); ++i) {
-        if (m_agents[i].prepared.size() > m_agents[i].prepared_before) {
-            reserve(i, m_agents[i].prepared_before);
+        if (m_agents[i].prepared.size() > m_agents[i].prepared_before &&
+            m_forecast.indexOf(m_agents[i].handle, i) == std::optional<std::size_t>(i)) {
+            m_committers.push_back(i);
         }
     }
+    if (m_committers.empty() || m_overlaps.grid().size() != m_forecast.size()) {
+        return;
+    }
+    // Their new reservations, each on its own: every tree checked what it chose against every
+    // reservation as the tick began.
+    const auto take = [&](std::size_t k) {
+        const std::size_t i = m_committers[k];
+        m_forecast.retake(i, m_world, &m_agents[i].prepared);
+    };
+    if (m_pool) {
+        m_pool->run(m_committers.size(), take);
+    } else {
+        for (std::size_t k = 0; k < m_committers.size(); ++k) {
+            take(k);
+        }
+    }
+    m_forecast.refreshReach();
+    // The trees chose blind to each other's choices in this tick: each in turn against those
+    // before it (what it chose, or the way to rest it plays instead).
+    m_checked.assign(m_forecast.size(), 0);
+    for (const std::size_t i : m_committers) {
+        reserve(i, m_agents[i].prepared_before, &m_checked);
+        m_checked[i] = 1;
+    }
+    m_forecast.refreshReach();
 }
 
 void Simulation::updateTree(Agent& a) {

@@ -145,8 +145,11 @@ class Simulation {
     /// checked before it this tick included. Clips that meet one are replaced by the way to
     /// rest from before them, and the tree starts over from there. Either way the forecast
     /// takes the avatar's reservation again. Runs on the tick thread, avatar after avatar.
-    void reserve(std::size_t i, std::size_t first);
-    /// The plan phase's last step: reserve() for every avatar that chose clips in it.
+    /// With `only`, its reservation was taken already and only the avatars marked there are
+    /// looked at (the others were, by its tree).
+    void reserve(std::size_t i, std::size_t first, const std::vector<std::uint8_t>* only = nullptr);
+    /// The plan phase's last step: every avatar that chose clips in it has its reservation
+    /// taken (on the worker pool), then reserve() in turn against those before it.
     void keepReservationsApart();
     void publishPhase();
     Agent* agent(world::AvatarHandle avatar);
@@ -185,9 +188,11 @@ class Simulation {
     world::AvatarForecast m_forecast;  // where the avatars' committed motion takes them
     std::unique_ptr<const motion::StopPaths> m_stops;     // with reservations: ways to rest
     std::vector<motion::MotionSegment> m_reserve_motion;  // reserve()'s scratch
-    std::vector<world::AvatarHandle> m_handles;           // scratch: the agents' avatars, in order
-    std::vector<bool> m_overlapping;                      // scratch: AvatarOverlaps' answer
-    std::vector<world::AvatarHandle> m_moved;             // avatars that committed this world phase
+    std::vector<std::size_t> m_committers;       // keepReservationsApart()'s: who chose this tick
+    std::vector<std::uint8_t> m_checked;         // keepReservationsApart()'s: reserve()d so far
+    std::vector<world::AvatarHandle> m_handles;  // scratch: the agents' avatars, in order
+    std::vector<bool> m_overlapping;             // scratch: AvatarOverlaps' answer
+    std::vector<world::AvatarHandle> m_moved;    // avatars that committed this world phase
     // The last avatar_recheck_ticks world phases' m_moved, and their union (sorted, with
     // avoid_avatars): what a tree whose turn it is to re-check takes.
     std::deque<std::vector<world::AvatarHandle>> m_moved_recent;

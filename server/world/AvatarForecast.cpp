@@ -63,8 +63,13 @@ void AvatarForecast::retake(std::size_t i, const World& world, const std::vector
     std::vector<motion::MotionSegment> scratch;
     take(i, world, m_avatars[i], planned, scratch);
     m_strays[i] = strays(i);
-    m_reach_m = std::max(m_reach_m, m_strays[i]);
-    ++m_taken;
+}
+
+void AvatarForecast::refreshReach() {
+    m_reach_m = 0.0f;
+    for (const float r : m_strays) {
+        m_reach_m = std::max(m_reach_m, r);
+    }
 }
 
 std::optional<std::size_t> AvatarForecast::indexOf(AvatarHandle avatar, std::size_t hint) const {
@@ -144,6 +149,11 @@ void AvatarForecast::take(std::size_t i, const World& world, AvatarHandle avatar
         w.until_s =
             std::max(w.until_s, std::min(last.start_time_s + library.advanceSeconds(last.clip),
                                          w.from_s + kMaxWindowS));
+        if (m_stops->rests(last.clip) && scratch.size() <= kMaxPieces) {
+            w.rest_from_s = last.start_time_s;
+            w.rest_box = volumes.clipBox(last.clip, motion::PlacementTransform(last.placement), 0,
+                                         library.clip(last.clip).frameCount());
+        }
     } else if (!world.motionDuring(avatar, w.from_s, w.until_s, scratch)) {
         return;
     }
@@ -236,9 +246,9 @@ AvatarForecast::Sample AvatarForecast::at(std::size_t i, double t_s) const {
     return {p.clip, frameAt(s, t_s), &p.placement};
 }
 
-std::optional<double> AvatarForecast::firstContact(
-    const AvatarGrid& grid, std::size_t self,
-    const std::vector<motion::MotionSegment>& motion) const {
+std::optional<double> AvatarForecast::firstContact(const AvatarGrid& grid, std::size_t self,
+                                                   const std::vector<motion::MotionSegment>& motion,
+                                                   const std::vector<std::uint8_t>* only) const {
     if (motion.empty() || m_library == nullptr) {
         return std::nullopt;
     }
@@ -270,7 +280,7 @@ std::optional<double> AvatarForecast::firstContact(
     std::vector<std::size_t> near;
     grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + m_reach_m, [&](std::size_t i) {
         if (i != self && i < m_windows.size() && m_windows[i].pieces > 0 &&
-            m_windows[i].box.overlaps(all)) {
+            m_windows[i].box.overlaps(all) && (only == nullptr || (*only)[i] != 0)) {
             near.push_back(i);
         }
     });
@@ -278,6 +288,22 @@ std::optional<double> AvatarForecast::firstContact(
         return std::nullopt;
     }
     std::sort(near.begin(), near.end());
+    // When this motion rests (its last clip) and a neighbour does, with boxes that do not meet,
+    // nothing after both rest can meet: the neighbour is done with from then on.
+    const motion::MotionSegment& last = motion.back();
+    const bool rests = m_stops != nullptr && m_stops->rests(last.clip);
+    const motion::Aabb rest_box =
+        rests ? volumes.clipBox(last.clip, placements.back(), 0, lib.clip(last.clip).frameCount())
+              : motion::Aabb::empty();
+    std::vector<double> done_s(near.size(), 1e300);
+    double all_done_s = -1e300;
+    for (std::size_t j = 0; j < near.size(); ++j) {
+        const Window& w = m_windows[near[j]];
+        if (rests && w.rest_from_s < 1e299 && !rest_box.overlaps(w.rest_box)) {
+            done_s[j] = std::max(last.start_time_s, w.rest_from_s);
+        }
+        all_done_s = std::max(all_done_s, done_s[j]);
+    }
     motion::PartBoxes mine{};
     motion::PartBoxes other{};
     for (std::size_t k = 0; k < motion.size(); ++k) {
@@ -288,11 +314,15 @@ std::optional<double> AvatarForecast::firstContact(
         if (t < m_time_s) {
             t += dt * std::ceil((m_time_s - t) / dt - 1e-9);
         }
-        for (; t < to_s - 1e-9; t += dt) {
+        for (; t < std::min(to_s, all_done_s + dt) - 1e-9; t += dt) {
             const int f = frameAt(s, t);
             const motion::Aabb frame_box = volumes.frameBox(s.clip, f, placements[k]);
             bool placed = false;
-            for (const std::size_t i : near) {
+            for (std::size_t j = 0; j < near.size(); ++j) {
+                if (t > done_s[j]) {
+                    continue;
+                }
+                const std::size_t i = near[j];
                 const Window& w = m_windows[i];
                 const motion::Aabb span =
                     m_slots[i * kSlots + static_cast<std::size_t>(slotOf(w, t))];
@@ -303,9 +333,9 @@ std::optional<double> AvatarForecast::firstContact(
                 }
                 // Both frames the neighbour shows while this one does (their grids differ).
                 const std::array<Sample, 2> shown{at(i, t), at(i, t + dt * (1.0 - 1e-6))};
-                for (std::size_t j = 0; j < shown.size(); ++j) {
-                    const Sample& n = shown[j];
-                    const bool again = j == 1 && n.clip == shown[0].clip &&
+                for (std::size_t m = 0; m < shown.size(); ++m) {
+                    const Sample& n = shown[m];
+                    const bool again = m == 1 && n.clip == shown[0].clip &&
                                        n.frame == shown[0].frame &&
                                        n.placement == shown[0].placement;
                     if (n.clip == 0 || again) {

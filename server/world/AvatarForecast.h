@@ -68,8 +68,11 @@ class AvatarForecast {
     /// `planned` is read only with stop paths.
     void build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
                double horizon_s, const ParallelFor& each = {}, const Planned& planned = {});
-    /// Takes avatar i's window again (after it chose more clips: `planned`, all of them).
+    /// Takes avatar i's window again (after it chose more clips: `planned`, all of them). Safe
+    /// on many threads at once for different avatars; reach() follows only at refreshReach().
     void retake(std::size_t i, const World& world, const std::vector<int>* planned);
+    /// reach() again, after retakes.
+    void refreshReach();
 
     /// Avatar `avatar`'s index (as built), looked for from `hint` on; nullopt when absent.
     std::optional<std::size_t> indexOf(AvatarHandle avatar, std::size_t hint = 0) const;
@@ -81,8 +84,12 @@ class AvatarForecast {
     /// itself. Exact against the overlaps the simulation counts (part boxes at unblended
     /// frames, sim::AvatarOverlaps): each frame
     /// of `motion` is compared with both frames a neighbour shows while it plays.
+    /// With `only`, the neighbours i with only[i] != 0 alone are looked at. Once both this
+    /// motion and a neighbour's rest, and the boxes of their resting clips' every frame do not
+    /// meet, the neighbour is done with.
     std::optional<double> firstContact(const AvatarGrid& grid, std::size_t self,
-                                       const std::vector<motion::MotionSegment>& motion) const;
+                                       const std::vector<motion::MotionSegment>& motion,
+                                       const std::vector<std::uint8_t>* only = nullptr) const;
     /// Appends to `motion` the quickest way from its last segment to rest, ending with one
     /// resting clip (or, when none can be reached or the way starts past limit_s, where it
     /// stops).
@@ -125,6 +132,10 @@ class AvatarForecast {
         double committed_until_s = -1.0;
         std::uint32_t pieces = 0;
         motion::Aabb box = motion::Aabb::empty();  ///< every span's
+        /// With stop paths: from when it rests (its last piece, a resting clip; infinity when
+        /// its window ends short of it), and that clip's box over all its frames there.
+        double rest_from_s = 1e300;
+        motion::Aabb rest_box = motion::Aabb::empty();
     };
     int slotOf(const Window& w, double t_s) const;
     /// Takes avatar i's motion over [time(), time() + horizon + kSlackS].

@@ -50,7 +50,9 @@ TEST_CASE("Experiment files: every shipped one loads, points are the sweep's pro
                                             "fig6_26_scarce_leaves",
                                             "fig6_26_scarce_common",
                                             "fig6_25d_ties",
-                                            "fig6_25d_sky"};
+                                            "fig6_25d_sky",
+                                            "crossing",
+                                            "crossing_fire"};
     for (const std::string& name : names) {
         INFO(name);
         const ExperimentSpec spec = ExperimentSpec::load(feint::test::experimentFile(name));
@@ -67,6 +69,28 @@ TEST_CASE("Experiment files: every shipped one loads, points are the sweep's pro
     CHECK(s.points[5].swept.dump() == R"({"strategy":"goal_only","speed_mps":20})");
     CHECK(s.points[5].speed_mps == 20.0);
     CHECK(s.points[5].max_alive == 15);  // from base
+}
+
+TEST_CASE("Experiment files: the crossing's groups and avoidance are parameters, checked") {
+    const ExperimentSpec c = ExperimentSpec::parse(shipped("crossing"), "crossing.json");
+    REQUIRE(c.points.size() == 6);
+    // avoidance sets the planner's two settings together.
+    CHECK(c.points[0].planner["avoid_avatars"] == false);
+    CHECK(c.points[2].planner["avoid_avatars"] == true);
+    CHECK(c.points[2].planner["avoid_avatars_reserve"] == false);
+    CHECK(c.points[4].planner["avoid_avatars_reserve"] == true);
+    CHECK(c.points[5].spacing_m == 2.5);
+    CHECK(c.points[5].group_size == 20);
+    CHECK(feint::lab::unrecordable(c).has_value());  // a room has no crossing groups yet
+    nlohmann::ordered_json doc = shipped("crossing");
+    doc["sweep"][0]["values"][1] = "sometimes";
+    CHECK_THAT(errorOf(doc), Contains("sweep[0].values[1]") && Contains("priorities"));
+    doc = shipped("crossing");
+    doc["base"]["group_size"] = 0;
+    CHECK_THAT(errorOf(doc), Contains("base.group_size") && Contains("[1, 500]"));
+    doc = shipped("crossing");
+    doc["sweep"][1]["values"][0] = 0.1;
+    CHECK_THAT(errorOf(doc), Contains("sweep[1].values[0]") && Contains("spacing_m"));
 }
 
 TEST_CASE("Experiment files: errors name the file and the field") {

@@ -182,6 +182,28 @@ TEST_CASE("Lab: the response experiment measures reversals and quarter turns on 
     }
 }
 
+TEST_CASE("Lab: in the crossing groups, with reservations no avatar is ever inside another") {
+    for (const std::string name : {"crossing", "crossing_fire"}) {
+        const nlohmann::json r = feint::test::runQuick(name);
+        INFO(name << ": " << r["rows"].dump());
+        REQUIRE(r["rows"].size() == 6);
+        for (const auto& row : r["rows"]) {
+            const std::string avoidance = row["avoidance"].get<std::string>();
+            if (avoidance == "reservations") {
+                CHECK(row["overlap_ticks"].get<long long>() == 0);
+            } else {
+                CHECK(row["overlap_ticks"].get<long long>() > 0);
+            }
+            if (name == "crossing") {
+                // Without fire, they do cross (40 avatars: one walk's end each at least).
+                CHECK(row["crossings"].get<long long>() >= 36);
+            } else {
+                CHECK(row["rockets_launched"].get<long long>() >= 700);  // 40 launchers
+            }
+        }
+    }
+}
+
 TEST_CASE("Lab trend 6.27 (a): looking only at the root's children is clearly worst") {
     const nlohmann::json r = feint::test::runQuick("fig6_27a");
     INFO(rates(r, "analysis"));

@@ -631,17 +631,17 @@ TEST_CASE("Server: a client gone mid-frame is an abrupt disconnect, a closing on
 }
 
 TEST_CASE(
-    "Server: with avoid_avatars on, no avatar of the default room is inside another for a "
-    "minute, and a spectator is streamed all along") {
-    // The shipped default room with avoidance on, at a fixed node budget: the same run on any
-    // machine, however fast it ticks.
+    "Server: no avatar of the default room is inside another for a minute, and a spectator is "
+    "streamed all along") {
+    // The shipped default room (its avatars see each other) at a fixed node budget: the same
+    // run on any machine, however fast it ticks.
     json room;
     {
         std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/arena_crowd.json");
         REQUIRE(in);
         room = json::parse(in);
     }
-    room["planner"]["avoid_avatars"] = true;
+    REQUIRE(room["planner"]["avoid_avatars"] == true);
     const std::string path = scratch("server-test-avoiding-room.json");
     {
         std::ofstream out(path);
@@ -677,4 +677,61 @@ TEST_CASE(
     CHECK(segments > 10);
     CHECK(server.stop() == 0);
     std::remove(path.c_str());
+}
+
+namespace {
+
+// A pilot walks its avatar straight at another avatar of the room, standing 3 m away, for 20 s
+// of ticks: the avatar-ticks with a part inside another, read off /metrics.
+double pilotWalksIntoNeighbour(bool avoid) {
+    json room;
+    {
+        std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/quiet_field.json");
+        REQUIRE(in);
+        room = json::parse(in);
+    }
+    room["name"] = "two_in_a_field";
+    room["avatars"]["count"] = 3;
+    room["avatars"]["spacing_m"] = 3.0;  // at (0, 0), (-3, -3) and (-3, 0)
+    room["planner"]["avoid_avatars"] = avoid;
+    const std::string path = scratch(std::string("server-test-pilot-") + (avoid ? "on" : "off"));
+    {
+        std::ofstream out(path);
+        out << room.dump();
+    }
+    ServerProcess server({"--scenario", path, "--budget-nodes", "40", "--planner-threads", "1"});
+    TestClient pilot(server.wsUrl());
+    pilot.send(
+        {{"type", "hello"}, {"v", 1}, {"role", "pilot"}, {"room", "two_in_a_field"}, {"a", 0}});
+    const auto welcome = pilot.waitType("welcome");
+    REQUIRE(welcome);
+    REQUIRE((*welcome)["a"] == 0);
+    REQUIRE(pilot.waitType("keyframe"));
+    // Right of the scene's forward (+z): along -x, at the third avatar 3 m away.
+    pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "right"}, {"vy", 0}});
+    CHECK_FALSE(pilot.waitType("error", 0.5));
+    const std::string ticks = "feint_ticks_total{room=\"two_in_a_field\"}";
+    const std::string overlaps = "feint_avatar_overlap_ticks_total{room=\"two_in_a_field\"}";
+    // 20 s at 60 Hz; a sanitizer build may tick slower, so wait on the count, not a time.
+    const double start = metric(server.port(), ticks);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(300);
+    double ticked = start;
+    while (ticked < start + 1200.0 && std::chrono::steady_clock::now() < deadline) {
+        ticked = metricWhen(server.port(), ticks, [&](double v) { return v >= start + 1200.0; });
+    }
+    REQUIRE(ticked >= start + 1200.0);
+    const double inside = metric(server.port(), overlaps);
+    CHECK(server.stop() == 0);
+    std::remove(path.c_str());
+    return inside;
+}
+
+}  // namespace
+
+TEST_CASE("Server: a pilot who walks into another avatar is turned aside, not let through") {
+    const double blind = pilotWalksIntoNeighbour(false);
+    const double seeing = pilotWalksIntoNeighbour(true);
+    INFO("avatar-ticks inside the other: " << blind << " blind, " << seeing << " seeing");
+    CHECK(blind > 0.0);  // without avoidance the pilot walks through
+    CHECK(seeing == 0.0);
 }
