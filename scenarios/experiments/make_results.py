@@ -55,6 +55,10 @@ def table(result, warps=None):
         extra = ["passed", "collisions", "clips_used"]
     elif kind == "maze":
         extra = ["reached_goal", "collisions", "time_s"]
+    elif kind == "crossing":
+        extra = ["overlap_ticks", "crossings"]
+        if result["rows"] and result["rows"][0].get("rockets_launched"):
+            extra.append("rockets_launched")
     budget_col = "nodes_per_tick" if result["budget"]["mode"] == "nodes" else "wall_clock_ms_per_tick"
     if result["rows"] and "nodes_per_second" in result["rows"][0]:
         budget_col = "nodes_per_second"  # a scarce-budget panel: expansions a second
@@ -93,7 +97,8 @@ def main():
                    if f.endswith(".json") and ".schema." not in f)
     order = ["scenes", "fig6_15", "fig6_21", "fig6_21_scarce_leaves", "fig6_21_scarce_common",
              "fig6_25a", "fig6_25b", "fig6_25c", "fig6_25d", "fig6_25d_ties", "fig6_25d_sky",
-             "fig6_26", "fig6_26_scarce_leaves", "fig6_26_scarce_common", "fig6_27a", "fig6_27b"]
+             "fig6_26", "fig6_26_scarce_leaves", "fig6_26_scarce_common", "fig6_27a", "fig6_27b",
+             "response", "scene_variants", "crossing", "crossing_fire"]
     names.sort(key=lambda n: (order.index(n) if n in order else len(order), n))
     readings_path = os.path.join(HERE, "readings", "readings.json")
     readings = json.load(open(readings_path)) if os.path.exists(readings_path) else {}
