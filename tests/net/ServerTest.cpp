@@ -448,7 +448,8 @@ TEST_CASE("Server: --record then --replay re-simulates to the same world hash") 
         TestClient pilot(server.wsUrl());
         joined(shooter, "shooter");
         joined(pilot, "pilot");
-        pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "left"}, {"vy", 0.5}});
+        pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "left"}, {"vy", 5000}});  // 0.5 rad
+        CHECK_FALSE(pilot.waitType("error", 0.5));
         shooter.send(
             {{"type", "cam"}, {"seq", 1}, {"p", {0, 1200, -12000}}, {"yaw", 0}, {"pitch", 0}});
         shooter.send(

@@ -45,6 +45,13 @@ test('the lab page charts every experiment of the index beside the thesis', { sk
   }
   // rocket_speed's two charts share a row at the tests' viewport, the warps one right of the
   // thesis' one, titled by their graph, on one y range (the warps run's 48% sets it for both).
+  // The charts resize their canvases when their cards are laid out (a resize observer, later on
+  // a slow machine): wait for that before measuring.
+  await waitFor(page, () => {
+    const [a, b] = ['rocket_speed', 'rocket_speed.warps'].map((id) =>
+      document.querySelector(`.experiment [data-chart="${id}"] canvas`).getBoundingClientRect());
+    return b.left > a.right;
+  }, undefined, "rocket_speed's two charts to be laid out side by side");
   const pair = await page.evaluate(() => ['rocket_speed', 'rocket_speed.warps'].map((id) => {
     const card = document.querySelector(`.experiment [data-chart="${id}"]`);
     const box = card.querySelector('canvas').getBoundingClientRect();
