@@ -21,6 +21,13 @@ int integer(const nlohmann::json& v, int lo, int hi, const char* what) {
     return v.get<int>();
 }
 
+bool boolean(const nlohmann::json& v) {
+    if (!v.is_boolean()) {
+        throw std::invalid_argument("expected true or false");
+    }
+    return v.get<bool>();
+}
+
 std::string text(const nlohmann::json& v) {
     if (!v.is_string() || v.get<std::string>().empty()) {
         throw std::invalid_argument("expected a non-empty string");
@@ -76,15 +83,9 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
     } else if (name == "min_interval_s") {
         p.min_interval_s = number(value, 0.0, 60.0, "seconds in [0, 60]");
     } else if (name == "lead") {
-        if (!value.is_boolean()) {
-            throw std::invalid_argument("expected true or false");
-        }
-        p.lead = value.get<bool>();
+        p.lead = boolean(value);
     } else if (name == "vary_scene") {
-        if (!value.is_boolean()) {
-            throw std::invalid_argument("expected true or false");
-        }
-        p.vary_scene = value.get<bool>();
+        p.vary_scene = boolean(value);
     } else if (name == "fire_distance_m") {
         p.fire_distance_m = number(value, 0.5, 1000.0, "metres in [0.5, 1000]");
     } else if (name == "shot_speed_mps") {
@@ -112,10 +113,7 @@ void applyParameter(ExperimentPoint& p, const std::string& name, const nlohmann:
     } else if (name == "gap_m") {
         p.gap_m = number(value, 1.0, 1000.0, "metres in [1, 1000]");
     } else if (name == "rockets") {
-        if (!value.is_boolean()) {
-            throw std::invalid_argument("expected true or false");
-        }
-        p.rockets = value.get<bool>();
+        p.rockets = boolean(value);
     } else if (name == "nodes_per_s") {
         p.nodes_per_s = number(value, 0.1, 1.0e6, "expansions a second in [0.1, 1e6]");
     } else if (name == "planner") {

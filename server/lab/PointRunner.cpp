@@ -120,7 +120,42 @@ void finish(sim::Simulation& sim, world::AvatarHandle avatar, RunTally& t) {
 // each avatar has a launcher of its own, seeded apart.
 void runCrossing(sim::Simulation& sim, const world::Scene& scene, const ExperimentPoint& p,
                  std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder,
-                 RunTally& t);
+                 RunTally& t) {
+    sim::CrossingGroups::Settings g;
+    g.size = p.group_size;
+    g.abreast = p.abreast;
+    g.spacing_m = static_cast<float>(p.spacing_m);
+    g.gap_m = static_cast<float>(p.gap_m);
+    const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
+    const glm::vec2 forward = scene.forward();
+    sim::CrossingGroups groups(sim, g, centre - 0.5f * g.gap_m * forward, forward);
+    if (p.rockets) {
+        std::uint32_t k = 0;
+        for (const world::AvatarHandle a : groups.avatars()) {
+            world::RocketLauncherSettings l = launcherFor(p, seed * 1000u + k);
+            l.shooter = -2 - static_cast<int>(k++);  // max_alive of its own
+            sim.addLauncher(l, a);
+        }
+    }
+    if (recorder != nullptr) {
+        recorder->observe(sim.world());
+    }
+    t.runs = 1;
+    const world::AvatarHandle first = groups.avatars().front();
+    std::int64_t seen_commits = 0;
+    while (sim.world().time() < duration_s) {
+        sim.tick();
+        if (recorder != nullptr) {
+            recorder->observe(sim.world());
+        }
+        groups.afterTick(sim);
+        tallyTick(sim, first, seen_commits, t);
+        t.overlap_ticks += sim.lastProfile().overlap_ticks;
+    }
+    t.crossings = groups.crossings();
+    t.avatar_s = sim.world().time() * static_cast<double>(groups.avatars().size());
+    finish(sim, first, t);
+}
 
 }  // namespace
 
@@ -270,48 +305,5 @@ RunTally runPoint(const ExperimentSpec& spec, const ExperimentPoint& p, const La
     finish(sim, avatar, t);
     return t;
 }
-
-namespace {
-
-void runCrossing(sim::Simulation& sim, const world::Scene& scene, const ExperimentPoint& p,
-                 std::uint32_t seed, double duration_s, world::MotionLogRecorder* recorder,
-                 RunTally& t) {
-    sim::CrossingGroups::Settings g;
-    g.size = p.group_size;
-    g.abreast = p.abreast;
-    g.spacing_m = static_cast<float>(p.spacing_m);
-    g.gap_m = static_cast<float>(p.gap_m);
-    const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
-    const glm::vec2 forward = scene.forward();
-    sim::CrossingGroups groups(sim, g, centre - 0.5f * g.gap_m * forward, forward);
-    if (p.rockets) {
-        std::uint32_t k = 0;
-        for (const world::AvatarHandle a : groups.avatars()) {
-            world::RocketLauncherSettings l = launcherFor(p, seed * 1000u + k);
-            l.shooter = -2 - static_cast<int>(k++);  // max_alive of its own
-            sim.addLauncher(l, a);
-        }
-    }
-    if (recorder != nullptr) {
-        recorder->observe(sim.world());
-    }
-    t.runs = 1;
-    const world::AvatarHandle first = groups.avatars().front();
-    std::int64_t seen_commits = 0;
-    while (sim.world().time() < duration_s) {
-        sim.tick();
-        if (recorder != nullptr) {
-            recorder->observe(sim.world());
-        }
-        groups.afterTick(sim);
-        tallyTick(sim, first, seen_commits, t);
-        t.overlap_ticks += sim.lastProfile().overlap_ticks;
-    }
-    t.crossings = groups.crossings();
-    t.avatar_s = sim.world().time() * static_cast<double>(groups.avatars().size());
-    finish(sim, first, t);
-}
-
-}  // namespace
 
 }  // namespace feint::lab

@@ -6,6 +6,13 @@
 #include <utility>
 
 namespace feint::motion {
+namespace {
+
+/// A clip that is its own successor and moves its root less than this plays on in place.
+constexpr float kInPlaceM = 0.01f;
+constexpr float kInPlaceRad = 3.14159265f / 180.0f;
+
+}  // namespace
 
 StopPaths::StopPaths(const MotionLibrary& library) {
     const std::size_t n = library.clips().size();
@@ -27,8 +34,6 @@ StopPaths::StopPaths(const MotionLibrary& library) {
         for (const int s : clip.next) {
             self = self || s == clip.id;
         }
-        const float kInPlaceM = 0.01f;
-        const float kInPlaceRad = 3.14159265f / 180.0f;
         if (self && std::hypot(step.position.x, step.position.y) < kInPlaceM &&
             std::abs(step.yaw) < kInPlaceRad) {
             const std::size_t i = static_cast<std::size_t>(clip.id - 1);

@@ -126,7 +126,8 @@ class AvatarForecast {
     /// One avatar's window: when it was taken, what it holds.
     struct Window {
         AvatarHandle avatar;
-        std::uint64_t committed = 0;  ///< the avatar's segments_committed when taken
+        /// The avatar's segments_committed when taken, plus its planned clips (reservations).
+        std::uint64_t committed = 0;
         double from_s = 0.0;
         double until_s = -1.0;  ///< before from_s: nothing taken
         double committed_until_s = -1.0;

@@ -18,6 +18,12 @@ using namespace feint;
 
 namespace {
 
+const world::Scene& openField() {
+    static const world::Scene scene =
+        world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+    return scene;
+}
+
 struct Walk {
     std::int64_t overlap_ticks = 0;  ///< the walker's ticks inside the stander
     float walked_m = 0.0f;           ///< how far along +z the walker got
@@ -26,8 +32,7 @@ struct Walk {
 
 // A walker told forward, a stander 3 m ahead in its path, 20 s.
 Walk walkPast(bool avoid) {
-    static const world::Scene scene =
-        world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+    const world::Scene& scene = openField();
     sim::SimulationSettings settings;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = avoid;
@@ -132,8 +137,7 @@ TEST_CASE("Avoid avatars: a crowd that commits in step re-checks its trees in tu
     // 16 avatars 2 m apart, all told forward: they play the same clips and commit together.
     // How many trees re-check against their neighbours' new commits, at most in one tick.
     const auto largestTurn = [](int recheck_ticks) {
-        static const world::Scene scene =
-            world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+        const world::Scene& scene = openField();
         sim::SimulationSettings settings;
         settings.budget.nodes_per_tick = 20;
         settings.budget.avatar_recheck_ticks = recheck_ticks;
@@ -175,8 +179,7 @@ struct Crossing {
 // Two groups of 20 (4 abreast, 5 deep, 1.5 m apart) walking head-on through each other in the
 // open field, and back, 40 nodes a tick.
 Crossing crossGroups(bool reserve, double seconds) {
-    static const world::Scene scene =
-        world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/open_field.json");
+    const world::Scene& scene = openField();
     sim::SimulationSettings settings;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = true;
