@@ -403,7 +403,9 @@ std::uint64_t World::hash() const {
     h.integer(m_next_rocket_id);
     // Slots never used are left out, so that the hash does not depend on the pools' capacities
     // (slots are taken lowest first): a room and the lab agree on a run whatever their sizes.
-    for (std::size_t i = 0; i < usedSlots(m_avatars); ++i) {
+    // Taken once: the loop's condition would walk the pool again at every slot.
+    const std::size_t avatar_slots = usedSlots(m_avatars);
+    for (std::size_t i = 0; i < avatar_slots; ++i) {
         h.integer(m_avatars.aliveAt(i) ? 1 : 0);
         h.integer(m_avatars.generationAt(i));
         if (!m_avatars.aliveAt(i)) {
@@ -422,7 +424,8 @@ std::uint64_t World::hash() const {
             h.real(s.placement.yaw);
         }
     }
-    for (std::size_t i = 0; i < usedSlots(m_rockets); ++i) {
+    const std::size_t rocket_slots = usedSlots(m_rockets);
+    for (std::size_t i = 0; i < rocket_slots; ++i) {
         h.integer(m_rockets.aliveAt(i) ? 1 : 0);
         h.integer(m_rockets.generationAt(i));
         if (!m_rockets.aliveAt(i)) {
