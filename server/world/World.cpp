@@ -10,23 +10,14 @@
 namespace feint::world {
 namespace {
 
-// FNV-1a, 64 bits.
-class Fnv1a {
+// A 64-bit hash taken a word at a time: each value is mixed in with one multiply (byte-wise
+// FNV-1a took 0.3 ms at 1000 avatars, on the tick thread once a second). Values enter as
+// integers, so the hash does not depend on the host's byte order.
+class WordHash {
   public:
-    void bytes(const void* data, std::size_t n) {
-        const auto* p = static_cast<const unsigned char*>(data);
-        for (std::size_t i = 0; i < n; ++i) {
-            m_h ^= p[i];
-            m_h *= 1099511628211ull;
-        }
-    }
     void integer(std::int64_t v) {
-        // Little-endian byte order whatever the host.
-        for (int i = 0; i < 8; ++i) {
-            const unsigned char b =
-                static_cast<unsigned char>((static_cast<std::uint64_t>(v) >> (8 * i)) & 0xffu);
-            bytes(&b, 1);
-        }
+        m_h = (rotl(m_h, 23) ^ static_cast<std::uint64_t>(v)) * 0x9E3779B97F4A7C15ull;
+        m_h ^= m_h >> 29;
     }
     // Quantized to 1e-4 units: the last float bits may differ between builds, these do not.
     void real(double v) { integer(static_cast<std::int64_t>(std::llround(v * 1e4))); }
@@ -38,6 +29,7 @@ class Fnv1a {
     std::uint64_t value() const { return m_h; }
 
   private:
+    static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
     std::uint64_t m_h = 14695981039346656037ull;
 };
 
@@ -398,7 +390,7 @@ std::size_t usedSlots(const Pool& pool) {
 }  // namespace
 
 std::uint64_t World::hash() const {
-    Fnv1a h;
+    WordHash h;
     h.real(m_time);
     h.integer(m_next_rocket_id);
     // Slots never used are left out, so that the hash does not depend on the pools' capacities

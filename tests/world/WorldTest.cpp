@@ -291,7 +291,7 @@ TEST_CASE("World: the same seed and inputs give the same hash, side by side and 
     runScenario(2025u, 900, &c);
     CHECK(a.back() != c.back());
     // Golden: recorded on the release build; the asan build must agree. Changing the world's
-    // rules, the arena, the synthetic library or the launcher changes it on purpose (last: slots
-    // never used are not hashed, so the hash does not depend on the pools' capacities).
-    CHECK(a.back() == 0x54febd37b1db3123ull);
+    // rules, the arena, the synthetic library or the launcher changes it on purpose (last:
+    // values are mixed in a word at a time, not a byte).
+    CHECK(a.back() == 0x7a7e625ec83610a8ull);
 }
