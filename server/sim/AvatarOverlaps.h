@@ -1,6 +1,7 @@
 #pragma once
 
 #include "world/AvatarGrid.h"
+#include "world/ParallelFor.h"
 #include "world/World.h"
 
 #include <cstdint>
@@ -11,7 +12,9 @@ namespace feint::sim {
 /// Which avatars have a part box overlapping another avatar's at a time: the interpenetration
 /// that avatars seeing each other must bring to zero. The avatars' grid (world::AvatarGrid)
 /// finds the pairs whose roots are near enough for any of their parts to touch; only those have
-/// their 16 boxes placed and tested, so the cost follows the neighbours, not the crowd squared.
+/// their 16 boxes placed, and only those whose boxes around all 16 parts meet test them part
+/// by part, so the cost follows the neighbours, not the crowd squared. The avatars are taken on
+/// the threads `each` gives, each avatar's answer written by its own task alone.
 class AvatarOverlaps {
   public:
     /// Roots further apart than this cannot have touching parts: twice the most a part box
@@ -20,17 +23,24 @@ class AvatarOverlaps {
 
     /// Sets overlapping[i] for avatars[i] (the world's live avatars, in its order).
     void find(const world::World& world, const std::vector<world::AvatarHandle>& avatars,
-              double t_s, std::vector<bool>& overlapping);
+              double t_s, std::vector<bool>& overlapping, const world::ParallelFor& each = {});
     /// The grid the last find built (where every avatar stood), for others to read.
     const world::AvatarGrid& grid() const { return m_grid; }
-    /// Pairs whose boxes were tested by the last find (the work a test can bound).
+    /// Pairs within reach of each other in the last find (the work a test can bound).
     std::int64_t pairsTested() const { return m_pairs; }
+    /// Of those, the pairs whose boxes around all parts met, so that their parts were tested.
+    std::int64_t pairsCompared() const { return m_compared; }
 
   private:
     world::AvatarGrid m_grid;
     std::vector<motion::PartBoxes> m_boxes;
-    std::vector<bool> m_have_boxes;
+    std::vector<motion::Aabb> m_bounds;    // around all 16 parts
+    std::vector<char> m_have_boxes;        // 1: m_boxes[i] and m_bounds[i] hold its parts
+    std::vector<char> m_overlapping;       // per avatar, written by its own task only
+    std::vector<std::int64_t> m_pairs_of;  // pairs (i, j > i) near, per i
+    std::vector<std::int64_t> m_compared_of;
     std::int64_t m_pairs = 0;
+    std::int64_t m_compared = 0;
 };
 
 }  // namespace feint::sim

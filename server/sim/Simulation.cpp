@@ -196,6 +196,19 @@ void Simulation::runUntil(double t_s) {
     }
 }
 
+void Simulation::forEachIndex(std::size_t n, const std::function<void(std::size_t)>& body) {
+    world::forEachIndex(parallelFor(), n, body);
+}
+
+world::ParallelFor Simulation::parallelFor() {
+    if (!m_pool) {
+        return {};
+    }
+    return [this](std::size_t n, const std::function<void(std::size_t)>& body) {
+        m_pool->run(n, body);
+    };
+}
+
 void Simulation::applyCommits(std::size_t i) {
     Agent& a = m_agents[i];
     const auto append = [&](int clip) {
@@ -321,13 +334,7 @@ void Simulation::keepReservationsApart() {
         const std::size_t i = m_committers[k];
         m_forecast.retake(i, m_world, &m_agents[i].prepared);
     };
-    if (m_pool) {
-        m_pool->run(m_committers.size(), take);
-    } else {
-        for (std::size_t k = 0; k < m_committers.size(); ++k) {
-            take(k);
-        }
-    }
+    forEachIndex(m_committers.size(), take);
     m_forecast.refreshReach();
     // The trees chose blind to each other's choices in this tick: each in turn against those
     // before it (what it chose, or the way to rest it plays instead).
@@ -416,20 +423,12 @@ void Simulation::worldPhase() {
         for (const Agent& a : m_agents) {
             m_handles.push_back(a.handle);
         }
-        m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping);
+        const world::ParallelFor each = parallelFor();
+        m_overlaps.find(m_world, m_handles, m_world.time(), m_overlapping, each);
         if (m_settings.planner.avoid_avatars) {
-            m_forecast.build(
-                m_world, m_handles, m_world.time(), m_settings.planner.avoid_avatars_horizon_s,
-                [&](std::size_t n, const std::function<void(std::size_t)>& body) {
-                    if (m_pool) {
-                        m_pool->run(n, body);
-                    } else {
-                        for (std::size_t i = 0; i < n; ++i) {
-                            body(i);
-                        }
-                    }
-                },
-                [&](std::size_t i) { return &m_agents[i].prepared; });
+            m_forecast.build(m_world, m_handles, m_world.time(),
+                             m_settings.planner.avoid_avatars_horizon_s, each,
+                             [&](std::size_t i) { return &m_agents[i].prepared; });
         }
         for (std::size_t i = 0; i < m_agents.size(); ++i) {
             if (m_settings.count_overlaps && m_overlapping[i]) {
@@ -567,13 +566,7 @@ void Simulation::planPhase() {
     // and the result does not depend on which (node budgets). First every tree takes its
     // command and health and tells what taking the threats would cost it.
     const auto run = [&](const std::function<void(std::size_t)>& body) {
-        if (m_pool) {
-            m_pool->run(m_agents.size(), body);
-        } else {
-            for (std::size_t i = 0; i < m_agents.size(); ++i) {
-                body(i);
-            }
-        }
+        forEachIndex(m_agents.size(), body);
     };
     run([&](std::size_t i) {
         Agent& a = m_agents[i];

@@ -12,6 +12,7 @@
 #include "sim/WorkerPool.h"
 #include "world/AvatarForecast.h"
 #include "world/Command.h"
+#include "world/ParallelFor.h"
 #include "world/RocketLauncher.h"
 #include "world/World.h"
 
@@ -128,6 +129,10 @@ class Simulation {
 
     void worldPhase();
     void planPhase();
+    /// body(i) for every i in [0, n): on the worker pool when there is one, else in turn.
+    void forEachIndex(std::size_t n, const std::function<void(std::size_t)>& body);
+    /// The same, for the world's parts that take a loop to run.
+    world::ParallelFor parallelFor();
     /// Hands an avatar's tree its command and health now. Runs on any thread.
     void updateTree(Agent& a);
     /// When the avatar's next clip not yet chosen falls due.

@@ -45,13 +45,7 @@ void AvatarForecast::build(const World& world, const std::vector<AvatarHandle>& 
         }
         m_strays[i] = strays(i);
     };
-    if (each) {
-        each(avatars.size(), one);
-    } else {
-        for (std::size_t i = 0; i < avatars.size(); ++i) {
-            one(i);
-        }
-    }
+    forEachIndex(each, avatars.size(), one);
     m_taken = static_cast<std::size_t>(std::count(stale.begin(), stale.end(), 1));
     m_reach_m = 0.0f;
     for (const float r : m_strays) {

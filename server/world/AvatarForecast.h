@@ -4,6 +4,7 @@
 #include "motion/MotionSegment.h"
 #include "motion/Placement.h"
 #include "motion/StopPaths.h"
+#include "world/ParallelFor.h"
 #include "world/World.h"
 
 #include <cstdint>
@@ -52,9 +53,6 @@ class AvatarForecast {
         const motion::PlacementTransform* placement = nullptr;
     };
 
-    /// Runs body(i) for every i in [0, count), on any threads, returning when all are done.
-    using ParallelFor =
-        std::function<void(std::size_t count, const std::function<void(std::size_t)>& body)>;
     /// The clips avatar i has chosen beyond its queue, in order (nullptr: none).
     using Planned = std::function<const std::vector<int>*(std::size_t i)>;
 

@@ -15,25 +15,30 @@ int AvatarGrid::cellZ(float z) const {
     return static_cast<int>(std::clamp(c, 0.0f, static_cast<float>(m_nz - 1)));
 }
 
-void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s) {
+void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
+                       const ParallelFor& each) {
     m_time_s = t_s;
     m_avatars = avatars;
     m_positions.assign(avatars.size(), glm::vec2(0.0f));
     m_placed.assign(avatars.size(), 0);
     m_order.clear();
-    glm::vec2 lo(1e30f);
-    glm::vec2 hi(-1e30f);
-    for (std::size_t i = 0; i < avatars.size(); ++i) {
+    forEachIndex(each, avatars.size(), [&](std::size_t i) {
         const std::optional<MotionSample> s = world.sampleMotion(avatars[i], t_s);
         if (!s) {
-            continue;
+            return;
         }
         const motion::Clip& clip = world.library().clip(s->segment.clip);
         m_positions[i] =
             s->segment.placement.compose(clip.ground[static_cast<std::size_t>(s->frame)]).position;
         m_placed[i] = 1;
-        lo = glm::min(lo, m_positions[i]);
-        hi = glm::max(hi, m_positions[i]);
+    });
+    glm::vec2 lo(1e30f);
+    glm::vec2 hi(-1e30f);
+    for (std::size_t i = 0; i < avatars.size(); ++i) {
+        if (m_placed[i] != 0) {
+            lo = glm::min(lo, m_positions[i]);
+            hi = glm::max(hi, m_positions[i]);
+        }
     }
     const std::size_t placed =
         static_cast<std::size_t>(std::count(m_placed.begin(), m_placed.end(), 1));

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "world/ParallelFor.h"
 #include "world/World.h"
 
 #include <glm/vec2.hpp>
@@ -19,8 +20,10 @@ class AvatarGrid {
   public:
     static constexpr float kCellM = 2.4f;
 
-    /// Where `avatars` stand (their played frame's ground) at time t_s.
-    void build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s);
+    /// Where `avatars` stand (their played frame's ground) at time t_s, each avatar sampled
+    /// through `each` (on a worker pool's threads when given).
+    void build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
+               const ParallelFor& each = {});
 
     std::size_t size() const { return m_avatars.size(); }
     /// The time it was built for (seconds).

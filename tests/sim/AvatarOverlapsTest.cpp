@@ -4,6 +4,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <functional>
 #include <string>
 
 using namespace feint;
@@ -32,7 +33,21 @@ TEST_CASE("AvatarOverlaps: avatars standing in one another overlap, apart they d
     std::vector<bool> out;
     overlaps.find(w, {a, b, c, d}, 0.0, out);
     CHECK(out == std::vector<bool>{true, true, false, false});
-    CHECK(overlaps.pairsTested() == 2);  // (a, b) and (c, d): the others are out of reach
+    CHECK(overlaps.pairsTested() == 2);    // (a, b) and (c, d): the others are out of reach
+    CHECK(overlaps.pairsCompared() == 1);  // only (a, b) have boxes around their parts meeting
+
+    // Taken through a loop that runs the avatars in any order (a worker pool's), the same.
+    const world::ParallelFor backwards = [](std::size_t n,
+                                            const std::function<void(std::size_t)>& body) {
+        for (std::size_t i = n; i-- > 0;) {
+            body(i);
+        }
+    };
+    std::vector<bool> again;
+    overlaps.find(w, {a, b, c, d}, 0.0, again, backwards);
+    CHECK(again == out);
+    CHECK(overlaps.pairsTested() == 2);
+    CHECK(overlaps.pairsCompared() == 1);
 }
 
 TEST_CASE("AvatarOverlaps: the pairs tested follow the neighbours, not the crowd squared") {
@@ -56,5 +71,6 @@ TEST_CASE("AvatarOverlaps: the pairs tested follow the neighbours, not the crowd
         CHECK(std::none_of(out.begin(), out.end(), [](bool o) { return o; }));
         // The grid's edges: 2 side (side - 1) pairs of neighbours.
         CHECK(overlaps.pairsTested() == 2 * side * (side - 1));
+        CHECK(overlaps.pairsCompared() == 0);  // 2 m apart, no part box compared with another
     }
 }
