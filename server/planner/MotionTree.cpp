@@ -890,7 +890,6 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved) {
         m_context.avatars == nullptr || (moved != nullptr && moved->empty())) {
         return;
     }
-    const world::AvatarGrid& grid = *m_context.avatars;
     const world::ClipVolumes& volumes = *m_context.volumes;
     const motion::MotionLibrary& lib = *m_context.library;
     const double horizon_s = m_context.forecast->time() + m_context.forecast->horizon();
@@ -899,21 +898,7 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved) {
     const float margin = m_body_reach_m;
     const motion::Aabb region{{m_starts_min.x - margin, -1e30f, m_starts_min.y - margin},
                               {m_starts_max.x + margin, 1e30f, m_starts_max.y + margin}};
-    gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s);
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < m_neighbours.size(); ++k) {
-        // (A crowd that commits in step moves hundreds in one tick: searched, not scanned.)
-        if (moved == nullptr ||
-            std::binary_search(moved->begin(), moved->end(), grid.avatar(m_neighbours[k]))) {
-            m_neighbours[kept] = m_neighbours[k];
-            m_neighbour_bounds[kept] = m_neighbour_bounds[k];
-            m_neighbour_until[kept] = m_neighbour_until[k];
-            ++kept;
-        }
-    }
-    m_neighbours.resize(kept);
-    m_neighbour_bounds.resize(kept);
-    m_neighbour_until.resize(kept);
+    gatherNeighbours(region, m_root_time_s, horizon_s - m_root_time_s, moved);
     if (m_neighbours.empty()) {
         return;
     }
@@ -961,7 +946,8 @@ void MotionTree::recheckNodes(const std::vector<world::AvatarHandle>* moved) {
     }
 }
 
-void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s) {
+void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s,
+                                  const std::vector<world::AvatarHandle>* only) {
     m_neighbours.clear();
     m_neighbour_bounds.clear();
     m_neighbour_until.clear();
@@ -984,7 +970,10 @@ void MotionTree::gatherNeighbours(const motion::Aabb& region, double start_s, do
     grid.forEachNear(
         center, std::sqrt(glm::dot(half, half)) + forecast.reach(), [&](std::size_t i) {
             const world::AvatarHandle other = grid.avatar(i);
-            if (other == m_self) {
+            // (A crowd that commits in step moves hundreds in one tick: searched, not scanned;
+            // and before the neighbour's box is taken, which costs more.)
+            if (other == m_self ||
+                (only != nullptr && !std::binary_search(only->begin(), only->end(), other))) {
                 return;
             }
             const double held_s = yieldsTo(other) ? std::numeric_limits<double>::infinity()

@@ -218,8 +218,9 @@ class MotionTree {
     /// The neighbours (other avatars, by their index in the context's grid and forecast) whose
     /// committed motion may meet `region` over [start_s, start_s + duration_s], into
     /// m_neighbours with the box holding their parts then; none when avoidance is off or the
-    /// span lies beyond its horizon.
-    void gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s);
+    /// span lies beyond its horizon; only those in `only` (sorted) when given.
+    void gatherNeighbours(const motion::Aabb& region, double start_s, double duration_s,
+                          const std::vector<world::AvatarHandle>* only = nullptr);
     /// Checks every node starting within the horizon, at any depth, against the neighbours
     /// (only those in `moved` when given) as the forecast has them now; a node that meets one
     /// collides and loses its subtree, and the tree is re-scored.
