@@ -15,7 +15,6 @@ add_library(feint_world STATIC
   Scene.cpp
   SceneFile.cpp
   SceneVariant.cpp
-  SegmentHitsBox.cpp
   Shooter.cpp
   World.cpp
   WorldEvent.cpp
