@@ -28,16 +28,26 @@ async function joinAndFollow(page, url) {
     const s = window.feint.screenOf(id);
     return s && s[0] > 20 && s[0] < 620 && s[1] > 20 && s[1] < 340;
   }), undefined, 'an avatar on screen');
-  const target = await page.evaluate(() => {
-    for (const id of window.feint.room.avatars.keys()) {
-      const s = window.feint.screenOf(id);
-      if (s && s[0] > 20 && s[0] < 620 && s[1] > 20 && s[1] < 340) return { id, x: s[0], y: s[1] };
+  // The avatars walk and dodge: one may leave the spot between reading where it stands and the
+  // click landing, so a click that follows nobody is made again where an avatar stands then.
+  for (let attempt = 1; ; attempt++) {
+    const target = await page.evaluate(() => {
+      for (const id of window.feint.room.avatars.keys()) {
+        const s = window.feint.screenOf(id);
+        if (s && s[0] > 20 && s[0] < 620 && s[1] > 20 && s[1] < 340) return { id, x: s[0], y: s[1] };
+      }
+      return null;
+    });
+    if (target) await page.mouse.click(target.x, target.y);
+    try {
+      await waitFor(page, () => window.feint.following !== null, undefined, 'a click to follow an avatar', 2000);
+      break;
+    } catch (e) {
+      if (attempt === 5) throw e;
     }
-    return null;
-  });
-  await page.mouse.click(target.x, target.y);
+  }
   await waitFor(page, () => window.feint.following !== null && window.feint.stats.trees >= 1
-    && window.feint.overlay.tree !== null, undefined, 'the click to follow an avatar and draw its tree');
+    && window.feint.overlay.tree !== null, undefined, 'the followed avatar\'s tree to be drawn', 30000);
   const id = await page.evaluate(() => window.feint.following);
   await waitFor(page, (text) => document.getElementById('hud-extra').textContent === text,
     `following #${id} (Esc: stop)`, 'the HUD to name the followed avatar');
