@@ -16,7 +16,7 @@ int AvatarGrid::cellZ(float z) const {
 }
 
 void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
-                       const ParallelFor& each) {
+                       const ParallelFor& each, const Sampled& sampled) {
     m_time_s = t_s;
     m_avatars = avatars;
     m_positions.assign(avatars.size(), glm::vec2(0.0f));
@@ -31,6 +31,9 @@ void AvatarGrid::build(const World& world, const std::vector<AvatarHandle>& avat
         m_positions[i] =
             s->segment.placement.compose(clip.ground[static_cast<std::size_t>(s->frame)]).position;
         m_placed[i] = 1;
+        if (sampled) {
+            sampled(i, *s);
+        }
     });
     glm::vec2 lo(1e30f);
     glm::vec2 hi(-1e30f);

@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -20,10 +21,14 @@ class AvatarGrid {
   public:
     static constexpr float kCellM = 2.4f;
 
+    /// Called with each avatar's sample as the grid takes it (on the thread that took it).
+    using Sampled = std::function<void(std::size_t i, const MotionSample& sample)>;
+
     /// Where `avatars` stand (their played frame's ground) at time t_s, each avatar sampled
-    /// through `each` (on a worker pool's threads when given).
+    /// through `each` (on a worker pool's threads when given); `sampled`, when given, is told
+    /// every avatar's sample, so that a caller needing it too does not take it again.
     void build(const World& world, const std::vector<AvatarHandle>& avatars, double t_s,
-               const ParallelFor& each = {});
+               const ParallelFor& each = {}, const Sampled& sampled = {});
 
     std::size_t size() const { return m_avatars.size(); }
     /// The time it was built for (seconds).

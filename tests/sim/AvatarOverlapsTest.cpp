@@ -35,6 +35,7 @@ TEST_CASE("AvatarOverlaps: avatars standing in one another overlap, apart they d
     CHECK(out == std::vector<bool>{true, true, false, false});
     CHECK(overlaps.pairsTested() == 2);    // (a, b) and (c, d): the others are out of reach
     CHECK(overlaps.pairsCompared() == 1);  // only (a, b) have boxes around their parts meeting
+    CHECK(overlaps.avatarsPlaced() == 2);  // so only a and b placed their 16 part boxes
 
     // Taken through a loop that runs the avatars in any order (a worker pool's), the same.
     const world::ParallelFor backwards = [](std::size_t n,
@@ -72,5 +73,6 @@ TEST_CASE("AvatarOverlaps: the pairs tested follow the neighbours, not the crowd
         // The grid's edges: 2 side (side - 1) pairs of neighbours.
         CHECK(overlaps.pairsTested() == 2 * side * (side - 1));
         CHECK(overlaps.pairsCompared() == 0);  // 2 m apart, no part box compared with another
+        CHECK(overlaps.avatarsPlaced() == 0);  // nor placed
     }
 }
