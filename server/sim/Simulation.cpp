@@ -385,7 +385,7 @@ void Simulation::worldPhase() {
     for (Launcher& l : m_launchers) {
         l.launcher.update(m_world, l.target);
     }
-    m_world.step(dt);
+    m_world.step(dt, parallelFor());
     std::vector<world::WorldEvent> events = m_world.drainEvents();
     for (const world::WorldEvent& e : events) {
         if (e.kind == world::WorldEventKind::RocketHit) {

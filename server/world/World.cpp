@@ -207,7 +207,7 @@ void World::endRocket(RocketHandle handle) {
     m_rockets.erase(handle);
 }
 
-void World::step(double dt_s) {
+void World::step(double dt_s, const ParallelFor& each) {
     if (!(dt_s > 0.0) || !std::isfinite(dt_s)) {
         return;
     }
@@ -215,7 +215,7 @@ void World::step(double dt_s) {
     const double t1 = t0 + dt_s;
     const std::vector<RocketHandle> rockets = m_rockets.handles();
     if (!rockets.empty()) {
-        boundAvatarsDuring(t0, t1);
+        boundAvatarsDuring(t0, t1, each);
     }
     for (const RocketHandle h : rockets) {
         sweepRocket(h, t0, t1);
@@ -224,10 +224,10 @@ void World::step(double dt_s) {
     dropFinishedSegments();
 }
 
-void World::boundAvatarsDuring(double t0, double t1) {
+void World::boundAvatarsDuring(double t0, double t1, const ParallelFor& each) {
     m_step_avatars = m_avatars.handles();
     m_step_bounds.resize(m_step_avatars.size());
-    for (std::size_t k = 0; k < m_step_avatars.size(); ++k) {
+    forEachIndex(each, m_step_avatars.size(), [&](std::size_t k) {
         const Avatar& av = *m_avatars.get(m_step_avatars[k]);
         // A sweep at time tm plays segment i, the last that started by tm (the first before
         // any), at segmentFrameAt(tm), which never falls as tm grows: over [t0, t1] the frames
@@ -250,7 +250,7 @@ void World::boundAvatarsDuring(double t0, double t1) {
             }
         }
         m_step_bounds[k] = bound;
-    }
+    });
     m_step_grid = BoxGrid(m_step_bounds);
 }
 

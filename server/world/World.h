@@ -6,6 +6,7 @@
 #include "world/BoxGrid.h"
 #include "world/ClipVolumes.h"
 #include "world/HandlePool.h"
+#include "world/ParallelFor.h"
 #include "world/Rocket.h"
 #include "world/Scene.h"
 #include "world/WorldEvent.h"
@@ -113,13 +114,15 @@ class World {
     /// asks each tick).
     int rocketsAlive(int shooter) const;
 
-    /// Advances time by dt_s: rockets fly, hit, explode or expire; finished segments drop.
-    void step(double dt_s);
+    /// Advances time by dt_s: rockets fly, hit, explode or expire; finished segments drop. The
+    /// avatars' bounds over the step are taken through `each` (a worker pool's threads when
+    /// given); the rockets fly in turn, so the outcome does not depend on it.
+    void step(double dt_s, const ParallelFor& each = {});
 
     /// Hands over the events since the last call, in the order they happened.
     std::vector<WorldEvent> drainEvents();
 
-    /// FNV-1a over the avatars (slots, health, segments), the rockets and the time, with
+    /// A hash over the avatars (slots, health, segments), the rockets and the time, with
     /// values quantized (1e-4 units) so that it is stable across builds of one machine.
     std::uint64_t hash() const;
 
@@ -135,7 +138,7 @@ class World {
     /// them may show a rocket's sweep over [t0, t1] (m_step_bounds): a rocket that misses an
     /// avatar's box cannot hit it, so the sweeps of many rockets skip it at once; and a grid
     /// over those boxes (m_step_grid).
-    void boundAvatarsDuring(double t0, double t1);
+    void boundAvatarsDuring(double t0, double t1, const ParallelFor& each);
     void sweepRocket(RocketHandle handle, double t0, double t1);
     /// Removes an ended rocket and its shooter's count.
     void endRocket(RocketHandle handle);
