@@ -159,13 +159,7 @@ void RocketIndex::near(const glm::vec2& lo, const glm::vec2& hi,
     }
 }
 
-std::int64_t RocketIndex::positionOf(std::uint32_t id) const {
-    if (m_by_id.empty() || id < m_by_id.front().first || id > m_by_id.back().first) {
-        return -1;
-    }
-    if (!m_position_by_id.empty()) {
-        return static_cast<std::int64_t>(m_position_by_id[id - m_by_id.front().first]) - 1;
-    }
+std::int64_t RocketIndex::searchPosition(std::uint32_t id) const {
     const auto it = firstFrom(id);
     return it != m_by_id.end() && it->first == id ? static_cast<std::int64_t>(it->second) : -1;
 }

@@ -32,8 +32,17 @@ class RocketIndex {
     void near(const glm::vec2& lo, const glm::vec2& hi, std::vector<std::uint32_t>& out) const;
     /// Whether a rocket with this id is among rockets().
     bool contains(std::uint32_t id) const { return positionOf(id) >= 0; }
-    /// The position in rockets() of the rocket with this id, or -1.
-    std::int64_t positionOf(std::uint32_t id) const;
+    /// The position in rockets() of the rocket with this id, or -1. Inline: every tree asks it
+    /// for each rocket it tracks or leaves waiting, every tick.
+    std::int64_t positionOf(std::uint32_t id) const {
+        if (m_by_id.empty() || id < m_by_id.front().first || id > m_by_id.back().first) {
+            return -1;
+        }
+        if (!m_position_by_id.empty()) {
+            return static_cast<std::int64_t>(m_position_by_id[id - m_by_id.front().first]) - 1;
+        }
+        return searchPosition(id);
+    }
     /// How many rockets have an id at or above `id`: the ones launched since, as ids grow with
     /// launches (world::World numbers them so).
     std::size_t countFrom(std::uint32_t id) const;
@@ -58,6 +67,8 @@ class RocketIndex {
     using ById = std::vector<std::pair<std::uint32_t, std::uint32_t>>;
     /// The first entry of m_by_id with an id at or above `id`.
     ById::const_iterator firstFrom(std::uint32_t id) const;
+    /// positionOf by a search of m_by_id, for ids spread too thin for the table.
+    std::int64_t searchPosition(std::uint32_t id) const;
 
     /// (id, position in m_rockets), by id.
     ById m_by_id;
