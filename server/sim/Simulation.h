@@ -131,7 +131,8 @@ class Simulation {
     void planPhase();
     /// body(i) for every i in [0, n): on the worker pool when there is one, else in turn.
     void forEachIndex(std::size_t n, const std::function<void(std::size_t)>& body);
-    /// The same, for the world's parts that take a loop to run.
+    /// The worker pool as a loop to hand the world's parts (empty without a pool: they run
+    /// their loops themselves).
     world::ParallelFor parallelFor();
     /// Hands an avatar's tree its command and health now. Runs on any thread.
     void updateTree(Agent& a);

@@ -177,10 +177,11 @@ struct Crossing {
 };
 
 // Two groups of 20 (4 abreast, 5 deep, 1.5 m apart) walking head-on through each other in the
-// open field, and back, 40 nodes a tick.
-Crossing crossGroups(bool reserve, double seconds) {
+// open field, and back, 40 nodes a tick; `threads` workers beside the tick's own.
+Crossing crossGroups(bool reserve, double seconds, std::size_t threads = 0) {
     const world::Scene& scene = openField();
     sim::SimulationSettings settings;
+    settings.planner_threads = threads;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = true;
     settings.planner.avoid_avatars_reserve = reserve;
@@ -213,4 +214,16 @@ TEST_CASE("Avoid avatars: two groups of 20 walk through each other, never inside
     CHECK(held.overlap_ticks > 0);
     CHECK(reserved.overlap_ticks == 0);
     CHECK(reserved.crossings >= 36);  // nine in ten got through in a minute
+}
+
+TEST_CASE("Avoid avatars: the crossing comes out the same on worker threads as on one") {
+    // The grid, the overlap count, the forecast, the world step's bounds and the trees are
+    // taken on the pool's threads; node budgets make the outcome the same whoever takes what.
+    const Crossing alone = crossGroups(true, 40.0);
+    const Crossing pooled = crossGroups(true, 40.0, 2);
+    CHECK(pooled.overlap_ticks == alone.overlap_ticks);
+    CHECK(pooled.crossings == alone.crossings);
+    CHECK(pooled.overrides == alone.overrides);
+    CHECK(pooled.stops == alone.stops);
+    CHECK(alone.crossings > 0);
 }
