@@ -239,11 +239,14 @@ void MotionTree::setHealth(float health) {
 
 const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats, bool rank) const {
     if (threats.serial == 0 || threats.serial != m_changes_serial ||
-        m_version != m_changes_version || (rank && m_changes.unranked)) {
+        m_version != m_changes_version) {
         threatChanges(threats, m_changes, rank);
         ++m_counters.threat_looks;
         m_changes_serial = threats.serial;
         m_changes_version = m_version;
+    } else if (rank && m_changes.unranked) {
+        // The same look, ranked now: only the ranking is left (what it ranks is what it took).
+        rankTaken(threats, m_changes);
     }
     return m_changes;
 }
@@ -337,35 +340,7 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes, b
     } else if (!rank) {
         changes.unranked = true;  // taken: every candidate, more than the slots
     } else {
-        using Ranked = RankedRocket;
-        std::vector<Ranked>& ranked = m_ranked;
-        ranked.clear();
-        for (int k = 0; k < kMaxRocketSlots; ++k) {
-            const RocketSlot& s = m_rockets[static_cast<std::size_t>(k)];
-            if (s.active && (changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
-                ranked.push_back({approach(s.rocket), k, 0});
-            }
-        }
-        for (const std::uint32_t r : changes.taken) {
-            ranked.push_back({approach(threats.rockets[r]), -1, r});
-        }
-        std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
-            return a.approach < b.approach || (a.approach == b.approach && a.slot > b.slot);
-        });
-        changes.taken.clear();
-        for (std::size_t i = 0; i < ranked.size(); ++i) {
-            const bool kept = i < static_cast<std::size_t>(kMaxRocketSlots);
-            if (ranked[i].slot >= 0 && !kept) {
-                changes.evicted_slots |= 1u << static_cast<unsigned>(ranked[i].slot);
-                changes.waiting.push_back(
-                    m_rockets[static_cast<std::size_t>(ranked[i].slot)].rocket.id);
-            } else if (ranked[i].slot < 0 && kept) {
-                changes.taken.push_back(ranked[i].rocket);
-            } else if (ranked[i].slot < 0) {
-                ++changes.passed_over;
-                changes.waiting.push_back(threats.rockets[ranked[i].rocket].id);
-            }
-        }
+        rankTaken(threats, changes);
     }
     // Cameras move every tick; they count only when one moved noticeably.
     bool cameras_same = threats.cameras.size() == m_cameras.size();
@@ -375,6 +350,39 @@ void MotionTree::threatChanges(const Threats& threats, ThreatChanges& changes, b
                                      glm::normalize(m_cameras[i].view)) < 0.01f;
     }
     changes.cameras_moved = !cameras_same;
+}
+
+void MotionTree::rankTaken(const Threats& threats, ThreatChanges& changes) const {
+    changes.unranked = false;
+    using Ranked = RankedRocket;
+    std::vector<Ranked>& ranked = m_ranked;
+    ranked.clear();
+    for (int k = 0; k < kMaxRocketSlots; ++k) {
+        const RocketSlot& s = m_rockets[static_cast<std::size_t>(k)];
+        if (s.active && (changes.ended_slots & (1u << static_cast<unsigned>(k))) == 0) {
+            ranked.push_back({approach(s.rocket), k, 0});
+        }
+    }
+    for (const std::uint32_t r : changes.taken) {
+        ranked.push_back({approach(threats.rockets[r]), -1, r});
+    }
+    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+        return a.approach < b.approach || (a.approach == b.approach && a.slot > b.slot);
+    });
+    changes.taken.clear();
+    for (std::size_t i = 0; i < ranked.size(); ++i) {
+        const bool kept = i < static_cast<std::size_t>(kMaxRocketSlots);
+        if (ranked[i].slot >= 0 && !kept) {
+            changes.evicted_slots |= 1u << static_cast<unsigned>(ranked[i].slot);
+            changes.waiting.push_back(
+                m_rockets[static_cast<std::size_t>(ranked[i].slot)].rocket.id);
+        } else if (ranked[i].slot < 0 && kept) {
+            changes.taken.push_back(ranked[i].rocket);
+        } else if (ranked[i].slot < 0) {
+            ++changes.passed_over;
+            changes.waiting.push_back(threats.rockets[ranked[i].rocket].id);
+        }
+    }
 }
 
 float MotionTree::approach(const RocketThreat& rocket) const {

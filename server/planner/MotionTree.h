@@ -192,6 +192,9 @@ class MotionTree {
     /// With `rank` false, more rockets within reach than slots free are left unranked: taken
     /// holds them all (`unranked`), and nothing is evicted.
     void threatChanges(const Threats& threats, ThreatChanges& out, bool rank) const;
+    /// The ranking threatChanges leaves out when not asked for it (`unranked`): the nearest
+    /// of the tracked and taken rockets keep or take the slots, the others wait.
+    void rankTaken(const Threats& threats, ThreatChanges& changes) const;
     /// threatChanges(threats), worked out once while the tree stays as it is for threats that
     /// carry a serial: threatWork and then setThreats of one tick's threats cost one look (and
     /// a ranking, when setThreats needs one that threatWork did without).

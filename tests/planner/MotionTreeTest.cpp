@@ -436,6 +436,39 @@ TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and
     CHECK(tree.threatWork(plain) == 0);
 }
 
+TEST_CASE("MotionTree: a sky with more rockets than slots is looked at once, ranked after") {
+    // threatWork leaves the ranking out; setThreats of the same threats ranks what that look
+    // took instead of looking again, and tracks what a tree that never asked threatWork tracks.
+    Fixture f(test::boxScene({}));
+    MotionTree asked = f.tree();
+    MotionTree told = f.tree();
+    for (MotionTree* tree : {&asked, &told}) {
+        tree->reset(standing(), 100.0f);
+        PlanBudget budget = PlanBudget::nodes(20);
+        tree->grow(budget);
+    }
+    Threats sky;
+    sky.serial = 11;
+    constexpr int kSlots = 32;  // the rockets a tree tracks at most
+    const int rockets = kSlots + 8;
+    for (int i = 0; i < rockets; ++i) {
+        // All passing by within a couple of metres, the nearer ones first and last alike.
+        const float z = -2.0f + 4.0f * static_cast<float>(i) / static_cast<float>(rockets - 1);
+        sky.rockets.push_back(
+            {static_cast<std::uint32_t>(i + 1), {-10.0f, 1.2f, z}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    }
+    const std::int64_t looked = asked.counters().threat_looks;
+    CHECK(asked.threatWork(sky) > 0);
+    asked.setThreats(sky);
+    CHECK(asked.counters().threat_looks == looked + 1);
+    told.setThreats(sky);
+    CHECK(asked.counters().rockets_tracked == kSlots);
+    CHECK(told.counters().rockets_tracked == asked.counters().rockets_tracked);
+    CHECK(asked.counters().rockets_passed_over == rockets - kSlots);
+    CHECK(told.counters().rockets_passed_over == asked.counters().rockets_passed_over);
+    CHECK(told.threatWork(sky) == asked.threatWork(sky));
+}
+
 TEST_CASE("MotionTree: threatWork is what setThreats walks: nothing when nothing changes") {
     Fixture f(test::boxScene({}));
     MotionTree tree = f.tree();
