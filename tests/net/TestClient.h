@@ -68,8 +68,12 @@ class TestClient {
 
     ~TestClient() {
         if (open()) {
-            std::error_code ec;
-            m_client.close(m_hdl, websocketpp::close::status::normal, "bye", ec);
+            // The close runs on the io thread, as sends do: closing from the test's thread
+            // raced the io thread reading the server's frames (TSan).
+            m_client.get_io_service().post([this] {
+                std::error_code ec;
+                m_client.close(m_hdl, websocketpp::close::status::normal, "bye", ec);
+            });
             waitFor([this] { return m_closed; }, 3.0);
         }
         m_client.stop();
