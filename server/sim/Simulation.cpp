@@ -14,7 +14,16 @@
 #include <limits>
 
 namespace feint::sim {
+
 namespace {
+
+/// The first of a range of (rocket id, predicted end) sorted by id whose id is not below id.
+template <typename It>
+It rocketEndOf(It first, It last, std::uint32_t id) {
+    return std::lower_bound(
+        first, last, id,
+        [](const std::pair<std::uint32_t, double>& e, std::uint32_t x) { return e.first < x; });
+}
 
 using Clock = std::chrono::steady_clock;
 
@@ -396,7 +405,10 @@ void Simulation::worldPhase() {
         if (e.kind == world::WorldEventKind::RocketHit ||
             e.kind == world::WorldEventKind::RocketExploded ||
             e.kind == world::WorldEventKind::RocketExpired) {
-            m_rocket_end_s.erase(e.rocket_id);
+            const auto it = rocketEndOf(m_rocket_end_s.begin(), m_rocket_end_s.end(), e.rocket_id);
+            if (it != m_rocket_end_s.end() && it->first == e.rocket_id) {
+                m_rocket_end_s.erase(it);
+            }
         }
     }
     // Every avatar whose clip reaches its blend window before the next tick ends plays on.
@@ -447,23 +459,35 @@ planner::Threats Simulation::threatsNow() {
     static std::atomic<std::uint64_t> next_serial{1};
     planner::Threats threats;
     threats.serial = next_serial.fetch_add(1, std::memory_order_relaxed);
-    for (const world::RocketHandle h : m_world.rockets()) {
+    const std::vector<world::RocketHandle> live = m_world.rockets();
+    threats.rockets.reserve(live.size());
+    const std::size_t known = m_rocket_end_s.size();
+    for (const world::RocketHandle h : live) {
         const world::Rocket* r = m_world.rocket(h);
         if (r == nullptr) {
             continue;
         }
-        auto it = m_rocket_end_s.find(r->id);
-        if (it == m_rocket_end_s.end()) {
+        const auto end = m_rocket_end_s.begin() + static_cast<std::ptrdiff_t>(known);
+        const auto it = rocketEndOf(m_rocket_end_s.begin(), end, r->id);
+        double end_s = 0.0;
+        if (it != end && it->first == r->id) {
+            end_s = it->second;
+        } else {
             // Predict where it ends: its first obstacle contact over its lifetime, else expiry.
-            const glm::vec3 end = r->positionAt(r->expiryTime());
+            const glm::vec3 last = r->positionAt(r->expiryTime());
             const std::optional<world::SceneContact> contact =
-                m_scene.firstContact(r->origin, end, r->launch_time_s);
-            const double end_s =
+                m_scene.firstContact(r->origin, last, r->launch_time_s);
+            end_s =
                 contact ? r->launch_time_s + contact->fraction * r->lifetime_s : r->expiryTime();
-            it = m_rocket_end_s.emplace(r->id, end_s).first;
+            m_rocket_end_s.emplace_back(r->id, end_s);
         }
-        threats.rockets.push_back({r->id, r->origin, r->velocity, r->launch_time_s, it->second});
+        threats.rockets.push_back({r->id, r->origin, r->velocity, r->launch_time_s, end_s});
     }
+    // The rockets seen first this tick were launched after all the others, so they sort after
+    // them; among themselves they come in the world's slot order.
+    const auto fresh = m_rocket_end_s.begin() + static_cast<std::ptrdiff_t>(known);
+    std::sort(fresh, m_rocket_end_s.end());
+    std::inplace_merge(m_rocket_end_s.begin(), fresh, m_rocket_end_s.end());
     threats.index = std::make_shared<const planner::RocketIndex>(threats.rockets);
     return threats;
 }
@@ -495,11 +519,16 @@ void Simulation::planPhase() {
     const double must_by = m_world.time() + 2.0 * dt;
     std::vector<CommitCandidate> candidates;
     candidates.reserve(m_agents.size());
+    // Each avatar's due time, on the worker pool (a walk to its last segment each, which
+    // missed the cache for a crowd); NaN for an avatar that has none.
     std::vector<double> due_by_agent(m_agents.size(), 0.0);
+    forEachIndex(m_agents.size(), [&](std::size_t i) {
+        due_by_agent[i] =
+            nextChoiceDue(m_agents[i]).value_or(std::numeric_limits<double>::quiet_NaN());
+    });
     for (std::size_t i = 0; i < m_agents.size(); ++i) {
-        if (const std::optional<double> due = nextChoiceDue(m_agents[i])) {
-            candidates.push_back({i, *due});
-            due_by_agent[i] = *due;
+        if (!std::isnan(due_by_agent[i])) {
+            candidates.push_back({i, due_by_agent[i]});
         }
     }
     for (const std::size_t i : m_schedule.chooseNow(std::move(candidates), must_by, dt)) {

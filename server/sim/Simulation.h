@@ -177,9 +177,11 @@ class Simulation {
     planner::PlannerContext m_context;
     std::vector<Agent> m_agents;
     std::vector<Launcher> m_launchers;
-    std::map<std::uint32_t, double> m_rocket_end_s;  // predicted end per live rocket id
-    std::vector<world::WorldEvent> m_pending;        // this tick's, until published
-    std::vector<world::WorldEvent> m_events;         // the last tick's, published
+    // The predicted end of every live rocket, sorted by id (launches only append; a search of
+    // a few kilobytes, where a map's walk missed the cache at every node).
+    std::vector<std::pair<std::uint32_t, double>> m_rocket_end_s;
+    std::vector<world::WorldEvent> m_pending;  // this tick's, until published
+    std::vector<world::WorldEvent> m_events;   // the last tick's, published
     TickProfile m_profile;
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;
