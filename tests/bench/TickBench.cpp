@@ -120,6 +120,7 @@ sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_ali
 struct Hits {
     std::int64_t hit = 0;
     std::int64_t ended = 0;
+    std::int64_t overlap_ticks = 0;  // avatar-ticks with a part inside another avatar
     double rate() const { return ended == 0 ? 0.0 : 100.0 * hit / ended; }
 };
 
@@ -142,8 +143,9 @@ world::Scene fieldHolding(const std::string& path, float half_extent_m) {
 }
 
 Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds,
-              std::uint32_t seed, bool only_target, std::size_t threads, const world::Scene& scene,
-              const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
+              std::uint32_t seed, bool only_target, bool avoid_avatars, std::size_t threads,
+              const world::Scene& scene, const motion::MotionGraph& graph,
+              const world::ClipVolumes& volumes) {
     sim::SimulationSettings settings;
     settings.tick_hz = 60.0;
     settings.count_collisions = false;
@@ -152,6 +154,7 @@ Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds
     settings.world.max_avatars = static_cast<std::size_t>(side * side) + 8;
     settings.world.max_rockets = static_cast<std::size_t>(side * side) * 6 + 64;
     settings.world.rockets_hit_only_their_target = only_target;
+    settings.planner.avoid_avatars = avoid_avatars;
     sim::Simulation sim(scene, graph, volumes, settings);
     const motion::Placement spawn = scene.spawnPoints().front().placement;
     int k = 0;
@@ -174,6 +177,7 @@ Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds
     Hits hits;
     while (sim.world().time() < seconds) {
         sim.tick();
+        hits.overlap_ticks += sim.lastProfile().overlap_ticks;
         for (const world::WorldEvent& e : sim.events()) {
             if (e.kind == world::WorldEventKind::RocketHit) {
                 ++hits.hit;
@@ -336,6 +340,9 @@ int main(int argc, char** argv) {
         std::array<std::size_t, 4> bytes_at_warmup{};
         std::map<std::string, std::int64_t> ended_at_warmup;  // rockets by outcome
         std::size_t continuation_bytes_at_warmup = 0;
+        std::int64_t threat_trees = 0;       // trees that took new threats at once (steady state)
+        std::int64_t threats_deferred = 0;   // and those that waited a tick for them
+        std::int64_t reserve_overrides = 0;  // choices replaced by the way to rest (steady state)
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
             room->tickOnce();
@@ -348,6 +355,11 @@ int main(int argc, char** argv) {
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
+            if (t >= warmup) {
+                threat_trees += p.threat_trees;
+                threats_deferred += p.threats_deferred;
+                reserve_overrides += p.reserve_overrides;
+            }
             if (slow_tick_ms > 0.0 && ms > slow_tick_ms) {
                 std::printf(
                     "  slow tick %d: %.2f ms inputs %.2f plan %.2f world %.2f publish %.2f exp "
@@ -396,8 +408,10 @@ int main(int argc, char** argv) {
             static_cast<double>(protocol::kPoseAvatarBytes));
         std::printf(
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
-            "avatar-minute (steady state; avoid_avatars %s)\n",
-            n, steady.overlap_ticks / n / (measured_s / 60.0), avoid_avatars ? "on" : "off");
+            "avatar-minute (steady state; avoid_avatars %s; %.2f choices an avatar-minute "
+            "replaced by the way to rest, as another's choice of the same tick met them)\n",
+            n, steady.overlap_ticks / n / (measured_s / 60.0), avoid_avatars ? "on" : "off",
+            static_cast<double>(reserve_overrides) / n / (measured_s / 60.0));
         std::int64_t ended = 0;
         std::int64_t hit = 0;
         for (const auto& [outcome, count] : room->summary().rockets_ended) {
@@ -411,6 +425,16 @@ int main(int argc, char** argv) {
             "%7d rockets: %lld ended, %lld of them hit an avatar (%.1f%%; steady state)\n", n,
             static_cast<long long>(ended), static_cast<long long>(hit),
             ended > 0 ? 100.0 * static_cast<double>(hit) / static_cast<double>(ended) : 0.0);
+        std::printf(
+            "%7d threats: %.1f%% of the trees in line for new threats waited a tick (%lld of "
+            "%lld; steady state)\n",
+            n,
+            threat_trees + threats_deferred > 0
+                ? 100.0 * static_cast<double>(threats_deferred) /
+                      static_cast<double>(threat_trees + threats_deferred)
+                : 0.0,
+            static_cast<long long>(threats_deferred),
+            static_cast<long long>(threat_trees + threats_deferred));
         std::fflush(stdout);
         room.reset();
         if (quality_seconds > 0.0) {
@@ -427,8 +451,8 @@ int main(int argc, char** argv) {
                 const world::Scene field = fieldHolding(scene_path, half_extent(widest));
                 for (int k = 0; k < quality_singles; ++k) {
                     const Hits h = dodgeRun(1, widest, quality_budget, quality_seconds,
-                                            static_cast<std::uint32_t>(100 + k), false, 0, field,
-                                            graph, volumes);
+                                            static_cast<std::uint32_t>(100 + k), false, false, 0,
+                                            field, graph, volumes);
                     alone.hit += h.hit;
                     alone.ended += h.ended;
                 }
@@ -442,18 +466,25 @@ int main(int argc, char** argv) {
                         static_cast<long long>(alone.hit), static_cast<long long>(alone.ended));
             for (const float spacing_m : quality_spacings_m) {
                 const world::Scene field = fieldHolding(scene_path, half_extent(spacing_m));
-                const Hits in_crowd = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
-                                               false, threads, field, graph, volumes);
-                const Hits apart = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
-                                            true, threads, field, graph, volumes);
-                std::printf(
-                    "%7d   %d avatars %.0f m apart, rockets hit whoever they meet: %.1f%% "
-                    "(%lld of %lld); only their target: %.1f%% (%lld of %lld)\n",
-                    n, side * side, static_cast<double>(spacing_m), in_crowd.rate(),
-                    static_cast<long long>(in_crowd.hit), static_cast<long long>(in_crowd.ended),
-                    apart.rate(), static_cast<long long>(apart.hit),
-                    static_cast<long long>(apart.ended));
-                std::fflush(stdout);
+                // With --avoid-avatars, each crowd twice: blind, then avoiding, the same seeds.
+                for (const bool avoid :
+                     avoid_avatars ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
+                    const Hits in_crowd = dodgeRun(side, spacing_m, quality_budget, quality_seconds,
+                                                   1, false, avoid, threads, field, graph, volumes);
+                    const Hits apart = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
+                                                true, avoid, threads, field, graph, volumes);
+                    std::printf(
+                        "%7d   %d avatars %.0f m apart, avoid_avatars %s, rockets hit whoever "
+                        "they meet: %.1f%% (%lld of %lld, %lld avatar-ticks inside another); "
+                        "only their target: %.1f%% (%lld of %lld, %lld inside)\n",
+                        n, side * side, static_cast<double>(spacing_m), avoid ? "on" : "off",
+                        in_crowd.rate(), static_cast<long long>(in_crowd.hit),
+                        static_cast<long long>(in_crowd.ended),
+                        static_cast<long long>(in_crowd.overlap_ticks), apart.rate(),
+                        static_cast<long long>(apart.hit), static_cast<long long>(apart.ended),
+                        static_cast<long long>(apart.overlap_ticks));
+                    std::fflush(stdout);
+                }
             }
             std::fflush(stdout);
         }
