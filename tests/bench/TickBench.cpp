@@ -142,10 +142,17 @@ world::Scene fieldHolding(const std::string& path, float half_extent_m) {
     return world::Scene::parse(document, path);
 }
 
+/// Each avatar's launcher in the quality comparison: Figure 6.23's (5 alive, no wait), or the
+/// real-time crowd's.
+struct QualityRockets {
+    int max_alive = 5;
+    double interval_s = 0.0;  // at least this long between a launcher's rockets; 0: none
+};
+
 Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds,
-              std::uint32_t seed, bool only_target, bool avoid_avatars, std::size_t threads,
-              const world::Scene& scene, const motion::MotionGraph& graph,
-              const world::ClipVolumes& volumes) {
+              const QualityRockets& rockets, std::uint32_t seed, bool only_target,
+              bool avoid_avatars, std::size_t threads, const world::Scene& scene,
+              const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
     sim::SimulationSettings settings;
     settings.tick_hz = 60.0;
     settings.count_collisions = false;
@@ -167,7 +174,11 @@ Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds
             launcher.pitch_deg = 0.0;
             launcher.dist_m = 30.0;
             launcher.speed_mps = 20.0;
-            launcher.max_alive = 5;
+            launcher.max_alive = rockets.max_alive;
+            if (rockets.interval_s > 0.0) {
+                launcher.min_interval_s = rockets.interval_s;
+                launcher.stagger = true;
+            }
             launcher.seed = seed * 1000003u + static_cast<std::uint32_t>(k);
             launcher.shooter = -2 - k;  // its own cap of 5
             sim.addLauncher(launcher, h);
@@ -207,6 +218,7 @@ int main(int argc, char** argv) {
     int room_cap = 0;
     double quality_seconds = 0.0;
     double quality_budget = 60.0;
+    QualityRockets quality_rockets;
     int quality_singles = 100;
     // Far apart, each avatar's sky holds its own rockets only (what the crowd's machinery
     // costs the dodge); close, its neighbours' rockets fly by it too.
@@ -250,6 +262,15 @@ int main(int argc, char** argv) {
                    "Expansions per avatar per second in the quality comparison")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--quality-max-alive", quality_rockets.max_alive,
+                   "Rockets each avatar's launcher keeps flying at most in the quality comparison")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 32));
+    app.add_option("--quality-interval", quality_rockets.interval_s,
+                   "Seconds between a launcher's rockets at least in the quality comparison (0: "
+                   "none; else staggered starts, as the crowd run's)")
+        ->capture_default_str()
+        ->check(CLI::NonNegativeNumber);
     app.add_option("--quality-singles", quality_singles,
                    "Single-avatar runs (seeds) in the quality comparison")
         ->capture_default_str()
@@ -451,16 +472,16 @@ int main(int argc, char** argv) {
                 const world::Scene field = fieldHolding(scene_path, half_extent(widest));
                 for (int k = 0; k < quality_singles; ++k) {
                     const Hits h = dodgeRun(1, widest, quality_budget, quality_seconds,
-                                            static_cast<std::uint32_t>(100 + k), false, false, 0,
-                                            field, graph, volumes);
+                                            quality_rockets, static_cast<std::uint32_t>(100 + k),
+                                            false, false, 0, field, graph, volumes);
                     alone.hit += h.hit;
                     alone.ended += h.ended;
                 }
             }
             std::printf(
-                "%7d quality at %.0f expansions/avatar/s, Figure 6.23 rockets (at most 5 "
-                "alive each):\n",
-                n, quality_budget);
+                "%7d quality at %.0f expansions/avatar/s, rockets at most %d alive each, %.1f s "
+                "apart at least (Figure 6.23's: 5, 0):\n",
+                n, quality_budget, quality_rockets.max_alive, quality_rockets.interval_s);
             std::printf("%7d   alone (%d runs of %.0f s): %.1f%% (%lld of %lld)\n", n,
                         quality_singles, quality_seconds, alone.rate(),
                         static_cast<long long>(alone.hit), static_cast<long long>(alone.ended));
@@ -469,10 +490,12 @@ int main(int argc, char** argv) {
                 // With --avoid-avatars, each crowd twice: blind, then avoiding, the same seeds.
                 for (const bool avoid :
                      avoid_avatars ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-                    const Hits in_crowd = dodgeRun(side, spacing_m, quality_budget, quality_seconds,
-                                                   1, false, avoid, threads, field, graph, volumes);
-                    const Hits apart = dodgeRun(side, spacing_m, quality_budget, quality_seconds, 1,
-                                                true, avoid, threads, field, graph, volumes);
+                    const Hits in_crowd =
+                        dodgeRun(side, spacing_m, quality_budget, quality_seconds, quality_rockets,
+                                 1, false, avoid, threads, field, graph, volumes);
+                    const Hits apart =
+                        dodgeRun(side, spacing_m, quality_budget, quality_seconds, quality_rockets,
+                                 1, true, avoid, threads, field, graph, volumes);
                     std::printf(
                         "%7d   %d avatars %.0f m apart, avoid_avatars %s, rockets hit whoever "
                         "they meet: %.1f%% (%lld of %lld, %lld avatar-ticks inside another); "
