@@ -121,6 +121,11 @@ struct Hits {
     std::int64_t hit = 0;
     std::int64_t ended = 0;
     std::int64_t overlap_ticks = 0;  // avatar-ticks with a part inside another avatar
+    // The trees' commits, those whose first choice met a neighbour's reservation, and those
+    // that found nothing clear and took the way to rest.
+    std::int64_t commits = 0;
+    std::int64_t refusals = 0;
+    std::int64_t stops = 0;
     double rate() const { return ended == 0 ? 0.0 : 100.0 * hit / ended; }
 };
 
@@ -197,6 +202,13 @@ Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds
                        e.kind == world::WorldEventKind::RocketExpired) {
                 ++hits.ended;
             }
+        }
+    }
+    for (const world::AvatarHandle h : sim.world().avatars()) {
+        if (const planner::MotionTree* tree = sim.tree(h)) {
+            hits.commits += tree->counters().commits;
+            hits.refusals += tree->counters().reserve_refusals;
+            hits.stops += tree->counters().reserve_stops;
         }
     }
     return hits;
@@ -506,6 +518,17 @@ int main(int argc, char** argv) {
                         static_cast<long long>(in_crowd.overlap_ticks), apart.rate(),
                         static_cast<long long>(apart.hit), static_cast<long long>(apart.ended),
                         static_cast<long long>(apart.overlap_ticks));
+                    if (avoid) {
+                        std::printf(
+                            "%7d     (of %lld commits, %lld met a reservation first and %lld "
+                            "found nothing clear; only their target: %lld, %lld and %lld)\n",
+                            n, static_cast<long long>(in_crowd.commits),
+                            static_cast<long long>(in_crowd.refusals),
+                            static_cast<long long>(in_crowd.stops),
+                            static_cast<long long>(apart.commits),
+                            static_cast<long long>(apart.refusals),
+                            static_cast<long long>(apart.stops));
+                    }
                     std::fflush(stdout);
                 }
             }
