@@ -116,8 +116,8 @@ sim::RoomScenario dodgingRoom(const std::string& scene, int avatars, int max_ali
     return scenario;
 }
 
-/// Rockets that hit and rockets that ended, over a room's run.
-struct Hits {
+/// Rockets that hit and rockets that ended over a run, and what avoidance did in it.
+struct DodgeTally {
     std::int64_t hit = 0;
     std::int64_t ended = 0;
     std::int64_t overlap_ticks = 0;  // avatar-ticks with a part inside another avatar
@@ -129,9 +129,6 @@ struct Hits {
     double rate() const { return ended == 0 ? 0.0 : 100.0 * hit / ended; }
 };
 
-/// Figure 6.23's random rockets, at most 5 of each avatar's in flight, at a crowd of `side` x
-/// `side` avatars 3 m apart in the open field, run unpaced for `seconds` of simulated time at a
-/// fixed budget of expansions per avatar per second (deterministic); its rockets tallied.
 /// The scene file at `path` with its bounds widened, where needed, to hold a square of
 /// avatars `half_extent_m` from its spawn either way with room to dodge: a crowd spread wide
 /// must not stand at the field's edge, where its dodges are cut short.
@@ -147,71 +144,80 @@ world::Scene fieldHolding(const std::string& path, float half_extent_m) {
     return world::Scene::parse(document, path);
 }
 
-/// Each avatar's launcher in the quality comparison: Figure 6.23's (5 alive, no wait), or the
-/// real-time crowd's.
-struct QualityRockets {
+/// One run of the quality comparison: a square of `side` x `side` avatars `spacing_m` apart,
+/// each under its own random-rocket launcher (pitch 0, 30 m, 20 m/s; at most `max_alive` of its
+/// rockets in flight, `interval_s` apart at least: Figure 6.23's are 5 and none), run unpaced
+/// for `seconds` of simulated time at a fixed budget of expansions per avatar per second
+/// (deterministic).
+struct DodgeRun {
+    int side = 1;
+    float spacing_m = 3.0f;
+    double nodes_per_second = 60.0;
+    double seconds = 0.0;
     int max_alive = 5;
-    double interval_s = 0.0;  // at least this long between a launcher's rockets; 0: none
+    double interval_s = 0.0;  // 0: none (else staggered starts, as the crowd run's)
+    std::uint32_t seed = 1;
+    bool only_target = false;  // rockets pass through every avatar but their target
+    bool avoid_avatars = false;
+    std::size_t threads = 0;
 };
 
-Hits dodgeRun(int side, float spacing_m, double nodes_per_second, double seconds,
-              const QualityRockets& rockets, std::uint32_t seed, bool only_target,
-              bool avoid_avatars, std::size_t threads, const world::Scene& scene,
-              const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
+DodgeTally dodgeRun(const DodgeRun& run, const world::Scene& scene,
+                    const motion::MotionGraph& graph, const world::ClipVolumes& volumes) {
     sim::SimulationSettings settings;
     settings.tick_hz = 60.0;
     settings.count_collisions = false;
-    settings.planner_threads = threads;
-    settings.budget.nodes_per_second = nodes_per_second;
-    settings.world.max_avatars = static_cast<std::size_t>(side * side) + 8;
-    settings.world.max_rockets = static_cast<std::size_t>(side * side) * 6 + 64;
-    settings.world.rockets_hit_only_their_target = only_target;
-    settings.planner.avoid_avatars = avoid_avatars;
+    settings.planner_threads = run.threads;
+    settings.budget.nodes_per_second = run.nodes_per_second;
+    settings.world.max_avatars = static_cast<std::size_t>(run.side * run.side) + 8;
+    settings.world.max_rockets = static_cast<std::size_t>(run.side * run.side) * 6 + 64;
+    settings.world.rockets_hit_only_their_target = run.only_target;
+    settings.planner.avoid_avatars = run.avoid_avatars;
     sim::Simulation sim(scene, graph, volumes, settings);
     const motion::Placement spawn = scene.spawnPoints().front().placement;
     int k = 0;
-    for (int x = 0; x < side; ++x) {
-        for (int z = 0; z < side; ++z) {
+    for (int x = 0; x < run.side; ++x) {
+        for (int z = 0; z < run.side; ++z) {
             motion::Placement p = spawn;
-            p.position += glm::vec2(x - side / 2, z - side / 2) * spacing_m;
+            p.position += glm::vec2(x - run.side / 2, z - run.side / 2) * run.spacing_m;
             const world::AvatarHandle h = *sim.addAvatar(p);
             world::RocketLauncherSettings launcher;
             launcher.pitch_deg = 0.0;
             launcher.dist_m = 30.0;
             launcher.speed_mps = 20.0;
-            launcher.max_alive = rockets.max_alive;
-            if (rockets.interval_s > 0.0) {
-                launcher.min_interval_s = rockets.interval_s;
+            launcher.max_alive = run.max_alive;
+            if (run.interval_s > 0.0) {
+                launcher.min_interval_s = run.interval_s;
                 launcher.stagger = true;
             }
-            launcher.seed = seed * 1000003u + static_cast<std::uint32_t>(k);
-            launcher.shooter = -2 - k;  // its own cap of 5
+            launcher.seed = run.seed * 1000003u + static_cast<std::uint32_t>(k);
+            launcher.shooter = -2 - k;  // its own cap of max_alive
             sim.addLauncher(launcher, h);
             ++k;
         }
     }
-    Hits hits;
-    while (sim.world().time() < seconds) {
+    DodgeTally tally;
+    while (sim.world().time() < run.seconds) {
         sim.tick();
-        hits.overlap_ticks += sim.lastProfile().overlap_ticks;
+        tally.overlap_ticks += sim.lastProfile().overlap_ticks;
         for (const world::WorldEvent& e : sim.events()) {
             if (e.kind == world::WorldEventKind::RocketHit) {
-                ++hits.hit;
-                ++hits.ended;
+                ++tally.hit;
+                ++tally.ended;
             } else if (e.kind == world::WorldEventKind::RocketExploded ||
                        e.kind == world::WorldEventKind::RocketExpired) {
-                ++hits.ended;
+                ++tally.ended;
             }
         }
     }
     for (const world::AvatarHandle h : sim.world().avatars()) {
         if (const planner::MotionTree* tree = sim.tree(h)) {
-            hits.commits += tree->counters().commits;
-            hits.refusals += tree->counters().reserve_refusals;
-            hits.stops += tree->counters().reserve_stops;
+            tally.commits += tree->counters().commits;
+            tally.refusals += tree->counters().reserve_refusals;
+            tally.stops += tree->counters().reserve_stops;
         }
     }
-    return hits;
+    return tally;
 }
 
 }  // namespace
@@ -228,9 +234,7 @@ int main(int argc, char** argv) {
     int max_alive = 1;
     double interval_s = 3.0;
     int room_cap = 0;
-    double quality_seconds = 0.0;
-    double quality_budget = 60.0;
-    QualityRockets quality_rockets;
+    DodgeRun quality;  // the quality comparison's runs, as the flags set them
     int quality_singles = 100;
     // Far apart, each avatar's sky holds its own rockets only (what the crowd's machinery
     // costs the dodge); close, its neighbours' rockets fly by it too.
@@ -265,20 +269,20 @@ int main(int argc, char** argv) {
                    "shipped rooms do (0: --max-alive for each launcher instead)")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--quality-seconds", quality_seconds,
+    app.add_option("--quality-seconds", quality.seconds,
                    "Also compare each crowd's hit rate with single avatars' under Figure 6.23's "
                    "rockets (at most 5 alive each), this many simulated seconds each, unpaced")
         ->capture_default_str()
         ->check(CLI::NonNegativeNumber);
-    app.add_option("--quality-budget", quality_budget,
+    app.add_option("--quality-budget", quality.nodes_per_second,
                    "Expansions per avatar per second in the quality comparison")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
-    app.add_option("--quality-max-alive", quality_rockets.max_alive,
+    app.add_option("--quality-max-alive", quality.max_alive,
                    "Rockets each avatar's launcher keeps flying at most in the quality comparison")
         ->capture_default_str()
         ->check(CLI::Range(1, 32));
-    app.add_option("--quality-interval", quality_rockets.interval_s,
+    app.add_option("--quality-interval", quality.interval_s,
                    "Seconds between a launcher's rockets at least in the quality comparison (0: "
                    "none; else staggered starts, as the crowd run's)")
         ->capture_default_str()
@@ -373,8 +377,10 @@ int main(int argc, char** argv) {
         std::array<std::size_t, 4> bytes_at_warmup{};
         std::map<std::string, std::int64_t> ended_at_warmup;  // rockets by outcome
         std::size_t continuation_bytes_at_warmup = 0;
-        std::int64_t threat_trees = 0;       // trees that took new threats at once (steady state)
-        std::int64_t threats_deferred = 0;   // and those that waited a tick for them
+        // Trees in line for new threats (not choosing this tick) that took them, and those that
+        // waited a tick for them (steady state).
+        std::int64_t threat_trees = 0;
+        std::int64_t threats_deferred = 0;
         std::int64_t reserve_overrides = 0;  // choices replaced by the way to rest (steady state)
         for (int t = 0; t < ticks; ++t) {
             const Clock::time_point start = Clock::now();
@@ -470,7 +476,7 @@ int main(int argc, char** argv) {
             static_cast<long long>(threat_trees + threats_deferred));
         std::fflush(stdout);
         room.reset();
-        if (quality_seconds > 0.0) {
+        if (quality.seconds > 0.0) {
             const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(n))));
             const float widest =
                 *std::max_element(quality_spacings_m.begin(), quality_spacings_m.end());
@@ -479,13 +485,14 @@ int main(int argc, char** argv) {
             const auto half_extent = [&](float spacing_m) {
                 return spacing_m * static_cast<float>(side) / 2.0f;
             };
-            Hits alone;
+            DodgeTally alone;
             {
                 const world::Scene field = fieldHolding(scene_path, half_extent(widest));
+                DodgeRun single = quality;
+                single.spacing_m = widest;
                 for (int k = 0; k < quality_singles; ++k) {
-                    const Hits h = dodgeRun(1, widest, quality_budget, quality_seconds,
-                                            quality_rockets, static_cast<std::uint32_t>(100 + k),
-                                            false, false, 0, field, graph, volumes);
+                    single.seed = static_cast<std::uint32_t>(100 + k);
+                    const DodgeTally h = dodgeRun(single, field, graph, volumes);
                     alone.hit += h.hit;
                     alone.ended += h.ended;
                 }
@@ -493,21 +500,23 @@ int main(int argc, char** argv) {
             std::printf(
                 "%7d quality at %.0f expansions/avatar/s, rockets at most %d alive each, %.1f s "
                 "apart at least (Figure 6.23's: 5, 0):\n",
-                n, quality_budget, quality_rockets.max_alive, quality_rockets.interval_s);
+                n, quality.nodes_per_second, quality.max_alive, quality.interval_s);
             std::printf("%7d   alone (%d runs of %.0f s): %.1f%% (%lld of %lld)\n", n,
-                        quality_singles, quality_seconds, alone.rate(),
+                        quality_singles, quality.seconds, alone.rate(),
                         static_cast<long long>(alone.hit), static_cast<long long>(alone.ended));
             for (const float spacing_m : quality_spacings_m) {
                 const world::Scene field = fieldHolding(scene_path, half_extent(spacing_m));
                 // With --avoid-avatars, each crowd twice: blind, then avoiding, the same seeds.
                 for (const bool avoid :
                      avoid_avatars ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-                    const Hits in_crowd =
-                        dodgeRun(side, spacing_m, quality_budget, quality_seconds, quality_rockets,
-                                 1, false, avoid, threads, field, graph, volumes);
-                    const Hits apart =
-                        dodgeRun(side, spacing_m, quality_budget, quality_seconds, quality_rockets,
-                                 1, true, avoid, threads, field, graph, volumes);
+                    DodgeRun crowd = quality;
+                    crowd.side = side;
+                    crowd.spacing_m = spacing_m;
+                    crowd.avoid_avatars = avoid;
+                    crowd.threads = threads;
+                    const DodgeTally in_crowd = dodgeRun(crowd, field, graph, volumes);
+                    crowd.only_target = true;
+                    const DodgeTally apart = dodgeRun(crowd, field, graph, volumes);
                     std::printf(
                         "%7d   %d avatars %.0f m apart, avoid_avatars %s, rockets hit whoever "
                         "they meet: %.1f%% (%lld of %lld, %lld avatar-ticks inside another); "
