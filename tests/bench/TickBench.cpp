@@ -127,6 +127,15 @@ struct DodgeTally {
     std::int64_t refusals = 0;
     std::int64_t stops = 0;
     double rate() const { return ended == 0 ? 0.0 : 100.0 * hit / ended; }
+    DodgeTally& operator+=(const DodgeTally& o) {
+        hit += o.hit;
+        ended += o.ended;
+        overlap_ticks += o.overlap_ticks;
+        commits += o.commits;
+        refusals += o.refusals;
+        stops += o.stops;
+        return *this;
+    }
 };
 
 /// The scene file at `path` with its bounds widened, where needed, to hold a square of
@@ -236,6 +245,7 @@ int main(int argc, char** argv) {
     int room_cap = 0;
     DodgeRun quality;  // the quality comparison's runs, as the flags set them
     int quality_singles = 100;
+    int quality_seeds = 1;
     // Far apart, each avatar's sky holds its own rockets only (what the crowd's machinery
     // costs the dodge); close, its neighbours' rockets fly by it too.
     std::vector<float> quality_spacings_m{80.0f, 3.0f};
@@ -291,6 +301,11 @@ int main(int argc, char** argv) {
                    "Single-avatar runs (seeds) in the quality comparison")
         ->capture_default_str()
         ->check(CLI::PositiveNumber);
+    app.add_option("--quality-seeds", quality_seeds,
+                   "Runs (seeds) of each crowd in the quality comparison, summed; each seed's "
+                   "rate is printed too, so a gap can be told from the spread between seeds")
+        ->capture_default_str()
+        ->check(CLI::Range(1, 64));
     app.add_option("--quality-spacing", quality_spacings_m,
                    "Metres between neighbours in the quality comparison's crowds, one crowd each")
         ->capture_default_str()
@@ -514,9 +529,21 @@ int main(int argc, char** argv) {
                     crowd.spacing_m = spacing_m;
                     crowd.avoid_avatars = avoid;
                     crowd.threads = threads;
-                    const DodgeTally in_crowd = dodgeRun(crowd, field, graph, volumes);
-                    crowd.only_target = true;
-                    const DodgeTally apart = dodgeRun(crowd, field, graph, volumes);
+                    DodgeTally in_crowd;
+                    DodgeTally apart;
+                    std::string per_seed;
+                    for (int seed = 1; seed <= quality_seeds; ++seed) {
+                        crowd.seed = static_cast<std::uint32_t>(seed);
+                        crowd.only_target = false;
+                        const DodgeTally meet = dodgeRun(crowd, field, graph, volumes);
+                        crowd.only_target = true;
+                        const DodgeTally own = dodgeRun(crowd, field, graph, volumes);
+                        in_crowd += meet;
+                        apart += own;
+                        char line[64];
+                        std::snprintf(line, sizeof line, " %.1f/%.1f", meet.rate(), own.rate());
+                        per_seed += line;
+                    }
                     std::printf(
                         "%7d   %d avatars %.0f m apart, avoid_avatars %s, rockets hit whoever "
                         "they meet: %.1f%% (%lld of %lld, %lld avatar-ticks inside another); "
@@ -527,6 +554,10 @@ int main(int argc, char** argv) {
                         static_cast<long long>(in_crowd.overlap_ticks), apart.rate(),
                         static_cast<long long>(apart.hit), static_cast<long long>(apart.ended),
                         static_cast<long long>(apart.overlap_ticks));
+                    if (quality_seeds > 1) {
+                        std::printf("%7d     by seed (whoever they meet/only their target):%s\n",
+                                    n, per_seed.c_str());
+                    }
                     if (avoid) {
                         std::printf(
                             "%7d     (of %lld commits, %lld met a reservation first and %lld "
