@@ -555,8 +555,8 @@ int main(int argc, char** argv) {
                         static_cast<long long>(apart.hit), static_cast<long long>(apart.ended),
                         static_cast<long long>(apart.overlap_ticks));
                     if (quality_seeds > 1) {
-                        std::printf("%7d     by seed (whoever they meet/only their target):%s\n",
-                                    n, per_seed.c_str());
+                        std::printf("%7d     by seed (whoever they meet/only their target):%s\n", n,
+                                    per_seed.c_str());
                     }
                     if (avoid) {
                         std::printf(
