@@ -3,9 +3,12 @@
 mixed roles on the same machine, and what it costs: the server's tick p50/p99 (its summary),
 bandwidth and event latency per client (the bot's report), the CPU of the server and of the
 bots (utime + stime over the run). N = 0 runs the room with no client, for the baseline.
+With --bots K the N connections are split over K bot processes (seeds 1..K), whose reports are
+merged: counts summed, per-client rates averaged over the connections, p99s the largest of the
+processes' (a bound: the p99 of the union is at most that).
 
-Usage: load_figures.py BIN_DIR [--scenario NAME] [--seconds S] [--ramp S] [CONNECTIONS ...]
-       (default: arena_crowd, 30 s, 50 200 500)
+Usage: load_figures.py BIN_DIR [--scenario NAME] [--seconds S] [--ramp S] [--bots K]
+       [CONNECTIONS ...]  (default: arena_crowd, 30 s, 1 bot process, 50 200 500)
 """
 import argparse
 import json
@@ -24,7 +27,30 @@ def children_cpu_s():
     return r.ru_utime + r.ru_stime
 
 
-def run(bin_dir, scenario, seconds, ramp, connections, tmp):
+def merged(reports):
+    """One report of several bot processes (see the module's docstring)."""
+    def total(key):
+        return sum(r[key] for r in reports)
+
+    def per_client(key):
+        weights = [r["connects"] for r in reports]
+        if sum(weights) == 0:
+            return 0.0
+        return sum(w * r["per_connection"][key]["mean"]
+                   for w, r in zip(weights, reports)) / sum(weights)
+
+    return {
+        "connects": total("connects"),
+        "disconnects": total("disconnects"),
+        "protocol_errors": total("protocol_errors"),
+        "bytes_per_s_per_client": per_client("bytes_per_s"),
+        "messages_per_s_per_client": per_client("messages_per_s"),
+        "rtt_p99_ms": max(r["rtt_ms"]["p99"] for r in reports),
+        "event_latency_p99_ms": max(r["event_latency_ms"]["p99"] for r in reports),
+    }
+
+
+def run(bin_dir, scenario, seconds, ramp, connections, bots, tmp):
     summary = os.path.join(tmp, "summary-%d.json" % connections)
     report = os.path.join(tmp, "report-%d.json" % connections)
     srv = subprocess.Popen([os.path.join(bin_dir, "feint-server"), "--port", "0", "--scenario",
@@ -56,12 +82,17 @@ def run(bin_dir, scenario, seconds, ramp, connections, tmp):
     r = None
     bot_exit = None
     if connections > 0:
-        bot = subprocess.run([os.path.join(bin_dir, "feint-bot"), "load", "--url", url["u"],
-                              "--room", scenario, "--connections", str(connections), "--ramp",
-                              str(ramp), "--duration", str(seconds), "--progress", "0", "--out",
-                              report])
-        bot_exit = bot.returncode
-        r = json.load(open(report))
+        shares = [connections // bots + (1 if k < connections % bots else 0) for k in range(bots)]
+        procs = []
+        for k, share in enumerate(s for s in shares if s > 0):
+            out = "%s.%d" % (report, k)
+            procs.append((out, subprocess.Popen(
+                [os.path.join(bin_dir, "feint-bot"), "load", "--url", url["u"], "--room",
+                 scenario, "--connections", str(share), "--ramp", str(ramp), "--duration",
+                 str(seconds), "--seed", str(k + 1), "--name", "load%d-" % k, "--progress", "0",
+                 "--out", out])))
+        bot_exit = max(p.wait() for _, p in procs)
+        r = merged([json.load(open(out)) for out, _ in procs])
     else:
         time.sleep(ramp + seconds)
     wall = time.monotonic() - w0
@@ -80,17 +111,8 @@ def run(bin_dir, scenario, seconds, ramp, connections, tmp):
         "server_cpu_s_per_s": (c1 - c0) / wall,
     }
     if r is not None:
-        out.update({
-            "bot_exit": bot_exit,
-            "bot_cpu_s_per_s": (b1 - b0) / wall,
-            "connects": r["connects"],
-            "disconnects": r["disconnects"],
-            "protocol_errors": r["protocol_errors"],
-            "bytes_per_s_per_client": r["per_connection"]["bytes_per_s"]["mean"],
-            "messages_per_s_per_client": r["per_connection"]["messages_per_s"]["mean"],
-            "rtt_p99_ms": r["rtt_ms"]["p99"],
-            "event_latency_p99_ms": r["event_latency_ms"]["p99"],
-        })
+        out.update({"bots": bots, "bot_exit": bot_exit, "bot_cpu_s_per_s": (b1 - b0) / wall})
+        out.update(r)
     return out
 
 
@@ -101,10 +123,14 @@ def main():
     parser.add_argument("--scenario", default="arena_crowd")
     parser.add_argument("--seconds", type=float, default=30.0)
     parser.add_argument("--ramp", type=float, default=5.0)
+    parser.add_argument("--bots", type=int, default=1,
+                        help="bot processes the connections are split over")
     a = parser.parse_intermixed_args()
+    if a.bots < 1:
+        parser.error("--bots must be 1 or more")
     with tempfile.TemporaryDirectory() as tmp:
         for n in a.connections:
-            print(json.dumps(run(a.bin_dir, a.scenario, a.seconds, a.ramp, n, tmp)), flush=True)
+            print(json.dumps(run(a.bin_dir, a.scenario, a.seconds, a.ramp, n, a.bots, tmp)), flush=True)
 
 
 if __name__ == "__main__":
