@@ -4,6 +4,7 @@ target_link_libraries(feint-lab PRIVATE feint::lab feint::warnings)
 
 # feint-motion: synthesize, inspect and import motion libraries.
 add_executable(feint-motion MotionMain.cpp MotionGraphCommand.cpp MotionImportCommand.cpp
+                            MotionMocapCommand.cpp
                             MotionPoseVectorsCommand.cpp MotionQualityCommand.cpp)
 target_link_libraries(feint-motion PRIVATE feint::motion CLI11::CLI11 nlohmann_json::nlohmann_json
                                            feint::warnings)

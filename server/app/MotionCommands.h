@@ -15,6 +15,10 @@ void addSummaryCommand(CLI::App& app);
 /// `feint-motion import-bvh ...`: brings a clip in from BVH captures (MotionImportCommand.cpp).
 void addImportBvhCommand(CLI::App& app);
 
+/// `feint-motion mocap-walk BVH... [--out FILE] [--json]`: a walking library cut from captured
+/// takes (MotionMocapCommand.cpp).
+void addMocapWalkCommand(CLI::App& app);
+
 /// `feint-motion pose-vectors --out FILE`: the shared pose vectors (MotionPoseVectorsCommand.cpp).
 void addPoseVectorsCommand(CLI::App& app);
 

@@ -132,6 +132,7 @@ int main(int argc, char** argv) {
     feint::app::addSynthCommand(app);
     feint::app::addSummaryCommand(app);
     feint::app::addImportBvhCommand(app);
+    feint::app::addMocapWalkCommand(app);
     feint::app::addPoseVectorsCommand(app);
     feint::app::addGraphCommand(app);
     feint::app::addQualityCommand(app);

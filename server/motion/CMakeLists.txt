@@ -10,12 +10,14 @@ add_library(feint_motion STATIC
   ClipAnalysis.cpp
   ClipWarp.cpp
   ForwardKinematics.cpp
+  MocapWalk.cpp
   MotionLibrary.cpp
   MotionGraph.cpp
   MotionLog.cpp
   MotionQuality.cpp
   MotionLibraryFile.cpp
   PlacedPose.cpp
+  PoseDistance.cpp
   PoseVectors.cpp
   Placement.cpp
   SegmentPlayback.cpp

@@ -4,6 +4,7 @@
 #include "motion/ForwardKinematics.h"
 #include "motion/MotionLibraryFile.h"
 #include "motion/PlacedPose.h"
+#include "motion/PoseDistance.h"
 
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -19,59 +20,6 @@ namespace feint::motion {
 namespace {
 
 constexpr float kDegreesPerRadian = 57.29578f;
-
-/// The joints of every frame of a clip, in the clip's frame.
-using ClipJoints = std::vector<std::array<glm::vec3, kBodyPartCount>>;
-
-ClipJoints clipJoints(const Clip& clip, const Skeleton& skeleton) {
-    ClipJoints out;
-    out.reserve(clip.frames.size());
-    for (const Pose& pose : clip.frames) {
-        const PartTransforms t = forwardKinematics(skeleton, pose);
-        std::array<glm::vec3, kBodyPartCount> joints{};
-        for (std::size_t p = 0; p < kBodyPartCount; ++p) {
-            joints[p] = t[p].position;
-        }
-        out.push_back(joints);
-    }
-    return out;
-}
-
-/// A point of a clip's frame expressed in a ground placement's frame (+X left, +Z forward).
-glm::vec3 onGround(const Placement& ground, const glm::vec3& p) {
-    const glm::vec2 d{p.x - ground.position.x, p.z - ground.position.y};
-    return {glm::dot(d, ground.left()), p.y, glm::dot(d, ground.forward())};
-}
-
-/// The pose-distance terms of blending from frame x of clip A into frame y of clip B.
-struct WindowGap {
-    float joint_m = 0.0f;
-    float root_m = 0.0f;
-    float turn_deg = 0.0f;
-};
-
-WindowGap windowGap(const Clip& a, const ClipJoints& ja, int x, const Clip& b, const ClipJoints& jb,
-                    int y, int n) {
-    WindowGap gap;
-    const Placement& ga = a.ground[static_cast<std::size_t>(x)];
-    const Placement& gb = b.ground[static_cast<std::size_t>(y)];
-    for (int k = 0; k < n; ++k) {
-        const auto& pa = ja[static_cast<std::size_t>(x + k)];
-        const auto& pb = jb[static_cast<std::size_t>(y + k)];
-        for (std::size_t p = 0; p < kBodyPartCount; ++p) {
-            gap.joint_m =
-                std::max(gap.joint_m, glm::distance(onGround(ga, pa[p]), onGround(gb, pb[p])));
-        }
-    }
-    const Pose& fa = a.frames[static_cast<std::size_t>(x)];
-    const Pose& fb = b.frames[static_cast<std::size_t>(y)];
-    gap.root_m = glm::distance(onGround(ga, fa.root), onGround(gb, fb.root));
-    const glm::quat qa = yawRotation(-ga.yaw) * fa.rotations[0];
-    const glm::quat qb = yawRotation(-gb.yaw) * fb.rotations[0];
-    const float dot = std::min(1.0f, std::fabs(glm::dot(qa, qb)));
-    gap.turn_deg = 2.0f * std::acos(dot) * kDegreesPerRadian;
-    return gap;
-}
 
 /// Frames 0 = c_0 < c_1 < ... < c_k = last, evenly spaced at most `spacing` apart.
 std::vector<int> evenCuts(int last, int spacing) {

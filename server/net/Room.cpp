@@ -18,8 +18,18 @@
 namespace feint::net {
 namespace {
 
-constexpr int kStandClip = 13;
 constexpr int kLauncherShooter = -2;  // the rooms' random launchers
+
+/// The clip avatars spawn in: the motion library's clip named "Stand".
+int standClipOf(const motion::MotionLibrary& library, const std::string& room) {
+    for (const motion::Clip& clip : library.clips()) {
+        if (clip.name == "Stand") {
+            return clip.id;
+        }
+    }
+    throw std::runtime_error("room " + room +
+                             ": the motion library has no clip named 'Stand' to spawn avatars in");
+}
 
 glm::vec3 directionOf(float yaw, float pitch) {
     return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
@@ -76,6 +86,7 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
     m_summary.name = m_name;
     // A room runs for as long as the server does: nothing of it reads the clips' sequence.
     m_scenario.simulation.record_clip_sequence = false;
+    m_stand_clip = standClipOf(graph.source(), m_name);
     build();
 }
 
@@ -129,8 +140,8 @@ void Room::build() {
                     motion::Placement p = spawn.placement;
                     p.position +=
                         glm::vec2(dx, dz) * static_cast<float>(m_scenario.avatar_spacing_m);
-                    if (world::firstCollidingFrame(m_scene, m_volumes,
-                                                   m_graph.firstPiece(kStandClip), p, 0.0, 0, 1)) {
+                    if (world::firstCollidingFrame(
+                            m_scene, m_volumes, m_graph.firstPiece(m_stand_clip), p, 0.0, 0, 1)) {
                         continue;
                     }
                     const bool near_other = std::any_of(
@@ -155,7 +166,7 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     if (m_avatar_by_id.size() >= 65535) {
         return std::nullopt;
     }
-    const std::optional<world::AvatarHandle> h = m_sim->addAvatar(placement, kStandClip);
+    const std::optional<world::AvatarHandle> h = m_sim->addAvatar(placement, m_stand_clip);
     if (!h) {
         return std::nullopt;
     }
@@ -427,7 +438,7 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
                 const float a = static_cast<float>(i) * 2.39996f;  // golden-angle spiral
                 const float d = 1.5f * std::sqrt(static_cast<float>(i + 1));
                 p.position += glm::vec2(std::cos(a), std::sin(a)) * d;
-                if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(kStandClip),
+                if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(m_stand_clip),
                                                p, 0.0, 0, 1)) {
                     continue;
                 }
@@ -443,7 +454,7 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             r.op = "op_spawn";
             r.room = m_name;
             const motion::Placement p{spawn->placement.position_m, spawn->placement.yaw_rad};
-            if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(kStandClip), p,
+            if (world::firstCollidingFrame(m_scene, m_volumes, m_graph.firstPiece(m_stand_clip), p,
                                            0.0, 0, 1)) {
                 reject(session, "blocked", "an obstacle stands there", "/placement");
                 return;

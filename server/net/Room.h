@@ -179,7 +179,8 @@ class Room {
     /// pilots' joins look every avatar up).
     std::unordered_map<std::uint32_t, std::uint64_t> m_pilot_by_slot;
     protocol::PlayerId m_next_player = 1;
-    std::size_t m_fill_next = 0;                    // where the operator's fill spiral goes on
+    int m_stand_clip = 0;         // the source clip avatars spawn in (the library's "Stand")
+    std::size_t m_fill_next = 0;  // where the operator's fill spiral goes on
     std::optional<world::Shooter> m_shooter;        // script.shooter, from build()
     std::optional<sim::RouteFollower> m_follower;   // script.route, from build()
     std::optional<world::Command> m_route_command;  // the follower's last command

@@ -5,6 +5,7 @@ feint_unit_tests(feint_motion_tests
     ClipAnalysisTest.cpp
     ClipWarpTest.cpp
     DefaultLibraryTest.cpp
+    MocapWalkTest.cpp
     MotionGraphTest.cpp
     MotionLibraryFileTest.cpp
     MotionLogTest.cpp

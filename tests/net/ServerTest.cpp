@@ -3,6 +3,7 @@
 
 #include "TestPaths.h"
 
+#include "../motion/MocapFixture.h"
 #include "HttpGet.h"
 #include "ServerProcess.h"
 #include "SlowReader.h"
@@ -142,6 +143,69 @@ TEST_CASE("Server: --motions runs and serves another library, and a broken one i
     INFO(said);
     CHECK(said.find(path) != std::string::npos);
     CHECK(said.find("/clips/1") != std::string::npos);
+}
+
+TEST_CASE(
+    "Server: a walking library cut from motion capture runs with --motions, and one with "
+    "no Stand is refused") {
+    const std::string takes = std::string(FEINT_MOCAP_DIR) + "/131_01.bvh " +
+                              std::string(FEINT_MOCAP_DIR) + "/131_02.bvh";
+    if (!feint::motion::test::mocapPresent() || !feint::motion::test::mocapPresent("131_02.bvh")) {
+        return;
+    }
+    const std::string path = scratch("server-test-mocap-walk.json");
+    const std::string build = std::string(FEINT_BIN_DIR) + "/feint-motion mocap-walk " + takes +
+                              " --out " + path + " > /dev/null";
+    REQUIRE(std::system(build.c_str()) == 0);
+    {
+        ServerProcess server(quiet({"--motions", path}));
+        const json graph = json::parse(httpGet(server.port(), "/motions/graph.json").body);
+        std::map<int, std::string> names;
+        for (const json& clip : graph["clips"]) {
+            names[clip["id"].get<int>()] = clip["name"].get<std::string>();
+        }
+        CHECK(names.at(1) == "Stand");
+        TestClient pilot(server.wsUrl());
+        const json w = joined(pilot, "pilot");
+        REQUIRE(w.contains("a"));
+        const int avatar = w["a"].get<int>();
+        pilot.send({{"type", "cmd"}, {"seq", 1}, {"c", "forward"}, {"vy", 0}});
+        // Its avatar sets off: a segment of a clip that is not one of the standing ones.
+        const auto walking = pilot.waitJson([&](const json& j) {
+            if (j.value("type", "") != "events" || !j.contains("seg")) {
+                return false;
+            }
+            for (const json& seg : j["seg"]) {
+                const auto it = names.find(seg[1].get<int>());
+                if (seg[0].get<int>() == avatar && it != names.end() && it->second != "Stand" &&
+                    it->second.rfind("Stand (", 0) != 0) {
+                    return true;
+                }
+            }
+            return false;
+        });
+        CHECK(walking);
+        CHECK(server.stop() == 0);
+    }
+    // Without a clip named Stand, no room can spawn its avatars: refused, saying so.
+    json library;
+    {
+        std::ifstream in(path);
+        library = json::parse(in);
+    }
+    library["clips"][0]["name"] = "Standing";
+    {
+        std::ofstream out(path);
+        out << library.dump();
+    }
+    const std::string errors = scratch("server-test-mocap-walk.err");
+    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --port 0 --motions " +
+                            path + " > " + errors + " 2>&1";
+    CHECK(std::system(cmd.c_str()) != 0);
+    std::ifstream in(errors);
+    const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    INFO(said);
+    CHECK(said.find("no clip named 'Stand'") != std::string::npos);
 }
 
 TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refused and closed") {
