@@ -12,8 +12,8 @@
 
 namespace {
 
-// A replay re-creates the recorded run: its seed, scenarios (a header line each, one per room)
-// and budget come from the recording.
+// A replay re-creates the recorded run: its seed, scenarios (a header line each, one per room),
+// budget and motion library (unless --motions names another) come from the recording.
 bool applyRecordingHeader(feint::net::ServerConfig& config) {
     std::ifstream in(config.replay_file);
     std::string line;
@@ -41,6 +41,9 @@ bool applyRecordingHeader(feint::net::ServerConfig& config) {
         } catch (const std::invalid_argument& e) {
             std::cerr << "feint-server: " << config.replay_file << ": " << e.what() << "\n";
             return false;
+        }
+        if (config.motions_file.empty() && h.contains("motions") && h["motions"].is_string()) {
+            config.motions_file = h["motions"].get<std::string>();
         }
         const std::int64_t nodes = h.value("budget_nodes", std::int64_t{0});
         if (nodes > 0) {

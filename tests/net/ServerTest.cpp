@@ -187,6 +187,25 @@ TEST_CASE(
         CHECK(walking);
         CHECK(server.stop() == 0);
     }
+    // A run recorded with it replays with it: the recording names its library.
+    const std::string recording = scratch("server-test-mocap-walk.recording");
+    std::remove(recording.c_str());
+    const std::string record = std::string(FEINT_BIN_DIR) +
+                               "/feint-server --port 0 --scenario quiet_field --duration 2 "
+                               "--budget-nodes 40 --motions " +
+                               path + " --record " + recording + " > /dev/null 2>&1";
+    REQUIRE(std::system(record.c_str()) == 0);
+    const std::string replayed = scratch("server-test-mocap-walk.replay");
+    const std::string replay = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
+                               " > " + replayed + " 2>&1";
+    CHECK(std::system(replay.c_str()) == 0);
+    {
+        std::ifstream in(replayed);
+        const std::string said((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+        INFO(said);
+        CHECK(said.find("\"match\":true") != std::string::npos);
+    }
     // Without a clip named Stand, no room can spawn its avatars: refused, saying so.
     json library;
     {
