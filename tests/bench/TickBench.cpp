@@ -80,7 +80,7 @@ struct Span {
     }
     void print(const char* what, int n, double rss_per_avatar_kb) const {
         std::printf(
-            "%7d %-7s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %7.3f %7.3f %8.1f %7.1f %7.0f %8.0f "
+            "%7d %-7s %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %7.3f %7.3f %8.2f %7.1f %7.0f %8.0f "
             "%7.0f %8.1f\n",
             n, what, pct(tick_ms, 0.5), pct(tick_ms, 0.99), pct(tick_ms, 0.999), maxOf(tick_ms),
             pct(plan_ms, 0.99), pct(world_ms, 0.99), mean(scale), pct(scale, 0.0), mean(expansions),
