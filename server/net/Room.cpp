@@ -46,28 +46,6 @@ std::optional<glm::vec2> commandDirection(protocol::Command command, float view_
     return sim::commandDirection(*c, {std::sin(view_yaw), std::cos(view_yaw)});
 }
 
-/// A rocket as players learn of it: where it is at `now_s`, its velocity, its life left.
-protocol::RocketLaunched launchedMessage(const world::Rocket& r, double now_s) {
-    protocol::RocketLaunched l;
-    l.rocket = r.id;
-    l.shooter = r.shooter > 0 ? static_cast<protocol::PlayerId>(r.shooter) : 0;
-    l.position_m = r.positionAt(now_s);
-    l.velocity_mps = r.velocity;
-    l.life_ms = static_cast<int>(std::llround((r.expiryTime() - now_s) * 1000.0));
-    return l;
-}
-
-const char* outcomeName(world::WorldEventKind kind) {
-    switch (kind) {
-        case world::WorldEventKind::RocketHit:
-            return "hit";
-        case world::WorldEventKind::RocketExploded:
-            return "obstacle";
-        default:
-            return "expired";
-    }
-}
-
 }  // namespace
 
 Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& scene,
@@ -550,38 +528,20 @@ void Room::fire(std::uint64_t session, Player& player, const protocol::FireReque
     toSession(session, protocol::encode(protocol::ServerMessage(r)));
 }
 
-protocol::SegmentEvent Room::segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
-                                          std::int64_t now_ms) const {
-    protocol::SegmentEvent e;
-    e.avatar = id;
-    e.clip = s.clip;
-    e.start_offset_ms = static_cast<int>(std::llround(s.start_time_s * 1000.0) - now_ms);
-    e.start = {s.placement.position, s.placement.yaw};
-    return e;
+StreamIds Room::streamIds() const {
+    return {m_avatar_by_id, m_id_of_slot};
 }
 
 protocol::Keyframe Room::keyframe() const {
-    protocol::Keyframe k;
-    k.time_ms = nowMs();
-    const world::World& w = m_sim->world();
-    for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
-        const world::Avatar* a = w.avatar(m_avatar_by_id[i]);
-        if (a == nullptr) {
-            continue;
-        }
-        const auto id = static_cast<protocol::AvatarId>(i);
-        std::optional<protocol::PlayerId> pilot;
-        if (const Player* p = pilotOf(m_avatar_by_id[i])) {
-            pilot = p->id;
-        }
-        k.avatars.push_back({id, static_cast<float>(a->health), pilot});
-        for (const motion::MotionSegment& seg : a->segments) {
-            k.segments.push_back(segmentEvent(id, seg, k.time_ms));
-        }
-    }
-    for (const world::RocketHandle h : w.rockets()) {
-        k.rockets.push_back(launchedMessage(*w.rocket(h), w.time()));
-    }
+    protocol::Keyframe k = worldKeyframe(
+        m_sim->world(), streamIds(),
+        [&](world::AvatarHandle h) -> std::optional<protocol::PlayerId> {
+            if (const Player* p = pilotOf(h)) {
+                return p->id;
+            }
+            return std::nullopt;
+        },
+        nowMs());
     for (const auto& [s, p] : m_players) {
         k.players.push_back({p.id, p.role, p.name});
     }
@@ -591,113 +551,16 @@ protocol::Keyframe Room::keyframe() const {
 void Room::publish() {
     const std::int64_t now_ms = nowMs();
     const world::World& w = m_sim->world();
+    const std::vector<world::WorldEvent>& events = m_sim->events();
     protocol::Events ev = std::move(m_pending);
     m_pending = protocol::Events{};
     ev.time_ms = now_ms;
-    // Avatar ids by world slot (kept as avatars spawn), so that a tick's events find theirs in
-    // constant time.
-    const std::vector<int>& id_of_slot = m_id_of_slot;
-    auto idOf = [&](world::AvatarHandle h) -> std::optional<protocol::AvatarId> {
-        if (h.index >= id_of_slot.size() || id_of_slot[h.index] < 0 ||
-            !(m_avatar_by_id[static_cast<std::size_t>(id_of_slot[h.index])] == h)) {
-            return std::nullopt;
-        }
-        return static_cast<protocol::AvatarId>(id_of_slot[h.index]);
-    };
-    // The tick's segments, with which a client can tell from the one before (left out for
-    // versions 2 and 3) and which continue a segment the clients hold (version 3).
-    std::vector<TickSegment> segments;
-    auto addSegment = [&](protocol::AvatarId id, const world::Avatar& a, std::size_t i,
-                          bool continuation) {
-        segments.push_back({segmentEvent(id, a.segments[i], now_ms),
-                            i > 0 && predictable(m_library, a.segments[i - 1], a.segments[i]),
-                            continuation && i > 0});
-    };
-    // Newly spawned avatars: every segment they have (their spawn's and any appended since).
-    std::set<std::uint32_t> spawned;
-    for (protocol::AvatarId id : m_pending_segments) {
-        const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
-        if (a != nullptr) {
-            spawned.insert(m_avatar_by_id[id].index);
-            for (std::size_t i = 0; i < a->segments.size(); ++i) {
-                addSegment(id, *a, i, false);
-            }
-        }
-    }
+    const StreamIds ids = streamIds();
+    const std::vector<TickSegment> segments =
+        tickSegments(w, m_library, events, m_pending_segments, ids, now_ms);
     m_pending_segments.clear();
-    const std::vector<world::WorldEvent>& events = m_sim->events();
-    // Several segments of one avatar in a tick: the k-th from the end of its queue.
-    const std::size_t appended_from = segments.size();
-    std::map<std::uint32_t, int> later;
-    for (auto it = events.rbegin(); it != events.rend(); ++it) {
-        if (it->kind != world::WorldEventKind::SegmentAppended ||
-            spawned.count(it->avatar.index) != 0) {
-            continue;
-        }
-        const world::Avatar* a = w.avatar(it->avatar);
-        const auto id = idOf(it->avatar);
-        if (a == nullptr || !id) {
-            continue;
-        }
-        const int k = later[it->avatar.index]++;
-        if (k < static_cast<int>(a->segments.size())) {
-            addSegment(*id, *a, a->segments.size() - 1 - static_cast<std::size_t>(k), true);
-        }
-    }
-    std::reverse(segments.begin() + static_cast<std::ptrdiff_t>(appended_from), segments.end());
-    std::lock_guard<std::mutex> lock(m_summary_mutex);
-    for (const world::WorldEvent& e : events) {
-        switch (e.kind) {
-            case world::WorldEventKind::RocketLaunched: {
-                protocol::RocketLaunched l;
-                if (const world::Rocket* r = w.rocket(e.rocket)) {
-                    l = launchedMessage(*r, w.time());
-                } else {  // ended within its launch tick: where it started
-                    l.rocket = e.rocket_id;
-                    l.shooter = e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
-                    l.position_m = e.position;
-                }
-                ev.launched.push_back(l);
-                ++m_summary.rockets_launched;
-                if (m_metrics != nullptr) {
-                    m_metrics->addRocketLaunched(e.shooter > 0 ? "player" : "launcher");
-                }
-                break;
-            }
-            case world::WorldEventKind::RocketHit:
-            case world::WorldEventKind::RocketExploded:
-            case world::WorldEventKind::RocketExpired: {
-                protocol::RocketEnded r;
-                r.rocket = e.rocket_id;
-                r.position_m = e.position;
-                const std::string outcome = outcomeName(e.kind);
-                r.outcome = e.kind == world::WorldEventKind::RocketHit
-                                ? protocol::RocketOutcome::Hit
-                                : (e.kind == world::WorldEventKind::RocketExploded
-                                       ? protocol::RocketOutcome::Obstacle
-                                       : protocol::RocketOutcome::Expired);
-                if (e.kind == world::WorldEventKind::RocketHit) {
-                    r.avatar = idOf(e.avatar);
-                    r.part = static_cast<int>(motion::index(e.part));
-                    r.damage = static_cast<float>(e.damage);
-                    if (r.avatar) {
-                        ev.health.push_back({*r.avatar, static_cast<float>(e.health_after)});
-                    }
-                }
-                ev.ended.push_back(r);
-                ++m_summary.rockets_ended[outcome];
-                if (e.shooter > 0) {
-                    ++m_summary.player_rockets_ended[outcome];
-                }
-                if (m_metrics != nullptr) {
-                    m_metrics->addRocketOutcome(outcome);
-                }
-                break;
-            }
-            case world::WorldEventKind::SegmentAppended:
-                break;
-        }
-    }
+    addRocketEvents(ev, w, events, ids);
+    countRockets(events);
     // Each version its stream (Stream.h, forVersion): 1 every segment, 2 all but the
     // predictable ones, 3 the continuing ones in a binary frame before the events.
     std::set<int> versions;
@@ -706,6 +569,27 @@ void Room::publish() {
     }
     for (RoomOutput& out : tickBroadcasts(ev, segments, versions)) {
         m_out.push_back(std::move(out));
+    }
+}
+
+void Room::countRockets(const std::vector<world::WorldEvent>& events) {
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    for (const world::WorldEvent& e : events) {
+        if (e.kind == world::WorldEventKind::RocketLaunched) {
+            ++m_summary.rockets_launched;
+            if (m_metrics != nullptr) {
+                m_metrics->addRocketLaunched(e.shooter > 0 ? "player" : "launcher");
+            }
+        } else if (e.kind != world::WorldEventKind::SegmentAppended) {
+            const std::string outcome = rocketOutcomeName(e.kind);
+            ++m_summary.rockets_ended[outcome];
+            if (e.shooter > 0) {
+                ++m_summary.player_rockets_ended[outcome];
+            }
+            if (m_metrics != nullptr) {
+                m_metrics->addRocketOutcome(outcome);
+            }
+        }
     }
 }
 

@@ -2,6 +2,7 @@
 
 #include "net/LatencyHistogram.h"
 #include "net/RoomInput.h"
+#include "net/Stream.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/PilotProbe.h"
@@ -154,8 +155,10 @@ class Room {
     void sendKeyframe(std::uint64_t session, int version, bool joined);
     /// Sends the keyframes asked for this tick, each version built once for all of them.
     void flushKeyframes();
-    protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
-                                        std::int64_t now_ms) const;
+    /// The ids the stream gives the room's avatars.
+    StreamIds streamIds() const;
+    /// The summary's and the metrics' counts of the tick's rocket launches and ends.
+    void countRockets(const std::vector<world::WorldEvent>& events);
     std::int64_t nowMs() const;
     void toSession(std::uint64_t session, std::string payload, bool binary = false);
     void run();

@@ -3,6 +3,7 @@
 #include "protocol/JsonCodec.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <set>
 
@@ -30,6 +31,159 @@ void take(std::vector<protocol::Events>& out, const std::vector<T>& items,
 }
 
 }  // namespace
+
+std::optional<protocol::AvatarId> StreamIds::of(world::AvatarHandle h) const {
+    if (h.index >= by_slot.size() || by_slot[h.index] < 0 ||
+        !(by_id[static_cast<std::size_t>(by_slot[h.index])] == h)) {
+        return std::nullopt;
+    }
+    return static_cast<protocol::AvatarId>(by_slot[h.index]);
+}
+
+protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
+                                    std::int64_t now_ms) {
+    protocol::SegmentEvent e;
+    e.avatar = id;
+    e.clip = s.clip;
+    e.start_offset_ms = static_cast<int>(std::llround(s.start_time_s * 1000.0) - now_ms);
+    e.start = {s.placement.position, s.placement.yaw};
+    return e;
+}
+
+protocol::RocketLaunched launchedMessage(const world::Rocket& r, double now_s) {
+    protocol::RocketLaunched l;
+    l.rocket = r.id;
+    l.shooter = r.shooter > 0 ? static_cast<protocol::PlayerId>(r.shooter) : 0;
+    l.position_m = r.positionAt(now_s);
+    l.velocity_mps = r.velocity;
+    l.life_ms = static_cast<int>(std::llround((r.expiryTime() - now_s) * 1000.0));
+    return l;
+}
+
+const char* rocketOutcomeName(world::WorldEventKind kind) {
+    switch (kind) {
+        case world::WorldEventKind::RocketHit:
+            return "hit";
+        case world::WorldEventKind::RocketExploded:
+            return "obstacle";
+        default:
+            return "expired";
+    }
+}
+
+std::vector<TickSegment> tickSegments(const world::World& world,
+                                      const motion::MotionLibrary& library,
+                                      const std::vector<world::WorldEvent>& events,
+                                      const std::vector<protocol::AvatarId>& spawned,
+                                      const StreamIds& ids, std::int64_t now_ms) {
+    std::vector<TickSegment> segments;
+    // Which a client can tell from the one before (left out for versions 2 and 3), and which
+    // continue a segment the clients hold (version 3).
+    const auto add = [&](protocol::AvatarId id, const world::Avatar& a, std::size_t i,
+                         bool continuation) {
+        segments.push_back({segmentEvent(id, a.segments[i], now_ms),
+                            i > 0 && predictable(library, a.segments[i - 1], a.segments[i]),
+                            continuation && i > 0});
+    };
+    // Newly spawned avatars: every segment they have (their spawn's and any appended since).
+    std::set<std::uint32_t> spawned_slots;
+    for (const protocol::AvatarId id : spawned) {
+        const world::Avatar* a = world.avatar(ids.by_id[id]);
+        if (a != nullptr) {
+            spawned_slots.insert(ids.by_id[id].index);
+            for (std::size_t i = 0; i < a->segments.size(); ++i) {
+                add(id, *a, i, false);
+            }
+        }
+    }
+    // Several segments of one avatar in a tick: the k-th from the end of its queue.
+    const std::size_t appended_from = segments.size();
+    std::map<std::uint32_t, int> later;
+    for (auto it = events.rbegin(); it != events.rend(); ++it) {
+        if (it->kind != world::WorldEventKind::SegmentAppended ||
+            spawned_slots.count(it->avatar.index) != 0) {
+            continue;
+        }
+        const world::Avatar* a = world.avatar(it->avatar);
+        const auto id = ids.of(it->avatar);
+        if (a == nullptr || !id) {
+            continue;
+        }
+        const int k = later[it->avatar.index]++;
+        if (k < static_cast<int>(a->segments.size())) {
+            add(*id, *a, a->segments.size() - 1 - static_cast<std::size_t>(k), true);
+        }
+    }
+    std::reverse(segments.begin() + static_cast<std::ptrdiff_t>(appended_from), segments.end());
+    return segments;
+}
+
+void addRocketEvents(protocol::Events& out, const world::World& world,
+                     const std::vector<world::WorldEvent>& events, const StreamIds& ids) {
+    for (const world::WorldEvent& e : events) {
+        switch (e.kind) {
+            case world::WorldEventKind::RocketLaunched: {
+                protocol::RocketLaunched l;
+                if (const world::Rocket* r = world.rocket(e.rocket)) {
+                    l = launchedMessage(*r, world.time());
+                } else {  // ended within its launch tick: where it started
+                    l.rocket = e.rocket_id;
+                    l.shooter = e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
+                    l.position_m = e.position;
+                }
+                out.launched.push_back(l);
+                break;
+            }
+            case world::WorldEventKind::RocketHit:
+            case world::WorldEventKind::RocketExploded:
+            case world::WorldEventKind::RocketExpired: {
+                protocol::RocketEnded r;
+                r.rocket = e.rocket_id;
+                r.position_m = e.position;
+                r.outcome = e.kind == world::WorldEventKind::RocketHit
+                                ? protocol::RocketOutcome::Hit
+                                : (e.kind == world::WorldEventKind::RocketExploded
+                                       ? protocol::RocketOutcome::Obstacle
+                                       : protocol::RocketOutcome::Expired);
+                if (e.kind == world::WorldEventKind::RocketHit) {
+                    r.avatar = ids.of(e.avatar);
+                    r.part = static_cast<int>(motion::index(e.part));
+                    r.damage = static_cast<float>(e.damage);
+                    if (r.avatar) {
+                        out.health.push_back({*r.avatar, static_cast<float>(e.health_after)});
+                    }
+                }
+                out.ended.push_back(r);
+                break;
+            }
+            case world::WorldEventKind::SegmentAppended:
+                break;
+        }
+    }
+}
+
+protocol::Keyframe worldKeyframe(
+    const world::World& world, const StreamIds& ids,
+    const std::function<std::optional<protocol::PlayerId>(world::AvatarHandle)>& pilot_of,
+    std::int64_t now_ms) {
+    protocol::Keyframe k;
+    k.time_ms = now_ms;
+    for (std::size_t i = 0; i < ids.by_id.size(); ++i) {
+        const world::Avatar* a = world.avatar(ids.by_id[i]);
+        if (a == nullptr) {
+            continue;
+        }
+        const auto id = static_cast<protocol::AvatarId>(i);
+        k.avatars.push_back({id, static_cast<float>(a->health), pilot_of(ids.by_id[i])});
+        for (const motion::MotionSegment& seg : a->segments) {
+            k.segments.push_back(segmentEvent(id, seg, k.time_ms));
+        }
+    }
+    for (const world::RocketHandle h : world.rockets()) {
+        k.rockets.push_back(launchedMessage(*world.rocket(h), world.time()));
+    }
+    return k;
+}
 
 bool predictable(const motion::MotionLibrary& library, const motion::MotionSegment& previous,
                  const motion::MotionSegment& segment) {

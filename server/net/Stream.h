@@ -5,7 +5,10 @@
 #include "net/RoomInput.h"
 #include "protocol/ContinuationCodec.h"
 #include "protocol/ServerMessages.h"
+#include "world/World.h"
 
+#include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -21,6 +24,26 @@ namespace feint::net {
 /// predecessor's successors stand, so the clip alone decides.
 bool predictable(const motion::MotionLibrary& library, const motion::MotionSegment& previous,
                  const motion::MotionSegment& segment);
+
+/// The ids the stream gives avatars: `by_id[id]` is the world's avatar of protocol id `id`, and
+/// `by_slot[i]` the id of the avatar in world slot i (-1: none). Both are the room's.
+struct StreamIds {
+    const std::vector<world::AvatarHandle>& by_id;
+    const std::vector<int>& by_slot;
+
+    /// The id of a live avatar of the room; none for a handle it does not know (or a stale one).
+    std::optional<protocol::AvatarId> of(world::AvatarHandle h) const;
+};
+
+/// A segment as the protocol sends it in a message of time `now_ms` (its start as an offset).
+protocol::SegmentEvent segmentEvent(protocol::AvatarId id, const motion::MotionSegment& s,
+                                    std::int64_t now_ms);
+
+/// A rocket as players learn of it: where it is at `now_s`, its velocity, its life left.
+protocol::RocketLaunched launchedMessage(const world::Rocket& r, double now_s);
+
+/// The outcome's name of a rocket's end event ("hit", "obstacle", "expired").
+const char* rocketOutcomeName(world::WorldEventKind kind);
 
 /// One of a tick's segments, with what the stream's versions need to know of it.
 struct TickSegment {
@@ -39,6 +62,27 @@ struct VersionedTick {
     protocol::Events events;
     std::optional<protocol::ContinuationFrame> continuations;
 };
+
+/// A tick's segments in the order clients apply them: first every segment of the avatars
+/// spawned in it (`spawned`, ids; their spawn carries them), then for the others the segments
+/// the world appended (its SegmentAppended `events`), each avatar's in the order of its queue.
+std::vector<TickSegment> tickSegments(const world::World& world,
+                                      const motion::MotionLibrary& library,
+                                      const std::vector<world::WorldEvent>& events,
+                                      const std::vector<protocol::AvatarId>& spawned,
+                                      const StreamIds& ids, std::int64_t now_ms);
+
+/// Appends to `out` a tick's rocket launches and ends (from the world's `events`, in their
+/// order), and the health that the hits changed.
+void addRocketEvents(protocol::Events& out, const world::World& world,
+                     const std::vector<world::WorldEvent>& events, const StreamIds& ids);
+
+/// The world's part of a keyframe at `now_ms`: every avatar (its health, `pilot_of` it) with
+/// its segments, and the rockets in flight. The players are the room's to add.
+protocol::Keyframe worldKeyframe(
+    const world::World& world, const StreamIds& ids,
+    const std::function<std::optional<protocol::PlayerId>(world::AvatarHandle)>& pilot_of,
+    std::int64_t now_ms);
 
 /// A tick for sessions of `version`: `events` has every list but `seg`, which `segments` gives
 /// in the order the clients apply them. Version 1 gets every segment as a tuple; 2 leaves out
