@@ -208,9 +208,10 @@ MocapWalk buildMocapWalk(const std::vector<MocapTake>& takes, const MocapWalkSet
             f = end;
         }
         if (stands.size() < 2) {
-            failTake(take, "stands still for " + std::to_string(stand_length) + " frames or more " +
+            failTake(take, "stands still long enough for a standing clip (" +
+                               std::to_string(stand_length) + " frames) " +
                                std::to_string(stands.size()) +
-                               " times; a walking take needs a stand before and after its walk");
+                               " time(s); a walking take needs a stand before and after its walk");
         }
         const int a0 = stands.front().second - stand_length;
         const int start_first = a0 + settings.stand_frames;
