@@ -54,7 +54,7 @@ struct MocapCut {
     bool inverse = false;  ///< played backwards (the clip is that of the same frames' inverse)
 };
 
-/// One transition of the library found between takes by the pose distance.
+/// One transition of the library found by the pose distance (beside the chains of the takes).
 struct MocapLink {
     int from = 0;
     int to = 0;
@@ -64,7 +64,7 @@ struct MocapLink {
 struct MocapWalk {
     MotionLibrary library;
     std::vector<MocapCut> cuts;       ///< one per clip, in id order
-    std::vector<MocapLink> links;     ///< the transitions between takes (the rest go on in a take)
+    std::vector<MocapLink> links;     ///< the transitions the pose distance found (not the chains)
     std::vector<int> floor_shift_cm;  ///< per take: how far its root was lowered to the floor
 };
 

@@ -32,6 +32,33 @@ std::string scratch(const std::string& name) {
     return (std::filesystem::temp_directory_path() / ("feint-" + name)).string();
 }
 
+/// A program of the build run to its end: its exit status and what it printed (both streams).
+struct Ran {
+    int status = 0;
+    std::string said;
+};
+
+Ran runProgram(const std::string& program_and_args, const std::string& log_name) {
+    const std::string log = scratch(log_name);
+    const std::string cmd =
+        std::string(FEINT_BIN_DIR) + "/" + program_and_args + " > " + log + " 2>&1";
+    Ran ran;
+    ran.status = std::system(cmd.c_str());
+    std::ifstream in(log);
+    ran.said.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    return ran;
+}
+
+json readJson(const std::string& path) {
+    std::ifstream in(path);
+    return json::parse(in);
+}
+
+void writeJson(const std::string& path, const json& doc) {
+    std::ofstream out(path);
+    out << doc.dump();
+}
+
 std::vector<std::string> quiet(std::vector<std::string> extra = {}) {
     std::vector<std::string> args{"--scenario", "quiet_field", "--planner-threads", "1"};
     args.insert(args.end(), extra.begin(), extra.end());
@@ -107,17 +134,10 @@ TEST_CASE("Server: HTTP routes on the WebSocket's port") {
 
 TEST_CASE("Server: --motions runs and serves another library, and a broken one is refused") {
     // The shipped library with its first clip renamed: another file, the same motion.
-    json library;
-    {
-        std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
-        library = json::parse(in);
-    }
+    json library = readJson(std::string(FEINT_SCENARIOS_DIR) + "/motions/default.json");
     library["clips"][0]["name"] = "Stop to Walk, another library";
     const std::string path = scratch("server-test-motions.json");
-    {
-        std::ofstream out(path);
-        out << library.dump();
-    }
+    writeJson(path, library);
     {
         ServerProcess server(quiet({"--motions", path}));
         const json served = json::parse(httpGet(server.port(), "/motions/default.json").body);
@@ -130,19 +150,13 @@ TEST_CASE("Server: --motions runs and serves another library, and a broken one i
     }
     // A clip without its fields: the server names the file and the field, and does not start.
     library["clips"][1].erase("frames");
-    {
-        std::ofstream out(path);
-        out << library.dump();
-    }
-    const std::string errors = scratch("server-test-motions.err");
-    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --port 0 --motions " +
-                            path + " > " + errors + " 2>&1";
-    CHECK(std::system(cmd.c_str()) != 0);
-    std::ifstream in(errors);
-    const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    INFO(said);
-    CHECK(said.find(path) != std::string::npos);
-    CHECK(said.find("/clips/1") != std::string::npos);
+    writeJson(path, library);
+    const Ran refused =
+        runProgram("feint-server --port 0 --motions " + path, "server-test-motions.err");
+    INFO(refused.said);
+    CHECK(refused.status != 0);
+    CHECK(refused.said.find(path) != std::string::npos);
+    CHECK(refused.said.find("/clips/1") != std::string::npos);
 }
 
 TEST_CASE(
@@ -154,9 +168,10 @@ TEST_CASE(
         return;
     }
     const std::string path = scratch("server-test-mocap-walk.json");
-    const std::string build = std::string(FEINT_BIN_DIR) + "/feint-motion mocap-walk " + takes +
-                              " --out " + path + " > /dev/null";
-    REQUIRE(std::system(build.c_str()) == 0);
+    const Ran built =
+        runProgram("feint-motion mocap-walk " + takes + " --out " + path, "server-test-mocap.out");
+    INFO(built.said);
+    REQUIRE(built.status == 0);
     {
         ServerProcess server(quiet({"--motions", path}));
         const json graph = json::parse(httpGet(server.port(), "/motions/graph.json").body);
@@ -190,41 +205,27 @@ TEST_CASE(
     // A run recorded with it replays with it: the recording names its library.
     const std::string recording = scratch("server-test-mocap-walk.recording");
     std::remove(recording.c_str());
-    const std::string record = std::string(FEINT_BIN_DIR) +
-                               "/feint-server --port 0 --scenario quiet_field --duration 2 "
-                               "--budget-nodes 40 --motions " +
-                               path + " --record " + recording + " > /dev/null 2>&1";
-    REQUIRE(std::system(record.c_str()) == 0);
-    const std::string replayed = scratch("server-test-mocap-walk.replay");
-    const std::string replay = std::string(FEINT_BIN_DIR) + "/feint-server --replay " + recording +
-                               " > " + replayed + " 2>&1";
-    CHECK(std::system(replay.c_str()) == 0);
-    {
-        std::ifstream in(replayed);
-        const std::string said((std::istreambuf_iterator<char>(in)),
-                               std::istreambuf_iterator<char>());
-        INFO(said);
-        CHECK(said.find("\"match\":true") != std::string::npos);
-    }
+    const Ran recorded = runProgram(
+        "feint-server --port 0 --scenario quiet_field --duration 2 "
+        "--budget-nodes 40 --motions " +
+            path + " --record " + recording,
+        "server-test-mocap-record.out");
+    INFO(recorded.said);
+    REQUIRE(recorded.status == 0);
+    const Ran replayed =
+        runProgram("feint-server --replay " + recording, "server-test-mocap-replay.out");
+    INFO(replayed.said);
+    CHECK(replayed.status == 0);
+    CHECK(replayed.said.find("\"match\":true") != std::string::npos);
     // Without a clip named Stand, no room can spawn its avatars: refused, saying so.
-    json library;
-    {
-        std::ifstream in(path);
-        library = json::parse(in);
-    }
+    json library = readJson(path);
     library["clips"][0]["name"] = "Standing";
-    {
-        std::ofstream out(path);
-        out << library.dump();
-    }
-    const std::string errors = scratch("server-test-mocap-walk.err");
-    const std::string cmd = std::string(FEINT_BIN_DIR) + "/feint-server --port 0 --motions " +
-                            path + " > " + errors + " 2>&1";
-    CHECK(std::system(cmd.c_str()) != 0);
-    std::ifstream in(errors);
-    const std::string said((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    INFO(said);
-    CHECK(said.find("no clip named 'Stand'") != std::string::npos);
+    writeJson(path, library);
+    const Ran refused =
+        runProgram("feint-server --port 0 --motions " + path, "server-test-mocap-walk.err");
+    INFO(refused.said);
+    CHECK(refused.status != 0);
+    CHECK(refused.said.find("no clip named 'Stand'") != std::string::npos);
 }
 
 TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refused and closed") {
