@@ -351,9 +351,16 @@ void BotConnection::onEvents(const protocol::Events& events) {
     if (const auto offset = m_clock.offsetMs()) {
         m_stats.event_latency_ms.add(m_now_ms + *offset - static_cast<double>(events.time_ms));
     }
+    for (const protocol::AvatarSpawned& a : events.spawned) {
+        m_stats.respawns_seen += m_mirror.has(a.avatar) ? 1 : 0;
+    }
     m_mirror.applyEvents(events);
     m_latest_t_ms = static_cast<double>(events.time_ms);
     const protocol::PlayerId me = m_welcome->player;
+    for (const protocol::KnockedOut& k : events.knockouts) {
+        ++m_stats.knockouts_seen;
+        m_stats.knockouts += k.by == me ? 1 : 0;
+    }
     for (const protocol::RocketLaunched& l : events.launched) {
         if (l.shooter != me) {
             continue;

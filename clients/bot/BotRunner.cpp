@@ -184,8 +184,9 @@ void BotRunner::progress(double now_ms) {
     std::cerr << "feint-bot: " << static_cast<int>(now_ms / 1000.0) << " s, " << joined << "/"
               << m_connections.size() << " joined, " << t.messages_received << " msgs, "
               << t.requested << " fired, " << t.accepted << " accepted, " << t.hit << " hit, "
-              << t.pose_checks << " poses checked, " << t.disconnects << " disconnects, "
-              << t.protocol_errors << " protocol errors" << std::endl;
+              << t.knockouts << " knockouts, " << t.pose_checks << " poses checked, "
+              << t.disconnects << " disconnects, " << t.protocol_errors << " protocol errors"
+              << std::endl;
 }
 
 void BotRunner::onTick() {

@@ -13,6 +13,9 @@ void ConnectionStats::merge(const ConnectionStats& o) {
     hit += o.hit;
     obstacle += o.obstacle;
     expired += o.expired;
+    knockouts += o.knockouts;
+    knockouts_seen += o.knockouts_seen;
+    respawns_seen += o.respawns_seen;
     lost += o.lost;
     unseen += o.unseen;
     unacked += o.unacked;

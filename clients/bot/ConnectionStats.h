@@ -17,10 +17,13 @@ struct ConnectionStats {
     long long hit = 0;                          ///< own rockets that hit an avatar
     long long obstacle = 0;                     ///< own rockets that hit an obstacle
     long long expired = 0;                      ///< own rockets that outlived their lifetime
-    long long lost = 0;                         ///< accepted, and no outcome by the end (a failure)
-    long long unseen = 0;         ///< ended while disconnected or skipped (not in the keyframe)
-    long long unacked = 0;        ///< fire requests without an answer when the connection dropped
-    double speed_used_mps = 0.0;  ///< the speed the last prediction used
+    long long knockouts = 0;       ///< own rockets' hits that knocked an avatar out (protocol 4)
+    long long knockouts_seen = 0;  ///< every knockout the room's stream told of (protocol 4)
+    long long respawns_seen = 0;   ///< spawns of avatars already held: respawns (protocol 4)
+    long long lost = 0;            ///< accepted, and no outcome by the end (a failure)
+    long long unseen = 0;          ///< ended while disconnected or skipped (not in the keyframe)
+    long long unacked = 0;         ///< fire requests without an answer when the connection dropped
+    double speed_used_mps = 0.0;   ///< the speed the last prediction used
     double speed_observed_mps = 0.0;  ///< measured on own launch events
     SampleSet miss_m{20000};  ///< fire: distance of the predicted aim point from the aim at launch
     /// From sending a fire to receiving its rocket's launch event (this bot's clock).

@@ -9,7 +9,7 @@ export const CLIENT_LIMITS = Object.freeze({ maxFrameBytes: 4096, maxNesting: 16
 export const SERVER_LIMITS = Object.freeze({ maxFrameBytes: 1 << 20, maxNesting: 16 });
 
 /** The protocol versions this codec speaks, newest first. */
-export const SUPPORTED_VERSIONS = Object.freeze([3, 2, 1]);
+export const SUPPORTED_VERSIONS = Object.freeze([4, 3, 2, 1]);
 
 /** The highest version in both lists, or null. */
 export function negotiateVersion(offered, supported = SUPPORTED_VERSIONS) {
@@ -182,6 +182,13 @@ function readFields(fields, container, path, tuple, consumed = []) {
   return out;
 }
 
+// A round's number and end come together (events and keyframes).
+function roundCheck(m) {
+  if ((m.round === undefined) !== (m.round_end_ms === undefined)) {
+    fail('missing_field', 'a round gives both rnd and rend', m.round === undefined ? '/rnd' : '/rend');
+  }
+}
+
 // Checks that need more than one field at a time (wire paths), as in the C++ codec.
 const SEMANTIC = {
   hello(m) {
@@ -208,12 +215,14 @@ const SEMANTIC = {
         if (extra) fail('bad_value', 'only a hit has an avatar, part and damage', `/end/${i}/${extra}`);
       }
     });
+    roundCheck(m);
   },
   keyframe(m) {
     if ((m.part === undefined) !== (m.parts === undefined)) {
       fail('missing_field', 'a split keyframe gives both part and parts', m.part === undefined ? '/part' : '/parts');
     }
     if (m.part !== undefined && m.part >= m.parts) fail('bad_value', 'part must be less than parts', '/part');
+    roundCheck(m);
   },
   tree(m) {
     if (m.nodes.length > m.total_nodes) fail('bad_value', 'more nodes than total_nodes', '/total');

@@ -30,8 +30,10 @@ test('negotiateVersion picks the highest common version', () => {
   assert.equal(negotiateVersion([3, 1, 2], [1, 2]), 2);
   assert.equal(negotiateVersion([1, 2]), 2);
   assert.equal(negotiateVersion([1, 2, 3]), 3);
-  assert.equal(negotiateVersion([3, 4]), 3);
-  assert.equal(negotiateVersion([4, 5]), null);
+  assert.equal(negotiateVersion([1, 2, 3, 4]), 4);
+  assert.equal(negotiateVersion([3, 4]), 4);
+  assert.equal(negotiateVersion([4, 5]), 4);
+  assert.equal(negotiateVersion([5, 6]), null);
 });
 
 // Seeded mutations of valid frames: the decoder answers, never throws, and whatever decodes

@@ -85,6 +85,13 @@ const ROCKET_END = [
   optFixed('dmg', 'damage', HEALTH, 0, MAX_HEALTH),
 ];
 const HEALTH_CHANGE = [int('a', 'avatar', 0, MAX_ID16), fixed('hp', 'health', HEALTH, 0, MAX_HEALTH)];
+const KNOCKOUT = [int('a', 'avatar', 0, MAX_ID16), int('by', 'by', 0, MAX_ID16)];
+const SCORE = [
+  int('pl', 'player', 1, MAX_ID16),
+  int('shots', 'shots', 0, MAX_U32),
+  int('hits', 'hits', 0, MAX_U32),
+  int('ko', 'knockouts', 0, MAX_U32),
+];
 const PLAYER = [int('pl', 'player', 1, MAX_ID16), name('role', 'role', ROLE_NAMES), str('name', 'name', NAME)];
 const TREE_NODE = [
   int('parent', 'parent', -1, 511),
@@ -157,8 +164,12 @@ export const SERVER_MESSAGES = {
     list('launch', 'launched', ROCKET, 1024),
     list('end', 'ended', ROCKET_END, 1024),
     list('hp', 'health', HEALTH_CHANGE, 1024),
+    list('ko', 'knockouts', KNOCKOUT, 1024),
+    list('score', 'scores', SCORE, 256),
     intList('rm', 'removed', 0, MAX_ID16, 1024),
     intList('left', 'left', 1, MAX_ID16, 256),
+    optInt('rnd', 'round', 1, MAX_U32),
+    optInt('rend', 'round_end_ms', 0, MAX_U32),
   ],
   keyframe: [
     int('t', 'time_ms', 0, MAX_U32),
@@ -166,6 +177,9 @@ export const SERVER_MESSAGES = {
     list('seg', 'segments', SEGMENT, 4096, true),
     list('rockets', 'rockets', ROCKET, 4096),
     list('players', 'players', PLAYER, 1024),
+    list('scores', 'scores', SCORE, 1024),
+    optInt('rnd', 'round', 1, MAX_U32),
+    optInt('rend', 'round_end_ms', 0, MAX_U32),
     optInt('part', 'part', 0, 65534),
     optInt('parts', 'parts', 2, 65535),
   ],

@@ -91,6 +91,7 @@ void tallyTick(sim::Simulation& sim, world::AvatarHandle avatar, std::int64_t& s
                 ++t.expired;
                 break;
             case world::WorldEventKind::SegmentAppended:
+            case world::WorldEventKind::MotionRestarted:
                 break;
         }
     }

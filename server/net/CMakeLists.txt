@@ -9,6 +9,7 @@ add_library(feint_net STATIC
   Metrics.cpp
   RecordFile.cpp
   Room.cpp
+  RoomGame.cpp
   Stream.cpp
   Server.cpp
   ServerConfig.cpp

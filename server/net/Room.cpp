@@ -31,6 +31,17 @@ int standClipOf(const motion::MotionLibrary& library, const std::string& room) {
                              ": the motion library has no clip named 'Stand' to spawn avatars in");
 }
 
+/// The clip a knocked-out avatar collapses in: the library's clip named "Collapse"; 0 when it
+/// has none (the room then knocks nobody out).
+int collapseClipOf(const motion::MotionLibrary& library) {
+    for (const motion::Clip& clip : library.clips()) {
+        if (clip.name == "Collapse") {
+            return clip.id;
+        }
+    }
+    return 0;
+}
+
 glm::vec3 directionOf(float yaw, float pitch) {
     return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), std::cos(pitch) * std::cos(yaw)};
 }
@@ -65,6 +76,7 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
     // A room runs for as long as the server does: nothing of it reads the clips' sequence.
     m_scenario.simulation.record_clip_sequence = false;
     m_stand_clip = standClipOf(graph.source(), m_name);
+    m_collapse_clip = collapseClipOf(graph.source());
     build();
 }
 
@@ -74,6 +86,11 @@ Room::~Room() {
 
 void Room::build() {
     m_sim = std::make_unique<sim::Simulation>(m_scene, m_graph, m_volumes, m_scenario.simulation);
+    // Knockouts need a knockout clip to play: a library without one has none.
+    sim::GameRules rules = m_scenario.game;
+    rules.knockouts = rules.knockouts && m_collapse_clip != 0;
+    m_game = RoomGame(rules);
+    m_spawn_at.clear();
     m_avatar_by_id.clear();
     m_id_of_slot.clear();
     m_wander_next_s.clear();
@@ -150,6 +167,7 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     }
     const auto id = static_cast<protocol::AvatarId>(m_avatar_by_id.size());
     m_avatar_by_id.push_back(*h);
+    m_spawn_at.push_back(placement);
     if (h->index >= m_id_of_slot.size()) {
         m_id_of_slot.resize(h->index + 1, -1);
     }
@@ -350,6 +368,7 @@ void Room::leave(std::uint64_t session) {
         m_pilot_by_slot.erase(it->second.avatar->index);
     }
     m_pending.left.push_back(it->second.id);
+    m_game.forgetPlayer(it->second.id);
     m_players.erase(it);
 }
 
@@ -520,6 +539,7 @@ void Room::fire(std::uint64_t session, Player& player, const protocol::FireReque
         return;
     }
     player.last_fire_s = now;
+    m_game.fired(player.id);
     ++m_summary.fire_accepted;
     protocol::FireResult r;
     r.seq = request.seq;
@@ -545,7 +565,54 @@ protocol::Keyframe Room::keyframe() const {
     for (const auto& [s, p] : m_players) {
         k.players.push_back({p.id, p.role, p.name});
     }
+    k.scores = m_game.scores();
+    if (const std::optional<std::int64_t> round = m_game.round()) {
+        k.round = round;
+        k.round_end_ms = std::llround(m_game.roundEnd_s() * 1000.0);
+    }
     return k;
+}
+
+void Room::gamePhase() {
+    const double now = m_sim->world().time();
+    const StreamIds ids = streamIds();
+    // The hits first (knocking out appends to the tick's events).
+    std::vector<std::pair<protocol::AvatarId, protocol::PlayerId>> knocked;
+    for (const world::WorldEvent& e : m_sim->events()) {
+        const auto id = ids.of(e.avatar);
+        if (e.kind != world::WorldEventKind::RocketHit || !id) {
+            continue;
+        }
+        const protocol::PlayerId by =
+            e.shooter > 0 ? static_cast<protocol::PlayerId>(e.shooter) : 0;
+        if (m_game.hit(by, *id, e.health_after, now)) {
+            knocked.emplace_back(*id, by);
+        }
+    }
+    for (const auto& [id, by] : knocked) {
+        if (m_sim->knockOut(m_avatar_by_id[id], m_collapse_clip)) {
+            m_pending.knockouts.push_back({id, by});
+        }
+    }
+    m_respawned.clear();
+    for (const protocol::AvatarId id : m_game.respawnsDue(now)) {
+        const world::AvatarHandle h = m_avatar_by_id[id];
+        if (m_sim->respawn(h, m_spawn_at[id], m_stand_clip)) {
+            const Player* pilot = pilotOf(h);
+            m_pending.spawned.push_back(
+                {id, static_cast<float>(m_sim->world().avatar(h)->health),
+                 pilot ? std::optional<protocol::PlayerId>(pilot->id) : std::nullopt});
+            m_respawned.insert(id);
+        }
+    }
+    if (m_game.roundTurns(now)) {
+        m_pending.round = m_game.round();
+        m_pending.round_end_ms = std::llround(m_game.roundEnd_s() * 1000.0);
+    }
+    m_pending.scores = m_game.takeChangedScores();
+    std::lock_guard<std::mutex> lock(m_summary_mutex);
+    m_summary.knockouts += static_cast<std::int64_t>(m_pending.knockouts.size());
+    m_summary.respawns += static_cast<std::int64_t>(m_respawned.size());
 }
 
 void Room::publish() {
@@ -567,7 +634,7 @@ void Room::publish() {
     for (const auto& [session, player] : m_players) {
         versions.insert(player.version);
     }
-    for (RoomOutput& out : tickBroadcasts(ev, segments, versions)) {
+    for (RoomOutput& out : tickBroadcasts(ev, segments, versions, m_respawned)) {
         m_out.push_back(std::move(out));
     }
 }
@@ -580,7 +647,8 @@ void Room::countRockets(const std::vector<world::WorldEvent>& events) {
             if (m_metrics != nullptr) {
                 m_metrics->addRocketLaunched(e.shooter > 0 ? "player" : "launcher");
             }
-        } else if (e.kind != world::WorldEventKind::SegmentAppended) {
+        } else if (e.kind != world::WorldEventKind::SegmentAppended &&
+                   e.kind != world::WorldEventKind::MotionRestarted) {
             const std::string outcome = rocketOutcomeName(e.kind);
             ++m_summary.rockets_ended[outcome];
             if (e.shooter > 0) {
@@ -792,6 +860,7 @@ void Room::tickOnce() {
         reset(by);
     }
     const auto publish_start = std::chrono::steady_clock::now();
+    gamePhase();
     publish();
     sendTrees();
     sendPoses();

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "net/LatencyHistogram.h"
+#include "net/RoomGame.h"
 #include "net/RoomInput.h"
 #include "net/Stream.h"
 #include "protocol/ProtocolVersion.h"
@@ -19,6 +20,7 @@
 #include <mutex>
 #include <optional>
 #include <random>
+#include <set>
 #include <string>
 #include <thread>
 #include <unordered_map>
@@ -54,6 +56,8 @@ struct RoomSummary {
     std::int64_t rockets_in_flight = 0;
     std::int64_t player_rockets_in_flight = 0;
     std::int64_t expansions = 0;
+    std::int64_t knockouts = 0;  ///< avatars knocked out (health 0)
+    std::int64_t respawns = 0;   ///< knocked-out avatars that stood again
     /// Avatar-ticks in which a part box of one avatar overlapped another's.
     std::int64_t overlap_ticks = 0;
     /// World::hash, taken once a second while ticking (it walks the whole world) and at stop()
@@ -146,6 +150,9 @@ class Room {
     void wanderPhase();
     /// The scenario's scripted agents act on the first avatar (RoomScenario::script_*).
     void scriptPhase();
+    /// The game's phase, after the simulation's tick: the tick's hits score and knock avatars
+    /// out, the knocked-out ones due stand again at their spawn, a round may turn.
+    void gamePhase();
     void publish();
     void sendTrees();
     void sendPoses();
@@ -182,8 +189,12 @@ class Room {
     /// pilots' joins look every avatar up).
     std::unordered_map<std::uint32_t, std::uint64_t> m_pilot_by_slot;
     protocol::PlayerId m_next_player = 1;
-    int m_stand_clip = 0;         // the source clip avatars spawn in (the library's "Stand")
-    std::size_t m_fill_next = 0;  // where the operator's fill spiral goes on
+    int m_stand_clip = 0;     // the source clip avatars spawn in (the library's "Stand")
+    int m_collapse_clip = 0;  // the knockout clip a knocked-out avatar plays (0: none)
+    RoomGame m_game;          // knockouts, scores, rounds
+    std::vector<motion::Placement> m_spawn_at;      // by AvatarId: where it spawned (respawns)
+    std::set<protocol::AvatarId> m_respawned;       // this tick's respawns (older streams)
+    std::size_t m_fill_next = 0;                    // where the operator's fill spiral goes on
     std::optional<world::Shooter> m_shooter;        // script.shooter, from build()
     std::optional<sim::RouteFollower> m_follower;   // script.route, from build()
     std::optional<world::Command> m_route_command;  // the follower's last command

@@ -776,6 +776,8 @@ struct Server::Impl {
                                   {"min_budget_scale", s.min_budget_scale},
                                   {"expansions", s.expansions},
                                   {"overlap_ticks", s.overlap_ticks},
+                                  {"knockouts", s.knockouts},
+                                  {"respawns", s.respawns},
                                   {"fire_requested", s.fire_requested},
                                   {"fire_accepted", s.fire_accepted},
                                   {"fire_rejected", s.fire_rejected},

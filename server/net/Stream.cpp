@@ -12,7 +12,8 @@ namespace {
 
 bool emptyEvents(const protocol::Events& e) {
     return e.joined.empty() && e.spawned.empty() && e.segments.empty() && e.launched.empty() &&
-           e.ended.empty() && e.health.empty() && e.removed.empty() && e.left.empty();
+           e.ended.empty() && e.health.empty() && e.knockouts.empty() && e.scores.empty() &&
+           e.removed.empty() && e.left.empty() && !e.round;
 }
 
 /// Moves the items of one list into the messages, starting a new message when the last one's
@@ -96,6 +97,26 @@ std::vector<TickSegment> tickSegments(const world::World& world,
             }
         }
     }
+    // Avatars whose motion started over (a knockout, a respawn): every segment from the one
+    // that started it over, as tuples (it does not follow what the clients hold).
+    for (const world::WorldEvent& e : events) {
+        if (e.kind != world::WorldEventKind::MotionRestarted ||
+            !spawned_slots.insert(e.avatar.index).second) {
+            continue;
+        }
+        const world::Avatar* a = world.avatar(e.avatar);
+        const auto id = ids.of(e.avatar);
+        if (a == nullptr || !id) {
+            continue;
+        }
+        std::size_t i = 0;
+        while (i < a->segments.size() && a->segments[i].start_time_s < e.time_s - 1e-9) {
+            ++i;
+        }
+        for (; i < a->segments.size(); ++i) {
+            segments.push_back({segmentEvent(*id, a->segments[i], now_ms), false, false});
+        }
+    }
     // Several segments of one avatar in a tick: the k-th from the end of its queue.
     const std::size_t appended_from = segments.size();
     std::map<std::uint32_t, int> later;
@@ -157,6 +178,7 @@ void addRocketEvents(protocol::Events& out, const world::World& world,
                 break;
             }
             case world::WorldEventKind::SegmentAppended:
+            case world::WorldEventKind::MotionRestarted:
                 break;
         }
     }
@@ -195,10 +217,27 @@ bool predictable(const motion::MotionLibrary& library, const motion::MotionSegme
 }
 
 VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
-                         int version) {
+                         int version, const std::set<protocol::AvatarId>& respawned) {
     VersionedTick out;
     out.events = events;
     out.events.segments.clear();
+    if (version < 4) {
+        // No knockouts, scores or rounds before version 4, and a respawn is its new health (its
+        // segment, a tuple, moves it).
+        out.events.knockouts.clear();
+        out.events.scores.clear();
+        out.events.round.reset();
+        out.events.round_end_ms.reset();
+        std::vector<protocol::AvatarSpawned> spawned;
+        for (const protocol::AvatarSpawned& a : events.spawned) {
+            if (respawned.count(a.avatar) != 0) {
+                out.events.health.push_back({a.avatar, a.health});
+            } else {
+                spawned.push_back(a);
+            }
+        }
+        out.events.spawned = std::move(spawned);
+    }
     // Starts a continuation frame cannot name apart (two of one avatar within a millisecond):
     // that avatar's segments of the tick go as tuples, which say where they stand.
     std::map<protocol::AvatarId, int> last_start;
@@ -245,7 +284,8 @@ VersionedTick forVersion(const protocol::Events& events, const std::vector<TickS
 
 std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
                                        const std::vector<TickSegment>& segments,
-                                       const std::set<int>& versions) {
+                                       const std::set<int>& versions,
+                                       const std::set<protocol::AvatarId>& respawned) {
     std::vector<RoomOutput> outs;
     const auto broadcast = [&](std::string payload, bool binary, int version) {
         RoomOutput out;
@@ -257,7 +297,7 @@ std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
         outs.push_back(std::move(out));
     };
     for (const int version : versions) {
-        VersionedTick tick = forVersion(events, segments, version);
+        VersionedTick tick = forVersion(events, segments, version, respawned);
         if (tick.continuations) {
             broadcast(protocol::encodeContinuations(*tick.continuations), true, version);
         }
@@ -268,9 +308,14 @@ std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
     return outs;
 }
 
-std::vector<std::shared_ptr<const std::string>> keyframeFrames(const protocol::Keyframe& keyframe,
+std::vector<std::shared_ptr<const std::string>> keyframeFrames(protocol::Keyframe keyframe,
                                                                int version) {
     std::vector<std::shared_ptr<const std::string>> frames;
+    if (version < 4) {
+        keyframe.scores.clear();
+        keyframe.round.reset();
+        keyframe.round_end_ms.reset();
+    }
     if (version < 2) {
         frames.push_back(std::make_shared<const std::string>(
             protocol::encode(protocol::ServerMessage(keyframe))));
@@ -296,8 +341,13 @@ std::vector<protocol::Events> splitEvents(const protocol::Events& events) {
     take(out, events.launched, &Events::launched, protocol::kMaxEventList);
     take(out, events.ended, &Events::ended, protocol::kMaxEventList);
     take(out, events.health, &Events::health, protocol::kMaxEventList);
+    take(out, events.knockouts, &Events::knockouts, protocol::kMaxEventList);
+    take(out, events.scores, &Events::scores, protocol::kMaxEventPlayers);
     take(out, events.removed, &Events::removed, protocol::kMaxEventList);
     take(out, events.left, &Events::left, protocol::kMaxEventPlayers);
+    // A new round goes first: it resets the scores that the lists then set.
+    out.front().round = events.round;
+    out.front().round_end_ms = events.round_end_ms;
     return out;
 }
 
@@ -356,6 +406,18 @@ std::vector<protocol::Keyframe> splitKeyframe(const protocol::Keyframe& keyframe
         }
         parts[at].players.push_back(p);
     }
+    at = 0;
+    for (const protocol::PlayerScore& p : keyframe.scores) {
+        while (parts[at].scores.size() >= protocol::kMaxKeyframePlayers) {
+            if (++at == parts.size()) {
+                open();
+            }
+        }
+        parts[at].scores.push_back(p);
+    }
+    // The round with part 0, which replaces the client's state.
+    parts.front().round = keyframe.round;
+    parts.front().round_end_ms = keyframe.round_end_ms;
     if (parts.size() > 1) {
         for (std::size_t i = 0; i < parts.size(); ++i) {
             parts[i].part = static_cast<int>(i);

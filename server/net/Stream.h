@@ -64,8 +64,10 @@ struct VersionedTick {
 };
 
 /// A tick's segments in the order clients apply them: first every segment of the avatars
-/// spawned in it (`spawned`, ids; their spawn carries them), then for the others the segments
-/// the world appended (its SegmentAppended `events`), each avatar's in the order of its queue.
+/// spawned in it (`spawned`, ids; their spawn carries them), then those of the avatars whose
+/// motion started over (MotionRestarted `events`: from that segment on, never continuations),
+/// then for the others the segments the world appended (its SegmentAppended `events`), each
+/// avatar's in the order of its queue.
 std::vector<TickSegment> tickSegments(const world::World& world,
                                       const motion::MotionLibrary& library,
                                       const std::vector<world::WorldEvent>& events,
@@ -88,19 +90,22 @@ protocol::Keyframe worldKeyframe(
 /// in the order the clients apply them. Version 1 gets every segment as a tuple; 2 leaves out
 /// the predictable ones; 3 also sends the continuing ones as continuations, ordered by avatar
 /// (a continuation whose start does not come after its avatar's previous one in the frame stays
-/// a tuple).
+/// a tuple). Versions before 4 get no knockouts, scores or round, and the spawns of
+/// `respawned` avatars (which they hold already) as health changes.
 VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
-                         int version);
+                         int version, const std::set<protocol::AvatarId>& respawned = {});
 
 /// A tick's broadcasts to the sessions of each of `versions`, in the order they go out: for
 /// each version (forVersion), its continuation frame, then its events messages split to fit the
 /// limits (splitEvents). All droppable: a client that skips one waits for its next keyframe.
 std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
                                        const std::vector<TickSegment>& segments,
-                                       const std::set<int>& versions);
+                                       const std::set<int>& versions,
+                                       const std::set<protocol::AvatarId>& respawned = {});
 
-/// A keyframe's frames for sessions of `version`: whole (1), in parts (2 and 3: splitKeyframe).
-std::vector<std::shared_ptr<const std::string>> keyframeFrames(const protocol::Keyframe& keyframe,
+/// A keyframe's frames for sessions of `version`: whole (1), in parts (2 and later:
+/// splitKeyframe); before version 4 without the scores and the round.
+std::vector<std::shared_ptr<const std::string>> keyframeFrames(protocol::Keyframe keyframe,
                                                                int version);
 
 /// One tick's events as messages whose lists fit the protocol's limits, in order: applying them

@@ -106,6 +106,12 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
             throw RoomScenarioError(origin + ": field 'planner': " + e.what());
         }
     }
+    if (doc.contains("game")) {
+        const nlohmann::json& g = doc["game"];
+        r.game.knockouts = g.value("knockouts", r.game.knockouts);
+        r.game.respawn_s = g.value("respawn_s", r.game.respawn_s);
+        r.game.round_s = g.value("round_s", r.game.round_s);
+    }
     if (doc.contains("fire")) {
         const nlohmann::json& f = doc["fire"];
         r.fire.min_interval_s = f.value("min_interval_s", r.fire.min_interval_s);

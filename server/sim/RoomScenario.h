@@ -29,6 +29,13 @@ struct FireRules {
     double origin_tolerance_m = 1.0;  ///< a fire origin this far from the known camera is refused
 };
 
+/// The game a room plays (the room file's `game`).
+struct GameRules {
+    bool knockouts = true;   ///< an avatar whose health reaches 0 is knocked out
+    double respawn_s = 5.0;  ///< how long a knocked-out avatar lies before it respawns
+    double round_s = 0.0;    ///< length of a round (scores start again); 0: one endless round
+};
+
 /// What a room starts with (scenarios/rooms/NAME.json, schema room.schema.json).
 struct RoomScenario {
     std::string name;
@@ -60,6 +67,7 @@ struct RoomScenario {
     std::optional<std::uint32_t> script_probe_seed;
     SimulationSettings simulation;
     FireRules fire;
+    GameRules game;
 
     /// Reads and validates a scenario file; throws RoomScenarioError naming the file and field.
     static RoomScenario load(const std::string& path);

@@ -58,24 +58,30 @@ Simulation::Simulation(const world::Scene& scene, std::shared_ptr<const motion::
       m_schedule(settings.budget.commit_lead_ticks, settings.budget.min_commits_per_tick) {
     m_context.avatars = &m_overlaps.grid();  // m_overlaps is made after m_context
     // A warps graph's trees branch as the thesis' beyond warp_depth: their size follows the
-    // source clips' successors, not the variants'.
+    // source clips' successors, not the variants'. Knockout clips are never planned: they
+    // count for neither.
     const motion::MotionLibrary& branching =
         m_graph.settings().kind == motion::MotionGraphKind::Warps ? m_graph.source() : library;
     std::size_t successors = 0;
+    std::size_t planned = 0;
     for (const motion::Clip& clip : branching.clips()) {
-        successors += clip.next.size();
+        successors += clip.knockout ? 0 : clip.next.size();
+        planned += clip.knockout ? 0 : 1;
     }
-    if (!branching.clips().empty()) {
-        m_mean_successors =
-            static_cast<double>(successors) / static_cast<double>(branching.clips().size());
+    if (planned > 0) {
+        m_mean_successors = static_cast<double>(successors) / static_cast<double>(planned);
     }
     // Shorter pieces than clips: a tree needs that many more nodes to see as far ahead.
     const auto meanAdvance = [](const motion::MotionLibrary& lib) {
         double sum = 0.0;
+        std::size_t count = 0;
         for (const motion::Clip& clip : lib.clips()) {
-            sum += lib.advanceSeconds(clip.id);
+            if (!clip.knockout) {
+                sum += lib.advanceSeconds(clip.id);
+                ++count;
+            }
         }
-        return sum / static_cast<double>(std::max<std::size_t>(1, lib.clips().size()));
+        return sum / static_cast<double>(std::max<std::size_t>(1, count));
     };
     m_nodes_per_clip = std::max(1.0, meanAdvance(m_graph.source()) / meanAdvance(m_library));
     if (settings.planner.avoid_avatars && settings.planner.avoid_avatars_reserve) {
@@ -128,6 +134,51 @@ void Simulation::setCommandDirection(world::AvatarHandle avatar,
         a->command = direction;
         a->command_dirty = true;
     }
+}
+
+bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
+    Agent* a = agent(avatar);
+    const std::optional<motion::Placement> at = placementOf(avatar);
+    if (a == nullptr || a->down || !at || clip < 1 ||
+        clip > static_cast<int>(m_graph.source().clips().size()) ||
+        !m_world.restartMotion(avatar, *at, m_graph.firstPiece(clip))) {
+        return false;
+    }
+    a->down = true;
+    a->prepared.clear();
+    a->loop.reset();
+    m_moved.push_back(avatar);  // the neighbours' trees look again
+    for (world::WorldEvent& e : m_world.drainEvents()) {
+        m_events.push_back(std::move(e));
+    }
+    return true;
+}
+
+bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& placement, int clip) {
+    Agent* a = agent(avatar);
+    if (a == nullptr || clip < 1 || clip > static_cast<int>(m_graph.source().clips().size()) ||
+        !m_world.respawnAvatar(avatar, placement, m_graph.firstPiece(clip))) {
+        return false;
+    }
+    const world::Avatar* w = m_world.avatar(avatar);
+    a->down = false;
+    a->prepared.clear();
+    a->loop.reset();
+    a->health.reset();
+    a->accrued_nodes = 0.0;
+    a->command_dirty = true;
+    a->tree->reset(w->segments.back(), static_cast<float>(w->health));
+    a->dither.emplace(m_graph.source());
+    m_moved.push_back(avatar);
+    for (world::WorldEvent& e : m_world.drainEvents()) {
+        m_events.push_back(std::move(e));
+    }
+    return true;
+}
+
+bool Simulation::knockedOut(world::AvatarHandle avatar) const {
+    const Agent* a = agent(avatar);
+    return a != nullptr && a->down;
 }
 
 void Simulation::addLauncher(const world::RocketLauncherSettings& settings,
@@ -252,6 +303,20 @@ void Simulation::applyCommits(std::size_t i) {
         return true;
     };
     const double dt = 1.0 / m_settings.tick_hz;
+    if (a.down) {
+        // Knocked out: the knockout clip's first successor (it lies on), never the tree's.
+        for (std::optional<double> due = m_world.nextSegmentTime(a.handle);
+             due && *due <= m_world.time() + dt; due = m_world.nextSegmentTime(a.handle)) {
+            const std::vector<int>& next =
+                m_library.clip(m_world.avatar(a.handle)->segments.back().clip).next;
+            if (next.empty() ||
+                m_world.appendSegment(a.handle, next.front()) != world::AppendResult::Appended) {
+                break;
+            }
+            m_moved.push_back(a.handle);
+        }
+        return;
+    }
     std::size_t applied = 0;
     for (; applied < a.prepared.size(); ++applied) {
         const std::optional<double> due = m_world.nextSegmentTime(a.handle);
@@ -527,7 +592,7 @@ void Simulation::planPhase() {
             nextChoiceDue(m_agents[i]).value_or(std::numeric_limits<double>::quiet_NaN());
     });
     for (std::size_t i = 0; i < m_agents.size(); ++i) {
-        if (!std::isnan(due_by_agent[i])) {
+        if (!std::isnan(due_by_agent[i]) && !m_agents[i].down) {
             candidates.push_back({i, due_by_agent[i]});
         }
     }
@@ -599,6 +664,10 @@ void Simulation::planPhase() {
     };
     run([&](std::size_t i) {
         Agent& a = m_agents[i];
+        if (a.down) {
+            a.threat_work = 0;  // knocked out: its tree waits for the respawn
+            return;
+        }
         a.tree->setNodeLimit(node_limit);
         updateTree(a);
         a.threat_work = a.tree->threatWork(threats);
@@ -655,6 +724,11 @@ void Simulation::planPhase() {
     run([&](std::size_t i) {
         Agent& a = m_agents[i];
         a.last_expansions = 0;
+        if (a.down) {
+            a.rechecked = false;
+            a.work_since = {};
+            return;
+        }
         // Trees in turn: each takes the commits of the last recheck_ticks plan phases, so every
         // commit reaches every tree once, at most recheck_ticks - 1 ticks late.
         a.rechecked = !m_moved_window.empty() && (m_ticks + static_cast<std::int64_t>(i)) %

@@ -72,6 +72,18 @@ class Simulation {
     void setCommand(world::AvatarHandle avatar, std::optional<world::Command> command);
     /// Queues a command as a world direction (x, z), e.g. relative to a pilot's view.
     void setCommandDirection(world::AvatarHandle avatar, std::optional<glm::vec2> direction);
+    /// Knocks an avatar out, between ticks: from now it plays the source clip `clip` (a
+    /// collapse) at the ground placement where it stands, and then that clip's first successor
+    /// again and again (a knockout clip lies on); its tree neither grows nor chooses until it
+    /// respawns. The world's events of it join the last tick's (events()). False for an
+    /// unknown avatar or clip, or one knocked out already.
+    bool knockOut(world::AvatarHandle avatar, int clip);
+    /// Starts a knocked-out avatar over, between ticks: the source clip `clip` from now at a
+    /// placement, the health of a new avatar, its tree from scratch, its command kept. The
+    /// world's events join the last tick's. False for an unknown avatar or clip.
+    bool respawn(world::AvatarHandle avatar, const motion::Placement& placement, int clip);
+    /// Whether the avatar is knocked out (knockOut, until respawn).
+    bool knockedOut(world::AvatarHandle avatar) const;
     /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar.
     void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
 
@@ -121,6 +133,7 @@ class Simulation {
         AvatarStats stats;
         std::optional<DitherWatch> dither;
         std::optional<std::pair<int, int>> loop;  ///< a loop for the tree to break
+        bool down = false;  ///< knocked out: plays its knockout clips, its tree waits
     };
     struct Launcher {
         world::RocketLauncher launcher;

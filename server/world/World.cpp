@@ -124,6 +124,46 @@ AppendResult World::appendSegment(AvatarHandle handle, int clip) {
     return AppendResult::Appended;
 }
 
+bool World::restartMotion(AvatarHandle handle, const motion::Placement& placement, int clip) {
+    Avatar* a = m_avatars.get(handle);
+    if (a == nullptr || !m_library.hasClip(clip)) {
+        return false;
+    }
+    while (a->segments.size() > 1 && a->segments.back().start_time_s >= m_time) {
+        a->segments.pop_back();
+    }
+    if (a->segments.back().start_time_s >= m_time) {
+        a->segments.clear();  // the only one starts now or later: nothing plays before
+    }
+    a->segments.push_back({clip, m_time, placement});
+    ++a->segments_committed;
+    restarted(handle, a->segments.back());
+    return true;
+}
+
+bool World::respawnAvatar(AvatarHandle handle, const motion::Placement& placement, int clip) {
+    Avatar* a = m_avatars.get(handle);
+    if (a == nullptr || !m_library.hasClip(clip)) {
+        return false;
+    }
+    a->segments.clear();
+    a->segments.push_back({clip, m_time, placement});
+    ++a->segments_committed;
+    a->health = m_settings.initial_health;
+    restarted(handle, a->segments.back());
+    return true;
+}
+
+void World::restarted(AvatarHandle handle, const motion::MotionSegment& s) {
+    WorldEvent e;
+    e.kind = WorldEventKind::MotionRestarted;
+    e.time_s = s.start_time_s;
+    e.avatar = handle;
+    e.clip = s.clip;
+    e.position = {s.placement.position.x, 0.0f, s.placement.position.y};
+    m_events.push_back(e);
+}
+
 std::optional<MotionSample> World::sampleMotion(AvatarHandle handle, double t_s) const {
     std::optional<MotionSample> out;
     forEachSegmentDuring(handle, t_s, t_s, [&](const motion::MotionSegment& s, bool extrapolated) {

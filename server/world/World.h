@@ -83,6 +83,15 @@ class World {
     /// with successorPlacement.
     AppendResult appendSegment(AvatarHandle avatar, int clip);
 
+    /// Interrupts the avatar's committed motion (a knockout's collapse): from now it plays
+    /// `clip` from its frame 0 at `placement`, blended with what it played as any clip is with
+    /// its predecessor; the segments queued to start later are dropped. False for a stale
+    /// handle or a clip the library does not hold.
+    bool restartMotion(AvatarHandle avatar, const motion::Placement& placement, int clip);
+    /// Starts the avatar over (a respawn): its queue dropped, `clip` from now at `placement`
+    /// with nothing to blend from, its health that of a new avatar. False as restartMotion.
+    bool respawnAvatar(AvatarHandle avatar, const motion::Placement& placement, int clip);
+
     /// Where the avatar's committed motion has it at time t_s; past the queue, the last clip
     /// is assumed to play again and again ("keeps playing what it plays").
     std::optional<MotionSample> sampleMotion(AvatarHandle avatar, double t_s) const;
@@ -143,6 +152,8 @@ class World {
     /// Removes an ended rocket and its shooter's count.
     void endRocket(RocketHandle handle);
     void dropFinishedSegments();
+    /// The event of a segment that starts the avatar's motion over.
+    void restarted(AvatarHandle handle, const motion::MotionSegment& s);
     /// Calls fn(segment, extrapolated) for each segment that plays over [t0_s, t1_s] (see
     /// motionDuring); false when stale.
     template <typename Fn>

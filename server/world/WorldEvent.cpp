@@ -14,6 +14,8 @@ const char* worldEventKindName(WorldEventKind kind) {
             return "rocket_expired";
         case WorldEventKind::SegmentAppended:
             return "segment_appended";
+        case WorldEventKind::MotionRestarted:
+            return "motion_restarted";
     }
     return "unknown";
 }

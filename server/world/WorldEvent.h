@@ -25,6 +25,9 @@ enum class WorldEventKind {
     RocketExploded,   ///< a rocket hit an obstacle (static or moving) and exploded
     RocketExpired,    ///< a rocket outlived its lifetime without hitting anything
     SegmentAppended,  ///< an avatar committed its next motion segment
+    /// An avatar's motion was started over (World::restartMotion, World::respawnAvatar): the
+    /// segment does not follow the one before it, so it says where it stands.
+    MotionRestarted,
 };
 
 /// The name of an event kind ("rocket_hit", ...), for logs and JSON.
@@ -36,7 +39,8 @@ struct WorldEvent {
     double time_s = 0.0;          ///< when it happened (seconds)
     std::uint32_t rocket_id = 0;  ///< the rocket's id (rocket events)
     RocketHandle rocket;          ///< the rocket's handle (stale once it ended)
-    AvatarHandle avatar;          ///< the avatar hit (RocketHit) or moving (SegmentAppended)
+    AvatarHandle
+        avatar;  ///< the avatar hit (RocketHit) or moving (SegmentAppended, MotionRestarted)
     motion::BodyPart part = motion::BodyPart::Pelvis;  ///< the part hit (RocketHit)
     std::string object;                                ///< the obstacle hit (RocketExploded)
     std::string object_part;                           ///< the obstacle's part hit (RocketExploded)
@@ -44,7 +48,7 @@ struct WorldEvent {
     double damage = 0.0;                               ///< health taken (RocketHit)
     double health_after = 0.0;  ///< the avatar's health after the hit (RocketHit)
     int shooter = -1;           ///< who fired (rocket events)
-    int clip = 0;               ///< the clip appended (SegmentAppended)
+    int clip = 0;               ///< the clip appended (SegmentAppended, MotionRestarted)
 };
 
 }  // namespace feint::world

@@ -42,6 +42,6 @@ set_tests_properties(deploy.agones_manifests_refuse_bad PROPERTIES
                      PASS_REGULAR_EXPRESSION "spec\\.template\\.spec\\.helth: not a field")
 
 # In-process pieces of the server.
-feint_unit_tests(feint_net_unit_tests SOURCES LatencyHistogramTest.cpp SlowConsumerTest.cpp
-                 StreamSplitTest.cpp
+feint_unit_tests(feint_net_unit_tests SOURCES LatencyHistogramTest.cpp RoomGameTest.cpp
+                 SlowConsumerTest.cpp StreamSplitTest.cpp
                  LIBS feint::net)

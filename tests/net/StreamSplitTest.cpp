@@ -223,3 +223,98 @@ TEST_CASE("tickBroadcasts: an avatar's two continuations within a millisecond go
         std::get<protocol::ServerMessage>(protocol::decodeServerMessage(*outs[0].payload)));
     CHECK(e.segments.size() == 2);
 }
+
+TEST_CASE("tickBroadcasts: version 4 hears of knockouts, scores and rounds, older versions not") {
+    Events events;
+    events.time_ms = 61000;
+    events.health.push_back({4, 0.0f});
+    events.knockouts.push_back({4, 3});
+    events.scores.push_back({3, 12, 10, 1});
+    events.spawned.push_back({7, 100.0f, std::nullopt});  // a respawn: clients hold avatar 7
+    events.spawned.push_back({9, 100.0f, std::nullopt});  // a new avatar
+    events.round = 2;
+    events.round_end_ms = 120000;
+    std::vector<net::TickSegment> segments;
+    segments.push_back({segment(4, 120), false, false});
+    segments.push_back({segment(7, 13), false, false});
+    segments.push_back({segment(9, 13), false, false});
+    const std::vector<net::RoomOutput> outs = net::tickBroadcasts(events, segments, {3, 4}, {7});
+    std::map<int, Events> by_version;
+    for (const net::RoomOutput& o : outs) {
+        REQUIRE_FALSE(o.binary);
+        by_version[o.version] = std::get<Events>(
+            std::get<protocol::ServerMessage>(protocol::decodeServerMessage(*o.payload)));
+    }
+    REQUIRE(by_version.size() == 2);
+    const Events& v4 = by_version[4];
+    REQUIRE(v4.knockouts.size() == 1);
+    CHECK(v4.knockouts[0].avatar == 4);
+    CHECK(v4.knockouts[0].by == 3);
+    REQUIRE(v4.scores.size() == 1);
+    CHECK(v4.scores[0].knockouts == 1);
+    CHECK(v4.round == 2);
+    CHECK(v4.round_end_ms == 120000);
+    CHECK(v4.spawned.size() == 2);
+    CHECK(v4.health.size() == 1);
+    CHECK(v4.segments.size() == 3);
+    // Version 3: the same motion; the respawn is its health, the new avatar still a spawn.
+    const Events& v3 = by_version[3];
+    CHECK(v3.knockouts.empty());
+    CHECK(v3.scores.empty());
+    CHECK_FALSE(v3.round);
+    CHECK_FALSE(v3.round_end_ms);
+    REQUIRE(v3.spawned.size() == 1);
+    CHECK(v3.spawned[0].avatar == 9);
+    REQUIRE(v3.health.size() == 2);
+    CHECK(v3.health[1].avatar == 7);
+    CHECK(v3.health[1].health == 100.0f);
+    CHECK(v3.segments.size() == 3);
+}
+
+TEST_CASE("splitEvents: a new round goes in the first message, before the scores it resets") {
+    Events big;
+    big.time_ms = 4000;
+    for (int i = 0; i < 300; ++i) {
+        big.scores.push_back({static_cast<protocol::PlayerId>(i + 1), 1, 0, 0});
+    }
+    big.round = 3;
+    big.round_end_ms = 6000;
+    const std::vector<Events> out = net::splitEvents(big);
+    REQUIRE(out.size() == 2);
+    checkDecodes(out);
+    CHECK(out[0].round == 3);
+    CHECK(out[0].round_end_ms == 6000);
+    CHECK_FALSE(out[1].round);
+    CHECK(out[0].scores.size() == protocol::kMaxEventPlayers);
+    CHECK(out[1].scores.size() == 300 - protocol::kMaxEventPlayers);
+    // A round alone is something to say.
+    Events round_only;
+    round_only.time_ms = 8000;
+    round_only.round = 4;
+    round_only.round_end_ms = 10000;
+    CHECK(net::splitEvents(round_only).size() == 1);
+}
+
+TEST_CASE("keyframeFrames: the round and scores go to version 4 in part 0, not to older versions") {
+    Keyframe k;
+    k.time_ms = 65000;
+    k.players.push_back({3, protocol::Role::Shooter, "ann"});
+    k.scores.push_back({3, 5, 2, 0});
+    k.round = 1;
+    k.round_end_ms = 180000;
+    const auto decoded = [](const std::shared_ptr<const std::string>& frame) {
+        return std::get<Keyframe>(
+            std::get<protocol::ServerMessage>(protocol::decodeServerMessage(*frame)));
+    };
+    const auto v4 = net::keyframeFrames(k, 4);
+    REQUIRE(v4.size() == 1);
+    CHECK(decoded(v4[0]).scores.size() == 1);
+    CHECK(decoded(v4[0]).round == 1);
+    for (const int version : {1, 2, 3}) {
+        const auto old = net::keyframeFrames(k, version);
+        REQUIRE(old.size() == 1);
+        CHECK(decoded(old[0]).scores.empty());
+        CHECK_FALSE(decoded(old[0]).round);
+        CHECK(decoded(old[0]).players.size() == 1);
+    }
+}

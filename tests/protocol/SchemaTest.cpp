@@ -77,10 +77,11 @@ TEST_CASE("the message schemas agree with the vectors", "[protocol]") {
                                       code == "out_of_range" || code == "unknown_field";
             const std::string field = vector["error"]["field"].get<std::string>();
             // Cross-field rules (README.md) are beyond a schema.
-            const bool cross_field = field == "/token" || field == "/total" ||
-                                     field.rfind("/end/", 0) == 0 || field.rfind("/best", 0) == 0 ||
-                                     field == "/part" ||
-                                     (field == "/parts" && code == "missing_field");
+            const bool cross_field =
+                field == "/token" || field == "/total" || field.rfind("/end/", 0) == 0 ||
+                field.rfind("/best", 0) == 0 || field == "/part" ||
+                (field == "/parts" && code == "missing_field") ||
+                ((field == "/rnd" || field == "/rend") && code == "missing_field");
             if (!schema || !single_field || cross_field)
                 continue;
             CHECK_FALSE(schema->validate(document).empty());

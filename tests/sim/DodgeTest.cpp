@@ -48,6 +48,7 @@ Tally dodge(sim::SimulationSettings settings, std::uint32_t seed, double duratio
                     ++t.ended;
                     break;
                 case world::WorldEventKind::SegmentAppended:
+                case world::WorldEventKind::MotionRestarted:
                     t.clips.push_back(e.clip);
                     break;
             }

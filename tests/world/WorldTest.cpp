@@ -163,6 +163,50 @@ TEST_CASE("World: the committed motion is sampled unblended and extrapolated pas
           world.partCenterAt(a, feint::motion::BodyPart::Chest, 0.1)->z + 0.5f);
 }
 
+TEST_CASE("World: a restart cuts the queue at now, a respawn starts the avatar over") {
+    const auto& lib = feint::test::library();
+    const Scene scene = Scene::parse(feint::test::minimalSceneDocument(), "empty");
+    World world(scene, lib, feint::test::volumes());
+    const AvatarHandle a = *world.spawnAvatar(Placement{}, 1);
+    REQUIRE(world.appendSegment(a, 2) == AppendResult::Appended);
+    REQUIRE(world.appendSegment(a, 3) == AppendResult::Appended);
+    for (int i = 0; i < 30; ++i) {
+        world.step(1.0 / 60.0);
+    }
+    world.drainEvents();
+    const Placement here{{0.5f, 0.25f}, 1.0f};
+    CHECK_FALSE(world.restartMotion(a, here, 999));
+    REQUIRE(world.restartMotion(a, here, 13));
+    // Clip 1 plays on until now, then 13 from now; 2 and 3 (queued later) are gone.
+    const auto& q = world.avatar(a)->segments;
+    REQUIRE(q.size() == 2);
+    CHECK(q[0].clip == 1);
+    CHECK(q[1].clip == 13);
+    CHECK(q[1].start_time_s == Approx(world.time()));
+    CHECK(q[1].placement.position.x == 0.5f);
+    std::vector<WorldEvent> events = world.drainEvents();
+    REQUIRE(events.size() == 1);
+    CHECK(events[0].kind == WorldEventKind::MotionRestarted);
+    CHECK(events[0].clip == 13);
+    CHECK(events[0].time_s == Approx(world.time()));
+    // A respawn: nothing before it, the health of a new avatar.
+    world.launchRocket({0.5f, 1.2f, -3.0f}, {0.0f, 0.0f, 30.0f}, 1.0, 1);
+    for (int i = 0; i < 30 && world.avatar(a)->hits_taken == 0; ++i) {
+        world.step(1.0 / 60.0);
+    }
+    REQUIRE(world.avatar(a)->health < world.settings().initial_health);
+    const Placement there{{-4.0f, 2.0f}, 0.0f};
+    REQUIRE(world.respawnAvatar(a, there, 1));
+    REQUIRE(world.avatar(a)->segments.size() == 1);
+    CHECK(world.avatar(a)->segments[0].clip == 1);
+    CHECK(world.avatar(a)->segments[0].placement.position.x == -4.0f);
+    CHECK(world.avatar(a)->health == world.settings().initial_health);
+    events = world.drainEvents();
+    REQUIRE_FALSE(events.empty());
+    CHECK(events.back().kind == WorldEventKind::MotionRestarted);
+    CHECK_FALSE(world.respawnAvatar(AvatarHandle{}, there, 1));
+}
+
 TEST_CASE("World: every launched rocket ends in exactly one of hit, obstacle, expired") {
     const Scene arena = feint::test::shippedScene("arena");
     World world(arena, feint::test::library(), feint::test::volumes());

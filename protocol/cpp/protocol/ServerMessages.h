@@ -40,12 +40,12 @@ struct Pong {
 
 /// The longest lists of one message (longer ones are refused as `out_of_range`): a server
 /// splits what does not fit into several messages (protocol/README.md).
-inline constexpr std::size_t kMaxEventPlayers = 256;       ///< events `join`, `left`
+inline constexpr std::size_t kMaxEventPlayers = 256;       ///< events `join`, `left`, `score`
 inline constexpr std::size_t kMaxEventList = 1024;         ///< every other events list
 inline constexpr std::size_t kMaxKeyframeAvatars = 1024;   ///< keyframe `avatars`
 inline constexpr std::size_t kMaxKeyframeSegments = 4096;  ///< keyframe `seg`
 inline constexpr std::size_t kMaxKeyframeRockets = 4096;   ///< keyframe `rockets`
-inline constexpr std::size_t kMaxKeyframePlayers = 1024;   ///< keyframe `players`
+inline constexpr std::size_t kMaxKeyframePlayers = 1024;   ///< keyframe `players`, `scores`
 
 /// One committed motion segment (clip instance) of an avatar.
 struct SegmentEvent {
@@ -88,6 +88,22 @@ struct HealthChanged {
     float health = 0.0f;  ///< new hit points (resolution 0.1)
 };
 
+/// An avatar was knocked out at the message's time: its health reached 0 (protocol version 4).
+/// Its collapse segment is in the same message's segments; it lies until it respawns (a
+/// `spawn` of the same avatar).
+struct KnockedOut {
+    AvatarId avatar = 0;  ///< whose
+    PlayerId by = 0;      ///< who fired the rocket (0: the server's random launcher)
+};
+
+/// A player's score in the current round, totals (protocol version 4).
+struct PlayerScore {
+    PlayerId player = 0;
+    std::int64_t shots = 0;      ///< rockets fired (accepted)
+    std::int64_t hits = 0;       ///< of them, rockets that hit an avatar standing
+    std::int64_t knockouts = 0;  ///< of those hits, the ones that knocked it out
+};
+
 /// A player joined the room.
 struct PlayerJoined {
     PlayerId player = 0;          ///< its id
@@ -96,18 +112,23 @@ struct PlayerJoined {
 };
 
 /// Everything that happened in one tick, batched. Clients apply the lists in this order:
-/// joined, spawned, segments, launched, ended, health, removed, left.
+/// joined, spawned, segments, launched, ended, health, knockouts, scores, removed, left, and a
+/// new round (round, round_end_ms) resets every score before this message's scores.
 struct Events {
     static constexpr std::string_view kType = "events";
-    std::int64_t time_ms = 0;              ///< room clock of the tick (milliseconds)
-    std::vector<PlayerJoined> joined;      ///< players who joined
-    std::vector<AvatarSpawned> spawned;    ///< avatars that appeared
-    std::vector<SegmentEvent> segments;    ///< segments committed
-    std::vector<RocketLaunched> launched;  ///< rockets launched
-    std::vector<RocketEnded> ended;        ///< rockets ended
-    std::vector<HealthChanged> health;     ///< health changes
-    std::vector<AvatarId> removed;         ///< avatars removed
-    std::vector<PlayerId> left;            ///< players who left
+    std::int64_t time_ms = 0;                  ///< room clock of the tick (milliseconds)
+    std::vector<PlayerJoined> joined;          ///< players who joined
+    std::vector<AvatarSpawned> spawned;        ///< avatars that appeared
+    std::vector<SegmentEvent> segments;        ///< segments committed
+    std::vector<RocketLaunched> launched;      ///< rockets launched
+    std::vector<RocketEnded> ended;            ///< rockets ended
+    std::vector<HealthChanged> health;         ///< health changes
+    std::vector<KnockedOut> knockouts;         ///< avatars knocked out (version 4)
+    std::vector<PlayerScore> scores;           ///< scores that changed (version 4)
+    std::vector<AvatarId> removed;             ///< avatars removed
+    std::vector<PlayerId> left;                ///< players who left
+    std::optional<std::int64_t> round;         ///< a round began at time_ms: its number (version 4)
+    std::optional<std::int64_t> round_end_ms;  ///< with round: when it ends (room clock, ms)
 };
 
 /// The whole state for a client that joins (or resynchronises): sent right after Welcome. A
@@ -121,8 +142,11 @@ struct Keyframe {
     std::vector<SegmentEvent> segments;   ///< every avatar's playing and queued segments
     std::vector<RocketLaunched> rockets;  ///< live rockets, as of time_ms
     std::vector<PlayerJoined> players;    ///< players in the room
-    std::optional<int> part;              ///< split: this part's index (0-based); none: whole
-    std::optional<int> parts;             ///< split: how many parts (2 or more); none: whole
+    std::vector<PlayerScore> scores;      ///< the round's scores, every player who has one (v4)
+    std::optional<std::int64_t> round;    ///< the round playing (version 4; none: no rounds)
+    std::optional<std::int64_t> round_end_ms;  ///< with round: when it ends (room clock, ms)
+    std::optional<int> part;                   ///< split: this part's index (0-based); none: whole
+    std::optional<int> parts;                  ///< split: how many parts (2 or more); none: whole
 };
 
 /// A refused request or a broken frame.

@@ -46,6 +46,16 @@ std::optional<ProtocolError> semanticCheck(const Welcome& m) {
     return std::nullopt;
 }
 
+// A round's number and end come together (events and keyframes).
+template <class M>
+std::optional<ProtocolError> roundCheck(const M& m) {
+    if (m.round.has_value() != m.round_end_ms.has_value()) {
+        return ProtocolError{"missing_field", "a round gives both rnd and rend",
+                             m.round ? "/rend" : "/rnd"};
+    }
+    return std::nullopt;
+}
+
 std::optional<ProtocolError> semanticCheck(const Events& m) {
     for (std::size_t i = 0; i < m.ended.size(); ++i) {
         const RocketEnded& e = m.ended[i];
@@ -67,7 +77,7 @@ std::optional<ProtocolError> semanticCheck(const Events& m) {
             }
         }
     }
-    return std::nullopt;
+    return roundCheck(m);
 }
 
 std::optional<ProtocolError> semanticCheck(const Keyframe& m) {
@@ -78,7 +88,7 @@ std::optional<ProtocolError> semanticCheck(const Keyframe& m) {
     if (m.part && *m.part >= *m.parts) {
         return ProtocolError{"bad_value", "part must be less than parts", "/part"};
     }
-    return std::nullopt;
+    return roundCheck(m);
 }
 
 std::optional<ProtocolError> semanticCheck(const TreeDebug& m) {

@@ -158,6 +158,18 @@ FEINT_FIELDS(HealthChanged) {
     v.fixed("hp", "health", m.health, kHealth, 0, kMaxHealthTenths);
 }
 
+FEINT_FIELDS(KnockedOut) {
+    v.integer("a", "avatar", m.avatar, 0, kMaxId16);
+    v.integer("by", "by", m.by, 0, kMaxId16);
+}
+
+FEINT_FIELDS(PlayerScore) {
+    v.integer("pl", "player", m.player, 1, kMaxId16);
+    v.integer("shots", "shots", m.shots, 0, kMaxU32);
+    v.integer("hits", "hits", m.hits, 0, kMaxU32);
+    v.integer("ko", "knockouts", m.knockouts, 0, kMaxU32);
+}
+
 FEINT_FIELDS(PlayerJoined) {
     v.integer("pl", "player", m.player, 1, kMaxId16);
     v.enumeration("role", "role", m.role, kRoleNames);
@@ -172,8 +184,12 @@ FEINT_FIELDS(Events) {
     v.structList("launch", "launched", m.launched, kMaxEventList, false);
     v.structList("end", "ended", m.ended, kMaxEventList, false);
     v.structList("hp", "health", m.health, kMaxEventList, false);
+    v.structList("ko", "knockouts", m.knockouts, kMaxEventList, false);
+    v.structList("score", "scores", m.scores, kMaxEventPlayers, false);
     v.intList("rm", "removed", m.removed, 0, kMaxId16, kMaxEventList);
     v.intList("left", "left", m.left, 1, kMaxId16, kMaxEventPlayers);
+    v.optInteger("rnd", "round", m.round, 1, kMaxU32);
+    v.optInteger("rend", "round_end_ms", m.round_end_ms, 0, kMaxU32);
 }
 
 FEINT_FIELDS(Keyframe) {
@@ -182,6 +198,9 @@ FEINT_FIELDS(Keyframe) {
     v.structList("seg", "segments", m.segments, kMaxKeyframeSegments, true);
     v.structList("rockets", "rockets", m.rockets, kMaxKeyframeRockets, false);
     v.structList("players", "players", m.players, kMaxKeyframePlayers, false);
+    v.structList("scores", "scores", m.scores, kMaxKeyframePlayers, false);
+    v.optInteger("rnd", "round", m.round, 1, kMaxU32);
+    v.optInteger("rend", "round_end_ms", m.round_end_ms, 0, kMaxU32);
     v.optInteger("part", "part", m.part, 0, 65534);
     v.optInteger("parts", "parts", m.parts, 2, 65535);
 }

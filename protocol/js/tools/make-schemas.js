@@ -14,7 +14,8 @@ const PATTERNS = {
 const CROSS_FIELD = {
   hello: 'role "operator" requires "token".',
   welcome: 'bmin[i] < bmax[i] on every axis.',
-  events: 'end[i]: how "hit" requires a, part and dmg; other outcomes allow none of them.',
+  events: 'end[i]: how "hit" requires a, part and dmg; other outcomes allow none of them. rnd and rend come together.',
+  keyframe: 'part and parts come together, part < parts. rnd and rend come together.',
   tree: 'n[0] is the root (parent -1); every other parent precedes its node; the nodes number at most total; best runs from node 0 down parent links.',
 };
 
