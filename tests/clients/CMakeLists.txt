@@ -9,7 +9,7 @@ feint_unit_tests(feint_bot_tests
 # (label "integration"; about a minute in all, run two at a time by the preset).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_Interpreter_FOUND)
-  foreach(case fire fire_lead watch watch_warps load flood)
+  foreach(case fire fire_lead watch watch_warps load flood knockout)
     add_test(NAME bot_integration_${case}
              COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/bot_integration.py
                      ${CMAKE_RUNTIME_OUTPUT_DIRECTORY} ${case})

@@ -2,7 +2,7 @@
 """End-to-end tests of feint-bot against the real feint-server on an ephemeral port.
 
 Usage: bot_integration.py BIN_DIR CASE   (CASE: fire, fire_lead, watch, watch_warps, load,
-flood)
+flood, knockout)
 Every wait is on a condition (a line of output, a process exit) with a timeout; no sleeps.
 """
 import json
@@ -219,12 +219,60 @@ def case_flood(bin_dir, tmp):
     print("PASS")
 
 
+def case_knockout(bin_dir, tmp):
+    # One hit knocks an avatar out (health 10, a hit takes 10); it lies 1.5 s and stands again.
+    # A watcher checks the poses through the collapses and respawns; the shooter counts its
+    # knockouts, and both agree with the server.
+    room_file = os.path.join(tmp, "knockout_field.json")
+    with open(room_file, "w") as f:
+        json.dump({"format": "feint-room", "version": 1, "name": "knockout_field",
+                   "scene": "open_field", "tick_hz": 60,
+                   "avatars": {"count": 4, "spacing_m": 4.0, "health": 10},
+                   "launcher": {"enabled": False},
+                   "budget": {"nodes_per_tick": 120, "adaptive": True},
+                   "fire": {"min_interval_s": 0.1, "max_alive_per_shooter": 5,
+                            "speed_mps": 20, "lifetime_s": 4, "origin_tolerance_m": 1.0},
+                   "game": {"respawn_s": 1.5, "round_s": 6}}, f)
+    srv = Server(bin_dir, room_file, tmp)
+    watch_out = os.path.join(tmp, "watch.json")
+    fire_out = os.path.join(tmp, "fire.json")
+    watch = bot(bin_dir, "watch", srv.url, watch_out, "--room", "knockout_field", "--duration",
+                "16", "--pose-hz", "10", "--pose-tolerance", "0.02")
+    fire = bot(bin_dir, "fire", srv.url, fire_out, "--room", "knockout_field", "--duration",
+               "14", "--dist", "8", "--pitch", "0", "--seed", "5")
+    fire_code = wait(fire, "fire bot", 90)
+    watch_code = wait(watch, "watch bot", 90)
+    room = srv.stop()
+    f, w = load_report(fire_out), load_report(watch_out)
+    print("fire:", json.dumps({k: f[k] for k in ("accepted", "hit", "knockouts",
+                                                 "knockouts_seen", "respawns_seen")}))
+    print("watch:", json.dumps({k: w[k] for k in ("knockouts_seen", "respawns_seen",
+                                                  "pose_check", "protocol_errors")}))
+    print("server:", json.dumps({k: room[k] for k in ("knockouts", "respawns")}))
+    if fire_code != 0 or watch_code != 0:
+        fail("bots exited with %d and %d: %s %s" % (fire_code, watch_code, f["failures"],
+                                                     w["failures"]))
+    if f["knockouts"] < 1 or f["knockouts"] != room["knockouts"]:
+        fail("the shooter's knockouts (%d) are not the server's (%d)" %
+             (f["knockouts"], room["knockouts"]))
+    if f["knockouts"] > f["hit"]:
+        fail("more knockouts than hits")
+    if room["respawns"] < 1 or w["respawns_seen"] < 1 or w["knockouts_seen"] < 1:
+        fail("no respawn, or the watcher saw none")
+    if w["knockouts_seen"] > room["knockouts"] or w["respawns_seen"] > room["respawns"]:
+        fail("the watcher saw more than happened")
+    if w["pose_check"]["failures"] != 0 or w["pose_check"]["checks"] < 100:
+        fail("pose checks through knockouts: %d failures of %d" %
+             (w["pose_check"]["failures"], w["pose_check"]["checks"]))
+    print("PASS")
+
+
 def main():
     if len(sys.argv) != 3:
         fail(__doc__)
     cases = {"fire": case_fire, "fire_lead": lambda b, t: case_fire(b, t, lead=True),
              "watch": case_watch, "watch_warps": lambda b, t: case_watch(b, t, "warps"),
-             "load": case_load, "flood": case_flood}
+             "load": case_load, "flood": case_flood, "knockout": case_knockout}
     with tempfile.TemporaryDirectory() as tmp:
         cases[sys.argv[2]](sys.argv[1], tmp)
 
