@@ -42,6 +42,14 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                           "Avatar-ticks in which a part box of one avatar overlapped another's "
                           "(interpenetration)")
                       .Register(*m_registry);
+    m_knockouts = &BuildCounter()
+                       .Name("feint_knockouts_total")
+                       .Help("Avatars knocked out: their health reached 0")
+                       .Register(*m_registry);
+    m_respawns = &BuildCounter()
+                      .Name("feint_respawns_total")
+                      .Help("Knocked-out avatars that stood again at their spawn")
+                      .Register(*m_registry);
     m_loops = &BuildCounter()
                    .Name("feint_planner_loops_total")
                    .Help(
@@ -155,6 +163,10 @@ void Metrics::addRocketOutcome(const std::string& outcome) {
 }
 void Metrics::addRocketLaunched(const std::string& source) {
     m_launched->Add({{"source", source}}).Increment();
+}
+void Metrics::addKnockouts(const std::string& room, double knockouts, double respawns) {
+    m_knockouts->Add({{"room", room}}).Increment(knockouts);
+    m_respawns->Add({{"room", room}}).Increment(respawns);
 }
 void Metrics::addError(const std::string& kind) {
     m_errors->Add({{"kind", kind}}).Increment();

@@ -37,6 +37,8 @@ class Metrics {
     /// A rocket ended: outcome is hit, obstacle or expired.
     void addRocketOutcome(const std::string& outcome);
     void addRocketLaunched(const std::string& source);
+    /// A room's knockouts and respawns of the tick (the game, protocol version 4).
+    void addKnockouts(const std::string& room, double knockouts, double respawns);
     /// A refused message or a fault, by kind (bad_json, unknown_type, rate_limited, ...).
     void addError(const std::string& kind);
     /// An input ignored for its seq (not above the last accepted of its type): cmd, cam.
@@ -61,6 +63,8 @@ class Metrics {
     prometheus::Family<prometheus::Counter>* m_loops = nullptr;
     prometheus::Family<prometheus::Counter>* m_warped_clips = nullptr;
     prometheus::Family<prometheus::Counter>* m_overlaps = nullptr;
+    prometheus::Family<prometheus::Counter>* m_knockouts = nullptr;
+    prometheus::Family<prometheus::Counter>* m_respawns = nullptr;
     prometheus::Family<prometheus::Counter>* m_ticks = nullptr;
     prometheus::Family<prometheus::Gauge>* m_budget_scale = nullptr;
     prometheus::Family<prometheus::Gauge>* m_avatars = nullptr;

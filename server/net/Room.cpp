@@ -610,6 +610,10 @@ void Room::gamePhase() {
         m_pending.round_end_ms = std::llround(m_game.roundEnd_s() * 1000.0);
     }
     m_pending.scores = m_game.takeChangedScores();
+    if (m_metrics != nullptr) {
+        m_metrics->addKnockouts(m_name, static_cast<double>(m_pending.knockouts.size()),
+                                static_cast<double>(m_respawned.size()));
+    }
     std::lock_guard<std::mutex> lock(m_summary_mutex);
     m_summary.knockouts += static_cast<std::int64_t>(m_pending.knockouts.size());
     m_summary.respawns += static_cast<std::int64_t>(m_respawned.size());
