@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <fstream>
 #include <set>
 
 using feint::test::hello;
@@ -108,4 +109,123 @@ TEST_CASE("Room: an operator resets a crowded room under fire, a spectator gets 
     CHECK(spectator.waitJson([](const json& j) { return isType(j, "pong") && j["id"] == 7; }));
     CHECK(spectator.open());
     CHECK(server.stop() == 0);
+}
+
+TEST_CASE("Room: knockouts, respawns and rounds reach version 4, version 3 gets the same motion") {
+    // One hit knocks out (health 10); the room's launchers fire from 8 m; avatars lie 1 s;
+    // rounds of 3 s.
+    const std::string room = "knockout_room";
+    const std::string path = "room-test-knockout_room.json";
+    {
+        std::ofstream out(path);
+        out << json{{"format", "feint-room"},
+                    {"version", 1},
+                    {"name", room},
+                    {"scene", "open_field"},
+                    {"tick_hz", 60},
+                    {"avatars", {{"count", 3}, {"spacing_m", 4.0}, {"health", 10}}},
+                    {"launcher",
+                     {{"enabled", true},
+                      {"pitch_deg", 0},
+                      {"dist_m", 8},
+                      {"speed_mps", 25},
+                      {"max_alive", 3},
+                      {"min_interval_s", 0.3}}},
+                    {"budget", {{"nodes_per_tick", 60}, {"adaptive", true}}},
+                    {"game", {{"respawn_s", 1.0}, {"round_s", 3.0}}}}
+                   .dump();
+    }
+    ServerProcess server({"--scenario", path, "--planner-threads", "1"});
+    TestClient v4(server.wsUrl());
+    TestClient v3(server.wsUrl());
+    v4.send({{"type", "hello"},
+             {"v", json::array({1, 2, 3, 4})},
+             {"role", "spectator"},
+             {"room", room}});
+    v3.send(
+        {{"type", "hello"}, {"v", json::array({1, 2, 3})}, {"role", "spectator"}, {"room", room}});
+    const auto welcome4 = v4.waitType("welcome");
+    REQUIRE(welcome4);
+    CHECK((*welcome4)["v"] == 4);
+    const auto key4 = v4.waitType("keyframe");
+    REQUIRE(key4);
+    CHECK((*key4)["rnd"] == 1);
+    CHECK((*key4)["rend"] == 3000);
+    const auto key3 = v3.waitType("keyframe");
+    REQUIRE(key3);
+    CHECK_FALSE(key3->contains("rnd"));
+
+    // A knockout: the hit, the health 0, the knockout and its collapse segment from now.
+    std::size_t seen = 0;
+    const auto ko = v4.waitJson(
+        [](const json& j) { return isType(j, "events") && j.contains("ko"); }, 30.0, &seen);
+    REQUIRE(ko);
+    const int avatar = (*ko)["ko"][0]["a"];
+    CHECK((*ko)["ko"][0]["by"] == 0);  // the room's launcher
+    bool collapse = false;
+    for (const json& s : (*ko)["seg"]) {
+        collapse |= s[0] == avatar && s[2] == 0;
+    }
+    CHECK(collapse);
+    bool zero = false;
+    for (const json& h : (*ko)["hp"]) {
+        zero |= h["a"] == avatar && h["hp"] == 0;
+    }
+    CHECK(zero);
+    // A second later it stands again: a spawn of the held avatar, full health, a new segment.
+    const auto up = v4.waitJson(
+        [&](const json& j) {
+            if (!isType(j, "events") || !j.contains("spawn")) {
+                return false;
+            }
+            for (const json& s : j["spawn"]) {
+                if (s["a"] == avatar) {
+                    return true;
+                }
+            }
+            return false;
+        },
+        10.0, &seen);
+    REQUIRE(up);
+    const std::int64_t lay_ms = (*up)["t"].get<std::int64_t>() - (*ko)["t"].get<std::int64_t>();
+    CHECK(lay_ms >= 1000);
+    CHECK(lay_ms <= 1000 + 20);
+    // A round turns at its end.
+    const auto round =
+        v4.waitJson([](const json& j) { return isType(j, "events") && j.contains("rnd"); }, 10.0);
+    REQUIRE(round);
+    CHECK((*round)["rnd"] == 2);
+    CHECK((*round)["t"] == 3000);
+    CHECK((*round)["rend"] == 6000);
+
+    // Version 3, up to the respawn: none of the game's lists, the same collapse as a segment,
+    // the respawn as its health.
+    const std::int64_t up_t = (*up)["t"];
+    REQUIRE(v3.waitJson([&](const json& j) { return isType(j, "events") && j["t"] >= up_t; }));
+    bool v3_collapse = false;
+    bool v3_up = false;
+    for (const TestClient::Frame& f : v3.framesFrom(0)) {
+        const json j = json::parse(f.payload, nullptr, false);
+        if (f.binary || !isType(j, "events")) {
+            continue;
+        }
+        CHECK_FALSE(j.contains("ko"));
+        CHECK_FALSE(j.contains("score"));
+        CHECK_FALSE(j.contains("rnd"));
+        if (j["t"] == (*ko)["t"] && j.contains("seg")) {
+            for (const json& s : j["seg"]) {
+                v3_collapse |= s[0] == avatar && s[2] == 0;
+            }
+        }
+        if (j["t"] == up_t && j.contains("hp")) {
+            for (const json& h : j["hp"]) {
+                v3_up |= h["a"] == avatar && h["hp"] == 100;
+            }
+        }
+        if (j["t"] == up_t) {
+            CHECK_FALSE(j.contains("spawn"));
+        }
+    }
+    CHECK(v3_collapse);
+    CHECK(v3_up);
 }
