@@ -145,6 +145,10 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     a->down = true;
+    if (avatar.index >= m_down_slots.size()) {
+        m_down_slots.resize(avatar.index + 1, 0);
+    }
+    m_down_slots[avatar.index] = 1;
     a->prepared.clear();
     a->loop.reset();
     m_moved.push_back(avatar);  // the neighbours' trees look again
@@ -162,6 +166,9 @@ bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& pl
     }
     const world::Avatar* w = m_world.avatar(avatar);
     a->down = false;
+    if (avatar.index < m_down_slots.size()) {
+        m_down_slots[avatar.index] = 0;
+    }
     a->prepared.clear();
     a->loop.reset();
     a->health.reset();
@@ -457,7 +464,10 @@ void Simulation::prepareCommits(Agent& a) {
 void Simulation::worldPhase() {
     const double dt = 1.0 / m_settings.tick_hz;
     for (Launcher& l : m_launchers) {
-        l.launcher.update(m_world, l.target);
+        // A launcher holds its fire while its avatar lies knocked out.
+        if (l.target.index >= m_down_slots.size() || m_down_slots[l.target.index] == 0) {
+            l.launcher.update(m_world, l.target);
+        }
     }
     m_world.step(dt, parallelFor());
     std::vector<world::WorldEvent> events = m_world.drainEvents();

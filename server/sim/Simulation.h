@@ -84,7 +84,8 @@ class Simulation {
     bool respawn(world::AvatarHandle avatar, const motion::Placement& placement, int clip);
     /// Whether the avatar is knocked out (knockOut, until respawn).
     bool knockedOut(world::AvatarHandle avatar) const;
-    /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar.
+    /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar; it holds its fire while
+    /// the avatar is knocked out.
     void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
 
     /// Runs one tick of 1 / tick_hz seconds. `apply_inputs`, if given, runs first within the
@@ -218,6 +219,7 @@ class Simulation {
     // avoid_avatars): what a tree whose turn it is to re-check takes.
     std::deque<std::vector<world::AvatarHandle>> m_moved_recent;
     std::vector<world::AvatarHandle> m_moved_window;
+    std::vector<std::uint8_t> m_down_slots;  // by world slot: knocked out (its launchers wait)
 };
 
 }  // namespace feint::sim
