@@ -16,7 +16,7 @@ add_test(NAME web_unit
 set_tests_properties(web_unit PROPERTIES LABELS "js;web")
 
 # One entry per browser test file; they share one Chromium budget, so they never overlap.
-foreach(name client shooter pilot spectator lab crowd replay)
+foreach(name client shooter pilot spectator lab crowd replay game sound)
   add_test(NAME web_browser_${name}
     COMMAND ${FEINT_NODE} --test ${FEINT_WEB_DIR}/test/browser/${name}.test.js
     WORKING_DIRECTORY ${FEINT_WEB_DIR})
@@ -25,5 +25,5 @@ foreach(name client shooter pilot spectator lab crowd replay)
     TIMEOUT 300
     RESOURCE_LOCK feint_browser
     FAIL_REGULAR_EXPRESSION "${FEINT_SANITIZER_REPORT}"
-    ENVIRONMENT "FEINT_SERVER_BIN=$<TARGET_FILE:feint-server>;FEINT_LAB_BIN=$<TARGET_FILE:feint-lab>;FEINT_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts")
+    ENVIRONMENT "FEINT_SERVER_BIN=$<TARGET_FILE:feint-server>;FEINT_LAB_BIN=$<TARGET_FILE:feint-lab>;FEINT_BOT_BIN=$<TARGET_FILE:feint-bot>;FEINT_WEB_ARTIFACTS=${CMAKE_BINARY_DIR}/web-artifacts")
 endforeach()

@@ -1,6 +1,7 @@
 // The heads-up display: connection state and banner, ping, tick rate, avatars, players, the
-// shooter's crosshair, hit markers and hit rate, the pilot's command, the tree counters. Plain
-// DOM, updated a few times per second (text) or on events (markers), not per frame.
+// shooter's crosshair, hit markers and hit rate, the pilot's command, the tree counters (the
+// game's scoreboard, kill feed and round timer are gameHud.js). Plain DOM, updated a few times
+// per second (text) or on events (markers), not per frame.
 
 const $ = (id) => document.getElementById(id);
 
@@ -21,6 +22,8 @@ export class Hud {
     this.m_marker = $('hitmarker');
     this.m_tree = $('tree-panel');
     this.m_markerTimer = null;
+    /** Hit markers flashed, by kind. */
+    this.markers = { hit: 0, ko: 0 };
   }
 
   /** Shows the connection state; anything but joined raises the banner. */
@@ -57,8 +60,14 @@ export class Hud {
     this.m_crosshair.hidden = !visible;
   }
 
-  /** Flashes the hit marker. */
-  hitMarker() {
+  /**
+   * Flashes the hit marker: 'hit' (one of our rockets hit) or 'ko' (it knocked the avatar out:
+   * a larger, yellow mark).
+   */
+  hitMarker(kind = 'hit') {
+    ++this.markers[kind];
+    this.m_marker.dataset.kind = kind;
+    this.m_marker.classList.toggle('ko', kind === 'ko');
     this.m_marker.hidden = false;
     this.m_marker.classList.remove('flash');
     void this.m_marker.offsetWidth;  // restart the animation

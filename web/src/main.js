@@ -1,7 +1,8 @@
 // The page's entry: the join form (or the room, role and name from the URL), then one room
 // view wired from the modules: net -> room state -> scene/effects/overlay, input -> the role
-// (roles/: shooter, pilot, spectator, chosen once) -> cameras and net, and the HUD. One
-// animation loop; the frame delta is clamped; nothing allocated per frame.
+// (roles/: shooter, pilot, spectator, chosen once) -> cameras and net, the HUD (the game's
+// scoreboard, kill feed and round timer too) and the sound. One animation loop; the frame delta
+// is clamped; nothing allocated per frame.
 
 import { Connection } from './net.js';
 import { RoomState } from './room.js';
@@ -11,6 +12,10 @@ import { RocketView } from './effects.js';
 import { TreeOverlay } from './overlay.js';
 import { Input } from './input.js';
 import { Hud } from './hud.js';
+import { GameHud } from './gameHud.js';
+import { Sound } from './sound.js';
+import { playRoomSounds } from './soundCues.js';
+import { bindMuteButton } from './muteButton.js';
 import { createShooter } from './roles/shooter.js';
 import { createPilot } from './roles/pilot.js';
 import { createSpectator } from './roles/spectator.js';
@@ -66,6 +71,9 @@ function startRoom(settings) {
   const input = new Input(renderer.domElement);
   const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
   const conn = new Connection({ url: wsUrl, ...settings });
+  const sound = new Sound();
+  sound.unlockOnGesture(window);
+  bindMuteButton(document.getElementById('mute'), sound, window);
 
   let library = null;
   let libraryUrl = '';
@@ -80,6 +88,18 @@ function startRoom(settings) {
     stats.errors.push(text);
     if (stats.errors.length > MAX_ERRORS) stats.errors.shift();
   };
+  const gameHud = new GameHud(room, {
+    player: () => me,
+    serverMs: () => conn.clock.serverMs(performance.now()),
+  });
+  playRoomSounds(room, sound, {
+    player: () => me,
+    listener: () => [camera.position.x, camera.position.y, camera.position.z],
+    avatarPosition: (id) => {
+      const p = avatars.pelvis.get(id);
+      return p ? [p.x, p.y, p.z] : null;
+    },
+  });
   const role = ROLES[settings.role]({
     conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay,
     get player() { return me; },
@@ -142,6 +162,13 @@ function startRoom(settings) {
   room.addEventListener('players', () => {
     avatarsDirty = true;
   });
+  // A knocked-out avatar's label says so until it respawns.
+  room.addEventListener('knockout', () => {
+    avatarsDirty = true;
+  });
+  room.addEventListener('respawn', () => {
+    avatarsDirty = true;
+  });
 
   input.addEventListener('click', (e) => role.click(e.detail.x, e.detail.y));
   input.addEventListener('command', () => role.command());
@@ -188,7 +215,9 @@ function startRoom(settings) {
 
   // For the browser tests and the figures script: read-only views of the page's state.
   window.feint = {
-    conn, room, stats, avatars, overlay, role,
+    conn, room, stats, avatars, overlay, role, hud, gameHud,
+    /** The page's sound: muted, state, played, counts by kind, skipped. */
+    sound,
     get player() { return me; },
     get avatar() { return role.avatar; },
     get following() { return role.following; },

@@ -65,7 +65,7 @@ export class ServerClock {
 const PING_INTERVAL_MS = 1000;
 
 /** The protocol versions the page speaks (its hello offers them all; the server picks one). */
-export const PAGE_VERSIONS = Object.freeze([1, 2, 3]);
+export const PAGE_VERSIONS = Object.freeze([1, 2, 3, 4]);
 
 /**
  * One client of one room. Emits (EventTarget) 'state' {state, detail}, 'welcome', 'message'

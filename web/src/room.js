@@ -1,23 +1,41 @@
 // What the client knows of its room: avatars and their segment tracks, rockets in flight,
-// players. Fed with decoded keyframes, events and continuation frames (meaning form); announces
-// what happened to whoever listens (effects, HUD) through EventTarget events.
+// players, and the game (protocol 4: knockouts, scores, the round). Fed with decoded keyframes,
+// events and continuation frames (meaning form); announces what happened to whoever listens
+// (effects, HUD, sound) through EventTarget events.
 
 import { SegmentTrack } from './motion.js';
 
 /**
- * The room state. Events: 'launch' {rocket}, 'end' {end, rocket}, 'health' {avatar, health},
+ * The room state. Events: 'launch' {rocket, keyframe} (keyframe: a rocket in flight that a
+ * keyframe names, not a launch), 'end' {end, rocket}, 'health' {avatar, health},
+ * 'knockout' {avatar, by, time_s} (avatar knocked out by a rocket of player `by`, 0 = the
+ * room's launcher), 'respawn' {avatar, time_s} (a held avatar spawned again: it starts over),
+ * 'scores' (the scores or the round changed), 'round' {round, end_ms, start_ms} (a round began),
  * 'avatars' (the set of avatars changed), 'players', 'stream_lost' {avatar, time_s, message} (a
  * continuation the held segments cannot follow: the page lost the stream).
  */
 export class RoomState extends EventTarget {
   constructor() {
     super();
-    /** Avatars by id: {id, track: SegmentTrack, health, pilot, index}. */
+    /**
+     * Avatars by id: {id, track: SegmentTrack, health, max_health, pilot, knocked_out}; an
+     * avatar knocked out (protocol 4) stays so until it spawns again.
+     */
     this.avatars = new Map();
     /** Rockets in flight by id: {id, shooter, position_m, velocity_mps, time_s, life_s}. */
     this.rockets = new Map();
     /** Players by id: {id, role, name}. */
     this.players = new Map();
+    /**
+     * The scores of the round by player id: {player, shots, hits, knockouts} (protocol 4; every
+     * player who fired has one, a player who leaves loses it).
+     */
+    this.scores = new Map();
+    /**
+     * The round playing, {round, end_ms, start_ms?} (room clock; start_ms when an events message
+     * began it, a keyframe does not say), or null when the room has no rounds.
+     */
+    this.round = null;
     /** Room time (seconds) of the last keyframe or events message. */
     this.time_s = 0;
     /** Messages applied (keyframes + events). */
@@ -39,6 +57,7 @@ export class RoomState extends EventTarget {
    */
   setLibrary(library) {
     this.motionLibrary = library;
+    for (const a of this.avatars.values()) this.checkKnockedOut(a);
     const waiting = this.m_waiting;
     this.m_waiting = [];
     for (const apply of waiting) apply();
@@ -49,6 +68,8 @@ export class RoomState extends EventTarget {
     this.avatars.clear();
     this.rockets.clear();
     this.players.clear();
+    this.scores.clear();
+    this.round = null;
     this.dispatchEvent(new Event('avatars'));
     this.dispatchEvent(new Event('players'));
   }
@@ -56,7 +77,7 @@ export class RoomState extends EventTarget {
   avatar(id) {
     let a = this.avatars.get(id);
     if (!a) {
-      a = { id, track: new SegmentTrack(), health: 0, max_health: 100, pilot: undefined };
+      a = { id, track: new SegmentTrack(), health: 0, max_health: 100, pilot: undefined, knocked_out: false };
       this.avatars.set(id, a);
     }
     return a;
@@ -74,7 +95,30 @@ export class RoomState extends EventTarget {
     return this.avatars.size !== known;
   }
 
-  launch(timeMs, r) {
+  /**
+   * A keyframe says no more than an avatar's health: one at 0 health is knocked out if it plays
+   * a knockout clip (a room without knockouts lets avatars go on at 0). Until the library has
+   * loaded, 0 health is taken for a knockout; setLibrary checks again.
+   */
+  checkKnockedOut(a) {
+    if (!a.knocked_out || !this.motionLibrary) return;
+    const playing = a.track.current(this.time_s);
+    a.knocked_out = playing !== null && this.motionLibrary.clips.get(playing.clip)?.knockout === true;
+  }
+
+  // A player's score of the round (totals), as the server sends it.
+  setScore(s) {
+    this.scores.set(s.player, { player: s.player, shots: s.shots, hits: s.hits, knockouts: s.knockouts });
+  }
+
+  // A round begins at startMs if known (its scores start from zero), or the room has none.
+  setRound(round, endMs, startMs) {
+    this.scores.clear();
+    this.round = round === undefined ? null : { round, end_ms: endMs };
+    if (this.round && startMs !== undefined) this.round.start_ms = startMs;
+  }
+
+  launch(timeMs, r, keyframe = false) {
     const rocket = {
       id: r.rocket,
       shooter: r.shooter,
@@ -84,7 +128,7 @@ export class RoomState extends EventTarget {
       life_s: r.life_ms / 1000,
     };
     this.rockets.set(rocket.id, rocket);
-    this.dispatchEvent(new CustomEvent('launch', { detail: { rocket } }));
+    this.dispatchEvent(new CustomEvent('launch', { detail: { rocket, keyframe } }));
   }
 
   /**
@@ -102,6 +146,7 @@ export class RoomState extends EventTarget {
     if (part === 0) {
       this.m_waiting.length = 0;  // what waited for the library is of a state this one replaces
       this.clear();
+      this.setRound(k.round, k.round_end_ms);
     }
     this.time_s = k.time_ms / 1000;
     for (const p of k.players) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
@@ -110,12 +155,16 @@ export class RoomState extends EventTarget {
       a.health = s.health;
       a.max_health = Math.max(a.max_health, s.health);
       a.pilot = s.pilot;
+      a.knocked_out = s.health <= 0;
     }
     this.addSegments(k.time_ms, k.segments);
-    for (const r of k.rockets) this.launch(k.time_ms, r);
+    for (const s of k.avatars) this.checkKnockedOut(this.avatars.get(s.avatar));
+    for (const r of k.rockets) this.launch(k.time_ms, r, true);
+    for (const s of k.scores ?? []) this.setScore(s);
     ++this.updates;
     this.dispatchEvent(new Event('avatars'));
     this.dispatchEvent(new Event('players'));
+    this.dispatchEvent(new Event('scores'));
   }
 
   /**
@@ -129,11 +178,20 @@ export class RoomState extends EventTarget {
     }
     this.time_s = e.time_ms / 1000;
     for (const p of e.joined) this.players.set(p.player, { id: p.player, role: p.role, name: p.name });
+    const respawned = [];
     for (const s of e.spawned) {
+      // A spawn of an avatar held already starts it over (protocol 4, a respawn): its segments
+      // are dropped, so nothing blends from where it lay.
+      const held = this.avatars.get(s.avatar);
+      if (held) {
+        held.track.clear();
+        respawned.push(s.avatar);
+      }
       const a = this.avatar(s.avatar);
       a.health = s.health;
       a.max_health = Math.max(a.max_health, s.health);
       a.pilot = s.pilot;
+      a.knocked_out = false;
     }
     const added = this.addSegments(e.time_ms, e.segments);
     for (const r of e.launched) this.launch(e.time_ms, r);
@@ -147,11 +205,28 @@ export class RoomState extends EventTarget {
       if (a) a.health = h.health;
       this.dispatchEvent(new CustomEvent('health', { detail: h }));
     }
+    for (const id of respawned) {
+      this.dispatchEvent(new CustomEvent('respawn', { detail: { avatar: id, time_s: this.time_s } }));
+    }
+    for (const k of e.knockouts ?? []) {
+      const a = this.avatars.get(k.avatar);
+      if (a) a.knocked_out = true;
+      this.dispatchEvent(new CustomEvent('knockout', { detail: { avatar: k.avatar, by: k.by, time_s: this.time_s } }));
+    }
+    // A new round resets every score before the message's scores apply.
+    let scored = e.round !== undefined || (e.scores ?? []).length > 0;
+    if (e.round !== undefined) this.setRound(e.round, e.round_end_ms, e.time_ms);
+    for (const s of e.scores ?? []) this.setScore(s);
     for (const id of e.removed) this.avatars.delete(id);
     for (const id of e.left) {
       this.players.delete(id);
+      if (this.scores.delete(id)) scored = true;
       for (const a of this.avatars.values()) if (a.pilot === id) a.pilot = undefined;
     }
+    if (e.round !== undefined) {
+      this.dispatchEvent(new CustomEvent('round', { detail: { ...this.round } }));
+    }
+    if (scored) this.dispatchEvent(new Event('scores'));
     ++this.updates;
     if (added || e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
       this.dispatchEvent(new Event('avatars'));

@@ -140,7 +140,10 @@ export class AvatarView {
     this.drawn = 0;
   }
 
-  /** Re-reads the set of avatars and their labels (not per frame: when it changes). */
+  /**
+   * Re-reads the set of avatars and their labels (not per frame: when it changes, or an avatar
+   * is knocked out or respawns: its label reads "KO" while it lies).
+   */
   sync(room) {
     const poses = this.m_poses;
     for (const id of [...poses.slotOf.keys()]) {
@@ -162,7 +165,8 @@ export class AvatarView {
     for (const a of room.avatars.values()) {
       const slot = poses.slotOf.get(a.id);
       const pilot = a.pilot !== undefined ? room.players.get(a.pilot) : undefined;
-      labelCodes(pilot ? `${pilot.name} #${a.id}` : `#${a.id}`, this.m_labels.codes, slot * LABEL_CELLS);
+      const label = pilot ? `${pilot.name} #${a.id}` : `#${a.id}`;
+      labelCodes(a.knocked_out ? `KO ${label}` : label, this.m_labels.codes, slot * LABEL_CELLS);
       this.m_colour.setHSL((a.id * 0.618034) % 1, 0.65, 0.5);
       this.m_shirts[3 * slot] = this.m_colour.r;
       this.m_shirts[3 * slot + 1] = this.m_colour.g;

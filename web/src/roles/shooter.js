@@ -1,7 +1,7 @@
 // The shooter: first person, WASD walks, the mouse looks (pointer lock after the first click),
 // a click fires. It keeps the server's idea of its camera current (`cam`, rate-limited while
 // it moves), asks to fire, and counts its shots, the server's answers and its rockets' outcomes
-// (a hit flashes the marker).
+// (a hit that scores flashes the marker, a knockout by it the larger one).
 
 import { FirstPersonCamera } from '../cameras.js';
 import { hitRateText } from '../hud.js';
@@ -17,7 +17,7 @@ export function createShooter(view) {
   const eye = new FirstPersonCamera(view.camera);
   input.wantLock = true;
   hud.crosshair(true);
-  Object.assign(stats, { shots: 0, accepted: 0, refused: 0, hits: 0, ended: 0, last_refusal: '' });
+  Object.assign(stats, { shots: 0, accepted: 0, refused: 0, hits: 0, knockouts: 0, ended: 0, last_refusal: '' });
 
   let lastCam = -Infinity;
   let lastFire = -Infinity;
@@ -52,8 +52,17 @@ export function createShooter(view) {
     ++stats.ended;
     if (end.outcome === 'hit') {
       ++stats.hits;
-      hud.hitMarker();
+      // A rocket that hits an avatar lying knocked out scores nothing: no marker (the end comes
+      // before the tick's knockouts, so an avatar this rocket knocks out is not down yet).
+      if (!room.avatars.get(end.avatar)?.knocked_out) hud.hitMarker('hit');
     }
+  });
+  // A knockout by one of our rockets (protocol 4, after the hit's end in the same message).
+  room.addEventListener('knockout', (e) => {
+    const me = view.player;
+    if (me === 0 || e.detail.by !== me) return;
+    ++stats.knockouts;
+    hud.hitMarker('ko');
   });
 
   return defineRole({

@@ -14,6 +14,10 @@ const webDir = fileURLToPath(new URL('../../', import.meta.url));
 export const REPO_DIR = path.resolve(webDir, '..');
 /** The server binary (FEINT_SERVER_BIN overrides). */
 export const SERVER_BIN = process.env.FEINT_SERVER_BIN || path.join(REPO_DIR, 'build/bin/feint-server');
+/** The bot binary (FEINT_BOT_BIN overrides; by default the one beside the server binary). */
+export const BOT_BIN = process.env.FEINT_BOT_BIN || path.join(path.dirname(SERVER_BIN), 'feint-bot');
+/** Room files of the web tests (feint-server --scenario FILE). */
+export const ROOMS_DIR = path.join(webDir, 'test/fixtures/rooms');
 /** Where screenshots go (FEINT_WEB_ARTIFACTS overrides). */
 export const ARTIFACTS_DIR = process.env.FEINT_WEB_ARTIFACTS || path.join(REPO_DIR, 'build/web-artifacts');
 /** The browser (FEINT_CHROMIUM overrides). */
@@ -92,6 +96,38 @@ export function startServer(args = [], { port = 0 } = {}) {
       reject(new Error(`feint-server exited (${code}) before serving:\n${out}`));
     });
   });
+}
+
+/** The path of the web tests' room file NAME (test/fixtures/rooms/NAME.json). */
+export function roomFile(name) {
+  return path.join(ROOMS_DIR, `${name}.json`);
+}
+
+/**
+ * Starts feint-bot (BOT_BIN) with its mode and flags; returns {proc, output(), stop()}: stop()
+ * ends it (SIGTERM) and resolves with its exit code once its output is complete, and rejects if
+ * the output holds a sanitizer report.
+ */
+export function startBot(args) {
+  const proc = spawn(BOT_BIN, args, { stdio: ['ignore', 'pipe', 'pipe'] });
+  let out = '';
+  proc.stdout.on('data', (chunk) => {
+    out += chunk;
+  });
+  proc.stderr.on('data', (chunk) => {
+    out += chunk;
+  });
+  const ended = new Promise((res) => proc.once('close', (code, signal) => res(code ?? signal)));
+  return {
+    proc,
+    output: () => out,
+    async stop() {
+      if (proc.exitCode === null && proc.signalCode === null) proc.kill('SIGTERM');
+      const code = await ended;
+      if (SANITIZER_REPORT.test(out)) throw new Error(`feint-bot reported:\n${out}`);
+      return code;
+    },
+  };
 }
 
 /** Launches headless Chromium with WebGL on SwiftShader. */

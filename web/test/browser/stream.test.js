@@ -1,7 +1,7 @@
 // A room larger than one keyframe holds: a spectator's page joins 2500 avatars, gets the
-// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 3
-// (which leaves out the segments the page predicts and sends the others that follow their
-// predecessor as continuation frames) without a decode error or a lost continuation.
+// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 4
+// (as version 3, it leaves out the segments the page predicts and sends the others that follow
+// their predecessor as continuation frames) without a decode error or a lost continuation.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -58,7 +58,7 @@ test('a page joins 2500 avatars through a split keyframe and draws every one', {
     assert.equal(state.withHealth, AVATARS, 'every avatar known from the keyframe\'s parts');
     // The stream goes on: a few more seconds of events, posed from implicit segments too, and
     // segments that came as continuations.
-    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 3);
+    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 4);
     const posedBefore = await page.evaluate(() => window.feint.stats.frames);
     await waitFor(page, (f) => window.feint.stats.frames >= f + 30, posedBefore, '30 more frames', 60000);
     await waitFor(page, () => window.feint.room.continued > 0, undefined, 'a continuation applied', 60000);

@@ -32,9 +32,10 @@ test('reconnection waits double from the first delay up to the cap, jitter withi
   assert.ok(backoffSeconds(2, 0.999) <= 4 * BACKOFF.first_s * (1 + BACKOFF.jitter));
 });
 
-test('the page offers version 3 (continuations) and the older ones', () => {
-  assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3]);
-  assert.equal(negotiateVersion(PAGE_VERSIONS), 3);
+test('the page offers version 4 (the game: knockouts, scores, rounds) and the older ones', () => {
+  assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3, 4]);
+  assert.equal(negotiateVersion(PAGE_VERSIONS), 4);
+  assert.equal(negotiateVersion(PAGE_VERSIONS, [3, 2, 1]), 3, 'a server of version 3 still gets 3');
 });
 
 test('continuation frames are decoded and announced; pose frames stay binary; a bad one is a protocol error', () => {
