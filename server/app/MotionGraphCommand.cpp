@@ -82,8 +82,10 @@ void addGraphCommand(CLI::App& app) {
                 for (const motion::GraphTransition& t : graph.transitions()) {
                     out_found += t.from_clip == clip.id && !t.authored ? 1 : 0;
                 }
+                // A knockout clip has none found: only its own `next` (Clip::knockout).
                 clips.push_back({{"id", clip.id},
                                  {"name", clip.name},
+                                 {"knockout", clip.knockout},
                                  {"exits", graph.exits(clip.id)},
                                  {"transitions_found", out_found}});
             }
@@ -119,9 +121,10 @@ void addGraphCommand(CLI::App& app) {
                             g.turn_deg);
             }
             for (const auto& c : clips) {
-                std::printf("%3d %-33s found %3d  exits %s\n", c["id"].get<int>(),
+                std::printf("%3d %-33s found %3d  exits %s%s\n", c["id"].get<int>(),
                             c["name"].get<std::string>().c_str(), c["transitions_found"].get<int>(),
-                            c["exits"].dump().c_str());
+                            c["exits"].dump().c_str(),
+                            c["knockout"].get<bool>() ? "  knockout" : "");
             }
         } catch (const std::exception& e) {
             std::cerr << "feint-motion: " << e.what() << "\n";

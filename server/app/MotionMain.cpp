@@ -41,7 +41,9 @@ void addSynthCommand(CLI::App& app) {
     };
     auto options = std::make_shared<Options>();
     CLI::App* cmd = app.add_subcommand(
-        "synth", "Synthesize the 22 clips of the thesis' motion graph and write the library");
+        "synth",
+        "Synthesize the 22 clips of the thesis' motion graph and the 2 knockout clips, and write "
+        "the library");
     cmd->add_option("--out", options->out, "Library file to write (JSON)")->required();
     cmd->add_option("--blend-frames", options->settings.blend_frames,
                     "Blend overlap n of Figure 6.3 (frames)")
@@ -101,6 +103,7 @@ void addSummaryCommand(CLI::App& app) {
                                 {"next", clip.next},
                                 {"preference", round3(clip.preference)},
                                 {"inverse_of", clip.inverse_of},
+                                {"knockout", clip.knockout},
                                 {"forward_m", round3(m.forward_m)},
                                 {"lateral_m", round3(m.lateral_m)},
                                 {"turn_deg", round3(m.turn_deg)},
@@ -112,10 +115,10 @@ void addSummaryCommand(CLI::App& app) {
                                 {"min_width_m", round3(m.min_width_m)}});
             } else {
                 std::printf(
-                    "%3d  %-33s %6d %4.0f %6.2f  %-27s %4.2f %7.3f %7.3f %7.1f %6.3f %6.3f\n",
+                    "%3d  %-33s %6d %4.0f %6.2f  %-27s %4.2f %7.3f %7.3f %7.1f %6.3f %6.3f%s\n",
                     clip.id, clip.name.c_str(), clip.frameCount(), library->fps(), m.duration_s,
                     joined(clip.next).c_str(), clip.preference, m.forward_m, m.lateral_m,
-                    m.turn_deg, m.max_height_m, m.min_height_m);
+                    m.turn_deg, m.max_height_m, m.min_height_m, clip.knockout ? "  knockout" : "");
             }
         }
         if (options->json) {

@@ -14,7 +14,7 @@ namespace feint::motion {
 /// identity (standing at the origin, facing +Z), so a clip instance is placed in the world by
 /// one Placement.
 struct Clip {
-    int id = 0;               ///< the thesis' number, 1..22
+    int id = 0;               ///< the thesis' number, 1..22 (23, 24: the knockout clips)
     std::string name;         ///< the thesis' name
     std::vector<int> next;    ///< ids of the clips that may follow (Figure 6.1)
     float preference = 1.0f;  ///< mu_motion in [0, 1]: lower for more complex motions
@@ -23,6 +23,11 @@ struct Clip {
     /// continues this one's source clip, frame for frame), one of `next`. A stream may leave
     /// it out: a segment of this clip with no successor sent is followed by that one.
     int goes_on = 0;
+    /// Played only when the avatar is knocked out: the server starts it from whatever plays,
+    /// and the planner never reaches it. Its `next` lists only knockout clips, and no other
+    /// clip lists it (MotionLibrary checks both); a motion graph finds no transition into or
+    /// out of it and never warps it.
+    bool knockout = false;
     std::vector<Pose> frames;       ///< one pose per frame, in the clip's own frame
     std::vector<Placement> ground;  ///< derived: groundOf(frames[i]) for every frame
 

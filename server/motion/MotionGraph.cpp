@@ -126,14 +126,19 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
             exit_next[{a, x}].push_back(m_first_piece[static_cast<std::size_t>(b - 1)]);
         }
     }
+    // None into or out of a knockout clip: only the server starts one, and it plays on into
+    // its own `next` (its pieces go on with each other as any clip's do).
     if (exits) {
         for (int a = 1; a <= count; ++a) {
+            if (lib.clip(a).knockout) {
+                continue;
+            }
             const std::vector<int>& ca = cuts[static_cast<std::size_t>(a - 1)];
             for (std::size_t i = 1; i < ca.size(); ++i) {
                 const int x = ca[i];
                 std::vector<int>& next = exit_next[{a, x}];
                 for (int b = 1; b <= count; ++b) {
-                    if (b == a) {
+                    if (b == a || lib.clip(b).knockout) {
                         continue;
                     }
                     int best_y = -1;
@@ -182,6 +187,7 @@ MotionGraph::MotionGraph(const MotionLibrary& source, const MotionGraphSettings&
         const float share = static_cast<float>(s.exit_frame - s.first_frame) /
                             static_cast<float>(std::max(1, lib.advanceFrames(s.clip)));
         piece.preference = std::pow(src.preference, share);
+        piece.knockout = src.knockout;
         const auto first = src.frames.begin() + s.first_frame;
         piece.frames =
             rebasedFrames(std::vector<Pose>(first, first + (s.exit_frame - s.first_frame + n)));
@@ -212,8 +218,8 @@ void MotionGraph::addWarps(std::vector<Clip>& clips) {
     for (int c = 1; c <= count; ++c) {
         const Clip& src = lib.clip(c);
         const int end = lib.advanceFrames(c);
-        if (!warpable(src, skeleton, end)) {
-            continue;
+        if (src.knockout || !warpable(src, skeleton, end)) {
+            continue;  // a knockout clip plays as recorded
         }
         for (std::size_t w = 0; w < warps.size(); ++w) {
             Clip v;

@@ -69,6 +69,10 @@ struct GraphTransition {
 ///
 /// A piece's preference is its clip's mu raised to the piece's share of the clip's advance,
 /// so a clip played through costs its path what the whole clip did.
+///
+/// Knockout clips (Clip::knockout) are cut into pieces like any clip and keep their own
+/// `next`, but no transition is found into or out of them and a warps graph does not warp
+/// them: only the server starts one (at firstPiece), and the planner never reaches it.
 class MotionGraph {
   public:
     /// Builds the graph; deterministic (the same library and settings give the same pieces).

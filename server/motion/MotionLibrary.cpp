@@ -74,6 +74,34 @@ MotionLibrary::MotionLibrary(float fps, int blend_frames, std::vector<Clip> clip
             fail(clip, "goes_on", "must be one of 'next'");
         }
     }
+    // Knockout clips form a graph of their own: entered only by the server, never left.
+    const auto named = [&](int id) {
+        const Clip& other = clips[static_cast<std::size_t>(id - 1)];
+        return "clip " + std::to_string(id) + " (" + other.name + ")";
+    };
+    const auto knockout = [&](int id) { return clips[static_cast<std::size_t>(id - 1)].knockout; };
+    for (const Clip& clip : clips) {
+        if (clip.goes_on != 0 && knockout(clip.goes_on) != clip.knockout) {
+            fail(clip, "goes_on",
+                 clip.knockout ? "a knockout clip goes on only into a knockout clip; " +
+                                     named(clip.goes_on) + " is not one"
+                               : named(clip.goes_on) +
+                                     " is a knockout clip: only a knockout clip goes on into one");
+        }
+        for (int n : clip.next) {
+            if (clip.knockout && !knockout(n)) {
+                fail(clip, "next",
+                     "a knockout clip is followed only by knockout clips; " + named(n) +
+                         " is not one");
+            }
+            if (!clip.knockout && knockout(n)) {
+                fail(clip, "next",
+                     named(n) +
+                         " is a knockout clip: only the server starts one, and only a "
+                         "knockout clip may follow one");
+            }
+        }
+    }
     // Inverse clips take their source's frames, backwards; their own frame count must match.
     for (Clip& clip : clips) {
         if (clip.inverse_of == 0) {

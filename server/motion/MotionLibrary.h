@@ -20,8 +20,9 @@ class MotionLibraryError : public std::runtime_error {
 class MotionLibrary {
   public:
     /// Validates and takes the clips (ids must be 1..N in order; every successor id must exist;
-    /// inverse clips get their frames from their source). Throws MotionLibraryError naming the
-    /// clip and field at fault; nothing is kept of a library that fails.
+    /// a knockout clip is followed and goes on only into knockout clips, and no other clip
+    /// lists one; inverse clips get their frames from their source). Throws MotionLibraryError
+    /// naming the clip and field at fault; nothing is kept of a library that fails.
     MotionLibrary(float fps, int blend_frames, std::vector<Clip> clips);
 
     float fps() const { return m_fps; }

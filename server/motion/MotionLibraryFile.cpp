@@ -102,6 +102,7 @@ MotionLibrary parseMotionLibrary(const nlohmann::json& document, const std::stri
         clip.preference = c["preference"].get<float>();
         clip.inverse_of = c.value("inverse_of", 0);
         clip.goes_on = c.value("goes_on", 0);
+        clip.knockout = c.value("knockout", false);
         const std::size_t declared = c["frames"].get<std::size_t>();
         if (c.contains("poses")) {
             const nlohmann::json& poses = c["poses"];
@@ -155,6 +156,9 @@ nlohmann::json motionLibraryToJson(const MotionLibrary& library, const std::stri
                             {"preference", rounded(clip.preference)}};
         if (clip.goes_on != 0) {
             c["goes_on"] = clip.goes_on;
+        }
+        if (clip.knockout) {
+            c["knockout"] = true;
         }
         if (clip.inverse_of != 0) {
             c["inverse_of"] = clip.inverse_of;

@@ -15,7 +15,10 @@ namespace feint::motion {
 /// way from the clip: a way to stop, once taken, stays the same at every step.
 ///
 /// This is what every avatar may assume of a neighbour past the motion it has committed
-/// (PlannerSettings::avoid_avatars): it stops the quickest way and stands.
+/// (PlannerSettings::avoid_avatars): it stops the quickest way and stands. Knockout clips
+/// (Clip::knockout) keep their ways among themselves, as no other clip leads into them and
+/// they lead into no other: a looping knockout clip that lies still rests (a knocked-out
+/// neighbour lies where it fell), and the collapse before it stops through it.
 class StopPaths {
   public:
     explicit StopPaths(const MotionLibrary& library);

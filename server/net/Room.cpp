@@ -31,11 +31,11 @@ int standClipOf(const motion::MotionLibrary& library, const std::string& room) {
                              ": the motion library has no clip named 'Stand' to spawn avatars in");
 }
 
-/// The clip a knocked-out avatar collapses in: the library's clip named "Collapse"; 0 when it
-/// has none (the room then knocks nobody out).
+/// The clip a knocked-out avatar collapses in: the library's knockout clip named "Collapse"; 0
+/// when it has none (the room then knocks nobody out).
 int collapseClipOf(const motion::MotionLibrary& library) {
     for (const motion::Clip& clip : library.clips()) {
-        if (clip.name == "Collapse") {
+        if (clip.knockout && clip.name == "Collapse") {
             return clip.id;
         }
     }

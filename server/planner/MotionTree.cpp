@@ -36,12 +36,16 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
                 context.stops != nullptr && context.forecast != nullptr &&
                 context.avatars != nullptr;
     // The margin (see reachMarginM()): a node's frames stay within the farthest ground point
-    // of its clip from its start, and its parts within the clip's bound around it.
+    // of its clip from its start, and its parts within the clip's bound around it. A tree
+    // never holds a knockout clip (Clip::knockout): only a knockout plays one.
     const motion::MotionLibrary& lib = *context.library;
     float step = 0.0f;
     float body = 0.0f;
     for (int id = 1; id <= static_cast<int>(lib.clips().size()); ++id) {
         const motion::Clip& clip = lib.clip(id);
+        if (clip.knockout) {
+            continue;
+        }
         for (const motion::Placement& g : clip.ground) {
             step = std::max(step, glm::length(g.position));
         }
@@ -52,7 +56,7 @@ MotionTree::MotionTree(const PlannerContext& context, const PlannerSettings& set
     m_body_radius_m = body * std::sqrt(2.0f);
     for (int id = 1; id <= static_cast<int>(lib.clips().size()); ++id) {
         const double advance_s = lib.advanceSeconds(id);
-        if (advance_s > 0.0) {
+        if (advance_s > 0.0 && !lib.clip(id).knockout) {
             m_max_start_speed_mps = std::max(
                 m_max_start_speed_mps,
                 static_cast<float>(glm::length(lib.successorPlacement(id).position) / advance_s));

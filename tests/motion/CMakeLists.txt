@@ -8,6 +8,7 @@ feint_unit_tests(feint_motion_tests
     MocapWalkTest.cpp
     MotionGraphTest.cpp
     MotionLibraryFileTest.cpp
+    MotionLibraryTest.cpp
     MotionLogTest.cpp
     MotionQualityTest.cpp
     SegmentPlaybackTest.cpp

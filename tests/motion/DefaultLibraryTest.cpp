@@ -83,6 +83,9 @@ TEST_CASE("Default library: the motion graph of Figure 6.1 at 30 fps") {
         {20, "Walk sideway right", 40, st},
         {21, "Hand spring back", 60, st},
         {22, "Flip turn 90", 128, st},
+        // The knockout clips, not the thesis': added at the end, so every id above stays.
+        {23, "Collapse", 45, {24}},
+        {24, "Lie", 30, {24}},
     };
     const MotionLibrary& lib = defaultLibrary();
     CHECK(lib.fps() == 30.0f);
@@ -94,6 +97,7 @@ TEST_CASE("Default library: the motion graph of Figure 6.1 at 30 fps") {
         CHECK(c.name == row.name);
         CHECK(c.frameCount() == row.frames);
         CHECK(c.next == row.next);
+        CHECK(c.knockout == (row.id >= 23));
         CHECK(c.preference >= 0.0f);
         CHECK(c.preference <= 1.0f);
     }
@@ -260,6 +264,50 @@ TEST_CASE("Default library: the flip turns 90 degrees in the air") {
     const ClipMeasures& m = measures(22);
     CHECK(m.turn_deg == Approx(90.0).margin(5.0));
     CHECK(m.max_feet_clearance_m > 0.2f);  // both feet off the ground at once
+}
+
+TEST_CASE("Default library: the collapse falls from the neutral stance to lie as Lie lies") {
+    const MotionLibrary& lib = defaultLibrary();
+    const Clip& collapse = lib.clip(23);
+    const Clip& lie = lib.clip(24);
+    const ClipMeasures& m = measures(23);
+    CHECK(m.duration_s >= 1.2);
+    CHECK(m.duration_s <= 1.6);
+    CHECK(measures(24).duration_s == Approx(1.0).margin(0.05));
+    // It starts in the neutral stance (every standing clip's first frame), so it blends from
+    // standing, and ends lying: nothing higher than 0.35 m, the head on the floor.
+    const auto boxes = [&](const Pose& pose) {
+        return partBoxes(lib.skeleton(), forwardKinematics(lib.skeleton(), pose));
+    };
+    CHECK(largestPartStep(boxes(collapse.frames.front()), boxes(lib.clip(13).frames.front())) <
+          0.005f);
+    const PartBoxes lying = boxes(collapse.frames.back());
+    for (const Aabb& b : lying) {
+        CHECK(b.max.y < 0.35f);
+    }
+    CHECK(lying[index(BodyPart::Head)].min.y < 0.02f);
+    // It goes on into Lie seamlessly: Lie, placed where the collapse puts its successor, is
+    // the collapse's last frames, held.
+    const Placement at = lib.successorPlacement(23);
+    for (int k = 0; k < lib.blendFrames(); ++k) {
+        const Pose& end = collapse.frames[static_cast<std::size_t>(lib.advanceFrames(23) + k)];
+        CHECK(largestPartStep(boxes(end), boxes(placePose(at, lie.frames[k]))) < 1e-4f);
+    }
+    // Lie loops in place, every frame the same.
+    CHECK(glm::length(lib.successorPlacement(24).position) < 1e-5f);
+    CHECK(std::fabs(lib.successorPlacement(24).yaw) < 1e-5f);
+    for (const Pose& pose : lie.frames) {
+        CHECK(largestPartStep(boxes(pose), boxes(lie.frames.front())) < 1e-5f);
+    }
+    // Nothing goes through the floor, in any frame of either: no box lower than 1 cm.
+    for (int id : {23, 24}) {
+        INFO("clip " << id);
+        for (const PartBoxes& frame : clipBoxes(lib.clip(id), lib.skeleton())) {
+            for (const Aabb& b : frame) {
+                CHECK(b.min.y >= -0.01f);
+            }
+        }
+    }
 }
 
 TEST_CASE("Default library: standing idles with slight motion") {

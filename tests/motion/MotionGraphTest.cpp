@@ -180,3 +180,54 @@ TEST_CASE("MotionGraph: the warps graph is the thesis' with warped variants besi
         }
     }
 }
+
+TEST_CASE("MotionGraph: no transition leads into or out of a knockout clip, in any graph") {
+    const MotionLibrary& lib = defaultLibrary();
+    for (MotionGraphKind kind :
+         {MotionGraphKind::Thesis, MotionGraphKind::Exits, MotionGraphKind::Warps}) {
+        const MotionGraph graph(lib, MotionGraphSettings{kind});
+        const MotionLibrary& pieces = graph.pieces();
+        INFO(motionGraphKindName(kind));
+        int knockout_pieces = 0;
+        for (const Clip& piece : pieces.clips()) {
+            const PieceSource& from = graph.piece(piece.id);
+            INFO(piece.id << " " << piece.name);
+            CHECK(piece.knockout == lib.clip(from.clip).knockout);
+            knockout_pieces += piece.knockout ? 1 : 0;
+            if (piece.knockout) {
+                CHECK(from.warp < 0);  // never warped
+            }
+            // A knockout piece goes on with its clip or into its clip's own `next`; no other
+            // piece leads into one.
+            for (int n : piece.next) {
+                CHECK(pieces.clip(n).knockout == piece.knockout);
+                if (piece.knockout && !graph.continues(piece.id, n)) {
+                    const std::vector<int>& own = lib.clip(from.clip).next;
+                    CHECK(std::find(own.begin(), own.end(), graph.piece(n).clip) != own.end());
+                    CHECK(graph.piece(n).first_frame == 0);
+                }
+            }
+        }
+        CHECK(knockout_pieces >= 2);
+        for (const GraphTransition& t : graph.transitions()) {
+            if (lib.clip(t.from_clip).knockout || lib.clip(t.to_clip).knockout) {
+                CHECK(t.authored);
+                CHECK(lib.clip(t.from_clip).knockout);
+                CHECK(lib.clip(t.to_clip).knockout);
+            }
+        }
+    }
+    // The exits graph cuts the knockout clips as any other: Collapse played through, piece by
+    // piece, ends where Lie's first piece starts.
+    const MotionGraph& graph = exitsGraph();
+    const int collapse = 23;
+    const int lie = 24;
+    REQUIRE(lib.clip(collapse).knockout);
+    CHECK(graph.exits(collapse).size() > 1);
+    CHECK(graph.exits(lie).size() > 1);
+    int p = graph.firstPiece(collapse);
+    while (graph.pieces().clip(p).goes_on != 0) {
+        p = graph.pieces().clip(p).goes_on;
+    }
+    CHECK(graph.pieces().clip(p).next == std::vector<int>{graph.firstPiece(lie)});
+}

@@ -35,6 +35,29 @@ TEST_CASE("MotionLibraryFile: a good document loads and round-trips") {
     CHECK(motionLibraryToJson(lib, "test") == tinyDocument());
 }
 
+TEST_CASE("MotionLibraryFile: a knockout clip's flag is read, written, and left out when false") {
+    nlohmann::json doc = tinyDocument();
+    CHECK_FALSE(doc["clips"][0].contains("knockout"));
+    doc["clips"].push_back(doc["clips"][1]);
+    doc["clips"][2]["id"] = 3;
+    doc["clips"][2]["name"] = "down";
+    doc["clips"][2]["next"] = {3};
+    doc["clips"][2]["knockout"] = true;
+    const MotionLibrary lib = parseMotionLibrary(doc, "good.json");
+    CHECK_FALSE(lib.clip(2).knockout);
+    CHECK(lib.clip(3).knockout);
+    CHECK(motionLibraryToJson(lib, "test") == doc);
+    // The schema wants a boolean; the library's rules name the clip and the field.
+    doc["clips"][2]["knockout"] = "yes";
+    std::string e = errorOf(doc);
+    CHECK(e.find("clip 3 (down)") != std::string::npos);
+    CHECK(e.find("/clips/2/knockout") != std::string::npos);
+    doc["clips"][2]["knockout"] = true;
+    doc["clips"][0]["next"] = {2, 3};
+    e = errorOf(doc);
+    CHECK(e.find("bad.json: clip 1 (one), field 'next': clip 3 (down) is a knockout clip") == 0);
+}
+
 TEST_CASE("MotionLibraryFile: an unknown successor id") {
     nlohmann::json doc = tinyDocument();
     doc["clips"][1]["next"] = {1, 7};

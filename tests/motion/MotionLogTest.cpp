@@ -48,7 +48,7 @@ std::string refusal(const std::string& text) {
 }
 
 std::string header() {
-    return written(MotionLog{{MotionGraphKind::Thesis, 6, 0.12f}, 22, {}});
+    return written(MotionLog{{MotionGraphKind::Thesis, 6, 0.12f}, 24, {}});
 }
 
 }  // namespace
@@ -59,7 +59,7 @@ TEST_CASE("Motion log: what is written reads back the same, line by line") {
     const MotionLog back = readMotionLog(in, "log.jsonl");
     checkMotionLog(back, defaultLibrary(), "log.jsonl");
     CHECK(back.graph.kind == MotionGraphKind::Thesis);
-    CHECK(back.pieces == 22);
+    CHECK(back.pieces == 24);
     REQUIRE(back.avatars.size() == 2);
     REQUIRE(back.avatars[0].segments.size() == 5);
     CHECK(back.avatars[0].lines == std::vector<int>{2, 3, 4, 5, 6});
@@ -89,8 +89,8 @@ TEST_CASE("Motion log: bad lines are refused, naming the line and the field") {
     CHECK(refusal(h + "{\n") == "log.jsonl:2: not a JSON object");
     CHECK(refusal(h + R"({"run":"","avatar":0,"clip":13,"t":0,"x":0,"z":0,"yaw":0})") ==
           "log.jsonl:2: 'run' must be a non-empty string");
-    CHECK(refusal(h + R"({"run":"r","avatar":0,"clip":23,"t":0,"x":0,"z":0,"yaw":0})") ==
-          "log.jsonl:2: 'clip' must be in 1..22");
+    CHECK(refusal(h + R"({"run":"r","avatar":0,"clip":25,"t":0,"x":0,"z":0,"yaw":0})") ==
+          "log.jsonl:2: 'clip' must be in 1..24");
     CHECK(refusal(h + R"({"run":"r","avatar":0,"clip":13,"t":"0","x":0,"z":0,"yaw":0})") ==
           "log.jsonl:2: 't' must be a number");
     CHECK(refusal(h + R"({"run":"r","avatar":-1,"clip":13,"t":0,"x":0,"z":0,"yaw":0})") ==
@@ -107,5 +107,5 @@ TEST_CASE("Motion log: bad lines are refused, naming the line and the field") {
     CHECK(refusal(stand_then + "13,\"t\":" + t + R"(,"x":0,"z":0,"yaw":0})") == "");
     // A log of another graph than the library's.
     CHECK(refusal(written(MotionLog{{MotionGraphKind::Exits, 6, 0.12f}, 289, {}})) ==
-          "log.jsonl:1: 'pieces' is 289 but the motion graph has 22");
+          "log.jsonl:1: 'pieces' is 289 but the motion graph has 24");
 }

@@ -74,7 +74,7 @@ TEST_CASE("Motion quality: the shipped clips keep their feet planted and above t
             all.add(pose);
         }
     }
-    // Every clip played through once (measured: MANN 0.198 cm a frame, ratio 0.183; the
+    // Every clip played through once (measured: MANN 0.188 cm a frame, ratio 0.170; the
     // walking clips skim the ground at the start and end of each swing: README, "Motion
     // quality"). Bounds a little above today's, so that a change for the worse shows.
     const QualityMeasures q = all.measures();

@@ -22,7 +22,8 @@ TEST_CASE(
         resting += stops.rests(clip.id) ? 1 : 0;
         REQUIRE(stops.reachesRest(clip.id));
         if (stops.rests(clip.id)) {
-            CHECK((clip.name == "Stand" || clip.name == "Craw"));  // standing, lying
+            // Standing, on hands and knees, knocked out.
+            CHECK((clip.name == "Stand" || clip.name == "Craw" || clip.name == "Lie"));
             CHECK(stops.next(clip.id) == clip.id);
             CHECK(stops.secondsToRest(clip.id) == 0.0);
             continue;
@@ -38,7 +39,7 @@ TEST_CASE(
                   lib.advanceSeconds(clip.id) + stops.secondsToRest(s) + 1e-9);
         }
     }
-    CHECK(resting == 2);
+    CHECK(resting == 3);
     // A walk stops through its stop clip; a crawl stops where it lies.
     const auto id = [&](const std::string& name) {
         for (const Clip& c : lib.clips()) {
@@ -51,6 +52,12 @@ TEST_CASE(
     CHECK(stops.next(id("Walk forward 1")) == id("Walk_forward1 to Stop"));
     CHECK(stops.next(id("Craw forward")) == id("Craw"));
     CHECK(stops.next(id("Turn left in place")) == id("Stand"));
+    // A knocked-out avatar lies where it fell: its way never leaves the knockout clips.
+    CHECK(stops.next(id("Collapse")) == id("Lie"));
+    for (const Clip& clip : lib.clips()) {
+        INFO(clip.name);
+        CHECK(lib.clip(stops.next(clip.id)).knockout == clip.knockout);
+    }
 }
 
 TEST_CASE("StopPaths: a warps graph's pieces stop through pieces played as recorded or warped") {

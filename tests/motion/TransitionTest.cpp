@@ -76,7 +76,8 @@ TEST_CASE("Transitions: the standing group starts and ends in one neutral stance
 // The bounds, between consecutive output frames (1/30 s), for every box centre:
 // - at every allowed transition, at most 0.20 m (6 m/s, about a swinging foot's top speed);
 // - at every transition whose clips meet at the same gait phase (all but 1 -> 3), at most 1.5
-//   times the most any box centre moves between two frames inside the two clips involved.
+//   times the most any box centre moves between two frames inside the two clips involved,
+//   and 0.1 mm for rounding (Lie, still, loops into itself).
 // Measured with the committed library: 0.18 m at 1 -> 3 (the feet swap over the 4 blend
 // frames), and at every other transition no more than the clips' own motion.
 TEST_CASE("Transitions: no body part jumps at any allowed transition") {
@@ -89,7 +90,7 @@ TEST_CASE("Transitions: no body part jumps at any allowed transition") {
             const MotionSegment first{a.id, 0.0, {{0.5f, -1.0f}, 0.3f}};
             const MotionSegment second = followingSegment(lib, first, b_id);
             const float bound =
-                1.5f * std::max(largestStepInside(lib, a.id), largestStepInside(lib, b_id));
+                1.5f * std::max(largestStepInside(lib, a.id), largestStepInside(lib, b_id)) + 1e-4f;
             float largest = 0.0f;
             PartBoxes before{};
             // From a few frames before the window to a few after it.

@@ -113,12 +113,12 @@ TEST_CASE("Server: HTTP routes on the WebSocket's port") {
     CHECK((ready.status == 200 || ready.status == 503));
     const auto library = httpGet(server.port(), "/motions/default.json");
     CHECK(library.status == 200);
-    CHECK(json::parse(library.body)["clips"].size() == 22);
+    CHECK(json::parse(library.body)["clips"].size() == 24);  // Figure 6.1's 22, 2 knockout
     // What avatars play: the pieces of the exits graph, a library clients parse as any other.
     const auto graph = httpGet(server.port(), "/motions/graph.json");
     CHECK(graph.status == 200);
     const json pieces = json::parse(graph.body);
-    CHECK(pieces["clips"].size() > 22);
+    CHECK(pieces["clips"].size() > 24);
     CHECK(pieces["clips"][0]["name"] == "Stop to Walk [0-6]");
     CHECK(json::parse(httpGet(server.port(), "/scenes/open_field.json").body)["name"] ==
           "open_field");

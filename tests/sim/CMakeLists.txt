@@ -13,5 +13,6 @@ feint_unit_tests(feint_sim_tests
     RoomScenarioTest.cpp
     RouteFollowerTest.cpp
     SceneTraversalTest.cpp
+    SimulationTest.cpp
     WorkerPoolTest.cpp
   LIBS feint::sim feint::motion)

@@ -178,6 +178,7 @@ export class MotionLibrary {
       }
       const clip = {
         id: c.id, name: String(c.name), next: c.next, goesOn, inverse_of: c.inverse_of ?? 0, frames: [],
+        knockout: c.knockout === true,
       };
       if (clip.inverse_of === 0) {
         if (!Array.isArray(c.poses)) fail(`${where(clip, 'poses')}: missing`);
@@ -215,6 +216,7 @@ export class MotionLibrary {
         name: clip.name,
         next: clip.next,
         goesOn: clip.goesOn,  // the successor that goes on with the same motion (0: none)
+        knockout: clip.knockout,  // played only when the avatar is knocked out (never planned)
         frames: clip.frames,
         frameCount: clip.frames.length,
         successor: ground,  // where the next clip's frame 0 stands, in this clip's frame

@@ -2,6 +2,7 @@
 
 #include "motion/Clip.h"
 #include "motion/PlacedPose.h"
+#include "motion/synth/CollapseBuilder.h"
 #include "motion/synth/CrawlBuilder.h"
 #include "motion/synth/Curves.h"
 #include "motion/synth/GaitBuilder.h"
@@ -146,6 +147,10 @@ class Recipes {
                 return handSpring(count);
             case 22:
                 return flipTurn(count);
+            case 23:
+                return collapse();
+            case 24:
+                return lie();
             default:
                 throw std::invalid_argument("no recipe for clip " + std::to_string(id));
         }
@@ -611,6 +616,19 @@ class Recipes {
             Track{{up, 0}, {(up + down) / 2, 0.42}, {down, 0}},
         });
         return keyed(k, count, {{0.0f, 0.0f}, 0.5f * kPi});
+    }
+
+    // ----- Knockout: keyframed angles, never planned --------------------------------------
+
+    std::function<Pose(double)> collapse() const {
+        auto c = std::make_shared<CollapseBuilder>(m_rig, neutral());
+        return [c](double f) { return c->pose(f); };
+    }
+
+    // The pose the collapse ends in, held still: the collapse goes on into it seamlessly.
+    std::function<Pose(double)> lie() const {
+        const Pose lying = CollapseBuilder(m_rig, neutral()).lying();
+        return [lying](double) { return lying; };
     }
 };
 

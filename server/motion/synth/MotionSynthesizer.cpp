@@ -15,9 +15,11 @@ struct GraphRow {
     std::vector<int> next;
     float preference;
     int inverse_of;
+    bool knockout = false;
 };
 
-// Figure 6.1, names spelled as in the thesis ("Craw" is its word for crawl).
+// Figure 6.1, names spelled as in the thesis ("Craw" is its word for crawl), then the knockout
+// clips.
 std::vector<GraphRow> figure61() {
     const std::vector<int> standing = {1, 6, 7, 13, 15, 19, 20, 21, 22};
     const std::vector<int> walking = {2, 5, 8, 9, 10};
@@ -45,6 +47,9 @@ std::vector<GraphRow> figure61() {
         {20, "Walk sideway right", 40, standing, 0.8f, 0},
         {21, "Hand spring back", 60, standing, 0.3f, 0},
         {22, "Flip turn 90", 128, standing, 0.3f, 0},
+        // Not the thesis': played only when the avatar is knocked out, never planned.
+        {23, "Collapse", 45, {24}, 0.1f, 0, true},
+        {24, "Lie", 30, {24}, 0.1f, 0, true},
     };
 }
 
@@ -59,6 +64,7 @@ MotionLibrary synthesizeMotionLibrary(const SynthSettings& settings) {
         clip.next = row.next;
         clip.preference = row.preference;
         clip.inverse_of = row.inverse_of;
+        clip.knockout = row.knockout;
         if (row.inverse_of == 0) {
             clip.frames = clipFrames(row.id, row.frames, settings);
         } else {

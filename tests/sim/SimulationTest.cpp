@@ -1,0 +1,99 @@
+// Knockouts in the simulation (sim::Simulation::knockOut, respawn): a knocked-out avatar plays
+// its knockout clips where it stood and plans nothing; a respawn starts it over elsewhere.
+
+#include "SceneFixture.h"
+
+#include <catch2/catch.hpp>
+
+using namespace feint;
+
+namespace {
+
+int clipNamed(const std::string& name) {
+    for (const motion::Clip& clip : test::defaultLibrary().clips()) {
+        if (clip.name == name) {
+            return clip.id;
+        }
+    }
+    FAIL("the default library has no clip named " << name);
+    return 0;
+}
+
+}  // namespace
+
+TEST_CASE("Simulation: a knocked-out avatar collapses where it stands, lies and plans nothing") {
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 40;
+    test::SceneRun run("open_field", settings);
+    const motion::Placement spawn = run.scene.spawnPoints().front().placement;
+    const world::AvatarHandle down = *run.sim.addAvatar(spawn);
+    motion::Placement beside = spawn;
+    beside.position.x += 4.0f;
+    const world::AvatarHandle other = *run.sim.addAvatar(beside);
+    run.sim.setCommand(down, world::Command::Forward);
+    run.sim.setCommand(other, world::Command::Forward);
+    while (run.sim.world().time() < 2.0) {
+        run.sim.tick();
+    }
+    const int collapse = clipNamed("Collapse");
+    const motion::Placement where = *run.sim.placementOf(down);
+    REQUIRE(run.sim.knockOut(down, collapse));
+    CHECK(run.sim.knockedOut(down));
+    CHECK_FALSE(run.sim.knockedOut(other));
+    CHECK_FALSE(run.sim.knockOut(down, collapse));  // once
+    // The collapse starts now where it stood, and is in the last tick's events.
+    const world::Avatar& a = *run.sim.world().avatar(down);
+    CHECK(a.segments.back().clip == collapse);
+    CHECK(a.segments.back().start_time_s == Approx(run.sim.world().time()));
+    CHECK(a.segments.back().placement.position.x == Approx(where.position.x));
+    CHECK(a.segments.back().placement.position.y == Approx(where.position.y));
+    bool restarted = false;
+    for (const world::WorldEvent& e : run.sim.events()) {
+        restarted |= e.kind == world::WorldEventKind::MotionRestarted && e.avatar == down;
+    }
+    CHECK(restarted);
+    // Four seconds on: only knockout clips, no commit of its tree; the other walks on. A
+    // launcher aimed at it holds its fire.
+    world::RocketLauncherSettings launcher;
+    launcher.seed = 7;
+    run.sim.addLauncher(launcher, down);
+    const auto launches = [&] {
+        int n = 0;
+        for (const world::WorldEvent& e : run.sim.events()) {
+            n += e.kind == world::WorldEventKind::RocketLaunched ? 1 : 0;
+        }
+        return n;
+    };
+    int launched = 0;
+    const std::int64_t commits = run.sim.stats(down)->commits;
+    const std::int64_t other_commits = run.sim.stats(other)->commits;
+    const double knocked_s = run.sim.world().time();
+    while (run.sim.world().time() < knocked_s + 4.0) {
+        run.sim.tick();
+        launched += launches();
+        for (const motion::MotionSegment& s : run.sim.world().avatar(down)->segments) {
+            if (s.start_time_s >= knocked_s - 1e-9) {
+                CHECK(test::defaultLibrary().clip(s.clip).knockout);
+            }
+        }
+    }
+    CHECK(run.sim.stats(down)->commits == commits);
+    CHECK(launched == 0);
+    CHECK(run.sim.stats(other)->commits > other_commits);
+    const motion::Placement lying = *run.sim.placementOf(down);
+    CHECK(glm::distance(lying.position, where.position) < 1.5f);
+
+    // The respawn: standing at its spawn with full health, planning (and walking) again.
+    REQUIRE(run.sim.respawn(down, spawn, clipNamed("Stand")));
+    CHECK_FALSE(run.sim.knockedOut(down));
+    REQUIRE(run.sim.world().avatar(down)->segments.size() == 1);
+    CHECK(run.sim.world().avatar(down)->health == run.sim.world().settings().initial_health);
+    const double respawned_s = run.sim.world().time();
+    while (run.sim.world().time() < respawned_s + 3.0) {
+        run.sim.tick();
+        launched += launches();
+    }
+    CHECK(launched > 0);
+    CHECK(run.sim.stats(down)->commits > commits);
+    CHECK(glm::distance(run.sim.placementOf(down)->position, spawn.position) > 0.5f);
+}
