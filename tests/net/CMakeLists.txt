@@ -13,7 +13,7 @@ catch_discover_tests(feint_net_tests PROPERTIES LABELS integration
 add_executable(feint_default_room_tests DefaultRoomTest.cpp)
 target_link_libraries(feint_default_room_tests PRIVATE feint_test_main feint_test_paths
                                                        nlohmann_json::nlohmann_json feint::warnings)
-add_dependencies(feint_default_room_tests feint-server)
+add_dependencies(feint_default_room_tests feint-server feint-bot)
 catch_discover_tests(feint_default_room_tests PROPERTIES LABELS lab RUN_SERIAL TRUE TIMEOUT 180)
 
 # The Agones SDK client against a fake SDK server, in process and through the real feint-server.
