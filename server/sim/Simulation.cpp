@@ -1,5 +1,7 @@
 #include "sim/Simulation.h"
 
+#include "world/AvatarCollision.h"
+
 #include "motion/SegmentPlayback.h"
 #include "planner/RocketIndex.h"
 #include "sim/CommandDirection.h"
@@ -136,12 +138,41 @@ void Simulation::setCommandDirection(world::AvatarHandle avatar,
     }
 }
 
+bool Simulation::collapseMeetsScene(int clip, const motion::Placement& placement) const {
+    motion::MotionSegment s{m_graph.firstPiece(clip), m_world.time(), placement};
+    for (int guard = 0; guard < 1000; ++guard) {
+        if (world::firstCollidingFrame(m_scene, *m_context.volumes, s.clip, s.placement,
+                                       s.start_time_s, 0, m_library.clip(s.clip).frameCount())) {
+            return true;
+        }
+        const int goes_on = m_library.clip(s.clip).goes_on;
+        if (goes_on == 0 || m_graph.piece(goes_on).clip != clip) {
+            break;  // the clip's last piece
+        }
+        s = motion::followingSegment(m_library, s, goes_on);
+    }
+    return false;
+}
+
 bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
     Agent* a = agent(avatar);
-    const std::optional<motion::Placement> at = placementOf(avatar);
+    std::optional<motion::Placement> at = placementOf(avatar);
     if (a == nullptr || a->down || !at || clip < 1 ||
-        clip > static_cast<int>(m_graph.source().clips().size()) ||
-        !m_world.restartMotion(avatar, *at, m_graph.firstPiece(clip))) {
+        clip > static_cast<int>(m_graph.source().clips().size())) {
+        return false;
+    }
+    // A collapse falls about a metre the way the avatar faces: it falls so, or else a quarter
+    // turn to either side or the way back, whichever first meets nothing of the scene.
+    constexpr float kQuarter = 1.57079633f;
+    for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter}) {
+        motion::Placement p = *at;
+        p.yaw = motion::wrapAngle(at->yaw + turn);
+        if (!collapseMeetsScene(clip, p)) {
+            at = p;
+            break;
+        }
+    }
+    if (!m_world.restartMotion(avatar, *at, m_graph.firstPiece(clip))) {
         return false;
     }
     a->down = true;

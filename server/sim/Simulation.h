@@ -172,6 +172,9 @@ class Simulation {
     /// taken (on the worker pool), then reserve() in turn against those before it.
     void keepReservationsApart();
     void publishPhase();
+    /// Whether the source clip `clip` played through from now at a placement (a collapse)
+    /// meets an obstacle of the scene.
+    bool collapseMeetsScene(int clip, const motion::Placement& placement) const;
     Agent* agent(world::AvatarHandle avatar);
     const Agent* agent(world::AvatarHandle avatar) const;
     planner::Threats threatsNow();

@@ -2,8 +2,12 @@
 // its knockout clips where it stood and plans nothing; a respawn starts it over elsewhere.
 
 #include "SceneFixture.h"
+#include "world/AvatarCollision.h"
 
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 
 using namespace feint;
 
@@ -96,4 +100,35 @@ TEST_CASE("Simulation: a knocked-out avatar collapses where it stands, lies and 
     CHECK(launched > 0);
     CHECK(run.sim.stats(down)->commits > commits);
     CHECK(glm::distance(run.sim.placementOf(down)->position, spawn.position) > 0.5f);
+}
+
+TEST_CASE("Simulation: a knocked-out avatar facing a wall falls the other way") {
+    // A wall 0.6 m in front of the spawn (yaw 0 faces +Z): the collapse's metre forward would
+    // go through it.
+    const nlohmann::json doc = {
+        {"format", "feint-scene"},
+        {"version", 1},
+        {"name", "wall"},
+        {"bounds", {{"min", {-20, -20}}, {"max", {20, 20}}}},
+        {"objects",
+         {{{"name", "wall"},
+           {"kind", "static"},
+           {"boxes", {{{"part", "body"}, {"min", {-3, 0, 0.6}}, {"max", {3, 2, 0.8}}}}}}}},
+        {"spawns", {{{"name", "start"}, {"position", {0, 0}}}}}};
+    const world::Scene scene = world::Scene::parse(doc, "wall");
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
+    const world::AvatarHandle a = *sim.addAvatar(motion::Placement{});
+    sim.tick();
+    const int collapse = clipNamed("Collapse");
+    CHECK(world::firstCollidingFrame(scene, test::defaultVolumes(), collapse, motion::Placement{},
+                                     sim.world().time(), 0,
+                                     test::defaultLibrary().clip(collapse).frameCount()));
+    REQUIRE(sim.knockOut(a, collapse));
+    const motion::MotionSegment& fall = sim.world().avatar(a)->segments.back();
+    CHECK(std::abs(std::abs(fall.placement.yaw) - 1.5707963f) < 1e-3f);
+    CHECK_FALSE(world::firstCollidingFrame(scene, test::defaultVolumes(), collapse, fall.placement,
+                                           fall.start_time_s, 0,
+                                           test::defaultLibrary().clip(collapse).frameCount()));
 }
