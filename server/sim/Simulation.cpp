@@ -1,10 +1,9 @@
 #include "sim/Simulation.h"
 
-#include "world/AvatarCollision.h"
-
 #include "motion/SegmentPlayback.h"
 #include "planner/RocketIndex.h"
 #include "sim/CommandDirection.h"
+#include "world/AvatarCollision.h"
 #include "world/Scene.h"
 
 #include <algorithm>
