@@ -2,8 +2,9 @@
 // counted by the server, the spectator's tree overlay. Screenshots go to the artefacts folder.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
+import { pngChunks } from './apng.js';
 import {
-  distinctColours, launchBrowser, metric, missingPrerequisite, newPage, screenshot, startServer, waitFor,
+  captureAnimation, distinctColours, launchBrowser, metric, missingPrerequisite, newPage, screenshot, startServer, waitFor,
 } from './harness.js';
 
 const skip = missingPrerequisite();
@@ -110,6 +111,26 @@ test('a shooter\'s click fires a rocket the server counts', { skip: skip || fals
   assert.ok(afterCount >= (Number.isNaN(before) ? 0 : before) + 1, `player rockets ${before} -> ${afterCount}`);
   await page.waitForTimeout(150);
   await screenshot(page, 'shooter');
+  assert.deepEqual(page.errors, []);
+  await page.close();
+});
+
+test('a spectator following an avatar under the launchers\' rockets: an animated capture', { skip: skip || false }, async () => {
+  const page = await newPage(browser);
+  await page.goto(`${server.url}?room=arena_crowd&role=spectator&name=camera&follow=4`);
+  await joined(page);
+  await waitFor(page, () => window.feint.following === 4 && window.feint.stats.frames > 5,
+    undefined, 'the page to follow avatar 4');
+  // A rocket in flight at the followed avatar's part of the crowd, so the capture shows a dodge.
+  await waitFor(page, () => window.feint.room.rockets.size > 0, undefined, 'a rocket in flight', 30000);
+  // Closer: the orbit camera's wheel zoom, about the followed avatar.
+  await page.mouse.move(320, 200);
+  for (let i = 0; i < 4; ++i) await page.mouse.wheel(0, -250);
+  const frames = 24;
+  const apng = await captureAnimation(page, 'dodging', frames, 125, { x: 140, y: 80, width: 360, height: 160 });
+  const chunks = pngChunks(apng);
+  assert.equal(chunks.filter((c) => c.type === 'fcTL').length, frames);
+  assert.equal(chunks[1].type, 'acTL');
   assert.deepEqual(page.errors, []);
   await page.close();
 });

@@ -8,6 +8,7 @@ import { existsSync, mkdirSync, writeFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
+import { encodeApng } from './apng.js';
 
 const webDir = fileURLToPath(new URL('../../', import.meta.url));
 /** The repository root. */
@@ -209,6 +210,26 @@ export async function screenshot(page, name) {
   const png = await page.screenshot({ type: 'png' });
   writeFileSync(path.join(ARTIFACTS_DIR, `${name}.png`), png);
   return png;
+}
+
+/**
+ * Saves an animated capture (APNG, test/browser/apng.js) of `frames` screenshots taken
+ * `intervalMs` apart (of the page's `clip` region, if given) under the artefacts folder as
+ * NAME.png; returns its bytes.
+ */
+export async function captureAnimation(page, name, frames, intervalMs, clip = undefined) {
+  const shots = [];
+  for (let i = 0; i < frames; ++i) {
+    const started = Date.now();
+    shots.push(await page.screenshot({ type: 'png', clip }));
+    // Paced on the wall clock, as the page plays: the capture shows the motion at its speed.
+    const left = intervalMs - (Date.now() - started);
+    if (left > 0) await page.waitForTimeout(left);
+  }
+  mkdirSync(ARTIFACTS_DIR, { recursive: true });
+  const apng = encodeApng(shots, intervalMs);
+  writeFileSync(path.join(ARTIFACTS_DIR, `${name}.png`), apng);
+  return apng;
 }
 
 /** Distinct colours in a PNG, counted by the page's own image decoder (quantised to 4 bits). */
