@@ -12,17 +12,51 @@ import { PART_COUNT, STANDARD_SKELETON } from './skeleton.js';
  * {positions: 3 per vertex, parts: the part per vertex, indices: triangles, outward CCW}.
  */
 export function figureTemplate(skeleton = STANDARD_SKELETON) {
-  const positions = new Float32Array(PART_COUNT * 8 * 3);
-  const parts = new Float32Array(PART_COUNT * 8);
+  return boxesTemplate(skeleton.map((s, part) => ({ part, center: s.box_center, half: s.box_half })));
+}
+
+// The coarser figures of the far levels of detail (poseRate.js crowdLevel), boxes in the frame
+// of a part's joint of the standard skeleton. Level 1, 11 boxes: the pelvis box reaches up over
+// the abdomen (y -0.09 .. 0.3), each forearm down over its hand (0 .. -0.42), each shin down over
+// its foot (0 .. -0.47); level 2, 6 boxes: the trunk on the pelvis (y -0.09 .. 0.56, up to the
+// neck), the head, each arm on its upper arm down to the fingers (0 .. -0.72), each leg on its
+// thigh down to the sole (0 .. -0.91).
+const box = (part, center, half) => ({ part, center, half });
+const LEVEL_BOXES = [
+  null,
+  [
+    box(0, [0, 0.105, 0], [0.16, 0.195, 0.1]), box(2, [0, 0.13, 0], [0.18, 0.13, 0.11]),
+    box(3, [0, 0.125, 0.01], [0.09, 0.125, 0.1]),
+    box(4, [0, -0.15, 0], [0.05, 0.15, 0.05]), box(5, [0, -0.21, 0], [0.04, 0.21, 0.04]),
+    box(7, [0, -0.15, 0], [0.05, 0.15, 0.05]), box(8, [0, -0.21, 0], [0.04, 0.21, 0.04]),
+    box(10, [0, -0.22, 0], [0.07, 0.22, 0.07]), box(11, [0, -0.235, 0.02], [0.05, 0.235, 0.06]),
+    box(13, [0, -0.22, 0], [0.07, 0.22, 0.07]), box(14, [0, -0.235, 0.02], [0.05, 0.235, 0.06]),
+  ],
+  [
+    box(0, [0, 0.235, 0], [0.17, 0.325, 0.105]), box(3, [0, 0.125, 0.01], [0.09, 0.125, 0.1]),
+    box(4, [0, -0.36, 0], [0.045, 0.36, 0.045]), box(7, [0, -0.36, 0], [0.045, 0.36, 0.045]),
+    box(10, [0, -0.455, 0], [0.06, 0.455, 0.06]), box(13, [0, -0.455, 0], [0.06, 0.455, 0.06]),
+  ],
+];
+
+/** The figure drawn at a level of detail: 0 the 16 boxes, 1 11 boxes, 2 6 boxes. */
+export function levelTemplate(level) {
+  return level === 0 ? figureTemplate() : boxesTemplate(LEVEL_BOXES[level]);
+}
+
+/** Boxes ({part, center, half}, in the part's joint frame) as a template, 8 corners a box. */
+export function boxesTemplate(boxes) {
+  const positions = new Float32Array(boxes.length * 8 * 3);
+  const parts = new Float32Array(boxes.length * 8);
   const indices = [];
-  for (let p = 0; p < PART_COUNT; ++p) {
-    const { box_center: c, box_half: h } = skeleton[p];
+  for (let p = 0; p < boxes.length; ++p) {
+    const { part, center: c, half: h } = boxes[p];
     for (let k = 0; k < 8; ++k) {
       const v = 8 * p + k;
       positions[3 * v] = c[0] + (k & 1 ? h[0] : -h[0]);
       positions[3 * v + 1] = c[1] + (k & 2 ? h[1] : -h[1]);
       positions[3 * v + 2] = c[2] + (k & 4 ? h[2] : -h[2]);
-      parts[v] = p;
+      parts[v] = part;
     }
     // Each face: axis a, sign s; the corners go round the other two axes (b, c) so that
     // e_b x e_c = e_a faces outward, reversed on the negative side.

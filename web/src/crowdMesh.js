@@ -1,11 +1,20 @@
-// The crowd drawn in two draws whatever its size: one mesh holding every slot's 16 boxes and
-// one holding every slot's health bar, both reading the pose texture (the PoseBuffer's texels,
-// uploaded once per frame) with texelFetch in the vertex shader. The geometry holds the
-// PoseBuffer's capacity of avatars (grown in its chunks); the draw range covers the slots in use.
+// The crowd drawn in four draws whatever its size: one mesh of bodies per level of detail
+// (poseRate.js: the 16-box figure near, coarser ones farther off) and one holding every slot's
+// health bar, all reading the pose texture (the PoseBuffer's texels, uploaded once per frame)
+// with texelFetch in the vertex shader. A body mesh draws the avatars of its level's draw list
+// (written per frame for the avatars in view, in a small float texture, a texel an entry: the
+// slot and its shirt colour, which spares the vertex shader a fetch): its geometry's avatar
+// index is the place in the list, and the draw range covers the list. The geometries
+// hold the PoseBuffer's capacity of avatars (grown in its chunks). A level with no avatar in
+// view draws one hidden entry, so that the draws of a frame stay the same.
 
 import * as THREE from 'three';
-import { barTemplate, crowdGeometry, figureTemplate, indicesPerAvatar } from './crowdGeometry.js';
+import { barTemplate, crowdGeometry, indicesPerAvatar, levelTemplate } from './crowdGeometry.js';
 import { AVATARS_PER_ROW, SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
+import { LEVELS } from './poseRate.js';
+
+/** Entries in a row of the draw-list texture (a power of 2). */
+export const LIST_ROW = 256;
 
 /** GLSL: the pose texture and reading an avatar's texels (slot, texel) from it. */
 export const POSE_FETCH_GLSL = /* glsl */`
@@ -29,14 +38,17 @@ const TROUSERS = new THREE.Color(0x2f3d5c);
 const BAR_BACKGROUND = new THREE.Color(0x202020);
 
 const BODY_VERTEX = /* glsl */`
-int crowdSlot = int(crowdAvatar + 0.5);
+int crowdAt = int(crowdAvatar + 0.5) + crowdListStart;
+vec4 crowdEntry = texelFetch(crowdList, ivec2(crowdAt & ${LIST_ROW - 1}, crowdAt >> ${Math.log2(LIST_ROW)}), 0);
+float crowdListed = crowdEntry.x;
+int crowdSlot = int(max(crowdListed, 0.0) + 0.5);
 int crowdP = int(crowdPart + 0.5);
 vec4 crowdJoint = crowdTexel(crowdSlot, 2 * crowdP);
 vec4 crowdQ = crowdTexel(crowdSlot, 2 * crowdP + 1);
 vec3 transformed = crowdJoint.xyz + crowdRotate(crowdQ, position);
 vCrowdColour = crowdP == 3 || crowdP == 6 || crowdP == 9 ? crowdSkin
-  : crowdP >= 10 ? crowdTrousers : crowdTexel(crowdSlot, ${SHIRT_TEXEL}).rgb;
-bool crowdHidden = crowdJoint.w < 0.5;
+  : crowdP >= 10 ? crowdTrousers : crowdEntry.yzw;
+bool crowdHidden = crowdJoint.w < 0.5 || crowdListed < 0.0;
 `;
 
 // The bar above the head (the head's joint + 0.45 m), facing the camera: the background 0.8 m
@@ -71,15 +83,19 @@ vec3 crowdSrgbToLinear(vec3 c) {
 }
 `;
 
-function bodyMaterial(poseUniform) {
+function bodyMaterial(poseUniform, listUniform, listStart) {
   const material = new THREE.MeshLambertMaterial({ flatShading: true });
   material.onBeforeCompile = (shader) => {
     shader.uniforms.crowdPose = poseUniform;
+    shader.uniforms.crowdList = listUniform;
+    shader.uniforms.crowdListStart = listStart;
     shader.uniforms.crowdSkin = { value: SKIN };
     shader.uniforms.crowdTrousers = { value: TROUSERS };
     shader.vertexShader = shader.vertexShader
       .replace('#include <common>', `#include <common>
 ${POSE_FETCH_GLSL}
+uniform highp sampler2D crowdList;
+uniform int crowdListStart;
 uniform vec3 crowdSkin;
 uniform vec3 crowdTrousers;
 varying vec3 vCrowdColour;`)
@@ -115,21 +131,30 @@ varying vec3 vCrowdColour;`)
   return material;
 }
 
-const FIGURE = figureTemplate();
+const FIGURES = Array.from({ length: LEVELS }, (_, level) => levelTemplate(level));
 const BAR = barTemplate();
 
-/** The crowd's bodies and health bars, drawn from a PoseBuffer. */
+/** The crowd's bodies (a mesh per level of detail) and health bars, drawn from a PoseBuffer. */
 export class CrowdMesh {
   constructor(scene, poses) {
     this.m_scene = scene;
     this.m_poses = poses;
     this.m_capacity = 0;
     this.m_texture = null;
+    this.m_listTexture = null;
     /** The pose texture's uniform, shared with the labels. */
     this.poseUniform = { value: null };
-    this.m_body = new THREE.Mesh(new THREE.BufferGeometry(), bodyMaterial(this.poseUniform));
+    this.m_listUniform = { value: null };
+    this.m_listStarts = FIGURES.map(() => ({ value: 0 }));
+    /**
+     * The draw lists, 4 floats an entry (slot, shirt r, g, b): level L's entries from
+     * L x capacity on (written by the caller each frame, counts passed to update()).
+     */
+    this.lists = new Float32Array(0);
+    this.m_bodies = FIGURES.map((_, level) => new THREE.Mesh(new THREE.BufferGeometry(),
+      bodyMaterial(this.poseUniform, this.m_listUniform, this.m_listStarts[level])));
     this.m_bars = new THREE.Mesh(new THREE.BufferGeometry(), barMaterial(this.poseUniform));
-    for (const mesh of [this.m_body, this.m_bars]) {
+    for (const mesh of [...this.m_bodies, this.m_bars]) {
       mesh.frustumCulled = false;
       mesh.visible = false;
       scene.add(mesh);
@@ -137,32 +162,54 @@ export class CrowdMesh {
     this.m_bars.renderOrder = 2;
   }
 
-  /** Rebuilds geometry and texture when the PoseBuffer has grown. */
+  /** Rebuilds geometry and textures when the PoseBuffer has grown. */
   fit() {
     const poses = this.m_poses;
     if (poses.capacity === this.m_capacity) return;
-    this.m_body.geometry.dispose();
+    const capacity = poses.capacity;
+    this.m_bodies.forEach((mesh, level) => {
+      mesh.geometry.dispose();
+      mesh.geometry = crowdGeometry(FIGURES[level], capacity);
+      this.m_listStarts[level].value = level * capacity;
+    });
     this.m_bars.geometry.dispose();
-    this.m_body.geometry = crowdGeometry(FIGURE, poses.capacity);
-    this.m_bars.geometry = crowdGeometry(BAR, poses.capacity);
+    this.m_bars.geometry = crowdGeometry(BAR, capacity);
     this.m_texture?.dispose();
     this.m_texture = new THREE.DataTexture(poses.texels, poses.texels.length / 4 / poses.rows, poses.rows,
       THREE.RGBAFormat, THREE.FloatType);
-    this.m_texture.minFilter = THREE.NearestFilter;
-    this.m_texture.magFilter = THREE.NearestFilter;
-    this.m_texture.generateMipmaps = false;
-    this.poseUniform.value = this.m_texture;
-    this.m_capacity = poses.capacity;
+    this.poseUniform.value = nearest(this.m_texture);
+    this.lists = new Float32Array(4 * LEVELS * capacity).fill(-1);
+    this.m_listTexture?.dispose();
+    this.m_listTexture = new THREE.DataTexture(this.lists, LIST_ROW, this.lists.length / 4 / LIST_ROW,
+      THREE.RGBAFormat, THREE.FloatType);
+    this.m_listUniform.value = nearest(this.m_listTexture);
+    this.m_capacity = capacity;
   }
 
-  /** Uploads this frame's pose texture and draws the slots in use. */
-  update() {
+  /**
+   * Uploads this frame's pose texture and draw lists, and draws counts[L] avatars of level L's
+   * list (one hidden entry when it is empty).
+   */
+  update(counts) {
     this.fit();
     const n = this.m_poses.count;
-    this.m_body.geometry.setDrawRange(0, n * indicesPerAvatar(FIGURE));
+    const capacity = this.m_capacity;
+    this.m_bodies.forEach((mesh, level) => {
+      const k = counts[level];
+      if (k === 0 && capacity > 0) this.lists[4 * level * capacity] = -1;
+      mesh.geometry.setDrawRange(0, Math.max(k, 1) * indicesPerAvatar(FIGURES[level]));
+      mesh.visible = n > 0;
+    });
     this.m_bars.geometry.setDrawRange(0, n * indicesPerAvatar(BAR));
-    this.m_body.visible = n > 0;
     this.m_bars.visible = n > 0;
     if (this.m_texture) this.m_texture.needsUpdate = true;
+    if (this.m_listTexture) this.m_listTexture.needsUpdate = true;
   }
+}
+
+function nearest(texture) {
+  texture.minFilter = THREE.NearestFilter;
+  texture.magFilter = THREE.NearestFilter;
+  texture.generateMipmaps = false;
+  return texture;
 }

@@ -21,3 +21,56 @@ export function poseInterval(distanceM) {
 export function isPoseDue(frame, slot, interval) {
   return ((frame + slot) & (interval - 1)) === 0;
 }
+
+// How finely an avatar is drawn, by its distance from the camera, and whether it is in view.
+// Under a software renderer (SwiftShader) every vertex of the draw range is shaded, clipped or
+// not, so the crowd draws only the avatars in the camera's view, each with the figure of its
+// level: the 16 boxes within LEVEL_REACH_M[0], then 11 boxes (hands and feet folded into the
+// forearms and shins, the abdomen into the pelvis), then 6 (one box for the trunk, each leg and
+// each arm) from LEVEL_REACH_M[1] on. At 640x360 and 70 degrees an avatar 15 m off is 31 pixels
+// tall (a hand 3), one 30 m off 15.
+
+/** Distances (metres) from which an avatar is drawn at level 1, then level 2. */
+export const LEVEL_REACH_M = Object.freeze([15, 30]);
+/** Levels of detail (0: the full figure). */
+export const LEVELS = LEVEL_REACH_M.length + 1;
+/** Radius (metres) of the sphere about the pelvis that holds an avatar in any pose. */
+export const AVATAR_RADIUS_M = 1.3;
+
+/** The level of detail (0, 1 or 2) an avatar at distanceM from the camera is drawn with. */
+export function crowdLevel(distanceM) {
+  // NaN (an avatar never posed) fails every comparison: level 0.
+  let level = 0;
+  while (level < LEVEL_REACH_M.length && distanceM >= LEVEL_REACH_M[level]) ++level;
+  return level;
+}
+
+/**
+ * The six planes of the view frustum of a projection x view matrix (16 numbers, column-major,
+ * as three.js's Matrix4.elements) into out (24 numbers: a, b, c, d per plane, normalised,
+ * a x + b y + c z + d >= 0 inside). Allocates nothing.
+ */
+export function frustumPlanes(m, out) {
+  for (let k = 0; k < 6; ++k) {
+    const row = k >> 1;            // x, y, z planes
+    const sign = k & 1 ? -1 : 1;   // w + row, w - row
+    const a = m[3] + sign * m[row];
+    const b = m[7] + sign * m[row + 4];
+    const c = m[11] + sign * m[row + 8];
+    const d = m[15] + sign * m[row + 12];
+    const len = Math.sqrt(a * a + b * b + c * c) || 1;
+    out[4 * k] = a / len;
+    out[4 * k + 1] = b / len;
+    out[4 * k + 2] = c / len;
+    out[4 * k + 3] = d / len;
+  }
+  return out;
+}
+
+/** Whether the sphere of radius r about (x, y, z) reaches into the frustum of planes (frustumPlanes). */
+export function sphereInView(planes, x, y, z, r) {
+  for (let k = 0; k < 24; k += 4) {
+    if (planes[k] * x + planes[k + 1] * y + planes[k + 2] * z + planes[k + 3] < -r) return false;
+  }
+  return true;
+}

@@ -5,10 +5,12 @@
 import * as THREE from 'three';
 import { createPose, forwardKinematics } from './motion.js';
 import { PART_COUNT } from './skeleton.js';
-import { PoseBuffer } from './poseBuffer.js';
+import { PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
 import { CrowdMesh } from './crowdMesh.js';
 import { CrowdLabels, LABEL_CELLS, labelCodes } from './crowdLabels.js';
-import { isPoseDue, poseInterval } from './poseRate.js';
+import {
+  AVATAR_RADIUS_M, LEVELS, MAX_POSE_INTERVAL, crowdLevel, frustumPlanes, isPoseDue, poseInterval, sphereInView,
+} from './poseRate.js';
 
 const DEG = Math.PI / 180;
 
@@ -114,7 +116,9 @@ export class Stage {
 /**
  * Every avatar of the room, drawn as a crowd in a constant number of draws (CrowdMesh: bodies
  * and health bars; CrowdLabels: names), posed from its segment track at the room time into the
- * PoseBuffer, near avatars every frame and far ones less often (poseRate.js).
+ * PoseBuffer, near avatars every frame and far ones less often (poseRate.js); only the
+ * avatars in the camera's view are drawn, each at the level of detail of its distance (an
+ * avatar out of view is posed every MAX_POSE_INTERVAL frames).
  */
 export class AvatarView {
   constructor(scene) {
@@ -128,6 +132,10 @@ export class AvatarView {
     this.m_colour = new THREE.Color();
     this.m_v = new THREE.Vector3();
     this.m_frame = 0;
+    this.m_viewProjection = new THREE.Matrix4();
+    this.m_planes = new Float64Array(24);
+    /** Avatars of each level of detail drawn in the last frame (in view). */
+    this.levels = new Int32Array(LEVELS);
     /** World pelvis positions by avatar id, updated when the avatar is posed (cameras, picking). */
     this.pelvis = new Map();
     /** World head positions by avatar id. */
@@ -136,8 +144,10 @@ export class AvatarView {
     this.selected = null;
     /** Avatars posed in the last frame (the others kept their pose). */
     this.posed = 0;
-    /** Avatars drawn in the last frame. */
+    /** Avatars with a pose, drawn in the last frame when in the camera's view. */
     this.drawn = 0;
+    /** Avatars in the camera's view in the last frame (drawn, at their level of detail). */
+    this.inView = 0;
   }
 
   /**
@@ -175,12 +185,20 @@ export class AvatarView {
     this.m_labels.written();
   }
 
-  /** Poses the avatars due at room time timeS; returns how many are drawn. */
+  /** Poses the avatars due at room time timeS; returns how many have a pose (drawn when in view). */
   update(room, library, timeS, camera) {
     const poses = this.m_poses;
     const frame = ++this.m_frame;
+    camera.updateMatrixWorld();
+    const planes = frustumPlanes(
+      this.m_viewProjection.multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse).elements, this.m_planes);
     const cx = camera.position.x, cy = camera.position.y, cz = camera.position.z;
     const pos = this.m_positions;
+    const levels = this.levels;
+    levels.fill(0);
+    this.m_mesh.fit();
+    const lists = this.m_mesh.lists;
+    const capacity = poses.capacity;
     let posed = 0;
     let drawn = 0;
     for (const a of room.avatars.values()) {
@@ -188,9 +206,12 @@ export class AvatarView {
       if (slot === undefined) continue;
       const p = 3 * slot;
       const never = poses.posedFrame[slot] < 0;
-      const dx = poses.pelvis[p] - cx, dy = poses.pelvis[p + 1] - cy, dz = poses.pelvis[p + 2] - cz;
+      const px = poses.pelvis[p], py = poses.pelvis[p + 1], pz = poses.pelvis[p + 2];
+      const dx = px - cx, dy = py - cy, dz = pz - cz;
       const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
-      if ((never || isPoseDue(frame, slot, poseInterval(d))) && a.track.poseAt(library, timeS, this.m_pose)) {
+      const seen = sphereInView(planes, px, py, pz, AVATAR_RADIUS_M);
+      const interval = seen ? poseInterval(d) : MAX_POSE_INTERVAL;
+      if ((never || isPoseDue(frame, slot, interval)) && a.track.poseAt(library, timeS, this.m_pose)) {
         forwardKinematics(this.m_pose, pos, this.m_rotations);
         poses.writePose(slot, pos, this.m_rotations, frame);
         this.pelvis.get(a.id)?.set(pos[0], pos[1], pos[2]);
@@ -204,12 +225,27 @@ export class AvatarView {
       } else {
         poses.writeLook(slot, this.m_shirts[p], this.m_shirts[p + 1], this.m_shirts[p + 2], health);
       }
-      if (poses.drawn(slot)) ++drawn;
+      if (!poses.drawn(slot)) continue;
+      ++drawn;
+      // In view and level by the pelvis as now posed (a new avatar's first pose included).
+      const qx = poses.pelvis[p], qy = poses.pelvis[p + 1], qz = poses.pelvis[p + 2];
+      if (!sphereInView(planes, qx, qy, qz, AVATAR_RADIUS_M)) continue;
+      const ex = qx - cx, ey = qy - cy, ez = qz - cz;
+      const level = crowdLevel(Math.sqrt(ex * ex + ey * ey + ez * ez));
+      const e = 4 * (level * capacity + levels[level]++);
+      const t = 4 * (slot * TEXELS_PER_AVATAR + SHIRT_TEXEL);
+      lists[e] = slot;
+      lists[e + 1] = poses.texels[t];
+      lists[e + 2] = poses.texels[t + 1];
+      lists[e + 3] = poses.texels[t + 2];
     }
-    this.m_mesh.update();
+    this.m_mesh.update(levels);
     this.m_labels.update(poses.count);
     this.posed = posed;
     this.drawn = drawn;
+    let inView = 0;
+    for (let level = 0; level < LEVELS; ++level) inView += levels[level];
+    this.inView = inView;
     return drawn;
   }
 

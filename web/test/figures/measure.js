@@ -82,11 +82,13 @@ async function browserFigure(browser, server, n, seconds) {
   const b = await page.evaluate(() => ({
     frames: window.feint.stats.frames, t: performance.now(), pose_ms: window.feint.stats.pose_ms,
     avatars: window.feint.room.avatars.size, drawn: window.feint.avatarsDrawn, gl: window.glDraws.frame,
+    inView: window.feint.avatars.inView, levels: Array.from(window.feint.avatars.levels ?? []),
   }));
   await screenshot(page, `figures-${n}-avatars`);
   await page.close();
   return {
     avatars: b.avatars, fps: (1000 * (b.frames - a.frames)) / (b.t - a.t), pose_ms: b.pose_ms, gl: b.gl, drawn: b.drawn,
+    inView: b.inView, levels: b.levels,
   };
 }
 
@@ -152,7 +154,8 @@ try {
       }
       const r = await browserFigure(browser, server, n, 5);
       console.log(`chromium 640x360, ${r.avatars} avatars (fill to ${n}, ${r.drawn ?? '?'} drawn): ` +
-        `${r.fps.toFixed(1)} frames/s, ${r.gl.calls} WebGL draw calls a frame (${r.gl.draws} draws in SwiftShader), ` +
+        `${r.fps.toFixed(1)} frames/s, ${r.inView ?? '?'} in view (by level of detail ${r.levels.join(' / ')}), ` +
+        ` ${r.gl.calls} WebGL draw calls a frame (${r.gl.draws} draws in SwiftShader), ` +
         `JS posing ${r.pose_ms.toFixed(2)} ms per frame`);
     } finally {
       await server.stop();

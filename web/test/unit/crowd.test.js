@@ -1,13 +1,17 @@
 // The crowd's pure parts: the merged figure geometry (src/crowdGeometry.js), the pose buffer's
-// slots and texel layout (src/poseBuffer.js), the far-posing rule (src/poseRate.js) and the
-// label glyph codes (src/crowdLabels.js).
+// slots and texel layout (src/poseBuffer.js), the far-posing rule, the levels of detail and the
+// view test (src/poseRate.js) and the label glyph codes (src/crowdLabels.js).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { barTemplate, crowdGeometry, figureTemplate, labelTemplate } from '../../src/crowdGeometry.js';
+import * as THREE from 'three';
+import { barTemplate, crowdGeometry, figureTemplate, labelTemplate, levelTemplate } from '../../src/crowdGeometry.js';
 import {
   AVATARS_PER_ROW, CAPACITY_CHUNK, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
 } from '../../src/poseBuffer.js';
-import { EVERY_FRAME_WITHIN_M, MAX_POSE_INTERVAL, isPoseDue, poseInterval } from '../../src/poseRate.js';
+import {
+  AVATAR_RADIUS_M, EVERY_FRAME_WITHIN_M, LEVEL_REACH_M, LEVELS, MAX_POSE_INTERVAL, crowdLevel, frustumPlanes, isPoseDue,
+  poseInterval, sphereInView,
+} from '../../src/poseRate.js';
 import { LABEL_CELLS, labelCodes } from '../../src/crowdLabels.js';
 import { PART_COUNT, STANDARD_SKELETON } from '../../src/skeleton.js';
 
@@ -133,4 +137,87 @@ test('label codes: centred ASCII, other characters as ?, blanks 0, cut to the ce
   assert.equal(out[Math.floor((LABEL_CELLS - 1) / 2)], 63);
   labelCodes('x'.repeat(40), out);
   assert.deepEqual(Array.from(out.subarray(0, LABEL_CELLS)), new Array(LABEL_CELLS).fill(120));
+});
+
+// Every triangle of a template faces away from its box's centre, and its three corners are of one part.
+function assertOutward(t) {
+  const at = (i) => [t.positions[3 * i], t.positions[3 * i + 1], t.positions[3 * i + 2]];
+  for (let f = 0; f < t.indices.length; f += 3) {
+    const box = Math.floor(t.indices[f] / 8);
+    const centre = [0, 1, 2].map((k) => {
+      let sum = 0;
+      for (let v = 8 * box; v < 8 * box + 8; ++v) sum += t.positions[3 * v + k];
+      return sum / 8;
+    });
+    const [a, b, c] = [at(t.indices[f]), at(t.indices[f + 1]), at(t.indices[f + 2])];
+    const u = [b[0] - a[0], b[1] - a[1], b[2] - a[2]];
+    const w = [c[0] - a[0], c[1] - a[1], c[2] - a[2]];
+    const n = [u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]];
+    const out = [a[0] - centre[0], a[1] - centre[1], a[2] - centre[2]];
+    assert.ok(n[0] * out[0] + n[1] * out[1] + n[2] * out[2] > 0, `triangle ${f / 3} faces inward`);
+    assert.ok(t.parts[t.indices[f]] === t.parts[t.indices[f + 1]] && t.parts[t.indices[f]] === t.parts[t.indices[f + 2]]);
+    assert.ok(Math.floor(t.indices[f + 1] / 8) === box && Math.floor(t.indices[f + 2] / 8) === box);
+  }
+}
+
+test('the far levels draw coarser figures: 16, 11 and 6 boxes, 8 corners each, facing outward', () => {
+  assert.equal(LEVELS, 3);
+  const boxes = [16, 11, 6];
+  assert.deepEqual(Array.from(levelTemplate(0).positions), Array.from(figureTemplate().positions));
+  for (let level = 0; level < LEVELS; ++level) {
+    const t = levelTemplate(level);
+    assert.equal(t.parts.length, boxes[level] * 8);
+    assert.equal(t.indices.length, boxes[level] * 36);
+    assertOutward(t);
+    const parts = new Set(t.parts);
+    for (const p of parts) assert.ok(Number.isInteger(p) && p >= 0 && p < PART_COUNT);
+    // The trunk's pelvis box and the head are in every level.
+    assert.ok(parts.has(0) && parts.has(3));
+  }
+  // Level 2's trunk reaches from the pelvis box's bottom to the chest's top (0.56 m above the pelvis joint).
+  const trunk = levelTemplate(2);
+  const ys = Array.from({ length: 8 }, (_, k) => trunk.positions[3 * k + 1]);
+  assert.ok(Math.abs(Math.min(...ys) + 0.09) < 1e-6 && Math.abs(Math.max(...ys) - 0.56) < 1e-6);
+});
+
+test('the level of detail grows with the distance: 16 boxes near, coarser from each reach on', () => {
+  assert.deepEqual(LEVEL_REACH_M, [15, 30]);
+  assert.equal(crowdLevel(0), 0);
+  assert.equal(crowdLevel(LEVEL_REACH_M[0] - 0.01), 0);
+  assert.equal(crowdLevel(LEVEL_REACH_M[0]), 1);
+  assert.equal(crowdLevel(LEVEL_REACH_M[1] - 0.01), 1);
+  assert.equal(crowdLevel(LEVEL_REACH_M[1]), 2);
+  assert.equal(crowdLevel(1e6), 2);
+  assert.equal(crowdLevel(NaN), 0);
+  // Near avatars are posed every frame and drawn in full.
+  assert.ok(LEVEL_REACH_M[0] >= EVERY_FRAME_WITHIN_M);
+});
+
+test('the view test keeps the avatars in the camera\'s frustum and agrees with three.js', () => {
+  const camera = new THREE.PerspectiveCamera(70, 640 / 360, 0.05, 500);
+  camera.position.set(0, 1.7, 30);
+  camera.lookAt(0, 1, 0);
+  camera.updateMatrixWorld();
+  const m = new THREE.Matrix4().multiplyMatrices(camera.projectionMatrix, camera.matrixWorldInverse);
+  const planes = frustumPlanes(m.elements, new Float64Array(24));
+  for (let k = 0; k < 6; ++k) assert.ok(Math.abs(Math.hypot(planes[4 * k], planes[4 * k + 1], planes[4 * k + 2]) - 1) < 1e-9);
+  const r = AVATAR_RADIUS_M;
+  assert.equal(sphereInView(planes, 0, 1, 0, r), true);         // straight ahead
+  assert.equal(sphereInView(planes, 0, 1, 35, r), false);       // behind the camera
+  assert.equal(sphereInView(planes, 0, 1, 31, r), true);        // just behind, but its sphere reaches the near plane
+  assert.equal(sphereInView(planes, 60, 1, 25, r), false);      // far to the right
+  assert.equal(sphereInView(planes, 0, 1, -480, r), false);     // beyond the far plane (500 m)
+  // Against three.js's Frustum on a grid of spheres.
+  const frustum = new THREE.Frustum().setFromProjectionMatrix(m);
+  const sphere = new THREE.Sphere(new THREE.Vector3(), r);
+  let inside = 0;
+  for (let x = -60; x <= 60; x += 3) {
+    for (let z = -60; z <= 60; z += 3) {
+      sphere.center.set(x, 1, z);
+      const ours = sphereInView(planes, x, 1, z, r);
+      assert.equal(ours, frustum.intersectsSphere(sphere), `sphere at (${x}, 1, ${z})`);
+      if (ours) ++inside;
+    }
+  }
+  assert.ok(inside > 100 && inside < 41 * 41);
 });
