@@ -406,7 +406,12 @@ void Simulation::reserve(std::size_t i, std::size_t first, const std::vector<std
     world::AvatarForecast::appendWayToRest(m_library, *m_stops, m_reserve_motion,
                                            m_forecast.time() + world::AvatarForecast::kMaxWindowS);
     const bool taken = only != nullptr;  // keepReservationsApart took it already
-    if (m_forecast.firstContact(m_overlaps.grid(), i, m_reserve_motion, only)) {
+    // A clip with no way to rest (every clip of a graph whose resting clip is cut into pieces
+    // that play on one another, none its own successor: the exits graph's) has nothing to play
+    // instead: it keeps what it chose, as overriding would leave it fewer clips than it chose,
+    // or none.
+    if (m_stops->reachesRest(before.clip) &&
+        m_forecast.firstContact(m_overlaps.grid(), i, m_reserve_motion, only)) {
         // Its old reservation is clear (every commit since kept clear of it): play its way to
         // rest instead, as many clips as it chose.
         const std::size_t chosen = a.prepared.size() - first;

@@ -3,6 +3,7 @@
 
 #include "SceneFixture.h"
 
+#include "motion/MotionGraph.h"
 #include "sim/CrossingGroups.h"
 #include "sim/Simulation.h"
 
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <memory>
 #include <string>
 #include <utility>
 
@@ -174,18 +176,26 @@ struct Crossing {
     std::int64_t crossings = 0;      ///< walks' ends reached (sim::CrossingGroups)
     std::int64_t overrides = 0;      ///< clips replaced by a way to rest (same-tick choices)
     std::int64_t stops = 0;          ///< commits that took the way to rest, nothing being clear
+    std::int64_t unqueued = 0;       ///< avatars with no next clip due at the end
 };
 
 // Two groups of 20 (4 abreast, 5 deep, 1.5 m apart) walking head-on through each other in the
-// open field, and back, 40 nodes a tick; `threads` workers beside the tick's own.
-Crossing crossGroups(bool reserve, double seconds, std::size_t threads = 0) {
+// open field, and back, 40 nodes a tick; `threads` workers beside the tick's own; the thesis'
+// graph, or `graph` (its pieces with `volumes`).
+Crossing crossGroups(bool reserve, double seconds, std::size_t threads = 0,
+                     const motion::MotionGraph* graph = nullptr,
+                     const world::ClipVolumes* volumes = nullptr) {
     const world::Scene& scene = openField();
     sim::SimulationSettings settings;
     settings.planner_threads = threads;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = true;
     settings.planner.avoid_avatars_reserve = reserve;
-    sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
+    std::unique_ptr<sim::Simulation> made =
+        graph != nullptr ? std::make_unique<sim::Simulation>(scene, *graph, *volumes, settings)
+                         : std::make_unique<sim::Simulation>(scene, test::defaultLibrary(),
+                                                             test::defaultVolumes(), settings);
+    sim::Simulation& sim = *made;
     sim::CrossingGroups groups(sim, sim::CrossingGroups::Settings{}, {0.0f, 0.0f}, scene.forward());
     Crossing c;
     while (sim.world().time() < seconds) {
@@ -197,6 +207,7 @@ Crossing crossGroups(bool reserve, double seconds, std::size_t threads = 0) {
     c.crossings = groups.crossings();
     for (const auto h : groups.avatars()) {
         c.stops += sim.tree(h)->counters().reserve_stops;
+        c.unqueued += sim.world().nextSegmentTime(h) ? 0 : 1;
     }
     return c;
 }
@@ -226,4 +237,21 @@ TEST_CASE("Avoid avatars: the crossing comes out the same on worker threads as o
     CHECK(pooled.overrides == alone.overrides);
     CHECK(pooled.stops == alone.stops);
     CHECK(alone.crossings > 0);
+}
+
+TEST_CASE("Avoid avatars: reservations in the exits graph, whose clips have no way to rest") {
+    // The exits graph cuts Stand into pieces that play on one another, none its own successor:
+    // StopPaths finds no resting clip, so no clip has a way to rest. An avatar whose late
+    // commit met a neighbour's reservation used to have its clip replaced by a way to rest of
+    // no clips, leaving it nothing to play (an erase from an empty list, and the lab's crossing
+    // run over the exits graph crashed); it plays what it chose instead.
+    motion::MotionGraphSettings exits;
+    exits.kind = motion::MotionGraphKind::Exits;
+    const motion::MotionGraph graph(test::defaultLibrary(), exits);
+    const world::ClipVolumes volumes(graph.pieces());
+    const Crossing c = crossGroups(true, 20.0, 0, &graph, &volumes);
+    INFO(c.overlap_ticks << " avatar-ticks inside, " << c.crossings << " crossings, " << c.overrides
+                         << " overrides");
+    CHECK(c.overrides == 0);  // nothing to play instead
+    CHECK(c.unqueued == 0);   // every avatar still has its next clip
 }
