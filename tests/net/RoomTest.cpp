@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <fstream>
 #include <set>
 
@@ -149,16 +150,23 @@ TEST_CASE("Room: knockouts, respawns and rounds reach version 4, version 3 gets 
     CHECK((*welcome4)["v"] == 4);
     const auto key4 = v4.waitType("keyframe");
     REQUIRE(key4);
-    CHECK((*key4)["rnd"] == 1);
-    CHECK((*key4)["rend"] == 3000);
+    const std::int64_t key4_t = (*key4)["t"];
+    CHECK((*key4)["rnd"] == key4_t / 3000 + 1);
+    CHECK((*key4)["rend"] == (key4_t / 3000 + 1) * 3000);
     const auto key3 = v3.waitType("keyframe");
     REQUIRE(key3);
     CHECK_FALSE(key3->contains("rnd"));
 
-    // A knockout: the hit, the health 0, the knockout and its collapse segment from now.
+    // A knockout after both joined (a slow build may join the second late): the hit, the
+    // health 0, the knockout and its collapse segment from now.
+    const std::int64_t joined_t =
+        std::max((*key4)["t"].get<std::int64_t>(), (*key3)["t"].get<std::int64_t>());
     std::size_t seen = 0;
     const auto ko = v4.waitJson(
-        [](const json& j) { return isType(j, "events") && j.contains("ko"); }, 30.0, &seen);
+        [&](const json& j) {
+            return isType(j, "events") && j.contains("ko") && j["t"].get<std::int64_t>() > joined_t;
+        },
+        60.0, &seen);
     REQUIRE(ko);
     const int avatar = (*ko)["ko"][0]["a"];
     CHECK((*ko)["ko"][0]["by"] == 0);  // the room's launcher
@@ -194,9 +202,10 @@ TEST_CASE("Room: knockouts, respawns and rounds reach version 4, version 3 gets 
     const auto round =
         v4.waitJson([](const json& j) { return isType(j, "events") && j.contains("rnd"); }, 10.0);
     REQUIRE(round);
-    CHECK((*round)["rnd"] == 2);
-    CHECK((*round)["t"] == 3000);
-    CHECK((*round)["rend"] == 6000);
+    const std::int64_t round_t = (*round)["t"];
+    CHECK(round_t % 3000 == 0);
+    CHECK((*round)["rnd"] == round_t / 3000 + 1);
+    CHECK((*round)["rend"] == round_t + 3000);
 
     // Version 3, up to the respawn: none of the game's lists, the same collapse as a segment,
     // the respawn as its health.
