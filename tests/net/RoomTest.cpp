@@ -143,10 +143,12 @@ TEST_CASE("Room: knockouts, respawns and rounds reach version 4, version 3 gets 
              {"v", json::array({1, 2, 3, 4})},
              {"role", "spectator"},
              {"room", room}});
-    v3.send(
-        {{"type", "hello"}, {"v", json::array({1, 2, 3})}, {"role", "spectator"}, {"room", room}});
     const auto welcome4 = v4.waitType("welcome");
     REQUIRE(welcome4);
+    // One hello after the other: two test clients sending at once race on websocketpp's
+    // frame header code (a static of its byte-order helper), which ThreadSanitizer reports.
+    v3.send(
+        {{"type", "hello"}, {"v", json::array({1, 2, 3})}, {"role", "spectator"}, {"room", room}});
     CHECK((*welcome4)["v"] == 4);
     const auto key4 = v4.waitType("keyframe");
     REQUIRE(key4);
