@@ -388,33 +388,21 @@ std::vector<protocol::Keyframe> splitKeyframe(const protocol::Keyframe& keyframe
             parts.back().segments.push_back(*s);
         }
     }
-    std::size_t at = 0;
-    for (const protocol::RocketLaunched& r : keyframe.rockets) {
-        while (parts[at].rockets.size() >= protocol::kMaxKeyframeRockets) {
-            if (++at == parts.size()) {
-                open();
+    // Rockets, players and scores fill the first parts, each list within its limit.
+    const auto fill = [&](const auto& items, auto list, std::size_t limit) {
+        std::size_t at = 0;
+        for (const auto& item : items) {
+            while ((parts[at].*list).size() >= limit) {
+                if (++at == parts.size()) {
+                    open();
+                }
             }
+            (parts[at].*list).push_back(item);
         }
-        parts[at].rockets.push_back(r);
-    }
-    at = 0;
-    for (const protocol::PlayerJoined& p : keyframe.players) {
-        while (parts[at].players.size() >= protocol::kMaxKeyframePlayers) {
-            if (++at == parts.size()) {
-                open();
-            }
-        }
-        parts[at].players.push_back(p);
-    }
-    at = 0;
-    for (const protocol::PlayerScore& p : keyframe.scores) {
-        while (parts[at].scores.size() >= protocol::kMaxKeyframePlayers) {
-            if (++at == parts.size()) {
-                open();
-            }
-        }
-        parts[at].scores.push_back(p);
-    }
+    };
+    fill(keyframe.rockets, &protocol::Keyframe::rockets, protocol::kMaxKeyframeRockets);
+    fill(keyframe.players, &protocol::Keyframe::players, protocol::kMaxKeyframePlayers);
+    fill(keyframe.scores, &protocol::Keyframe::scores, protocol::kMaxKeyframePlayers);
     // The round with part 0, which replaces the client's state.
     parts.front().round = keyframe.round;
     parts.front().round_end_ms = keyframe.round_end_ms;

@@ -34,7 +34,8 @@ export function pngChunks(png) {
   return chunks;
 }
 
-function chunk(type, data) {
+/** One PNG chunk: length, type, data and the CRC over type and data. */
+export function chunk(type, data) {
   const head = Buffer.alloc(8);
   head.writeUInt32BE(data.length, 0);
   head.write(type, 4, 'latin1');
