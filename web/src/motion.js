@@ -243,15 +243,14 @@ export function sampleClip(clip, frame, out) {
 
 const scratchCurrent = createPose();
 const scratchPrevious = createPose();
-const scratchSample = createPose();
 const restPose = createPose();
 restPose[1] = STANDING_ROOT_HEIGHT_M;
 
 function placedSample(library, segment, timeS, out) {
   const clip = library.clips.get(segment.clip);
   if (!clip) return placePose(segment.x_m, segment.z_m, segment.yaw_rad, restPose, out);
-  sampleClip(clip, (timeS - segment.start_time_s) * library.fps, scratchSample);
-  return placePose(segment.x_m, segment.z_m, segment.yaw_rad, scratchSample, out);
+  sampleClip(clip, (timeS - segment.start_time_s) * library.fps, out);
+  return placePose(segment.x_m, segment.z_m, segment.yaw_rad, out, out);  // in place
 }
 
 /**
@@ -262,11 +261,11 @@ function placedSample(library, segment, timeS, out) {
 export function segmentPose(library, current, previous, timeS, out) {
   const f = (timeS - current.start_time_s) * library.fps;
   if (previous && f < 0) return placedSample(library, previous, timeS, out);
-  placedSample(library, current, timeS, scratchCurrent);
   const n = current.blend_frames ?? library.blendFrames;
   // A clip going on (the previous clip's goes_on) plays the same frames: nothing to blend.
   const goesOn = previous && library.clips.get(previous.clip)?.goesOn === current.clip;
-  if (!previous || f >= n || goesOn) return copyPose(scratchCurrent, out);
+  if (!previous || f >= n || goesOn) return placedSample(library, current, timeS, out);
+  placedSample(library, current, timeS, scratchCurrent);
   placedSample(library, previous, timeS, scratchPrevious);
   return blendPoses(scratchPrevious, scratchCurrent, Math.fround(f / n), out);
 }

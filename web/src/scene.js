@@ -211,12 +211,14 @@ export class AvatarView {
       const d = Math.sqrt(dx * dx + dy * dy + dz * dz);
       const seen = sphereInView(planes, px, py, pz, AVATAR_RADIUS_M);
       const interval = seen ? poseInterval(d) : MAX_POSE_INTERVAL;
+      let moved = false;
       if ((never || isPoseDue(frame, slot, interval)) && a.track.poseAt(library, timeS, this.m_pose)) {
         forwardKinematics(this.m_pose, pos, this.m_rotations);
         poses.writePose(slot, pos, this.m_rotations, frame);
         this.pelvis.get(a.id)?.set(pos[0], pos[1], pos[2]);
         this.head.get(a.id)?.set(pos[9], pos[10] + 0.3, pos[11]);
         ++posed;
+        moved = true;
       }
       const health = a.health / a.max_health;
       if (a.id === this.selected) {
@@ -227,11 +229,18 @@ export class AvatarView {
       }
       if (!poses.drawn(slot)) continue;
       ++drawn;
-      // In view and level by the pelvis as now posed (a new avatar's first pose included).
-      const qx = poses.pelvis[p], qy = poses.pelvis[p + 1], qz = poses.pelvis[p + 2];
-      if (!sphereInView(planes, qx, qy, qz, AVATAR_RADIUS_M)) continue;
-      const ex = qx - cx, ey = qy - cy, ez = qz - cz;
-      const level = crowdLevel(Math.sqrt(ex * ex + ey * ey + ez * ez));
+      // In view and level by the pelvis as now posed (a new avatar's first pose included); an
+      // avatar not posed this frame stands where it was tested above.
+      let distance = d;
+      if (moved) {
+        const qx = poses.pelvis[p], qy = poses.pelvis[p + 1], qz = poses.pelvis[p + 2];
+        if (!sphereInView(planes, qx, qy, qz, AVATAR_RADIUS_M)) continue;
+        const ex = qx - cx, ey = qy - cy, ez = qz - cz;
+        distance = Math.sqrt(ex * ex + ey * ey + ez * ez);
+      } else if (!seen) {
+        continue;
+      }
+      const level = crowdLevel(distance);
       const e = 4 * (level * capacity + levels[level]++);
       const t = 4 * (slot * TEXELS_PER_AVATAR + SHIRT_TEXEL);
       lists[e] = slot;

@@ -50,11 +50,12 @@ export function createShooter(view) {
     const me = view.player;
     if (!rocket || rocket.shooter !== me || me === 0) return;
     ++stats.ended;
-    if (end.outcome === 'hit') {
+    // A rocket that hits an avatar lying knocked out scores nothing: neither a hit, as the
+    // server's scoreboard counts them, nor a marker (the end comes before the tick's knockouts,
+    // so an avatar this rocket knocks out is not down yet).
+    if (end.outcome === 'hit' && !room.avatars.get(end.avatar)?.knocked_out) {
       ++stats.hits;
-      // A rocket that hits an avatar lying knocked out scores nothing: no marker (the end comes
-      // before the tick's knockouts, so an avatar this rocket knocks out is not down yet).
-      if (!room.avatars.get(end.avatar)?.knocked_out) hud.hitMarker('hit');
+      hud.hitMarker('hit');
     }
   });
   // A knockout by one of our rockets (protocol 4, after the hit's end in the same message).

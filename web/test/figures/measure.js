@@ -128,7 +128,9 @@ async function pagePoseFigure(browser, server, count, frames) {
     camera.position.set(0, 1.7, 30);
     camera.lookAt(0, 1, 0);
     view.sync(room);
-    for (let f = 0; f < 20; ++f) view.update(room, library, 0.2 + f / 60, camera);
+    // Warm up until the JIT has optimised the posing code: a page poses every frame for as long
+    // as it is open, so the steady state is the figure (a short warm-up doubles it).
+    for (let f = 0; f < 300; ++f) view.update(room, library, 0.2 + f / 60, camera);
     let posed = 0;
     const t0 = performance.now();
     for (let f = 0; f < frames; ++f) {
@@ -148,7 +150,7 @@ try {
     const server = await startServer(['--scenario', ROOM, '--operator-token', TOKEN, '--duration', '600']);
     try {
       if (n === 1000) {
-        const p = await pagePoseFigure(browser, server, 1000, 120);
+        const p = await pagePoseFigure(browser, server, 1000, 600);
         console.log(`chromium: AvatarView posing 1000 avatars: ${p.ms.toFixed(2)} ms per frame ` +
           `(${p.posed.toFixed(0)} posed per frame on average)`);
       }
