@@ -19,6 +19,11 @@ namespace feint::net {
 namespace {
 
 constexpr int kLauncherShooter = -2;  // the rooms' random launchers
+/// How long a respawn waits when a neighbour's reservation holds the spawn point (seconds).
+constexpr double kRespawnRetryS = 0.25;
+/// Where a respawn tries when its spawn point is taken: this many places this far around it.
+constexpr int kRespawnAround = 8;
+constexpr float kRespawnAroundM = 1.2f;
 
 /// The clip avatars spawn in: the motion library's clip named "Stand".
 int standClipOf(const motion::MotionLibrary& library, const std::string& room) {
@@ -597,7 +602,14 @@ void Room::gamePhase() {
     m_respawned.clear();
     for (const protocol::AvatarId id : m_game.respawnsDue(now)) {
         const world::AvatarHandle h = m_avatar_by_id[id];
-        if (m_sim->respawn(h, m_spawn_at[id], m_stand_clip)) {
+        // Where a neighbour's reservation holds its spawn point, it stands up beside it, or a
+        // little later rather than inside the neighbour.
+        const std::optional<motion::Placement> at = respawnPlace(h, m_spawn_at[id]);
+        if (!at) {
+            m_game.respawnLater(id, now + kRespawnRetryS);
+            continue;
+        }
+        if (m_sim->respawn(h, *at, m_stand_clip)) {
             const Player* pilot = pilotOf(h);
             m_pending.spawned.push_back(
                 {id, static_cast<float>(m_sim->world().avatar(h)->health),
@@ -726,6 +738,28 @@ void Room::sendTrees() {
         }
         toSession(session, protocol::encode(protocol::ServerMessage(t)));
     }
+}
+
+std::optional<motion::Placement> Room::respawnPlace(world::AvatarHandle avatar,
+                                                   const motion::Placement& spawn) {
+    if (m_sim->placeIsClear(avatar, spawn, m_stand_clip)) {
+        return spawn;
+    }
+    const float bounds_margin_m = 0.5f;
+    for (int k = 0; k < kRespawnAround; ++k) {
+        const float angle = 6.2831853f * static_cast<float>(k) / kRespawnAround;
+        motion::Placement p = spawn;
+        p.position += kRespawnAroundM * glm::vec2(std::cos(angle), std::sin(angle));
+        const world::FieldBounds& b = m_scene.bounds();
+        const bool inside = p.position.x > b.min.x + bounds_margin_m &&
+                            p.position.x < b.max.x - bounds_margin_m &&
+                            p.position.y > b.min.y + bounds_margin_m &&
+                            p.position.y < b.max.y - bounds_margin_m;
+        if (inside && m_sim->placeIsClear(avatar, p, m_stand_clip)) {
+            return p;
+        }
+    }
+    return std::nullopt;
 }
 
 void Room::scriptPhase() {

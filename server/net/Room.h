@@ -149,6 +149,10 @@ class Room {
     std::optional<protocol::AvatarId> spawnAvatar(const motion::Placement& placement);
     void wanderPhase();
     /// The scenario's scripted agents act on the first avatar (RoomScenario::script_*).
+    /// Where a due respawn stands the avatar up: its spawn point, else the first of the places
+    /// around it that is clear (Simulation::placeIsClear); nullopt when none is.
+    std::optional<motion::Placement> respawnPlace(world::AvatarHandle avatar,
+                                                  const motion::Placement& spawn);
     void scriptPhase();
     /// The game's phase, after the simulation's tick: the tick's hits score and knock avatars
     /// out, the knocked-out ones due stand again at their spawn, a round may turn.

@@ -32,6 +32,8 @@ class RoomGame {
     bool knockedOut(protocol::AvatarId avatar) const { return m_down.count(avatar) != 0; }
     /// The knocked-out avatars whose respawn is due by `now_s`, in id order; they stand again.
     std::vector<protocol::AvatarId> respawnsDue(double now_s);
+    /// Puts off a due respawn until `at_s` (its spawn point was taken): the avatar lies on.
+    void respawnLater(protocol::AvatarId avatar, double at_s) { m_down[avatar] = at_s; }
     /// Forgets an avatar (removed, or the world rebuilt).
     void forgetAvatar(protocol::AvatarId avatar);
     /// Forgets a player who left: its score is dropped.

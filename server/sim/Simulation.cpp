@@ -153,6 +153,29 @@ bool Simulation::collapseMeetsScene(int clip, const motion::Placement& placement
     return false;
 }
 
+std::optional<double> Simulation::meetsNeighbours(world::AvatarHandle avatar, int clip,
+                                                  const motion::Placement& placement) {
+    const Agent* a = agent(avatar);
+    if (a == nullptr || !m_stops) {
+        return std::nullopt;
+    }
+    const std::size_t hint = static_cast<std::size_t>(a - m_agents.data());
+    const std::optional<std::size_t> i = m_forecast.indexOf(avatar, hint);
+    if (!i || m_overlaps.grid().size() != m_forecast.size()) {
+        return std::nullopt;
+    }
+    m_reserve_motion.clear();
+    m_reserve_motion.push_back({m_graph.firstPiece(clip), m_world.time(), placement});
+    world::AvatarForecast::appendWayToRest(m_library, *m_stops, m_reserve_motion,
+                                           m_world.time() + world::AvatarForecast::kMaxWindowS);
+    return m_forecast.firstContact(m_overlaps.grid(), *i, m_reserve_motion, nullptr);
+}
+
+bool Simulation::placeIsClear(world::AvatarHandle avatar, const motion::Placement& placement,
+                              int clip) {
+    return !collapseMeetsScene(clip, placement) && !meetsNeighbours(avatar, clip, placement);
+}
+
 bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
     Agent* a = agent(avatar);
     std::optional<motion::Placement> at = placementOf(avatar);
@@ -161,15 +184,30 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     // A collapse falls about a metre the way the avatar faces: it falls so, or else a quarter
-    // turn to either side or the way back, whichever first meets nothing of the scene.
+    // turn to either side or the way back, whichever first meets nothing of the scene nor any
+    // neighbour's reservation (its committed motion and its way to rest); of those that meet
+    // only neighbours, the one that meets them latest.
     constexpr float kQuarter = 1.57079633f;
+    std::optional<motion::Placement> latest;
+    double latest_s = -1e300;
     for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter}) {
         motion::Placement p = *at;
         p.yaw = motion::wrapAngle(at->yaw + turn);
-        if (!collapseMeetsScene(clip, p)) {
-            at = p;
+        if (collapseMeetsScene(clip, p)) {
+            continue;
+        }
+        const std::optional<double> contact_s = meetsNeighbours(avatar, clip, p);
+        if (!contact_s) {
+            latest = p;
             break;
         }
+        if (*contact_s > latest_s) {
+            latest = p;
+            latest_s = *contact_s;
+        }
+    }
+    if (latest) {
+        at = latest;
     }
     if (!m_world.restartMotion(avatar, *at, m_graph.firstPiece(clip))) {
         return false;

@@ -82,6 +82,10 @@ class Simulation {
     /// placement, the health of a new avatar, its tree from scratch, its command kept. The
     /// world's events join the last tick's. False for an unknown avatar or clip.
     bool respawn(world::AvatarHandle avatar, const motion::Placement& placement, int clip);
+    /// Whether an avatar standing up with the source clip `clip` from now at a placement meets
+    /// nothing of the scene and keeps clear of every neighbour's reservation (of the scene alone
+    /// without avoidance): where a respawn may put it without it standing inside another.
+    bool placeIsClear(world::AvatarHandle avatar, const motion::Placement& placement, int clip);
     /// Whether the avatar is knocked out (knockOut, until respawn).
     bool knockedOut(world::AvatarHandle avatar) const;
     /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar; it holds its fire while
@@ -172,9 +176,14 @@ class Simulation {
     /// taken (on the worker pool), then reserve() in turn against those before it.
     void keepReservationsApart();
     void publishPhase();
-    /// Whether the source clip `clip` played through from now at a placement (a collapse)
-    /// meets an obstacle of the scene.
+    /// Whether the source clip `clip` played through from now at a placement (a collapse, a
+    /// respawn's stand) meets an obstacle of the scene.
     bool collapseMeetsScene(int clip, const motion::Placement& placement) const;
+    /// When the source clip `clip` played from now at a placement, and its way to rest after,
+    /// first meets a neighbour's reservation (world::AvatarForecast::firstContact); nullopt when
+    /// never, or when the avatars do not see each other (no forecast of this tick's avatars).
+    std::optional<double> meetsNeighbours(world::AvatarHandle avatar, int clip,
+                                          const motion::Placement& placement);
     Agent* agent(world::AvatarHandle avatar);
     const Agent* agent(world::AvatarHandle avatar) const;
     planner::Threats threatsNow();

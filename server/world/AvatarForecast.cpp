@@ -31,11 +31,12 @@ void AvatarForecast::build(const World& world, const std::vector<AvatarHandle>& 
         const Avatar* a = world.avatar(avatars[i]);
         const std::vector<int>* p = m_stops != nullptr && planned ? planned(i) : nullptr;
         // A clip handed from the planned ones to the queue changes neither the sum nor the
-        // motion; a new choice changes the sum.
+        // motion; a new choice changes the sum. A restart (a knockout, a respawn) may not: it
+        // drops the planned clips and commits one.
         const std::uint64_t committed =
             a == nullptr ? 0 : a->segments_committed + (p != nullptr ? p->size() : 0);
         stale[i] = a == nullptr || !(w.avatar == avatars[i]) || w.committed != committed ||
-                   t_s + horizon_s > w.until_s;
+                   w.restarts != a->motion_restarts || t_s + horizon_s > w.until_s;
     }
     const auto one = [&](std::size_t i) {
         if (stale[i] != 0) {
@@ -152,6 +153,7 @@ void AvatarForecast::take(std::size_t i, const World& world, AvatarHandle avatar
         return;
     }
     w.committed = a->segments_committed + (planned != nullptr ? planned->size() : 0);
+    w.restarts = a->motion_restarts;
     w.committed_until_s =
         a->segments.back().start_time_s + library.advanceSeconds(a->segments.back().clip);
     const double slot_s = (w.until_s - w.from_s) / kSlots;

@@ -126,6 +126,7 @@ class AvatarForecast {
         AvatarHandle avatar;
         /// The avatar's segments_committed when taken, plus its planned clips (reservations).
         std::uint64_t committed = 0;
+        std::uint64_t restarts = 0;  ///< the avatar's motion_restarts when taken
         double from_s = 0.0;
         double until_s = -1.0;  ///< before from_s: nothing taken
         double committed_until_s = -1.0;

@@ -137,6 +137,7 @@ bool World::restartMotion(AvatarHandle handle, const motion::Placement& placemen
     }
     a->segments.push_back({clip, m_time, placement});
     ++a->segments_committed;
+    ++a->motion_restarts;
     restarted(handle, a->segments.back());
     return true;
 }
@@ -149,6 +150,7 @@ bool World::respawnAvatar(AvatarHandle handle, const motion::Placement& placemen
     a->segments.clear();
     a->segments.push_back({clip, m_time, placement});
     ++a->segments_committed;
+    ++a->motion_restarts;
     a->health = m_settings.initial_health;
     restarted(handle, a->segments.back());
     return true;

@@ -132,3 +132,43 @@ TEST_CASE("Simulation: a knocked-out avatar facing a wall falls the other way") 
                                            fall.start_time_s, 0,
                                            test::defaultLibrary().clip(collapse).frameCount()));
 }
+
+TEST_CASE("Simulation: a knocked-out avatar falls clear of a neighbour standing where it would fall") {
+    // Two avatars that see each other, 1.2 m apart: the collapse's metre forward (yaw 0 faces
+    // +Z) would fall onto the one in front.
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    settings.planner.avoid_avatars = true;
+    test::SceneRun run("open_field", settings);
+    const motion::Placement spawn = run.scene.spawnPoints().front().placement;
+    motion::Placement facing = spawn;
+    facing.yaw = 0.0f;
+    const world::AvatarHandle down = *run.sim.addAvatar(facing);
+    motion::Placement ahead = facing;
+    ahead.position.y += 1.2f;
+    const world::AvatarHandle other = *run.sim.addAvatar(ahead);
+    for (int t = 0; t < 6; ++t) {
+        run.sim.tick();
+    }
+    const int collapse = clipNamed("Collapse");
+    const motion::Placement where = *run.sim.placementOf(down);
+    REQUIRE(std::abs(where.yaw) < 0.05f);
+    // Fallen forward, it would lie in the other's reservation; anywhere else, not.
+    CHECK_FALSE(run.sim.placeIsClear(down, *run.sim.placementOf(other), clipNamed("Stand")));
+    REQUIRE(run.sim.knockOut(down, collapse));
+    const motion::MotionSegment& fall = run.sim.world().avatar(down)->segments.back();
+    CHECK(std::abs(motion::wrapAngle(fall.placement.yaw - where.yaw)) > 1.0f);
+    std::int64_t overlaps = 0;
+    while (run.sim.world().time() < 4.0) {
+        run.sim.tick();
+        overlaps += run.sim.lastProfile().overlap_ticks;
+    }
+    CHECK(overlaps == 0);
+    CHECK(run.sim.knockedOut(down));
+    // A respawn where the other stands is not clear; one well away from it is.
+    const motion::Placement stands = *run.sim.placementOf(other);
+    CHECK_FALSE(run.sim.placeIsClear(down, stands, clipNamed("Stand")));
+    motion::Placement away = stands;
+    away.position.x += 5.0f;
+    CHECK(run.sim.placeIsClear(down, away, clipNamed("Stand")));
+}
