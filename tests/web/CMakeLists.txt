@@ -16,7 +16,7 @@ add_test(NAME web_unit
 set_tests_properties(web_unit PROPERTIES LABELS "js;web")
 
 # One entry per browser test file; they share one Chromium budget, so they never overlap.
-foreach(name client shooter pilot spectator lab crowd replay stream game sound)
+foreach(name client shooter pilot spectator lab crowd replay stream game sound neighbours)
   add_test(NAME web_browser_${name}
     COMMAND ${FEINT_NODE} --test ${FEINT_WEB_DIR}/test/browser/${name}.test.js
     WORKING_DIRECTORY ${FEINT_WEB_DIR})

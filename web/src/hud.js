@@ -1,13 +1,19 @@
 // The heads-up display: connection state and banner, ping, tick rate, avatars, players, the
-// shooter's crosshair, hit markers and hit rate, the pilot's command, the tree counters (the
-// game's scoreboard, kill feed and round timer are gameHud.js). Plain DOM, updated a few times
-// per second (text) or on events (markers), not per frame.
+// shooter's crosshair, hit markers and hit rate, the pilot's command, the tree counters and the
+// followed avatar's neighbours (the game's scoreboard, kill feed and round timer are
+// gameHud.js). Plain DOM, updated a few times per second (text) or on events (markers), not per
+// frame.
 
 const $ = (id) => document.getElementById(id);
 
 /** The hit rate text: hits / rockets that ended, as a percentage. */
 export function hitRateText(hits, ended) {
   return ended > 0 ? `${((100 * hits) / ended).toFixed(0)}% (${hits}/${ended})` : '-';
+}
+
+/** The tree panel's neighbours line: neighbours drawn, and how far ahead their boxes go. */
+export function neighboursText(count, horizonS) {
+  return `neighbours ${count} (boxes to ${horizonS.toFixed(1)} s)`;
 }
 
 /** The HUD of the page (elements of index.html). */
@@ -78,8 +84,11 @@ export class Hud {
     }, 400);
   }
 
-  /** The tree counters (or null to hide the panel). */
-  tree(avatar, counters) {
+  /**
+   * The tree counters (or null to hide the panel), and when given the neighbours' boxes drawn
+   * ({count, horizon_s}: a NeighbourOverlay).
+   */
+  tree(avatar, counters, neighbours = null) {
     if (!counters) {
       this.m_tree.hidden = true;
       return;
@@ -94,6 +103,7 @@ export class Hud {
       `last commit: ${counters.last_remaining ?? '?'} kept, ${counters.last_deleted ?? '?'} deleted, ` +
       `${counters.last_expansions ?? '?'} expansions\n` +
       `budget used since: ${counters.expansions_since_commit ?? '?'} expansions ` +
-      `(${counters.budget_nodes ?? '?'} per tick)`;
+      `(${counters.budget_nodes ?? '?'} per tick)` +
+      (neighbours ? `\n${neighboursText(neighbours.count, neighbours.horizon_s)}` : '');
   }
 }

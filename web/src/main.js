@@ -1,5 +1,5 @@
 // The page's entry: the join form (or the room, role and name from the URL), then one room
-// view wired from the modules: net -> room state -> scene/effects/overlay, input -> the role
+// view wired from the modules: net -> room state -> scene/effects/overlays, input -> the role
 // (roles/: shooter, pilot, spectator, chosen once) -> cameras and net, the HUD (the game's
 // scoreboard, kill feed and round timer too) and the sound. One animation loop; the frame delta
 // is clamped; nothing allocated per frame.
@@ -10,6 +10,7 @@ import { MotionLibrary } from './motion.js';
 import { AvatarView, Stage, createRenderer } from './scene.js';
 import { RocketView } from './effects.js';
 import { TreeOverlay } from './overlay.js';
+import { NeighbourOverlay } from './neighbourOverlay.js';
 import { Input } from './input.js';
 import { Hud } from './hud.js';
 import { GameHud } from './gameHud.js';
@@ -68,6 +69,7 @@ function startRoom(settings) {
   const avatars = new AvatarView(scene);
   const rockets = new RocketView(scene, room);
   const overlay = new TreeOverlay(scene);
+  const neighbours = new NeighbourOverlay(scene);
   const input = new Input(renderer.domElement);
   const wsUrl = `${location.protocol === 'https:' ? 'wss' : 'ws'}://${location.host}/ws`;
   const conn = new Connection({ url: wsUrl, ...settings });
@@ -101,7 +103,7 @@ function startRoom(settings) {
     },
   });
   const role = ROLES[settings.role]({
-    conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay,
+    conn, room, input, hud, stats, camera, canvas: renderer.domElement, avatars, overlay, neighbours,
     get player() { return me; },
     follow: settings.follow,
   });
@@ -205,6 +207,9 @@ function startRoom(settings) {
       const t0 = performance.now();
       avatars.update(room, library, timeS, camera);
       stats.pose_ms = 0.9 * stats.pose_ms + 0.1 * (performance.now() - t0);
+      // The followed avatar's neighbours, by the pelvis positions just posed (the role shows and
+      // hides them).
+      if (neighbours.followed !== null) neighbours.update(room, library, avatars.pelvis, timeS);
     }
     rockets.update(timeS);
     renderer.render(scene, camera);
@@ -216,6 +221,8 @@ function startRoom(settings) {
   // For the browser tests and the figures script: read-only views of the page's state.
   window.feint = {
     conn, room, stats, avatars, overlay, role, hud, gameHud,
+    /** The followed avatar's neighbours drawn: followed, count, shownIds(), boxes, visible. */
+    neighbours,
     /** The page's sound: muted, state, played, counts by kind, skipped. */
     sound,
     get player() { return me; },

@@ -3,9 +3,12 @@
 // a role module exports one factory, createNAME(view), returning defineRole({...}).
 //
 // view, what a factory is given: {conn, room, input, hud, stats, camera, canvas, avatars,
-// overlay, player, follow}; player is a getter (our player id, 0 before the first welcome),
-// stats the page's counters, to which a role adds its own, and follow the avatar the page's
-// ?follow= names (a spectator follows it; undefined when none).
+// overlay, neighbours, player, follow}; overlay is the motion-tree overlay (overlay.js) and
+// neighbours the followed avatar's neighbours' predicted boxes (neighbourOverlay.js: the role
+// shows and hides them, the view updates them each frame while shown); player is a getter (our
+// player id, 0 before the first welcome), stats the page's counters, to which a role adds its
+// own, and follow the avatar the page's ?follow= names (a spectator follows it; undefined when
+// none).
 
 const nothing = () => {};
 

@@ -1,7 +1,8 @@
 // The spectator: an orbit camera; a click on an avatar follows it and subscribes to its motion
-// tree (drawn by the overlay, counted in the tree panel), Esc stops. The subscription is renewed
-// on every welcome, and following stops when the avatar leaves the room. `view.follow` (the
-// page's ?follow=ID) is followed as soon as that avatar is in the room.
+// tree (drawn by the overlay, counted in the tree panel) and draws its neighbours' predicted
+// boxes (neighbourOverlay.js, their number in the tree panel), Esc stops. The subscription is
+// renewed on every welcome, and following stops when the avatar leaves the room. `view.follow`
+// (the page's ?follow=ID) is followed as soon as that avatar is in the room.
 
 import { OrbitCamera } from '../cameras.js';
 import { MAX_TREE_NODES, TREE_HZ } from '../overlay.js';
@@ -9,7 +10,7 @@ import { defineRole } from './role.js';
 
 /** The spectator of one room view (see role.js). */
 export function createSpectator(view) {
-  const { conn, room, hud, avatars, overlay, stats, camera, canvas } = view;
+  const { conn, room, hud, avatars, overlay, neighbours, stats, camera, canvas } = view;
   const orbit = new OrbitCamera(camera, canvas);
   Object.assign(stats, { trees: 0 });
 
@@ -27,7 +28,12 @@ export function createSpectator(view) {
     avatars.selected = id;
     overlay.hide();
     hud.tree(null, null);
-    if (id !== null) subscribeTree(id);
+    if (id === null) {
+      neighbours.hide();
+    } else {
+      neighbours.show(id);
+      subscribeTree(id);
+    }
   }
 
   return defineRole({
@@ -45,7 +51,7 @@ export function createSpectator(view) {
     message(m) {
       if (m.type !== 'tree' || m.avatar !== following) return;
       ++stats.trees;
-      hud.tree(m.avatar, overlay.show(m));
+      hud.tree(m.avatar, overlay.show(m), neighbours);
     },
     click(x, y) {
       const rect = canvas.getBoundingClientRect();
