@@ -838,16 +838,28 @@ void MotionTree::expand(NodeIndex index, std::size_t from, bool core_only) {
     // Nothing near and inside the field: no successor can collide.
     const bool all_clear = m_near.statics().empty() && m_near.movers().empty() &&
                            m_context.scene->bounds().contains(region);
-    // The rockets still flying when the successors start (an ended one cannot hit them).
-    std::uint32_t rockets = 0;
-    for (int k = 0; k < m_active.count; ++k) {
-        if (m_active.end_time_s[static_cast<std::size_t>(k)] >= start_s) {
-            rockets |= 1u << static_cast<unsigned>(m_active.slot[static_cast<std::size_t>(k)]);
-        }
-    }
     double longest_s = 0.0;
+    int most_frames = 0;
     for (std::size_t k = from; k < successors; ++k) {
         longest_s = std::max(longest_s, lib.advanceSeconds(clip.next[k]));
+        most_frames = std::max(most_frames, lib.clip(clip.next[k]).frameCount());
+    }
+    // The rockets that may hit a successor: still flying when the successors start, and
+    // passing through the box of them all while the longest plays (each successor's own test,
+    // predictHits, looks at a part of that flight against a part of that box).
+    std::uint32_t rockets = 0;
+    const double played_until_s = start_s + most_frames / static_cast<double>(lib.fps());
+    for (int k = 0; k < m_active.count; ++k) {
+        const std::size_t i = static_cast<std::size_t>(k);
+        if (m_active.end_time_s[i] < start_s) {
+            continue;
+        }
+        const RocketThreat& r = m_rockets[static_cast<std::size_t>(m_active.slot[i])].rocket;
+        const double a = std::max(start_s, r.launch_time_s);
+        const double b = std::min(played_until_s, r.end_time_s);
+        if (a <= b && world::segmentHitsBox(r.positionAt(a), r.positionAt(b), region)) {
+            rockets |= 1u << static_cast<unsigned>(m_active.slot[i]);
+        }
     }
     gatherNeighbours(region, start_s, longest_s);
     NodeIndex last_child = n.first_child;
