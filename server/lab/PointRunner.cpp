@@ -127,16 +127,10 @@ void runCrossing(sim::Simulation& sim, const world::Scene& scene, const Experime
     g.abreast = p.abreast;
     g.spacing_m = static_cast<float>(p.spacing_m);
     g.gap_m = static_cast<float>(p.gap_m);
-    const glm::vec2 centre = 0.5f * (scene.bounds().min + scene.bounds().max);
-    const glm::vec2 forward = scene.forward();
-    sim::CrossingGroups groups(sim, g, centre - 0.5f * g.gap_m * forward, forward);
+    // As a crossing room places them (net::Room, RoomScenario::script_crossing).
+    sim::CrossingGroups groups(sim, g, scene);
     if (p.rockets) {
-        std::uint32_t k = 0;
-        for (const world::AvatarHandle a : groups.avatars()) {
-            world::RocketLauncherSettings l = launcherFor(p, seed * 1000u + k);
-            l.shooter = -2 - static_cast<int>(k++);  // max_alive of its own
-            sim.addLauncher(l, a);
-        }
+        groups.addLaunchers(sim, launcherFor(p, seed));  // avatar k's seeded seed * 1000 + k
     }
     if (recorder != nullptr) {
         recorder->observe(sim.world());

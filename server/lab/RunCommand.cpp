@@ -221,10 +221,11 @@ void addExperimentCommands(CLI::App& app) {
         ->check(CLI::IsMember({"thesis", "exits", "warps"}));
     run->add_flag("--motion-logs", args->motion_logs,
                   "Also write NAME.motion.jsonl: what each point's first repeat played");
-    run->add_option("--record", args->record_dir,
-                    "Also write each point's first repeat as a run the server plays again: "
-                    "DIR/NAME_pK.json (a room) and DIR/NAME_pK.recording (feint-server --replay "
-                    "checks it, --watch shows it in the browser); scenes and random rockets");
+    run->add_option(
+        "--record", args->record_dir,
+        "Also write each point's first repeat as a run the server plays again: "
+        "DIR/NAME_pK.json (a room) and DIR/NAME_pK.recording (feint-server --replay "
+        "checks it, --watch shows it in the browser); every kind, not a wall-clock budget");
     run->callback([args]() {
         std::string command = "feint-lab run";
         for (const std::string& f : args->files) {

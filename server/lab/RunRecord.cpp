@@ -12,14 +12,26 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// A launcher's settings as the room file writes them (`launcher`, script.crossing.rockets).
+nlohmann::ordered_json launcherJson(const world::RocketLauncherSettings& l) {
+    nlohmann::ordered_json pitch = nullptr;
+    if (l.pitch_deg) {
+        pitch = *l.pitch_deg;
+    }
+    return {{"pitch_deg", pitch},
+            {"dist_m", l.dist_m},
+            {"speed_mps", l.speed_mps},
+            {"max_alive", l.max_alive},
+            {"min_interval_s", l.min_interval_s},
+            {"lead", l.lead},
+            {"seed", l.seed}};
+}
+
 }  // namespace
 
 std::optional<std::string> unrecordable(const ExperimentSpec& spec) {
     if (spec.budget.wall_clock) {
         return "a wall-clock budget does not run the same twice";
-    }
-    if (spec.kind == ExperimentKind::Crossing) {
-        return "a room has no crossing groups yet";
     }
     return std::nullopt;
 }
@@ -40,7 +52,9 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
         s["scene_variant"] = seed;  // runPoint's variant of the repeat's seed
     }
     s["tick_hz"] = spec.budget.tick_hz;
-    nlohmann::ordered_json avatars = {{"count", 1}, {"health", kLabHealth}};
+    // The crossing's groups are its only avatars (script.crossing).
+    const bool crossing = spec.kind == ExperimentKind::Crossing;
+    nlohmann::ordered_json avatars = {{"count", crossing ? 0 : 1}, {"health", kLabHealth}};
     if (spec.kind == ExperimentKind::Scenes) {
         avatars["command"] = std::string(world::commandName(world::Command::Forward));
     }
@@ -57,20 +71,26 @@ RunRecord runRecord(const ExperimentSpec& spec, std::size_t index, std::uint32_t
         s["script"] = {{"route", p.route}};
     } else if (spec.kind == ExperimentKind::Response) {
         s["script"] = {{"probe", {{"seed", seed}}}};
+    } else if (crossing) {
+        nlohmann::ordered_json c = {{"size", p.group_size},
+                                    {"abreast", p.abreast},
+                                    {"spacing_m", p.spacing_m},
+                                    {"gap_m", p.gap_m}};
+        if (p.rockets) {
+            // Each avatar k's launcher is seeded seed * 1000 + k, as runPoint's.
+            c["rockets"] = launcherJson(launcherFor(p, seed));
+        }
+        s["script"] = {{"crossing", c}};
     }
     if (spec.kind == ExperimentKind::RandomRockets) {
-        const world::RocketLauncherSettings l = launcherFor(p, seed);
-        nlohmann::ordered_json pitch = nullptr;
-        if (l.pitch_deg) {
-            pitch = *l.pitch_deg;
-        }
-        s["launcher"] = {{"enabled", true},          {"pitch_deg", pitch},
-                         {"dist_m", l.dist_m},       {"speed_mps", l.speed_mps},
-                         {"max_alive", l.max_alive}, {"min_interval_s", l.min_interval_s},
-                         {"lead", l.lead},           {"seed", l.seed}};
+        nlohmann::ordered_json l = {{"enabled", true}};
+        l.update(launcherJson(launcherFor(p, seed)));
+        s["launcher"] = l;
     } else {
         s["launcher"] = {{"enabled", false}};
     }
+    // The lab knocks nobody out (its avatars' health is kLabHealth): nor does the room.
+    s["game"] = {{"knockouts", false}};
     if (p.nodes_per_s) {
         s["budget"] = {{"nodes_per_second", *p.nodes_per_s}, {"adaptive", false}};
     } else {

@@ -15,8 +15,9 @@ namespace feint::lab {
 
 /// A lab run that the server can play again (`feint-lab run --record DIR`): a room scenario
 /// that sets up the point as the lab did (its scene, one avatar with the lab's health and
-/// command, its scene variant, the point's launcher or scripted shooter, route or pilot probe
-/// with its seed, the budget and the planner settings) and a
+/// command, or the crossing's two groups with their launchers, its scene variant, the point's
+/// launcher or scripted shooter, route or pilot probe with its seed, no knockouts, the budget
+/// and the planner settings) and a
 /// recording of the server's format with no inputs, whose end line is the lab run's tick count
 /// and world hash. `feint-server --replay DIR/NAME_pK.recording` re-runs it headless and
 /// checks the hash; `feint-server --watch DIR/NAME_pK.recording` runs it live for the browser,
@@ -28,7 +29,7 @@ struct RunRecord {
 
 /// Why an experiment's runs cannot be played again by a room (a wall-clock budget does not run
 /// the same twice), or nothing when they can. Every kind can: scenes (and their variants),
-/// the maze's route, random rockets, the scripted shooter and the pilot probe.
+/// the maze's route, random rockets, the scripted shooter, the pilot probe and the crossing.
 std::optional<std::string> unrecordable(const ExperimentSpec& spec);
 
 /// The room that re-runs point `index` of `spec` with `seed` (the seed runPoint was given).

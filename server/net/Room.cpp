@@ -126,6 +126,10 @@ void Room::build() {
         player.avatar.reset();
     }
     m_pilot_by_slot.clear();
+    m_crossing.reset();
+    if (m_scenario.script_crossing) {
+        buildCrossing();
+    }
     // The crowd: rings of a square grid around the scene's spawn points, skipping cells where
     // a standing avatar would touch an obstacle or leave the field.
     const std::vector<world::SpawnPoint>& spawns = m_scene.spawnPoints();
@@ -162,6 +166,40 @@ void Room::build() {
     }
 }
 
+void Room::buildCrossing() {
+    // Where the lab's crossing experiment places them (lab::runPoint), in the same order, so
+    // that the room's world is the lab run's.
+    try {
+        m_crossing.emplace(*m_sim, *m_scenario.script_crossing, m_scene);
+    } catch (const std::runtime_error& e) {
+        throw std::runtime_error("room " + m_name + ": script.crossing: " + e.what());
+    }
+    if (m_scenario.script_crossing_rockets) {
+        m_crossing->addLaunchers(*m_sim, *m_scenario.script_crossing_rockets);
+    }
+    for (const world::AvatarHandle h : m_crossing->avatars()) {
+        if (m_avatar_by_id.size() >= 65535) {
+            throw std::runtime_error("room " + m_name +
+                                     ": script.crossing: more avatars than the stream's ids");
+        }
+        enlist(h, *m_sim->placementOf(h));
+    }
+}
+
+protocol::AvatarId Room::enlist(world::AvatarHandle h, const motion::Placement& placement) {
+    const auto id = static_cast<protocol::AvatarId>(m_avatar_by_id.size());
+    m_avatar_by_id.push_back(h);
+    m_spawn_at.push_back(placement);
+    if (h.index >= m_id_of_slot.size()) {
+        m_id_of_slot.resize(h.index + 1, -1);
+    }
+    m_id_of_slot[h.index] = static_cast<int>(id);
+    const world::Avatar* avatar = m_sim->world().avatar(h);
+    m_pending.spawned.push_back({id, static_cast<float>(avatar->health), std::nullopt});
+    m_pending_segments.push_back(id);
+    return id;
+}
+
 std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& placement) {
     if (m_avatar_by_id.size() >= 65535) {
         return std::nullopt;
@@ -170,13 +208,7 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     if (!h) {
         return std::nullopt;
     }
-    const auto id = static_cast<protocol::AvatarId>(m_avatar_by_id.size());
-    m_avatar_by_id.push_back(*h);
-    m_spawn_at.push_back(placement);
-    if (h->index >= m_id_of_slot.size()) {
-        m_id_of_slot.resize(h->index + 1, -1);
-    }
-    m_id_of_slot[h->index] = static_cast<int>(id);
+    const protocol::AvatarId id = enlist(*h, placement);
     if (m_scenario.launcher_enabled) {
         world::RocketLauncherSettings l = m_scenario.launcher;
         l.seed = m_scenario.launcher_seed ? *m_scenario.launcher_seed + id : m_seed * 1000003u + id;
@@ -186,9 +218,6 @@ std::optional<protocol::AvatarId> Room::spawnAvatar(const motion::Placement& pla
     if (m_scenario.avatar_command) {
         m_sim->setCommand(*h, m_scenario.avatar_command);
     }
-    const world::Avatar* avatar = m_sim->world().avatar(*h);
-    m_pending.spawned.push_back({id, static_cast<float>(avatar->health), std::nullopt});
-    m_pending_segments.push_back(id);
     return id;
 }
 
@@ -741,7 +770,7 @@ void Room::sendTrees() {
 }
 
 std::optional<motion::Placement> Room::respawnPlace(world::AvatarHandle avatar,
-                                                   const motion::Placement& spawn) {
+                                                    const motion::Placement& spawn) {
     if (m_sim->placeIsClear(avatar, spawn, m_stand_clip)) {
         return spawn;
     }
@@ -751,10 +780,9 @@ std::optional<motion::Placement> Room::respawnPlace(world::AvatarHandle avatar,
         motion::Placement p = spawn;
         p.position += kRespawnAroundM * glm::vec2(std::cos(angle), std::sin(angle));
         const world::FieldBounds& b = m_scene.bounds();
-        const bool inside = p.position.x > b.min.x + bounds_margin_m &&
-                            p.position.x < b.max.x - bounds_margin_m &&
-                            p.position.y > b.min.y + bounds_margin_m &&
-                            p.position.y < b.max.y - bounds_margin_m;
+        const bool inside =
+            p.position.x > b.min.x + bounds_margin_m && p.position.x < b.max.x - bounds_margin_m &&
+            p.position.y > b.min.y + bounds_margin_m && p.position.y < b.max.y - bounds_margin_m;
         if (inside && m_sim->placeIsClear(avatar, p, m_stand_clip)) {
             return p;
         }
@@ -891,6 +919,11 @@ void Room::tickOnce() {
     });
     if (m_probe && !m_avatar_by_id.empty()) {
         m_probe->afterTick(*m_sim, m_avatar_by_id.front());  // reads the segments just appended
+    }
+    if (m_crossing) {
+        // Right after the simulation's tick, as the lab's crossing turns its walkers (nothing
+        // between them there moves the world): the commands it gives act from the next tick.
+        m_crossing->afterTick(*m_sim);
     }
     if (m_reset_by) {
         const std::uint64_t by = *m_reset_by;

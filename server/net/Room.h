@@ -6,6 +6,7 @@
 #include "net/Stream.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
+#include "sim/CrossingGroups.h"
 #include "sim/PilotProbe.h"
 #include "sim/RoomScenario.h"
 #include "sim/RouteFollower.h"
@@ -147,6 +148,10 @@ class Room {
     void reject(std::uint64_t session, const std::string& code, const std::string& message,
                 const std::string& field);
     std::optional<protocol::AvatarId> spawnAvatar(const motion::Placement& placement);
+    /// Gives an avatar just added to the world its AvatarId and announces its spawn.
+    protocol::AvatarId enlist(world::AvatarHandle avatar, const motion::Placement& placement);
+    /// The crossing's groups (script.crossing) with their launchers: the room's avatars.
+    void buildCrossing();
     void wanderPhase();
     /// The scenario's scripted agents act on the first avatar (RoomScenario::script_*).
     /// Where a due respawn stands the avatar up: its spawn point, else the first of the places
@@ -203,6 +208,7 @@ class Room {
     std::optional<sim::RouteFollower> m_follower;   // script.route, from build()
     std::optional<world::Command> m_route_command;  // the follower's last command
     std::optional<sim::PilotProbe> m_probe;         // script.probe, from build()
+    std::optional<sim::CrossingGroups> m_crossing;  // script.crossing, from build()
     std::mt19937 m_wander_rng;            // the wandering commands, seeded by the room's seed
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
     protocol::Events m_pending;           // this tick's joined/left/spawned/health

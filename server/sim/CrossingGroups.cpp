@@ -44,6 +44,23 @@ CrossingGroups::CrossingGroups(Simulation& sim, const Settings& settings, const 
     }
 }
 
+CrossingGroups::CrossingGroups(Simulation& sim, const Settings& settings, const world::Scene& scene)
+    : CrossingGroups(sim, settings,
+                     0.5f * (scene.bounds().min + scene.bounds().max) -
+                         0.5f * settings.gap_m * scene.forward(),
+                     scene.forward()) {}
+
+void CrossingGroups::addLaunchers(Simulation& sim,
+                                  const world::RocketLauncherSettings& settings) const {
+    std::uint32_t k = 0;
+    for (const world::AvatarHandle a : m_avatars) {
+        world::RocketLauncherSettings l = settings;
+        l.seed = settings.seed * 1000u + k;
+        l.shooter = -2 - static_cast<int>(k++);  // max_alive of its own
+        sim.addLauncher(l, a);
+    }
+}
+
 void CrossingGroups::afterTick(Simulation& sim) {
     for (std::size_t i = 0; i < m_avatars.size(); ++i) {
         Walker& w = m_walkers[i];

@@ -1,6 +1,8 @@
 #pragma once
 
+#include "sim/CrossingSettings.h"
 #include "sim/Simulation.h"
+#include "world/RocketLauncher.h"
 
 #include <glm/vec2.hpp>
 
@@ -17,12 +19,7 @@ namespace feint::sim {
 /// far end, and so on. Each end reached is one crossing.
 class CrossingGroups {
   public:
-    struct Settings {
-        int size = 20;  ///< avatars a group
-        int abreast = 4;
-        float spacing_m = 1.5f;
-        float gap_m = 12.0f;
-    };
+    using Settings = CrossingSettings;
     /// How far past the far row an avatar walks before it turns back (metres).
     static constexpr float kTurnM = 3.0f;
 
@@ -30,6 +27,15 @@ class CrossingGroups {
     /// commands. Throws std::runtime_error when the world has no room for them.
     CrossingGroups(Simulation& sim, const Settings& settings, const glm::vec2& origin,
                    const glm::vec2& forward);
+    /// Places both groups in the middle of `scene` facing along its forward (the first group's
+    /// front half the gap before the centre of the scene's bounds), as the lab's crossing
+    /// experiment and a crossing room do.
+    CrossingGroups(Simulation& sim, const Settings& settings, const world::Scene& scene);
+
+    /// Gives each avatar a launcher of its own: avatar k's (in avatars() order) is `settings`
+    /// seeded seed * 1000 + k, its rockets carrying shooter -2 - k, so that its max_alive is its
+    /// own. `settings.seed` is the run's seed.
+    void addLaunchers(Simulation& sim, const world::RocketLauncherSettings& settings) const;
 
     /// Turns back every avatar past its end: call after each tick.
     void afterTick(Simulation& sim);

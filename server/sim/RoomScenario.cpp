@@ -13,6 +13,34 @@ extern const char* const kRoomSchema;
 }
 
 namespace feint::sim {
+namespace {
+
+/// The launcher's fields of a `launcher` or `script.crossing.rockets` object, over `l`'s.
+void readLauncher(const nlohmann::json& j, world::RocketLauncherSettings& l) {
+    if (j.contains("pitch_deg")) {
+        l.pitch_deg = j["pitch_deg"].is_null()
+                          ? std::nullopt
+                          : std::optional<double>(j["pitch_deg"].get<double>());
+    }
+    l.dist_m = j.value("dist_m", l.dist_m);
+    l.speed_mps = j.value("speed_mps", l.speed_mps);
+    l.max_alive = j.value("max_alive", l.max_alive);
+    l.max_alive_each = j.value("max_alive_each", l.max_alive_each);
+    l.min_interval_s = j.value("min_interval_s", l.min_interval_s);
+    l.lead = j.value("lead", l.lead);
+    l.stagger = j.value("stagger", l.stagger);
+}
+
+/// Live rockets a launcher may have at once: its shooter's cap, or its own when lower.
+std::size_t rocketsOf(const world::RocketLauncherSettings& l, std::size_t launchers) {
+    const std::size_t shared = static_cast<std::size_t>(l.max_alive);
+    if (l.max_alive_each <= 0) {
+        return shared;
+    }
+    return std::min(shared, launchers * static_cast<std::size_t>(l.max_alive_each));
+}
+
+}  // namespace
 
 RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& origin) {
     static const core::JsonSchema schema(embedded::kRoomSchema);
@@ -42,28 +70,10 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
             r.avatar_command = world::commandFromName(a["command"].get<std::string>());
         }
     }
-    const int max_avatars = doc.contains("avatars") && doc["avatars"].contains("max")
-                                ? doc["avatars"]["max"].get<int>()
-                                : std::max(1024, r.avatar_count);
-    if (max_avatars < r.avatar_count) {
-        throw RoomScenarioError(origin + ": field 'avatars/max': below 'avatars/count'");
-    }
-    r.simulation.world.max_avatars = static_cast<std::size_t>(max_avatars);
     if (doc.contains("launcher")) {
         const nlohmann::json& l = doc["launcher"];
         r.launcher_enabled = l.value("enabled", true);
-        if (l.contains("pitch_deg")) {
-            r.launcher.pitch_deg = l["pitch_deg"].is_null()
-                                       ? std::nullopt
-                                       : std::optional<double>(l["pitch_deg"].get<double>());
-        }
-        r.launcher.dist_m = l.value("dist_m", r.launcher.dist_m);
-        r.launcher.speed_mps = l.value("speed_mps", r.launcher.speed_mps);
-        r.launcher.max_alive = l.value("max_alive", r.launcher.max_alive);
-        r.launcher.max_alive_each = l.value("max_alive_each", r.launcher.max_alive_each);
-        r.launcher.min_interval_s = l.value("min_interval_s", r.launcher.min_interval_s);
-        r.launcher.lead = l.value("lead", r.launcher.lead);
-        r.launcher.stagger = l.value("stagger", r.launcher.stagger);
+        readLauncher(l, r.launcher);
         if (l.contains("seed")) {
             r.launcher_seed = l["seed"].get<std::uint32_t>();
         }
@@ -85,11 +95,62 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         if (sc.contains("probe")) {
             r.script_probe_seed = sc["probe"].value("seed", 1u);
         }
+        if (sc.contains("crossing")) {
+            const nlohmann::json& c = sc["crossing"];
+            CrossingSettings crossing;
+            crossing.size = c.value("size", crossing.size);
+            crossing.abreast = c.value("abreast", crossing.abreast);
+            crossing.spacing_m = c.value("spacing_m", crossing.spacing_m);
+            crossing.gap_m = c.value("gap_m", crossing.gap_m);
+            r.script_crossing = crossing;
+            if (c.contains("rockets")) {
+                world::RocketLauncherSettings rockets;
+                readLauncher(c["rockets"], rockets);
+                rockets.seed = c["rockets"].value("seed", rockets.seed);
+                r.script_crossing_rockets = rockets;
+            }
+        }
     }
     if (doc.contains("wander")) {
         r.wander = doc["wander"].value("enabled", true);
         r.wander_change_s = doc["wander"].value("change_s", r.wander_change_s);
     }
+    // The crossing's avatars are the room's, walked by it alone.
+    const int crossing_avatars = r.script_crossing ? 2 * r.script_crossing->size : 0;
+    if (r.script_crossing) {
+        const auto refuse = [&](const std::string& field, const std::string& why) {
+            throw RoomScenarioError(origin + ": field '" + field + "': " + why);
+        };
+        if (r.avatar_count != 0) {
+            refuse("avatars/count",
+                   "must be 0 or absent in a crossing room (script/crossing): its avatars are the "
+                   "crossing's");
+        }
+        if (r.launcher_enabled) {
+            refuse("launcher/enabled",
+                   "a crossing room's launchers are script/crossing/rockets: the launcher is "
+                   "not enabled");
+        }
+        if (r.wander) {
+            refuse("wander/enabled", "the crossing walks its avatars: they do not wander");
+        }
+        if (r.script_route || r.script_probe_seed) {
+            refuse("script/crossing",
+                   "the crossing walks its avatars: no script/route or script/probe beside it");
+        }
+    }
+    const int max_avatars = doc.contains("avatars") && doc["avatars"].contains("max")
+                                ? doc["avatars"]["max"].get<int>()
+                                : std::max({1024, r.avatar_count, crossing_avatars});
+    if (max_avatars < r.avatar_count) {
+        throw RoomScenarioError(origin + ": field 'avatars/max': below 'avatars/count'");
+    }
+    if (max_avatars < crossing_avatars) {
+        throw RoomScenarioError(origin +
+                                ": field 'avatars/max': below the crossing's two groups "
+                                "(2 x script/crossing/size)");
+    }
+    r.simulation.world.max_avatars = static_cast<std::size_t>(max_avatars);
     if (doc.contains("budget")) {
         const nlohmann::json& b = doc["budget"];
         PlanBudgetSettings& s = r.simulation.budget;
@@ -121,13 +182,12 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.fire.lifetime_s = f.value("lifetime_s", r.fire.lifetime_s);
         r.fire.origin_tolerance_m = f.value("origin_tolerance_m", r.fire.origin_tolerance_m);
     }
-    // Slots for the launchers' rockets (the room's cap, or every avatar's own when lower), and
-    // for the players' beside them.
-    std::size_t launcher_rockets = static_cast<std::size_t>(r.launcher.max_alive);
-    if (r.launcher.max_alive_each > 0) {
-        launcher_rockets =
-            std::min(launcher_rockets, static_cast<std::size_t>(max_avatars) *
-                                           static_cast<std::size_t>(r.launcher.max_alive_each));
+    // Slots for the launchers' rockets (the room's cap, or every avatar's own when lower; the
+    // crossing's launchers have a shooter each, so each its own cap), and for the players'.
+    std::size_t launcher_rockets = rocketsOf(r.launcher, static_cast<std::size_t>(max_avatars));
+    if (r.script_crossing_rockets) {
+        launcher_rockets +=
+            static_cast<std::size_t>(crossing_avatars) * rocketsOf(*r.script_crossing_rockets, 1);
     }
     r.simulation.world.max_rockets =
         launcher_rockets + static_cast<std::size_t>(max_avatars) + 1024;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sim/CrossingSettings.h"
 #include "sim/SimulationSettings.h"
 #include "world/Command.h"
 #include "world/RocketLauncher.h"
@@ -65,6 +66,14 @@ struct RoomScenario {
     std::optional<std::string> script_route;
     /// The lab's pilot probe on the first avatar (the response experiment), seeded so.
     std::optional<std::uint32_t> script_probe_seed;
+    /// The lab's crossing experiment (script.crossing): two groups of avatars walking through
+    /// each other in the middle of the scene (sim::CrossingGroups), the room's only avatars
+    /// (avatar_count is 0). Their ids are 0.. in CrossingGroups::avatars() order.
+    std::optional<CrossingSettings> script_crossing;
+    /// With script_crossing, its rockets: each crossing avatar k gets a launcher of its own,
+    /// these settings seeded seed * 1000 + k (this seed is the lab run's) with shooter -2 - k
+    /// (CrossingGroups::addLaunchers).
+    std::optional<world::RocketLauncherSettings> script_crossing_rockets;
     SimulationSettings simulation;
     FireRules fire;
     GameRules game;

@@ -81,7 +81,7 @@ TEST_CASE("Experiment files: the crossing's groups and avoidance are parameters,
     CHECK(c.points[4].planner["avoid_avatars_reserve"] == true);
     CHECK(c.points[5].spacing_m == 2.5);
     CHECK(c.points[5].group_size == 20);
-    CHECK(feint::lab::unrecordable(c).has_value());  // a room has no crossing groups yet
+    CHECK_FALSE(feint::lab::unrecordable(c).has_value());  // a room holds crossing groups
     nlohmann::ordered_json doc = shipped("crossing");
     doc["sweep"][0]["values"][1] = "sometimes";
     CHECK_THAT(errorOf(doc), Contains("sweep[0].values[1]") && Contains("priorities"));

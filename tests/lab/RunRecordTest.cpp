@@ -1,7 +1,7 @@
 // Runs the lab writes for the server (feint-lab run --record): the room re-runs the lab's run
 // exactly (feint-server --replay checks the world hash at the recorded end), for a scene, random
-// rockets, the scripted shooter, the maze, the pilot probe and scene variants; a wall-clock
-// budget is named and not written.
+// rockets, the scripted shooter, the maze, the pilot probe, scene variants and the crossing; a
+// wall-clock budget is named and not written.
 
 #include "LabRunFixture.h"
 
@@ -140,5 +140,56 @@ TEST_CASE("Lab: --record refuses a wall-clock budget, and --watch refuses inputs
                                        (dir / "inputs.recording").string() + "\"");
     CHECK(watched == 1);
     CHECK(report.find("inputs.recording:2: an input") != std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST_CASE("Lab: a crossing point, with and without rockets, replays to the same world hash") {
+    // The crossing's two groups of 20 (a launcher each under fire), for 30 s: long enough that
+    // the blind walkers reach their ends and turn back (CrossingGroups::afterTick), one point
+    // without avoidance and one with reservations, and one under fire.
+    const fs::path dir = scratch("crossing");
+    fs::create_directories(dir);
+    const auto shorten = [&](const std::string& name, const nlohmann::json& avoidance) {
+        std::ifstream in(feint::test::experimentFile(name));
+        nlohmann::json doc = nlohmann::json::parse(in);
+        doc["sweep"] = nlohmann::json::array({{{"param", "avoidance"}, {"values", avoidance}}});
+        doc["samples"]["quick"]["duration_s"] = 30;
+        const fs::path path = dir / (name + ".json");
+        std::ofstream(path) << doc.dump(2);
+        return path.string();
+    };
+    const std::string crossing =
+        shorten("crossing", nlohmann::json::array({"off", "reservations"}));
+    const std::string fire = shorten("crossing_fire", nlohmann::json::array({"off"}));
+    const auto [status, out] =
+        run(bin("feint-lab") + " run \"" + crossing + "\" \"" + fire + "\" --scenarios \"" +
+            FEINT_SCENARIOS_DIR + "\" --quick --quiet --jobs 2 --out \"" + (dir / "out").string() +
+            "\" --record \"" + dir.string() + "\"");
+    INFO(out);
+    REQUIRE(status == 0);
+    CHECK(out.find("not recorded") == std::string::npos);
+    const auto row = [&](const std::string& name) {
+        std::ifstream in(dir / "out" / (name + ".json"));
+        return nlohmann::json::parse(in)["rows"][0];
+    };
+    CHECK(row("crossing")["crossings"].get<std::int64_t>() > 0);
+    CHECK(row("crossing_fire")["rockets_launched"].get<std::int64_t>() > 0);
+    // The room holds the groups and their launchers, and knocks nobody out.
+    {
+        std::ifstream in(dir / "crossing_fire_p0.json");
+        const nlohmann::json room = nlohmann::json::parse(in);
+        CHECK(room["avatars"]["count"] == 0);
+        CHECK(room["script"]["crossing"]["size"] == 20);
+        CHECK(room["script"]["crossing"]["rockets"]["max_alive"] == 1);
+        CHECK(room["game"]["knockouts"] == false);
+    }
+    for (const std::string room : {"crossing_p0", "crossing_p1", "crossing_fire_p0"}) {
+        INFO(room);
+        const auto [replayed, report] = run(bin("feint-server") + " --port 0 --replay \"" +
+                                            (dir / (room + ".recording")).string() + "\"");
+        INFO(report);
+        CHECK(replayed == 0);
+        CHECK(report.find("\"match\":true") != std::string::npos);
+    }
     fs::remove_all(dir);
 }

@@ -240,3 +240,65 @@ TEST_CASE("Room: knockouts, respawns and rounds reach version 4, version 3 gets 
     CHECK(v3_collapse);
     CHECK(v3_up);
 }
+
+TEST_CASE("Room: a crossing room serves both groups with their launchers, again after a reset") {
+    // The lab's crossing experiment as a room (script.crossing): two groups of 4, a launcher
+    // each; its avatars are the room's only ones, ids 0-7.
+    const std::string room = "crossing_room";
+    const std::string path = "room-test-crossing_room.json";
+    {
+        std::ofstream out(path);
+        out << json{{"format", "feint-room"},
+                    {"version", 1},
+                    {"name", room},
+                    {"scene", "open_field"},
+                    {"avatars", {{"health", 100000}}},
+                    {"script",
+                     {{"crossing",
+                       {{"size", 4},
+                        {"abreast", 2},
+                        {"spacing_m", 2.0},
+                        {"gap_m", 6.0},
+                        {"rockets",
+                         {{"dist_m", 15},
+                          {"max_alive", 1},
+                          {"min_interval_s", 0.5},
+                          {"seed", 5}}}}}}},
+                    {"budget", {{"nodes_per_tick", 40}}},
+                    {"game", {{"knockouts", false}}}}
+                   .dump();
+    }
+    ServerProcess server({"--scenario", path, "--planner-threads", "1", "--operator-token", "t"});
+    TestClient spectator(server.wsUrl());
+    std::size_t seen = 0;
+    spectator.send(hello("spectator", room));
+    const auto wholeKeyframe = [&]() {
+        const auto key = spectator.waitJson(
+            [](const json& j) { return isType(j, "keyframe") && j.contains("avatars"); }, 10.0,
+            &seen);
+        REQUIRE(key);
+        std::set<int> avatars;
+        for (const json& a : (*key)["avatars"]) {
+            avatars.insert(a["a"].get<int>());
+        }
+        CHECK(avatars == std::set<int>{0, 1, 2, 3, 4, 5, 6, 7});
+        std::set<int> with_segments;
+        for (const json& s : (*key)["seg"]) {
+            with_segments.insert(s[0].get<int>());
+        }
+        CHECK(with_segments == avatars);
+    };
+    wholeKeyframe();
+    // The crossing's launchers fire at them.
+    REQUIRE(spectator.waitJson(
+        [](const json& j) { return isType(j, "events") && j.contains("launch"); }, 10.0, &seen));
+
+    TestClient op(server.wsUrl());
+    op.send({{"type", "hello"}, {"v", 1}, {"role", "operator"}, {"room", room}, {"token", "t"}});
+    REQUIRE(op.waitType("welcome"));
+    op.send({{"type", "op_reset"}, {"token", "t"}, {"room", room}});
+    REQUIRE(op.waitJson(
+        [](const json& j) { return isType(j, "op_ok") && j.value("op", "") == "op_reset"; }));
+    wholeKeyframe();  // the groups built again, the same ids
+    CHECK(server.stop() == 0);
+}

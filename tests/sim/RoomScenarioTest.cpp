@@ -1,4 +1,5 @@
-// Room files (sim::RoomScenario): the budget fields, read and checked.
+// Room files (sim::RoomScenario): the budget fields, the lab's scripts and the crossing, read
+// and checked.
 
 #include "TestPaths.h"
 
@@ -10,6 +11,8 @@
 
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace feint;
 
@@ -92,4 +95,96 @@ TEST_CASE("Room scenario: the lab's scripted shooter and route") {
     requireRefused(doc, "distance_m");
     doc["script"] = {{"route", "no route!"}};
     requireRefused(doc, "route");
+}
+
+TEST_CASE("Room scenario: the lab's crossing groups and each crossing avatar's launcher") {
+    nlohmann::json doc = quietField();
+    doc["avatars"].erase("count");
+    CHECK_FALSE(sim::RoomScenario::parse(doc, "room").script_crossing.has_value());
+    doc["script"] = {{"crossing", nlohmann::json::object()}};
+    {
+        // Every field has CrossingGroups' default.
+        const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+        REQUIRE(r.script_crossing.has_value());
+        const sim::CrossingSettings defaults;
+        CHECK(r.script_crossing->size == defaults.size);
+        CHECK(r.script_crossing->abreast == defaults.abreast);
+        CHECK(r.script_crossing->spacing_m == defaults.spacing_m);
+        CHECK(r.script_crossing->gap_m == defaults.gap_m);
+        CHECK_FALSE(r.script_crossing_rockets.has_value());
+        CHECK(r.avatar_count == 0);
+    }
+    doc["script"]["crossing"] = {{"size", 700},
+                                 {"abreast", 5},
+                                 {"spacing_m", 2.5},
+                                 {"gap_m", 8},
+                                 {"rockets",
+                                  {{"pitch_deg", nullptr},
+                                   {"dist_m", 30},
+                                   {"max_alive", 2},
+                                   {"min_interval_s", 3},
+                                   {"seed", 1000}}}};
+    const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+    CHECK(r.script_crossing->size == 700);
+    CHECK(r.script_crossing->abreast == 5);
+    CHECK(r.script_crossing->spacing_m == 2.5f);
+    CHECK(r.script_crossing->gap_m == 8.0f);
+    REQUIRE(r.script_crossing_rockets.has_value());
+    CHECK_FALSE(r.script_crossing_rockets->pitch_deg.has_value());
+    CHECK(r.script_crossing_rockets->max_alive == 2);
+    CHECK(r.script_crossing_rockets->min_interval_s == 3.0);
+    CHECK(r.script_crossing_rockets->seed == 1000u);
+    // Slots for both groups (1400 avatars), and for each one's two rockets beside the players'.
+    CHECK(r.simulation.world.max_avatars == 1400);
+    CHECK(r.simulation.world.max_rockets == 7 + 1400 * 2 + 1400 + 1024);
+
+    // Every field out of range is named.
+    for (const auto& [field, bad] : std::vector<std::pair<std::string, nlohmann::json>>{
+             {"size", 0}, {"abreast", 0}, {"spacing_m", 0}, {"gap_m", -1}, {"size", "many"}}) {
+        INFO(field);
+        nlohmann::json d = doc;
+        d["script"]["crossing"][field] = bad;
+        requireRefused(d, "/script/crossing/" + field);
+    }
+    for (const auto& [field, bad] : std::vector<std::pair<std::string, nlohmann::json>>{
+             {"dist_m", 0}, {"max_alive", 0}, {"min_interval_s", 0}, {"seed", -1}, {"aim", 1}}) {
+        INFO(field);
+        nlohmann::json d = doc;
+        d["script"]["crossing"]["rockets"][field] = bad;
+        requireRefused(d, "rockets");
+    }
+    {
+        nlohmann::json d = doc;
+        d["script"]["crossing"]["rows"] = 3;
+        requireRefused(d, "rows");
+    }
+}
+
+TEST_CASE("Room scenario: a crossing room has no avatars, launcher or steering of others") {
+    nlohmann::json doc = quietField();
+    doc["script"] = {{"crossing", {{"size", 4}}}};
+    requireRefused(doc, "avatars/count");  // the quiet field's four
+    doc["avatars"]["count"] = 0;
+    CHECK(sim::RoomScenario::parse(doc, "room").script_crossing->size == 4);
+    doc["avatars"]["max"] = 7;
+    requireRefused(doc, "avatars/max");  // below the groups' 8
+    doc["avatars"]["max"] = 8;
+    CHECK(sim::RoomScenario::parse(doc, "room").simulation.world.max_avatars == 8);
+    {
+        nlohmann::json d = doc;
+        d["launcher"] = {{"enabled", true}};
+        requireRefused(d, "launcher/enabled");
+    }
+    {
+        nlohmann::json d = doc;
+        d["wander"] = {{"enabled", true}};
+        requireRefused(d, "wander/enabled");
+    }
+    for (const char* other : {"route", "probe"}) {
+        INFO(other);
+        nlohmann::json d = doc;
+        d["script"][other] =
+            std::string(other) == "route" ? nlohmann::json("fixed") : nlohmann::json{{"seed", 1}};
+        requireRefused(d, "script/crossing");
+    }
 }
