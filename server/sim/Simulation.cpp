@@ -184,13 +184,16 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     // A collapse falls about a metre the way the avatar faces: it falls so, or else a quarter
-    // turn to either side or the way back, whichever first meets nothing of the scene nor any
-    // neighbour's reservation (its committed motion and its way to rest); of those that meet
-    // only neighbours, the one that meets them latest.
+    // turn to either side, the way back, or an eighth or three eighths of a turn to either side,
+    // whichever first meets nothing of the scene nor any neighbour's reservation (its committed
+    // motion and its way to rest); of those that meet only neighbours, the one that meets them
+    // latest.
     constexpr float kQuarter = 1.57079633f;
+    constexpr float kEighth = 0.5f * kQuarter;
     std::optional<motion::Placement> latest;
     double latest_s = -1e300;
-    for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter}) {
+    for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter, kEighth, -kEighth,
+                             3.0f * kEighth, -3.0f * kEighth}) {
         motion::Placement p = *at;
         p.yaw = motion::wrapAngle(at->yaw + turn);
         if (collapseMeetsScene(clip, p)) {
