@@ -17,7 +17,7 @@ struct Avatar {
     /// Times its motion was started over (World::restartMotion, respawnAvatar): the motion past
     /// its queue changed without a commit, and the clips it had chosen are gone.
     std::uint64_t motion_restarts = 0;
-    int hits_taken = 0;                          ///< rockets that hit this avatar
+    int hits_taken = 0;  ///< rockets that hit this avatar
 };
 
 }  // namespace feint::world

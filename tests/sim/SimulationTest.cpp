@@ -133,7 +133,8 @@ TEST_CASE("Simulation: a knocked-out avatar facing a wall falls the other way") 
                                            test::defaultLibrary().clip(collapse).frameCount()));
 }
 
-TEST_CASE("Simulation: a knocked-out avatar falls clear of a neighbour standing where it would fall") {
+TEST_CASE(
+    "Simulation: a knocked-out avatar falls clear of a neighbour standing where it would fall") {
     // Two avatars that see each other, 1.2 m apart: the collapse's metre forward (yaw 0 faces
     // +Z) would fall onto the one in front.
     sim::SimulationSettings settings;
