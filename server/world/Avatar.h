@@ -14,10 +14,10 @@ struct Avatar {
     double health = 100.0;                       ///< hit points; never below 0
     std::deque<motion::MotionSegment> segments;  ///< committed motion, in time order
     std::uint64_t segments_committed = 0;        ///< every segment ever appended (incl. dropped)
+    int hits_taken = 0;                          ///< rockets that hit this avatar
     /// Times its motion was started over (World::restartMotion, respawnAvatar): the motion past
     /// its queue changed without a commit, and the clips it had chosen are gone.
     std::uint64_t motion_restarts = 0;
-    int hits_taken = 0;  ///< rockets that hit this avatar
 };
 
 }  // namespace feint::world
