@@ -245,6 +245,7 @@ const MotionTree::ThreatChanges& MotionTree::changesFor(const Threats& threats, 
     if (threats.serial == 0 || threats.serial != m_changes_serial ||
         m_version != m_changes_version) {
         threatChanges(threats, m_changes, rank);
+        m_changes_work = 0;  // threatWork tells it, for this look
         ++m_counters.threat_looks;
         m_changes_serial = threats.serial;
         m_changes_version = m_version;
@@ -399,16 +400,24 @@ float MotionTree::approach(const RocketThreat& rocket) const {
 }
 
 std::int64_t MotionTree::threatWork(const Threats& threats) const {
-    // Without the ranking: a tree left waiting is asked again every tick, and the ranking is
-    // most of a look at a crowded sky. At most as many rockets are taken as there are slots.
-    const ThreatChanges& changes = changesFor(threats, false);
-    if (!changes.any()) {
-        return 0;
+    // A tree left waiting since a look that found work: nothing it found has been taken, so it
+    // is all still to take (but for rockets that ended since, which only the look it will
+    // take tells), and the tree is as it was then. Most of a crowd's trees wait a few ticks
+    // at a time, and a look reads a tree's cold state: asking them again is most of the work.
+    if (threats.serial != 0 && m_changes_serial != 0 && m_changes_version == m_version &&
+        m_changes_work > 0) {
+        return m_changes_work;
     }
-    const auto nodes = static_cast<std::int64_t>(m_pool.used());
-    const auto taken = std::min(static_cast<std::int64_t>(changes.taken.size()),
-                                static_cast<std::int64_t>(kMaxRocketSlots));
-    return nodes * (1 + taken);
+    // Without the ranking: the ranking is most of a look at a crowded sky, and a tree that
+    // waits does not need it. At most as many rockets are taken as there are slots.
+    const ThreatChanges& changes = changesFor(threats, false);
+    if (changes.any()) {
+        const auto nodes = static_cast<std::int64_t>(m_pool.used());
+        const auto taken = std::min(static_cast<std::int64_t>(changes.taken.size()),
+                                    static_cast<std::int64_t>(kMaxRocketSlots));
+        m_changes_work = nodes * (1 + taken);
+    }
+    return m_changes_work;
 }
 
 void MotionTree::setThreats(const Threats& threats) {

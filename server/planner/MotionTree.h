@@ -72,7 +72,10 @@ class MotionTree {
     /// rocket it would take (each node checked against it) and once more for the re-score, if
     /// anything changed (a rocket ended or is taken, a camera moved); 0 when nothing did. A
     /// crowd's tick spreads this work (sim::Simulation): a tree whose threats are not updated
-    /// in a tick does not grow in it either.
+    /// in a tick does not grow in it either. A tree left waiting is asked again every tick:
+    /// unchanged since a look of threats with a serial that found work, it answers that look's
+    /// work without looking again (what it found is still to take, with whatever was launched
+    /// since), and setThreats looks then.
     std::int64_t threatWork(const Threats& threats) const;
     /// Metres around a node's start (on the ground) within which its body parts and its
     /// position for the avoid rates lie, plus alert_range_m: the largest distance of any frame's
@@ -365,6 +368,7 @@ class MotionTree {
     mutable ThreatChanges m_changes;  ///< changesFor()'s answer, for these:
     mutable std::uint64_t m_changes_serial = 0;
     mutable std::uint64_t m_changes_version = 0;
+    mutable std::int64_t m_changes_work = 0;  ///< threatWork's answer for that look
 };
 
 }  // namespace feint::planner

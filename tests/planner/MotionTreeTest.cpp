@@ -436,6 +436,37 @@ TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and
     CHECK(tree.threatWork(plain) == 0);
 }
 
+TEST_CASE("MotionTree: a tree left waiting answers its last look's work without looking again") {
+    Fixture f(test::boxScene({}));
+    MotionTree tree = f.tree();
+    tree.reset(standing(), 100.0f);
+    PlanBudget budget = PlanBudget::nodes(20);
+    tree.grow(budget);
+    Threats sky;
+    sky.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    sky.serial = 1;
+    const std::int64_t looked = tree.counters().threat_looks;
+    const std::int64_t work = tree.threatWork(sky);
+    CHECK(work > 0);
+    // The next ticks' threats, the tree unchanged (it waited): the same work, no new look.
+    Threats later = sky;
+    later.rockets.push_back({2, {10.0f, 1.2f, -1.0f}, {-10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    later.serial = 2;
+    CHECK(tree.threatWork(later) == work);
+    later.serial = 3;
+    CHECK(tree.threatWork(later) == work);
+    CHECK(tree.counters().threat_looks == looked + 1);
+    // When it goes, setThreats looks at what is there now and takes both rockets.
+    tree.setThreats(later);
+    CHECK(tree.counters().threat_looks == looked + 2);
+    CHECK(tree.counters().rockets_tracked == 2);
+    // A tree that grew has changed: it looks again.
+    tree.grow(budget);
+    later.serial = 4;
+    tree.threatWork(later);
+    CHECK(tree.counters().threat_looks == looked + 3);
+}
+
 TEST_CASE("MotionTree: a sky with more rockets than slots is looked at once, ranked after") {
     // threatWork leaves the ranking out; setThreats of the same threats ranks what that look
     // took instead of looking again, and tracks what a tree that never asked threatWork tracks.
