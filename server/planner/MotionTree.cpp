@@ -371,8 +371,14 @@ void MotionTree::rankTaken(const Threats& threats, ThreatChanges& changes) const
     for (const std::uint32_t r : changes.taken) {
         ranked.push_back({approach(threats.rockets[r]), -1, r});
     }
-    std::stable_sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
-        return a.approach < b.approach || (a.approach == b.approach && a.slot > b.slot);
+    // Nearest first; at equal approach tracked ones before newcomers (the higher slot first),
+    // newcomers in the order of their positions. A total order: no stable sort, whose buffer
+    // is an allocation every ranking.
+    std::sort(ranked.begin(), ranked.end(), [](const Ranked& a, const Ranked& b) {
+        if (a.approach != b.approach) {
+            return a.approach < b.approach;
+        }
+        return a.slot != b.slot ? a.slot > b.slot : a.rocket < b.rocket;
     });
     changes.taken.clear();
     for (std::size_t i = 0; i < ranked.size(); ++i) {
