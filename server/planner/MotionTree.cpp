@@ -1045,6 +1045,7 @@ std::optional<int> MotionTree::firstAvatarContact(int clip,
     const int frames = lib.clip(clip).frameCount();
     const double dt = 1.0 / lib.fps();
     const double horizon_s = forecast.time() + forecast.horizon();
+    motion::PartBoxes mine;
     motion::PartBoxes other;
     for (int f = 0; f < frames; ++f) {
         const double t = start_s + f * dt;
@@ -1052,6 +1053,7 @@ std::optional<int> MotionTree::firstAvatarContact(int clip,
             break;
         }
         const motion::Aabb frame_box = volumes.frameBox(clip, f, placement);
+        bool have_mine = false;  // this frame's part boxes, placed once for every neighbour
         for (const std::uint32_t k : m_meeting) {
             // The neighbour's frame box first; its 16 part boxes only where that box meets.
             const world::AvatarForecast::Sample s =
@@ -1060,11 +1062,14 @@ std::optional<int> MotionTree::firstAvatarContact(int clip,
                 !frame_box.overlaps(volumes.frameBox(s.clip, s.frame, *s.placement))) {
                 continue;
             }
+            if (!have_mine) {
+                volumes.partBoxes(clip, f, placement, mine);
+                have_mine = true;
+            }
             volumes.partBoxes(s.clip, s.frame, *s.placement, other);
-            for (std::size_t part = 0; part < motion::kBodyPartCount; ++part) {
-                const motion::Aabb mine = volumes.partBox(clip, f, part, placement);
+            for (const motion::Aabb& a : mine) {
                 for (const motion::Aabb& b : other) {
-                    if (mine.overlaps(b)) {
+                    if (a.overlaps(b)) {
                         return f;
                     }
                 }
