@@ -461,9 +461,11 @@ void MotionTree::setThreats(const Threats& threats) {
     if (changes.out_of_reach > 0) {
         m_threat_rockets = rocketIndexOf(threats);
     }
+    m_taking.clear();
     for (const std::uint32_t rocket : changes.taken) {
-        changed = trackRocket(threats.rockets[rocket]) || changed;
+        m_taking.push_back(&threats.rockets[rocket]);
     }
+    changed = trackRockets(m_taking.data(), m_taking.size()) > 0 || changed;
     if (changes.cameras_moved) {
         m_cameras = threats.cameras;
         m_cameras_changed = true;
@@ -477,48 +479,76 @@ void MotionTree::setThreats(const Threats& threats) {
 }
 
 bool MotionTree::trackRocket(const RocketThreat& rocket) {
-    auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
-                                  [](const RocketSlot& s) { return !s.active; });
-    if (free_slot == m_rockets.end()) {
-        return false;  // more live rockets than slots: the nearest 32 are enough to dodge
+    const RocketThreat* one = &rocket;
+    return trackRockets(&one, 1) == 1;
+}
+
+std::size_t MotionTree::trackRockets(const RocketThreat* const* rockets, std::size_t count) {
+    std::uint32_t bits = 0;
+    std::size_t taken = 0;
+    for (; taken < count; ++taken) {
+        auto free_slot = std::find_if(m_rockets.begin(), m_rockets.end(),
+                                      [](const RocketSlot& s) { return !s.active; });
+        if (free_slot == m_rockets.end()) {
+            break;  // more live rockets than slots: the nearest 32 are enough to dodge
+        }
+        ++m_counters.rockets_tracked;
+        const RocketThreat& rocket = *rockets[taken];
+        free_slot->active = true;
+        free_slot->rocket = rocket;
+        free_slot->end = rocket.positionAt(rocket.end_time_s);
+        bits |= 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
     }
-    ++m_counters.rockets_tracked;
-    free_slot->active = true;
-    free_slot->rocket = rocket;
-    free_slot->end = rocket.positionAt(rocket.end_time_s);
+    if (bits == 0) {
+        return 0;
+    }
     refreshActive();
-    const std::uint32_t bit = 1u << static_cast<unsigned>(free_slot - m_rockets.begin());
-    m_added_slots |= bit;
+    m_added_slots |= bits;
     const motion::MotionLibrary& lib = *m_context.library;
-    // Every node against the new rocket, siblings together (they share a start), down to the
-    // nodes that start after the rocket has ended: nothing below them can meet it.
+    // Every node against the new rockets in one walk, siblings together (they share a start),
+    // each rocket down to the nodes that start after it has ended or whose subtree it cannot
+    // meet: the nodes are read once however many rockets come together.
     m_stack.clear();
+    m_stack_rockets.clear();
     m_stack.push_back(m_root);
+    m_stack_rockets.push_back(bits);
     while (!m_stack.empty()) {
         const TreeNode& n = m_pool[m_stack.back()];
+        std::uint32_t near = m_stack_rockets.back();
         m_stack.pop_back();
+        m_stack_rockets.pop_back();
         if (n.first_child == kNoNode) {
             continue;
         }
         const TreeNode& first = m_pool[n.first_child];
         const double start_s = m_root_time_s + first.t_rel_s;
-        if (rocket.end_time_s < start_s ||
-            rocketMissesSubtree(rocket, first.placement.position, start_s)) {
+        for (std::uint32_t rest = near; rest != 0; rest &= rest - 1) {
+            const std::uint32_t bit = rest & (~rest + 1);
+            const RocketThreat& rocket =
+                m_rockets[static_cast<std::size_t>(popcount(bit - 1))].rocket;
+            if (rocket.end_time_s < start_s ||
+                rocketMissesSubtree(rocket, first.placement.position, start_s)) {
+                near &= ~bit;
+            }
+        }
+        if (near == 0) {
             continue;
         }
+        const auto checked = static_cast<std::int64_t>(popcount(near));
         const motion::PlacementTransform start(first.placement);
         for (NodeIndex c = n.first_child; c != kNoNode; c = m_pool[c].next_sibling) {
             TreeNode& child = m_pool[c];
-            ++m_counters.rocket_checked_nodes;
+            m_counters.rocket_checked_nodes += checked;  // a node and a rocket: one check
             if (!child.dead()) {
                 const motion::Aabb bound = m_context.volumes->clipBox(
                     child.clip, start, 0, lib.clip(child.clip).frameCount());
-                child.own_hits |= predictHits(child.clip, start, bound, start_s, bit);
+                child.own_hits |= predictHits(child.clip, start, bound, start_s, near);
             }
             m_stack.push_back(c);
+            m_stack_rockets.push_back(near);
         }
     }
-    return true;
+    return taken;
 }
 
 bool MotionTree::rocketMissesSubtree(const RocketThreat& rocket, const glm::vec2& start,

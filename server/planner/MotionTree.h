@@ -164,6 +164,9 @@ class MotionTree {
     void rocketsNearFrom(const RocketIndex& index, std::uint32_t id) const;
     /// Takes a slot for a rocket and checks every node against it; false when no slot is free.
     bool trackRocket(const RocketThreat& rocket);
+    /// The same for `count` rockets in one walk of the tree: each takes a slot in turn while
+    /// one is free. How many were taken (the first ones).
+    std::size_t trackRockets(const RocketThreat* const* rockets, std::size_t count);
     /// Whether no clip of a subtree whose first clips start at `start` (ground) at `start_s`
     /// can meet the rocket: the rocket is past it and outruns it, or it flies by too far for
     /// the subtree to reach its line before it ends.
@@ -361,6 +364,8 @@ class MotionTree {
     Frontier m_frontier;
     std::uint32_t m_sequence = 0;
     std::vector<NodeIndex> m_stack;  ///< scratch: the walks that free, re-root and re-check
+    std::vector<std::uint32_t> m_stack_rockets;       ///< scratch: trackRockets' slots a node
+    std::vector<const RocketThreat*> m_taking;        ///< scratch: setThreats' rockets taken
     std::vector<std::pair<NodeIndex, float>> m_walk;  ///< scratch: the re-score's (node, W_expand)
     mutable TreeCounters m_counters;  ///< bookkeeping: const questions count their work too
     /// Changes with everything threatChanges reads (slots, the nodes' box, the root, cameras).
