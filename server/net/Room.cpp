@@ -658,6 +658,7 @@ void Room::gamePhase() {
     std::lock_guard<std::mutex> lock(m_summary_mutex);
     m_summary.knockouts += static_cast<std::int64_t>(m_pending.knockouts.size());
     m_summary.respawns += static_cast<std::int64_t>(m_respawned.size());
+    m_summary.crowded_knockouts = m_sim->crowdedKnockouts();
 }
 
 void Room::publish() {

@@ -778,6 +778,7 @@ struct Server::Impl {
                                   {"overlap_ticks", s.overlap_ticks},
                                   {"knockouts", s.knockouts},
                                   {"respawns", s.respawns},
+                                  {"crowded_knockouts", s.crowded_knockouts},
                                   {"fire_requested", s.fire_requested},
                                   {"fire_accepted", s.fire_accepted},
                                   {"fire_rejected", s.fire_rejected},

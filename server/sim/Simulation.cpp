@@ -192,6 +192,7 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
     constexpr float kEighth = 0.5f * kQuarter;
     std::optional<motion::Placement> latest;
     double latest_s = -1e300;
+    bool clear = false;
     for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter, kEighth, -kEighth,
                              3.0f * kEighth, -3.0f * kEighth}) {
         motion::Placement p = *at;
@@ -202,6 +203,7 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         const std::optional<double> contact_s = meetsNeighbours(avatar, clip, p);
         if (!contact_s) {
             latest = p;
+            clear = true;
             break;
         }
         if (*contact_s > latest_s) {
@@ -216,6 +218,9 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     a->down = true;
+    if (latest && !clear) {
+        ++m_crowded_knockouts;
+    }
     if (avatar.index >= m_down_slots.size()) {
         m_down_slots.resize(avatar.index + 1, 0);
     }

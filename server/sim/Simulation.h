@@ -88,6 +88,10 @@ class Simulation {
     bool placeIsClear(world::AvatarHandle avatar, const motion::Placement& placement, int clip);
     /// Whether the avatar is knocked out (knockOut, until respawn).
     bool knockedOut(world::AvatarHandle avatar) const;
+    /// Knockouts so far whose every way to fall met a neighbour's reservation, so that the
+    /// fall met them (the one that met them latest was taken): the one way a knockout puts an
+    /// avatar inside another.
+    std::int64_t crowdedKnockouts() const { return m_crowded_knockouts; }
     /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar; it holds its fire while
     /// the avatar is knocked out.
     void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
@@ -209,6 +213,7 @@ class Simulation {
     std::vector<world::WorldEvent> m_pending;  // this tick's, until published
     std::vector<world::WorldEvent> m_events;   // the last tick's, published
     TickProfile m_profile;
+    std::int64_t m_crowded_knockouts = 0;  ///< crowdedKnockouts()
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;
     double m_budget_scale = 1.0;

@@ -172,4 +172,28 @@ TEST_CASE(
     motion::Placement away = stands;
     away.position.x += 5.0f;
     CHECK(run.sim.placeIsClear(down, away, clipNamed("Stand")));
+    CHECK(run.sim.crowdedKnockouts() == 0);
+}
+
+TEST_CASE("Simulation: a knockout with a neighbour every way it could fall is counted crowded") {
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    settings.planner.avoid_avatars = true;
+    test::SceneRun run("open_field", settings);
+    motion::Placement centre = run.scene.spawnPoints().front().placement;
+    centre.yaw = 0.0f;
+    const world::AvatarHandle down = *run.sim.addAvatar(centre);
+    // A neighbour 1.2 m away at each of the 8 headings a collapse may take.
+    for (int k = 0; k < 8; ++k) {
+        const float heading = static_cast<float>(k) * 0.785398163f;
+        motion::Placement around = centre;
+        around.position += 1.2f * glm::vec2(std::sin(heading), std::cos(heading));
+        around.yaw = heading;
+        REQUIRE(run.sim.addAvatar(around));
+    }
+    for (int t = 0; t < 6; ++t) {
+        run.sim.tick();
+    }
+    REQUIRE(run.sim.knockOut(down, clipNamed("Collapse")));
+    CHECK(run.sim.crowdedKnockouts() == 1);
 }
