@@ -1,5 +1,7 @@
 #include "net/Metrics.h"
 
+#include "planner/TreeNode.h"
+
 #include <prometheus/counter.h>
 #include <prometheus/gauge.h>
 #include <prometheus/histogram.h>
@@ -65,6 +67,10 @@ Metrics::Metrics() : m_registry(std::make_shared<prometheus::Registry>()) {
                           .Name("feint_planner_budget_scale")
                           .Help("Adaptive planning budget factor (1 = full budget)")
                           .Register(*m_registry);
+    m_tree_bytes = &BuildGauge()
+                        .Name("feint_planner_tree_bytes")
+                        .Help("Bytes the planning trees' node pools hold (their high-water marks)")
+                        .Register(*m_registry);
     m_avatars = &BuildGauge().Name("feint_avatars").Help("Avatars per room").Register(*m_registry);
     m_rockets_live =
         &BuildGauge().Name("feint_rockets_live").Help("Rockets in flight").Register(*m_registry);
@@ -135,6 +141,9 @@ void Metrics::recordTick(const std::string& room, const sim::TickProfile& p) {
     m_overlaps->Add({{"room", room}}).Increment(static_cast<double>(p.overlap_ticks));
     m_ticks->Add({{"room", room}}).Increment();
     m_budget_scale->Add({{"room", room}}).Set(p.budget_scale);
+    m_tree_bytes->Add({{"room", room}})
+        .Set(static_cast<double>(p.tree_nodes_held) *
+             static_cast<double>(sizeof(planner::TreeNode)));
 }
 
 void Metrics::setAvatars(const std::string& room, double count) {

@@ -67,6 +67,7 @@ class Metrics {
     prometheus::Family<prometheus::Counter>* m_respawns = nullptr;
     prometheus::Family<prometheus::Counter>* m_ticks = nullptr;
     prometheus::Family<prometheus::Gauge>* m_budget_scale = nullptr;
+    prometheus::Family<prometheus::Gauge>* m_tree_bytes = nullptr;
     prometheus::Family<prometheus::Gauge>* m_avatars = nullptr;
     prometheus::Family<prometheus::Gauge>* m_rockets_live = nullptr;
     prometheus::Family<prometheus::Counter>* m_rockets = nullptr;

@@ -159,6 +159,7 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         s.nodes_per_second = b.value("nodes_per_second", s.nodes_per_second);
         s.wall_clock_s = b.value("wall_clock_ms", 0.0) / 1000.0;
         s.adaptive = b.value("adaptive", false);
+        s.tree_nodes_total = b.value("tree_nodes_total", s.tree_nodes_total);
     }
     if (doc.contains("planner")) {
         try {

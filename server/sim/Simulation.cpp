@@ -858,6 +858,7 @@ void Simulation::planPhase() {
             a.work_since[k] = now[k] - a.work_seen[k];
         }
         a.work_seen = now;
+        a.nodes_held = static_cast<std::int64_t>(a.tree->pool().highWater());
     });
     // The trees chose each on its own, blind to what the others chose in the same tick.
     keepReservationsApart();
@@ -865,7 +866,9 @@ void Simulation::planPhase() {
     m_profile.analysed_nodes = 0;
     m_profile.freed_nodes = 0;
     m_profile.recheck_trees = 0;
+    m_profile.tree_nodes_held = 0;
     for (const Agent& a : m_agents) {
+        m_profile.tree_nodes_held += a.nodes_held;
         m_profile.recheck_trees += a.rechecked ? 1 : 0;
         m_profile.expansions += a.last_expansions;
         m_expansions += a.last_expansions;

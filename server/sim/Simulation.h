@@ -138,7 +138,8 @@ class Simulation {
         /// one before (TickProfile's sums).
         std::array<std::int64_t, 3> work_seen{};
         std::array<std::int64_t, 3> work_since{};
-        double accrued_nodes = 0.0;  ///< expansions accrued and not yet spent (nodes_per_second)
+        std::int64_t nodes_held = 0;  ///< its tree pool's high-water mark at the last plan phase
+        double accrued_nodes = 0.0;   ///< expansions accrued and not yet spent (nodes_per_second)
         AvatarStats stats;
         std::optional<DitherWatch> dither;
         std::optional<std::pair<int, int>> loop;  ///< a loop for the tree to break

@@ -29,6 +29,9 @@ struct TickProfile {
     /// before it, replaced by its way to rest (PlannerSettings::avoid_avatars_reserve).
     std::int64_t reserve_overrides = 0;
     std::int64_t rescored_nodes = 0;  ///< nodes re-scored (plan phase), all trees
+    /// Nodes the trees' pools hold, all trees: their high-water marks, which their memory
+    /// follows (64 bytes a node; bounded by PlanBudgetSettings::tree_nodes_total).
+    std::int64_t tree_nodes_held = 0;
     std::int64_t analysed_nodes = 0;  ///< nodes the commit analyses visited, all trees
     std::int64_t freed_nodes = 0;     ///< nodes freed by commits, all trees
     /// Tree nodes visited on the tick thread (late commits): 0 when every commit was prepared.

@@ -46,6 +46,17 @@ TEST_CASE("Room scenario: a budget in expansions per second is read, a negative 
     requireRefused(doc, "nodes_per_second");
 }
 
+TEST_CASE("Room scenario: the trees' node bound is read, a negative or fractional one refused") {
+    nlohmann::json doc = quietField();
+    CHECK(sim::RoomScenario::parse(doc, "room").simulation.budget.tree_nodes_total == 768 * 1024);
+    doc["budget"]["tree_nodes_total"] = 524288;
+    CHECK(sim::RoomScenario::parse(doc, "room").simulation.budget.tree_nodes_total == 524288);
+    doc["budget"]["tree_nodes_total"] = -1;
+    requireRefused(doc, "tree_nodes_total");
+    doc["budget"]["tree_nodes_total"] = 1.5;
+    requireRefused(doc, "tree_nodes_total");
+}
+
 TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own beside the room's") {
     nlohmann::json doc = quietField();
     doc["avatars"]["max"] = 2000;

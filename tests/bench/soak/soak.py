@@ -344,6 +344,16 @@ def ticks(m):
     return metrics.value(m, 'feint_ticks_total{room="%s"}' % ROOM)
 
 
+def tree_kb(sample):
+    """What the room's trees' node pools hold, in KB (/metrics)."""
+    return metrics.value(sample["m"], 'feint_planner_tree_bytes{room="%s"}' % ROOM) / 1024.0
+
+
+def rest_kb(sample):
+    """The server's RSS less its trees' node pools, in KB."""
+    return sample["rss_kb"] - tree_kb(sample)
+
+
 def rnd(x):
     if x is None:
         return None
@@ -534,10 +544,14 @@ def main():
     # Against the warm-up's high-water mark, not its last sample: at some 45 MB a slow reader's
     # backlog and a worker's arena move RSS by a few MB either way, and a leak must show as
     # growth beyond everything the warm-up already needed.
-    warm_peak = max(s["rss_kb"] for s in samples if s["t"] <= warm["t"])
-    growth = (end["rss_kb"] - warm_peak) / warm_peak
-    check(growth < RSS_GROWTH_LIMIT, "RSS grew %.1f %% past the warm-up's peak (%.1f -> %.1f MB)" %
-          (100 * growth, warm_peak / 1024.0, end["rss_kb"] / 1024.0))
+    # The trees' node pools are left out: their memory follows the adaptive budget (a quicker
+    # tick buys larger trees, up to the room's bound on tree nodes), which may rise after the
+    # warm-up; /metrics tells what they hold. A leak shows in the rest.
+    warm_peak = max(rest_kb(s) for s in samples if s["t"] <= warm["t"])
+    growth = (rest_kb(end) - warm_peak) / warm_peak
+    check(growth < RSS_GROWTH_LIMIT,
+          "RSS less the trees' pools grew %.1f %% past the warm-up's peak (%.1f -> %.1f MB)" %
+          (100 * growth, warm_peak / 1024.0, rest_kb(end) / 1024.0))
     check(not sampler.errors, "/metrics did not answer: %s" % sampler.errors[:3])
     stalls = [(round(a["t"]), round(b["t"])) for a, b in zip(samples, samples[1:])
               if b["t"] - a["t"] >= 1.0 and ticks(b["m"]) <= ticks(a["m"])]
@@ -554,8 +568,11 @@ def main():
         "rss_mb": {"start": round(samples[0]["rss_kb"] / 1024.0, 1),
                    "after_start_up": round(started["rss_kb"] / 1024.0, 1),
                    "warm": round(warm["rss_kb"] / 1024.0, 1),
-                   "warm_up_peak": round(warm_peak / 1024.0, 1),
                    "end": round(end["rss_kb"] / 1024.0, 1),
+                   "trees_warm": round(tree_kb(warm) / 1024.0, 1),
+                   "trees_end": round(tree_kb(end) / 1024.0, 1),
+                   "without_trees_warm_up_peak": round(warm_peak / 1024.0, 1),
+                   "without_trees_end": round(rest_kb(end) / 1024.0, 1),
                    "max": round(max(s["rss_kb"] for s in samples) / 1024.0, 1),
                    "growth_past_warm_up_peak_pct": round(100 * growth, 2)},
         "tick_by_phase": phases,
