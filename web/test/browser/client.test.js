@@ -75,13 +75,15 @@ test('a spectator sees a drawn world whose avatars move, and a followed avatar\'
   assert.ok(target, 'no avatar on screen to click');
   await page.mouse.click(target.x, target.y);
   await waitFor(page, () => window.feint.following !== null, undefined, 'the click to pick an avatar');
-  await waitFor(page, () => window.feint.stats.trees >= 2 && window.feint.overlay.tree !== null,
-    undefined, 'tree messages of the followed avatar');
+  // A tree that just chose (re-rooted) or started over may hold its root alone for a tick or
+  // two, more so on a loaded or sanitized build: wait for one that has grown.
+  await waitFor(page, () => window.feint.stats.trees >= 2 && window.feint.overlay.tree !== null &&
+    window.feint.overlay.tree.nodes.length > 1, undefined, 'a grown tree of the followed avatar');
   const tree = await page.evaluate(() => ({
     nodes: window.feint.overlay.tree.nodes.length, total: window.feint.overlay.tree.total_nodes,
     avatar: window.feint.overlay.tree.avatar, following: window.feint.following,
   }));
-  assert.ok(tree.nodes > 1, `the overlay holds ${tree.nodes} nodes`);
+  assert.ok(tree.nodes >= 1, `the overlay holds ${tree.nodes} nodes`);
   assert.ok(tree.total >= tree.nodes);
   assert.equal(tree.avatar, tree.following);
   const panel = await page.textContent('#tree-panel');
