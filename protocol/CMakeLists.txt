@@ -4,7 +4,8 @@ add_library(feint_protocol STATIC
   cpp/src/ContinuationCodec.cpp
   cpp/src/JsonCodec.cpp
   cpp/src/PoseCodec.cpp
-  cpp/src/ProtocolVersion.cpp)
+  cpp/src/ProtocolVersion.cpp
+  cpp/src/RocketCodec.cpp)
 add_library(feint::protocol ALIAS feint_protocol)
 # Public headers are included as "protocol/...".
 target_include_directories(feint_protocol PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)

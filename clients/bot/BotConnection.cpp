@@ -4,6 +4,7 @@
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
 #include "protocol/ProtocolVersion.h"
+#include "protocol/RocketCodec.h"
 
 #include <glm/geometric.hpp>
 
@@ -192,8 +193,11 @@ void BotConnection::onMessage(WsClient::message_ptr message) {
     m_stats.bytes_received += static_cast<long long>(payload.size());
     ++m_stats.messages_received;
     if (message->get_opcode() == websocketpp::frame::opcode::binary) {
-        if (protocol::binaryFrameKind(payload) == 2) {
+        const int kind = protocol::binaryFrameKind(payload);
+        if (kind == 2) {
             onContinuations(payload);
+        } else if (kind == 3) {
+            onRockets(payload);
         } else {
             onPoses(payload);  // refuses anything that is not a pose frame either
         }
@@ -456,6 +460,17 @@ void BotConnection::onContinuations(const std::string& payload) {
     if (const std::optional<std::string> lost = m_mirror.applyContinuations(*m_library, frame)) {
         m_stats.protocolError(*lost);
     }
+}
+
+void BotConnection::onRockets(const std::string& payload) {
+    ++m_stats.rocket_frames;
+    protocol::RocketDecodeResult decoded = protocol::decodeRockets(payload);
+    if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+        m_stats.protocolError("undecodable rocket frame: " + err->code + " at '" + err->field +
+                              "': " + err->message);
+        return;
+    }
+    onEvents(protocol::asEvents(std::get<protocol::RocketFrame>(decoded)));
 }
 
 void BotConnection::onPoses(const std::string& payload) {

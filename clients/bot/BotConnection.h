@@ -79,6 +79,8 @@ class BotConnection {
     void onPoses(const std::string& payload);
     /// A tick's continuations (protocol 3), into the mirror.
     void onContinuations(const std::string& payload);
+    /// A rocket frame (protocol 5): its launches, ends and health applied as events are.
+    void onRockets(const std::string& payload);
     /// A frame of the room's stream (events or continuations) of server time `time_ms`: its
     /// gap and delay from the one before.
     void streamFrame(std::int64_t time_ms);

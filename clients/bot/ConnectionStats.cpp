@@ -49,6 +49,7 @@ void ConnectionStats::merge(const ConnectionStats& o) {
     }
     pose_frames += o.pose_frames;
     continuation_frames += o.continuation_frames;
+    rocket_frames += o.rocket_frames;
     pose_checks += o.pose_checks;
     pose_failures += o.pose_failures;
     pose_max_error_m = std::max(pose_max_error_m, o.pose_max_error_m);

@@ -51,6 +51,7 @@ struct ConnectionStats {
     std::map<std::string, long long> server_errors;  ///< `error` messages by code
     std::vector<std::string> error_samples;          ///< the first few, for humans
     long long continuation_frames = 0;               ///< binary continuations (protocol 3)
+    long long rocket_frames = 0;  ///< binary rocket events (protocol 5), also in events_messages
 
     // watch
     long long pose_frames = 0;

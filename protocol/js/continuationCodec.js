@@ -2,8 +2,10 @@
 // and decode, with the same layout and validation, in the same order, as the C++ codec
 // (protocol/cpp/src/ContinuationCodec.cpp).
 
+import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
+
 /** The kind byte (offset 1) of each Feint binary frame. */
-export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2 });
+export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2, ROCKETS: 3 });
 
 /** Bytes of a continuation frame's fixed header (magic, kind, format, flags, time). */
 export const CONTINUATION_HEADER_BYTES = 8;
@@ -12,53 +14,18 @@ const VERSION = 1;
 const MAX_CLIP = 65535;
 const MAX_AVATAR = 65535;
 const MAX_OFFSET_MS = 600000;
-const MAX_VARINT_BYTES = 5;
-
-const asBytes = (data) => (data instanceof ArrayBuffer ? new Uint8Array(data)
-  : new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
 
 const error = (code, message, field) => ({ ok: false, error: { code, message, field } });
 const path = (i, field) => `/continuations/${i}/${field}`;
 
 /**
  * The kind byte of a Feint binary frame (ArrayBuffer, typed array or DataView): 1 for pose
- * snapshots, 2 for continuations (BinaryFrameKind), any other byte as it is; -1 when it is not a
- * Feint frame (shorter than 2 bytes or another magic).
+ * snapshots, 2 for continuations, 3 for rocket events (BinaryFrameKind), any other byte as it
+ * is; -1 when it is not a Feint frame (shorter than 2 bytes or another magic).
  */
 export function binaryFrameKind(data) {
   const bytes = asBytes(data);
   return bytes.length < 2 || bytes[0] !== MAGIC ? -1 : bytes[1];
-}
-
-// zigzag(dt) = (dt << 1) ^ (dt >> 31) as an unsigned 32-bit value, and back.
-const zigzag = (v) => ((v << 1) ^ (v >> 31)) >>> 0;
-const unzigzag = (v) => (v >>> 1) ^ -(v & 1);
-
-/**
- * Reads an unsigned LEB128 varint of at most 5 bytes and 32 bits, in its shortest form, at
- * reader.at (moved past it); null when the bytes are not one.
- */
-function readVarint(bytes, reader) {
-  let value = 0;
-  for (let i = 0; i < MAX_VARINT_BYTES; ++i) {
-    if (reader.at >= bytes.length) return null;
-    const byte = bytes[reader.at++];
-    value += (byte & 0x7f) * 2 ** (7 * i);
-    if ((byte & 0x80) === 0) {
-      if (i > 0 && byte === 0) return null;  // a longer form than needed
-      return value > 0xffffffff ? null : value;
-    }
-  }
-  return null;
-}
-
-function writeVarint(out, value) {
-  let v = value >>> 0;
-  while (v >= 0x80) {
-    out.push((v & 0x7f) | 0x80);
-    v >>>= 7;
-  }
-  out.push(v);
 }
 
 /**

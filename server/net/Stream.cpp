@@ -267,6 +267,15 @@ VersionedTick forVersion(const protocol::Events& events, const std::vector<TickS
             out.events.segments.push_back(s.event);
         }
     }
+    if (version >= 5 &&
+        (!out.events.launched.empty() || !out.events.ended.empty() || !out.events.health.empty())) {
+        out.rockets = protocol::rocketFrame(static_cast<std::uint32_t>(events.time_ms),
+                                            std::move(out.events.launched),
+                                            std::move(out.events.ended), out.events.health);
+        out.events.launched.clear();
+        out.events.ended.clear();
+        out.events.health.clear();
+    }
     if (!continuations.empty()) {
         // By avatar; one avatar's in the order they came (their start order).
         std::stable_sort(
@@ -300,6 +309,9 @@ std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
         VersionedTick tick = forVersion(events, segments, version, respawned);
         if (tick.continuations) {
             broadcast(protocol::encodeContinuations(*tick.continuations), true, version);
+        }
+        if (tick.rockets) {
+            broadcast(protocol::encodeRockets(*tick.rockets), true, version);
         }
         for (protocol::Events& part : splitEvents(tick.events)) {
             broadcast(protocol::encode(protocol::ServerMessage(std::move(part))), false, version);

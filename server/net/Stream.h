@@ -4,6 +4,7 @@
 #include "motion/MotionSegment.h"
 #include "net/RoomInput.h"
 #include "protocol/ContinuationCodec.h"
+#include "protocol/RocketCodec.h"
 #include "protocol/ServerMessages.h"
 #include "world/World.h"
 
@@ -56,11 +57,14 @@ struct TickSegment {
 };
 
 /// What a tick sends to the sessions of one protocol version: its events (`seg` with the
-/// segments that version sends as tuples) and, for version 3, the continuation frame that goes
-/// before them (none when no segment continues).
+/// segments that version sends as tuples), for version 3 and later the continuation frame that
+/// goes before them (none when no segment continues), and for version 5 the rocket frame that
+/// goes between the two with the launches, ends and health that the events then leave out
+/// (none when the tick has none).
 struct VersionedTick {
     protocol::Events events;
     std::optional<protocol::ContinuationFrame> continuations;
+    std::optional<protocol::RocketFrame> rockets;
 };
 
 /// A tick's segments in the order clients apply them: first every segment of the avatars
@@ -91,13 +95,15 @@ protocol::Keyframe worldKeyframe(
 /// the predictable ones; 3 also sends the continuing ones as continuations, ordered by avatar
 /// (a continuation whose start does not come after its avatar's previous one in the frame stays
 /// a tuple). Versions before 4 get no knockouts, scores or round, and the spawns of
-/// `respawned` avatars (which they hold already) as health changes.
+/// `respawned` avatars (which they hold already) as health changes. Version 5 gets the
+/// launches, ends and health changes in a rocket frame instead of the events.
 VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
                          int version, const std::set<protocol::AvatarId>& respawned = {});
 
 /// A tick's broadcasts to the sessions of each of `versions`, in the order they go out: for
-/// each version (forVersion), its continuation frame, then its events messages split to fit the
-/// limits (splitEvents). All droppable: a client that skips one waits for its next keyframe.
+/// each version (forVersion), its continuation frame, its rocket frame, then its events messages
+/// split to fit the limits (splitEvents). All droppable: a client that skips one waits for its next
+/// keyframe.
 std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
                                        const std::vector<TickSegment>& segments,
                                        const std::set<int>& versions,

@@ -330,8 +330,9 @@ int main(int argc, char** argv) {
         world::Scene::load(std::string(FEINT_SCENARIOS_DIR) + "/scenes/" + scene_name + ".json");
     std::printf(
         "tick at 60 Hz on %u hardware threads, planner threads %zu, total budget %lld "
-        "nodes/tick (adaptive), motion graph %s, %s, %.0f s per run of which %.0f s start-up; two "
-        "spectators join at the start (protocol 1 and 2), so two keyframes are built\n",
+        "nodes/tick (adaptive), motion graph %s, %s, %.0f s per run of which %.0f s start-up; a "
+        "spectator of each protocol version (1-5) joins at the start, so five keyframes are "
+        "built\n",
         std::thread::hardware_concurrency(), threads, static_cast<long long>(total_nodes),
         graph_kind.c_str(), scene_name.c_str(), seconds, startup_s);
     if (room_cap > 0) {
@@ -355,25 +356,26 @@ int main(int argc, char** argv) {
         scenario.simulation.budget.adaptive = true;
         scenario.simulation.planner.avoid_avatars = avoid_avatars;
         scenario.simulation.count_overlaps = true;
-        // Broadcast bytes by protocol version (index 1..3): 3 sends continuations in binary
-        // frames (counted apart too), 2 leaves predictable segments out, 1 sends all.
-        std::array<std::size_t, 4> broadcast_bytes{};
-        std::size_t continuation_bytes = 0;
+        // Broadcast bytes by protocol version (index 1..5), and of them in binary frames: 5
+        // sends rocket events in binary frames, 3 and 4 continuations, 2 leaves predictable
+        // segments out, 1 sends all.
+        constexpr int kVersions = 5;
+        std::array<std::size_t, kVersions + 1> broadcast_bytes{};
+        std::array<std::size_t, kVersions + 1> binary_bytes{};
         const double rss_before = residentBytes();
         auto room = std::make_unique<net::Room>(
             "bench", scenario, scene, graph, volumes, 1, nullptr,
             [&](std::vector<net::RoomOutput> outs) {
                 for (const net::RoomOutput& o : outs) {
-                    if (o.session == 0 && o.version >= 1 && o.version <= 3) {
-                        broadcast_bytes[static_cast<std::size_t>(o.version)] += o.payload->size();
-                        if (o.binary) {
-                            continuation_bytes += o.payload->size();
-                        }
+                    if (o.session == 0 && o.version >= 1 && o.version <= kVersions) {
+                        const auto v = static_cast<std::size_t>(o.version);
+                        broadcast_bytes[v] += o.payload->size();
+                        binary_bytes[v] += o.binary ? o.payload->size() : 0;
                     }
                 }
             });
-        // Three spectators, one of each version, so that every stream is built and counted.
-        for (int version = 1; version <= 3; ++version) {
+        // A spectator of each version, so that every stream is built and counted.
+        for (int version = 1; version <= kVersions; ++version) {
             protocol::Hello hello;
             hello.versions = {version};
             hello.role = protocol::Role::Spectator;
@@ -389,9 +391,9 @@ int main(int argc, char** argv) {
         Span steady;
         Span second;  // the last second, for --trace
         Clock::time_point next = Clock::now();
-        std::array<std::size_t, 4> bytes_at_warmup{};
+        std::array<std::size_t, kVersions + 1> bytes_at_warmup{};
+        std::array<std::size_t, kVersions + 1> binary_at_warmup{};
         std::map<std::string, std::int64_t> ended_at_warmup;  // rockets by outcome
-        std::size_t continuation_bytes_at_warmup = 0;
         // Trees in line for new threats (not choosing this tick) that took them, and those that
         // waited a tick for them (steady state).
         std::int64_t threat_trees = 0;
@@ -405,7 +407,7 @@ int main(int argc, char** argv) {
             if (t == warmup) {
                 bytes_at_warmup = broadcast_bytes;
                 ended_at_warmup = room->summary().rockets_ended;
-                continuation_bytes_at_warmup = continuation_bytes;
+                binary_at_warmup = binary_bytes;
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
@@ -451,15 +453,21 @@ int main(int argc, char** argv) {
         };
         startup.print("startup", n, rss_per_avatar_kb);
         steady.print("steady", n, rss_per_avatar_kb);
+        const auto stream = [&](int v) {
+            const auto i = static_cast<std::size_t>(v);
+            return perAvatarSecond(broadcast_bytes[i], bytes_at_warmup[i]);
+        };
+        const auto binary = [&](int v) {
+            const auto i = static_cast<std::size_t>(v);
+            return perAvatarSecond(binary_bytes[i], binary_at_warmup[i]);
+        };
         std::printf(
-            "%7d stream: %.1f B/avatar/s per client (events, protocol 3: continuations in binary "
-            "frames, %.1f of it; protocol 2, predictable segments left out: %.1f; protocol 1, "
-            "every segment: %.1f), %.0f B/avatar per pose snapshot\n",
-            n, perAvatarSecond(broadcast_bytes[3], bytes_at_warmup[3]),
-            perAvatarSecond(continuation_bytes, continuation_bytes_at_warmup),
-            perAvatarSecond(broadcast_bytes[2], bytes_at_warmup[2]),
-            perAvatarSecond(broadcast_bytes[1], bytes_at_warmup[1]),
-            static_cast<double>(protocol::kPoseAvatarBytes));
+            "%7d stream: %.1f B/avatar/s per client (protocol 5, rocket events and continuations "
+            "in binary frames: %.1f of it; protocol 4: %.1f, %.1f binary; protocol 3, "
+            "continuations in binary frames: %.1f, %.1f binary; protocol 2, predictable segments "
+            "left out: %.1f; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
+            n, stream(5), binary(5), stream(4), binary(4), stream(3), binary(3), stream(2),
+            stream(1), static_cast<double>(protocol::kPoseAvatarBytes));
         std::printf(
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
             "avatar-minute (steady state; avoid_avatars %s; %.2f choices an avatar-minute "

@@ -7,6 +7,7 @@ set(FEINT_FUZZ_TARGETS
   FuzzServerMessage feint::protocol
   FuzzPoseSnapshot feint::protocol
   FuzzContinuations feint::protocol
+  FuzzRockets feint::protocol
   FuzzScene feint::world
   FuzzMotionLibrary feint::motion
   FuzzBvh feint::motion

@@ -15,6 +15,7 @@
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/RocketCodec.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
 
@@ -60,6 +61,10 @@ void checkFrames(const std::vector<net::RoomOutput>& outs) {
         FEINT_FUZZ_CHECK(out.payload != nullptr, "a frame without a payload");
         if (out.binary && protocol::binaryFrameKind(*out.payload) == 2) {
             const auto decoded = protocol::decodeContinuations(*out.payload);
+            const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
+            FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
+        } else if (out.binary && protocol::binaryFrameKind(*out.payload) == 3) {
+            const auto decoded = protocol::decodeRockets(*out.payload);
             const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
             FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
         } else if (out.binary) {

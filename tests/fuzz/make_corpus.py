@@ -36,6 +36,8 @@ def protocol_seeds():
         write("FuzzPoseSnapshot", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
     for i, v in enumerate(vectors("continuations.json")):
         write("FuzzContinuations", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
+    for i, v in enumerate(vectors("rockets.json")):
+        write("FuzzRockets", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
 
 
 def scene_seeds():
@@ -178,6 +180,11 @@ def room_seeds():
             "3" + json.dumps({"type": "cmd", "seq": 1, "c": "forward", "vy": 0}), "t9", "r1",
             "t9", "x3", "4" + json.dumps({"type": "op_spawn", **op, "p": [3000, 2000], "y": 0}),
             "t9"],
+        "05-rocket-frames-of-version-5.txt": [
+            "1" + hello("spectator", v=5), "2" + hello("shooter", v=[1, 2, 3, 4, 5]),
+            "4" + hello("operator", v=5, token="t"),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "2" + cam, "t9", "2" + fire(2),
+            "t30", "2" + fire(3), "t30", "r1", "t30", "x2", "t30"],
     }
     for name, lines in scripts.items():
         write("FuzzRoom", name, "\n".join(lines) + "\n")

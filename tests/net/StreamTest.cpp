@@ -1,6 +1,7 @@
 // The segment stream of the real feint-server over real sockets: at a size one message cannot
 // hold (a room of 5000 avatars, filled by an operator under a spectator's eyes, and joined), and
-// version 3's continuations against version 2's segment tuples.
+// version 3's continuations against version 2's segment tuples, and version 5's rocket frames
+// against version 4's rocket events.
 
 #include "TestPaths.h"
 
@@ -9,6 +10,7 @@
 
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
+#include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
 
@@ -281,6 +283,143 @@ TEST_CASE(
         auto it = h3.first_events.find(t);
         if (it != h3.first_events.end()) {
             CHECK(at < it->second);
+        }
+    }
+}
+
+namespace {
+
+/// A tick's rocket events as one client heard them: (t, rocket) of launches, (t, rocket, how,
+/// avatar) of ends, (t, avatar) -> its last health.
+struct HeardRockets {
+    std::set<std::tuple<std::int64_t, int>> launches;
+    std::set<std::tuple<std::int64_t, int, std::string, int>> ends;
+    std::map<std::tuple<std::int64_t, int>, double> health;
+    std::map<std::int64_t, std::size_t> frame_at;         // t -> index of its rocket frame
+    std::map<std::int64_t, std::size_t> continuation_at;  // t -> index of its continuation frame
+    std::map<std::int64_t, std::size_t> first_events;     // t -> index of its first events
+    int json_rocket_lists = 0;  // events messages of version 5 that still carry launch/end/hp
+    int refused = 0;
+};
+
+void heardRocketEvents(HeardRockets& h, std::int64_t t, const json& launched, const json& ended,
+                       const json& health) {
+    for (const json& l : launched) {
+        h.launches.insert({t, l["rocket"].get<int>()});
+    }
+    for (const json& e : ended) {
+        h.ends.insert(
+            {t, e["rocket"].get<int>(), e["outcome"].get<std::string>(), e.value("avatar", -1)});
+    }
+    for (const json& hp : health) {
+        h.health[{t, hp["avatar"].get<int>()}] = hp["health"].get<double>();
+    }
+}
+
+HeardRockets listenRockets(TestClient& c, std::int64_t from_ms, std::int64_t until_ms) {
+    HeardRockets h;
+    std::size_t seen = 0;
+    bool done = false;
+    while (!done) {
+        REQUIRE(c.waitFor([&] { return c.frameCountLocked() > seen; }, 20.0));
+        for (const TestClient::Frame& f : c.framesFrom(seen)) {
+            const std::size_t index = seen++;
+            if (f.binary && feint::protocol::binaryFrameKind(f.payload) == 2) {
+                const auto r = feint::protocol::decodeContinuations(f.payload);
+                if (const auto* frame = std::get_if<feint::protocol::ContinuationFrame>(&r)) {
+                    h.continuation_at[frame->time_ms] = index;
+                } else {
+                    ++h.refused;
+                }
+                continue;
+            }
+            std::int64_t t = 0;
+            json meaning;
+            if (f.binary) {
+                const auto r = feint::protocol::decodeRockets(f.payload);
+                const auto* frame = std::get_if<feint::protocol::RocketFrame>(&r);
+                if (frame == nullptr) {
+                    ++h.refused;
+                    continue;
+                }
+                t = frame->time_ms;
+                h.frame_at[t] = index;
+                meaning = feint::protocol::toMeaning(*frame);
+            } else {
+                const auto r = feint::protocol::decodeServerMessage(f.payload);
+                const auto* message = std::get_if<feint::protocol::ServerMessage>(&r);
+                if (message == nullptr) {
+                    ++h.refused;
+                    continue;
+                }
+                if (std::get_if<feint::protocol::Events>(message) == nullptr) {
+                    continue;
+                }
+                meaning = feint::protocol::toMeaning(*message);
+                t = meaning["time_ms"].get<std::int64_t>();
+                h.first_events.emplace(t, index);
+            }
+            if (t <= from_ms || t > until_ms) {
+                done = done || t > until_ms;
+                continue;
+            }
+            if (!f.binary && (!meaning["launched"].empty() || !meaning["ended"].empty() ||
+                              !meaning["health"].empty())) {
+                ++h.json_rocket_lists;
+            }
+            heardRocketEvents(h, t, meaning["launched"], meaning["ended"], meaning["health"]);
+        }
+    }
+    return h;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Stream: version 5 sends a tick's launches, ends and health in a rocket frame, between its "
+    "continuations and its events") {
+    // arena_crowd's launchers fire about a rocket a second at its avatars.
+    ServerProcess server({"--scenario", "arena_crowd", "--planner-threads", "1"});
+    TestClient v4(server.wsUrl());
+    TestClient v5(server.wsUrl());
+    v4.send({{"type", "hello"}, {"v", 4}, {"role", "spectator"}, {"room", "arena_crowd"}});
+    v5.send({{"type", "hello"},
+             {"v", json::array({1, 2, 3, 4, 5})},
+             {"role", "spectator"},
+             {"room", "arena_crowd"}});
+    const auto w4 = v4.waitType("welcome");
+    const auto w5 = v5.waitType("welcome");
+    REQUIRE(w4);
+    REQUIRE(w5);
+    CHECK((*w4)["v"] == 4);
+    CHECK((*w5)["v"] == 5);
+    const auto k4 = v4.waitType("keyframe");
+    const auto k5 = v5.waitType("keyframe");
+    REQUIRE(k4);
+    REQUIRE(k5);
+    const std::int64_t from =
+        std::max((*k4)["t"].get<std::int64_t>(), (*k5)["t"].get<std::int64_t>());
+    const std::int64_t until = from + 8000;
+    const HeardRockets h4 = listenRockets(v4, from, until);
+    const HeardRockets h5 = listenRockets(v5, from, until);
+    CHECK(h4.refused == 0);
+    CHECK(h5.refused == 0);
+    CHECK(h4.frame_at.empty());
+    CHECK(h5.json_rocket_lists == 0);
+    CHECK(h4.launches.size() >= 3);
+    CHECK(h4.ends.size() >= 2);
+    // The same events, tick by tick; version 4's several health changes of one avatar in a
+    // tick are its last.
+    CHECK(h5.launches == h4.launches);
+    CHECK(h5.ends == h4.ends);
+    CHECK(h5.health == h4.health);
+    // Each rocket frame after its tick's continuations and before its events.
+    for (const auto& [t, at] : h5.frame_at) {
+        if (const auto c = h5.continuation_at.find(t); c != h5.continuation_at.end()) {
+            CHECK(c->second < at);
+        }
+        if (const auto e = h5.first_events.find(t); e != h5.first_events.end()) {
+            CHECK(at < e->second);
         }
     }
 }

@@ -2,6 +2,7 @@
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
 
@@ -133,6 +134,26 @@ TEST_CASE("random mutations of continuation frames never throw and re-encode", "
             ++decoded;
             // A frame the decoder takes is in its shortest form: it re-encodes to its bytes.
             CHECK(encodeContinuations(*decoded_frame) == frame);
+        }
+    }
+    CHECK(decoded > 100);
+}
+
+TEST_CASE("random mutations of rocket events frames never throw and re-encode", "[protocol]") {
+    std::mt19937 rng(11u);
+    const auto frames = validFrames("rockets.json", true);
+    std::string alphabet;
+    for (int c = 0; c < 256; ++c)
+        alphabet.push_back(static_cast<char>(c));
+    int decoded = 0;
+    for (int i = 0; i < 20000; ++i) {
+        const std::string frame = mutate(frames[rng() % frames.size()], rng, alphabet);
+        RocketDecodeResult result;
+        REQUIRE_NOTHROW(result = decodeRockets(frame));
+        if (const auto* decoded_frame = std::get_if<RocketFrame>(&result)) {
+            ++decoded;
+            // A frame the decoder takes is in its shortest form: it re-encodes to its bytes.
+            CHECK(encodeRockets(*decoded_frame) == frame);
         }
     }
     CHECK(decoded > 100);

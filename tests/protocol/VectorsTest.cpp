@@ -2,6 +2,7 @@
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
 
@@ -176,6 +177,63 @@ TEST_CASE("a typical continuation costs 3 bytes in a tick's frame", "[protocol]"
     }
     const std::size_t full = encodeContinuations(frame).size();
     CHECK(full - empty == 3 * 30);
+}
+
+TEST_CASE("every rocket events vector decodes to its meaning and re-encodes to its bytes",
+          "[protocol]") {
+    checkBinaryVectors<RocketFrame>(
+        "rockets.json", 20, [](const std::string& b) { return decodeRockets(b); },
+        [](const RocketFrame& frame, const nlohmann::json& vector, const std::string& bytes) {
+            CHECK(sameMeaning(toMeaning(frame), vector["decoded"], 1e-6));
+            CHECK(binaryFrameKind(bytes) == 3);
+            CHECK(encodeRockets(frame) == bytes);
+            const auto rebuilt = rocketsFromMeaning(vector["decoded"]);
+            REQUIRE(std::get_if<ProtocolError>(&rebuilt) == nullptr);
+            CHECK(encodeRockets(std::get<RocketFrame>(rebuilt)) == bytes);
+        });
+}
+
+TEST_CASE("a rocket's launch and hit cost a third of their JSON in a rocket frame", "[protocol]") {
+    // A tick of a busy room: 8 launches 10-20 m out at 20 m/s, 8 hits, their health.
+    Events events;
+    events.time_ms = 3600000;
+    for (int i = 0; i < 8; ++i) {
+        const auto rocket = static_cast<RocketId>(4000 + 3 * i);
+        const auto avatar = static_cast<AvatarId>(100 + 37 * i);
+        const float x = -12.345f + 3.1f * static_cast<float>(i);
+        events.launched.push_back(
+            {rocket, static_cast<PlayerId>(1 + i), {x, 1.2f, 15.5f}, {0.0f, 0.5f, -20.0f}, 2500});
+        events.ended.push_back(
+            {rocket - 30, RocketOutcome::Hit, {x, 1.1f, 2.25f}, avatar, 2, 10.0f});
+        events.health.push_back({avatar, 90.0f});
+    }
+    Events rest;
+    rest.time_ms = events.time_ms;
+    const std::size_t json =
+        encode(ServerMessage(events)).size() - encode(ServerMessage(rest)).size();
+    const RocketFrame frame = rocketFrame(static_cast<std::uint32_t>(events.time_ms),
+                                          events.launched, events.ended, events.health);
+    const std::size_t binary = encodeRockets(frame).size();
+    INFO("JSON " << json << " B, frame " << binary << " B");
+    CHECK(binary * 3 < json);
+    // Each list by id, one health record an avatar: it decodes to the same events.
+    const auto decoded = decodeRockets(encodeRockets(frame));
+    REQUIRE(std::get_if<RocketFrame>(&decoded) != nullptr);
+    CHECK(toMeaning(std::get<RocketFrame>(decoded)) == toMeaning(frame));
+}
+
+TEST_CASE("a rocket frame keeps each list by id and an avatar's last health", "[protocol]") {
+    const RocketFrame frame = rocketFrame(
+        10, {{9, 1, {}, {}, 100}, {3, 2, {}, {}, 100}},
+        {{8, RocketOutcome::Expired, {}, {}, {}, {}}, {2, RocketOutcome::Obstacle, {}, {}, {}, {}}},
+        {{5, 90.0f}, {2, 50.0f}, {5, 80.0f}});
+    REQUIRE(frame.launched.size() == 2);
+    CHECK(frame.launched[0].rocket == 3);
+    CHECK(frame.ended[0].rocket == 2);
+    REQUIRE(frame.health.size() == 2);
+    CHECK(frame.health[0].avatar == 2);
+    CHECK(frame.health[1].avatar == 5);
+    CHECK(frame.health[1].health == 80.0f);
 }
 
 TEST_CASE("a typical segment event costs at most 32 bytes in a batch", "[protocol]") {

@@ -3,6 +3,7 @@
 
 import { decodeServerMessage, encode } from '/protocol/codec.js';
 import { BinaryFrameKind, binaryFrameKind, decodeContinuations } from '/protocol/continuationCodec.js';
+import { decodeRocketEvents } from '/protocol/rocketCodec.js';
 
 /** Connection states shown in the HUD. */
 export const ConnectionState = Object.freeze({
@@ -65,13 +66,38 @@ export class ServerClock {
 const PING_INTERVAL_MS = 1000;
 
 /** The protocol versions the page speaks (its hello offers them all; the server picks one). */
-export const PAGE_VERSIONS = Object.freeze([1, 2, 3, 4]);
+export const PAGE_VERSIONS = Object.freeze([1, 2, 3, 4, 5]);
+
+/**
+ * A rocket event frame's meaning (protocol 5) as the events message codec.js would decode from
+ * the same records in JSON: every list present, only launched, ended and health filled, no
+ * round. So whoever applies events (RoomState.applyEvents) takes the frame as one more events
+ * message of its tick, in the order the server sends them (the frame comes before the events).
+ */
+function rocketEventsMessage(frame) {
+  return {
+    type: 'events',
+    time_ms: frame.time_ms,
+    joined: [],
+    spawned: [],
+    segments: [],
+    launched: frame.launched,
+    ended: frame.ended,
+    health: frame.health,
+    knockouts: [],
+    scores: [],
+    removed: [],
+    left: [],
+  };
+}
 
 /**
  * One client of one room. Emits (EventTarget) 'state' {state, detail}, 'welcome', 'message'
- * (every decoded server message, meaning form), 'continuations' (every decoded continuation
- * frame, meaning form), 'binary' (any other binary frame, an ArrayBuffer: pose snapshots) and
- * 'protocol_error' (a text or continuation frame the codec refused: {code, message, field}).
+ * (every decoded server message, meaning form; a rocket event frame of protocol 5 comes as an
+ * events message holding its launches, ends and health changes), 'continuations' (every
+ * decoded continuation frame, meaning form), 'binary' (any other binary frame, an ArrayBuffer:
+ * pose snapshots) and 'protocol_error' (a text, continuation or rocket event frame the codec
+ * refused: {code, message, field}).
  */
 export class Connection extends EventTarget {
   /**
@@ -173,13 +199,18 @@ export class Connection extends EventTarget {
 
   receive(data) {
     if (typeof data !== 'string') {
-      if (binaryFrameKind(data) !== BinaryFrameKind.CONTINUATIONS) {
+      const kind = binaryFrameKind(data);
+      if (kind === BinaryFrameKind.CONTINUATIONS) {
+        const frame = decodeContinuations(data);
+        if (frame.ok) this.dispatchEvent(new CustomEvent('continuations', { detail: frame.value }));
+        else this.dispatchEvent(new CustomEvent('protocol_error', { detail: frame.error }));
+      } else if (kind === BinaryFrameKind.ROCKETS) {
+        const frame = decodeRocketEvents(data);
+        if (frame.ok) this.dispatchEvent(new CustomEvent('message', { detail: rocketEventsMessage(frame.value) }));
+        else this.dispatchEvent(new CustomEvent('protocol_error', { detail: frame.error }));
+      } else {
         this.dispatchEvent(new CustomEvent('binary', { detail: data }));
-        return;
       }
-      const frame = decodeContinuations(data);
-      if (frame.ok) this.dispatchEvent(new CustomEvent('continuations', { detail: frame.value }));
-      else this.dispatchEvent(new CustomEvent('protocol_error', { detail: frame.error }));
       return;
     }
     const result = decodeServerMessage(data);

@@ -49,7 +49,7 @@ ContinuationDecodeResult decodeContinuations(std::string_view bytes,
                                              const DecodeLimits& limits = kServerLimits);
 
 /// The kind byte (offset 1) of a Feint binary frame, or -1 if it is not one (too short or
-/// another magic): 1 for pose snapshots, 2 for continuations.
+/// another magic): 1 for pose snapshots, 2 for continuations, 3 for rocket events.
 int binaryFrameKind(std::string_view bytes);
 
 /// The plain-JSON meaning of a frame, as in protocol/vectors/continuations.json.

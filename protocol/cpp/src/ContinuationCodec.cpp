@@ -1,6 +1,7 @@
 #include "protocol/ContinuationCodec.h"
 
 #include "ByteOrder.h"
+#include "Varint.h"
 
 #include <nlohmann/json.hpp>
 
@@ -9,50 +10,14 @@
 namespace feint::protocol {
 namespace {
 
+using varint::unzigzag;
+using varint::zigzag;
+
 constexpr std::uint8_t kMagic = 0x46;  // 'F'
 constexpr std::uint8_t kKindContinuations = 0x02;
 constexpr std::uint32_t kMaxClip = 65535;
 constexpr std::uint32_t kMaxAvatar = 65535;
 constexpr std::int64_t kMaxOffsetMs = 600000;
-
-void putVarint(std::string& out, std::uint32_t v) {
-    while (v >= 0x80) {
-        out.push_back(static_cast<char>((v & 0x7f) | 0x80));
-        v >>= 7;
-    }
-    out.push_back(static_cast<char>(v));
-}
-
-std::uint32_t zigzag(std::int32_t v) {
-    return (static_cast<std::uint32_t>(v) << 1) ^ static_cast<std::uint32_t>(v >> 31);
-}
-
-std::int64_t unzigzag(std::uint32_t v) {
-    return static_cast<std::int64_t>(v >> 1) ^ -static_cast<std::int64_t>(v & 1);
-}
-
-/// Reads a LEB128 varint of at most 5 bytes (32 bits) at `at`, in its shortest form.
-bool getVarint(std::string_view in, std::size_t& at, std::uint32_t& v) {
-    std::uint64_t value = 0;
-    for (int i = 0; i < 5; ++i) {
-        if (at >= in.size()) {
-            return false;
-        }
-        const auto byte = static_cast<std::uint8_t>(in[at++]);
-        value |= static_cast<std::uint64_t>(byte & 0x7f) << (7 * i);
-        if ((byte & 0x80) == 0) {
-            if (i > 0 && byte == 0) {
-                return false;  // a longer form than needed
-            }
-            if (value > std::numeric_limits<std::uint32_t>::max()) {
-                return false;
-            }
-            v = static_cast<std::uint32_t>(value);
-            return true;
-        }
-    }
-    return false;
-}
 
 std::string path(std::size_t i, const char* field) {
     return "/continuations/" + std::to_string(i) + "/" + field;
@@ -72,13 +37,13 @@ std::string encodeContinuations(const ContinuationFrame& frame) {
     out.push_back(static_cast<char>(kContinuationFrameVersion));
     out.push_back(0);
     bytes::putU32(out, frame.time_ms);
-    putVarint(out, static_cast<std::uint32_t>(frame.continuations.size()));
+    varint::put(out, static_cast<std::uint32_t>(frame.continuations.size()));
     std::uint32_t avatar = 0;
     for (const SegmentContinuation& c : frame.continuations) {
-        putVarint(out, c.avatar - avatar);
+        varint::put(out, c.avatar - avatar);
         avatar = c.avatar;
-        putVarint(out, static_cast<std::uint32_t>(c.clip));
-        putVarint(out, zigzag(c.start_offset_ms));
+        varint::put(out, static_cast<std::uint32_t>(c.clip));
+        varint::put(out, zigzag(c.start_offset_ms));
     }
     return out;
 }
@@ -117,7 +82,7 @@ ContinuationDecodeResult decodeContinuations(std::string_view in, const DecodeLi
     frame.time_ms = bytes::getU32(in, 4);
     std::size_t at = kContinuationHeaderBytes;
     std::uint32_t count = 0;
-    if (!getVarint(in, at, count)) {
+    if (!varint::get(in, at, count)) {
         return error("bad_binary", "the count is not a varint", "/continuations");
     }
     // Every record takes 3 bytes at least: a count beyond what is left cannot be right.
@@ -132,19 +97,19 @@ ContinuationDecodeResult decodeContinuations(std::string_view in, const DecodeLi
         std::uint32_t delta = 0;
         std::uint32_t clip = 0;
         std::uint32_t offset = 0;
-        if (!getVarint(in, at, delta)) {
+        if (!varint::get(in, at, delta)) {
             return error("bad_binary", "not a varint", path(i, "avatar"));
         }
         if (delta > kMaxAvatar - avatar) {
             return error("out_of_range", "avatar id above 65535", path(i, "avatar"));
         }
-        if (!getVarint(in, at, clip)) {
+        if (!varint::get(in, at, clip)) {
             return error("bad_binary", "not a varint", path(i, "clip"));
         }
         if (clip > kMaxClip) {
             return error("out_of_range", "clip id above 65535", path(i, "clip"));
         }
-        if (!getVarint(in, at, offset)) {
+        if (!varint::get(in, at, offset)) {
             return error("bad_binary", "not a varint", path(i, "start_offset_ms"));
         }
         const std::int64_t dt = unzigzag(offset);

@@ -4,7 +4,8 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { encodeContinuations } from '../../../protocol/js/continuationCodec.js';
-import { negotiateVersion } from '../../../protocol/js/codec.js';
+import { decodeServerMessage, negotiateVersion } from '../../../protocol/js/codec.js';
+import { encodeRocketEvents } from '../../../protocol/js/rocketCodec.js';
 
 // net.js imports the codec by the path the server serves it at; give node that path.
 import { register } from 'node:module';
@@ -32,9 +33,10 @@ test('reconnection waits double from the first delay up to the cap, jitter withi
   assert.ok(backoffSeconds(2, 0.999) <= 4 * BACKOFF.first_s * (1 + BACKOFF.jitter));
 });
 
-test('the page offers version 4 (the game: knockouts, scores, rounds) and the older ones', () => {
-  assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3, 4]);
-  assert.equal(negotiateVersion(PAGE_VERSIONS), 4);
+test('the page offers version 5 (rocket event frames) and the older ones', () => {
+  assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3, 4, 5]);
+  assert.equal(negotiateVersion(PAGE_VERSIONS), 5);
+  assert.equal(negotiateVersion(PAGE_VERSIONS, [4, 3, 2, 1]), 4, 'a server of version 4 still gets 4');
   assert.equal(negotiateVersion(PAGE_VERSIONS, [3, 2, 1]), 3, 'a server of version 3 still gets 3');
 });
 
@@ -55,4 +57,44 @@ test('continuation frames are decoded and announced; pose frames stay binary; a 
   assert.deepEqual(seen[0][1], frame);
   assert.equal(seen[1][1], poseBytes);
   assert.equal(seen[2][1].code, 'bad_binary');
+});
+
+// A rocket event frame (protocol 5) holds what an events message's launch, end and hp lists
+// held: the page takes it as that events message, so the room applies it as before.
+test('a rocket event frame is announced as the events message of its records; a bad one is a protocol error', () => {
+  const conn = new Connection({ url: 'ws://unused', room: 'r', role: 'spectator', name: 'n' });
+  const seen = [];
+  for (const type of ['continuations', 'binary', 'protocol_error', 'message']) {
+    conn.addEventListener(type, (e) => seen.push([type, e.detail]));
+  }
+  const frame = {
+    time_ms: 61000,
+    launched: [{ rocket: 76, shooter: 3, position_m: [1.5, 1.1, -2], velocity_mps: [0, 0, 25], life_ms: 4000 }],
+    ended: [
+      { rocket: 77, outcome: 'hit', position_m: [1.48, 1.1, -1.95], avatar: 4, part: 'chest', damage: 10 },
+      { rocket: 80, outcome: 'obstacle', position_m: [0.1, -0.2, 0.3] },
+    ],
+    health: [{ avatar: 4, health: 0 }],
+  };
+  conn.receive(encodeRocketEvents(frame).buffer);
+  const cut = encodeRocketEvents(frame).slice(0, -1);  // one byte too few for its health record
+  conn.receive(cut.buffer);
+  const other = encodeRocketEvents(frame);
+  other[2] = 2;  // another format version
+  conn.receive(other.buffer);
+  assert.deepEqual(seen.map(([type]) => type), ['message', 'protocol_error', 'protocol_error']);
+  // Exactly what codec.js makes of the same records sent as JSON, keys in the same order.
+  const json = JSON.stringify({
+    type: 'events',
+    t: 61000,
+    launch: [{ r: 76, pl: 3, p: [1500, 1100, -2000], v: [0, 0, 25000], life: 4000 }],
+    end: [{ r: 77, how: 'hit', p: [1480, 1100, -1950], a: 4, part: 'chest', dmg: 100 }, { r: 80, how: 'obstacle', p: [100, -200, 300] }],
+    hp: [{ a: 4, hp: 0 }],
+  });
+  const expected = decodeServerMessage(json);
+  assert.equal(expected.ok, true, JSON.stringify(expected.error));
+  assert.deepEqual(seen[0][1], expected.message);
+  assert.equal(JSON.stringify(seen[0][1]), JSON.stringify(expected.message));
+  assert.deepEqual([seen[1][1].code, seen[1][1].field], ['bad_binary', '/health']);
+  assert.deepEqual([seen[2][1].code, seen[2][1].field], ['unsupported_version', '/version']);
 });

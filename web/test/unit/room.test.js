@@ -1,11 +1,12 @@
 // The room state (src/room.js): which events messages announce a change of the avatar set,
-// split keyframes, and continuation frames (protocol 3).
+// split keyframes, continuation frames (protocol 3) and rocket event frames (protocol 5).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { RoomState } from '../../src/room.js';
 import { MotionLibrary, composePlacement } from '../../src/motion.js';
 import { decodeContinuations, encodeContinuations } from '../../../protocol/js/continuationCodec.js';
+import { decodeRocketEvents, encodeRocketEvents } from '../../../protocol/js/rocketCodec.js';
 
 const events = (over) => ({
   time_ms: 1000, joined: [], spawned: [], segments: [], launched: [], ended: [], health: [], removed: [], left: [], ...over,
@@ -120,4 +121,36 @@ test('a continuation frame before the library waits, with the messages after it,
   later.applyKeyframe(keyframe({ avatars: [spawn(5)], segments: [segment(5)] }));
   later.setLibrary(library);
   assert.deepEqual([...later.avatars.keys()], [5]);
+});
+
+// Protocol 5: a tick's rocket event frame comes before its events, and the page takes it as an
+// events message of its records (src/net.js). Its end and health records may name an avatar
+// spawned in that tick, which the page does not hold yet: they apply to no avatar.
+test('a rocket event frame before its tick\'s spawn: an end and a health record of an avatar not held change nothing', () => {
+  const room = new RoomState();
+  room.applyEvents(events({ spawned: [spawn(7)], segments: [segment(7)] }));
+  const ends = [];
+  const healths = [];
+  room.addEventListener('end', (e) => ends.push(e.detail));
+  room.addEventListener('health', (e) => healths.push(e.detail));
+  const decoded = decodeRocketEvents(encodeRocketEvents({
+    time_ms: 2000,
+    launched: [{ rocket: 5, shooter: 2, position_m: [0, 1, 0], velocity_mps: [0, 0, 20], life_ms: 3000 }],
+    ended: [
+      { rocket: 3, outcome: 'hit', position_m: [0, 1, 4], avatar: 7, part: 'chest', damage: 10 },
+      { rocket: 4, outcome: 'hit', position_m: [9, 1, 9], avatar: 8, part: 'head', damage: 20 },
+    ],
+    health: [{ avatar: 7, health: 90 }, { avatar: 8, health: 80 }],
+  }));
+  assert.equal(decoded.ok, true, JSON.stringify(decoded.error));
+  const { launched, ended, health } = decoded.value;
+  room.applyEvents(events({ time_ms: 2000, launched, ended, health }));
+  assert.deepEqual([...room.avatars.keys()], [7], 'an end or a health record adds no avatar');
+  assert.equal(room.avatars.get(7).health, 90);
+  assert.deepEqual(ends.map((e) => [e.end.avatar, e.rocket]), [[7, null], [8, null]]);
+  assert.deepEqual(healths.map((h) => h.avatar), [7, 8]);
+  assert.deepEqual([...room.rockets.keys()], [5]);
+  // The tick's events then spawn avatar 8: its health is the spawn's, as after the tick.
+  room.applyEvents(events({ time_ms: 2000, spawned: [{ avatar: 8, health: 100 }], segments: [segment(8)] }));
+  assert.equal(room.avatars.get(8).health, 100);
 });
