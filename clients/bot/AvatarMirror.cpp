@@ -41,6 +41,9 @@ void AvatarMirror::applyEvents(const protocol::Events& events) {
     for (protocol::AvatarId a : events.removed) {
         m_segments.erase(a);
     }
+    for (protocol::AvatarId a : events.far) {  // beyond our interest: as if removed
+        m_segments.erase(a);
+    }
 }
 
 std::optional<std::string> AvatarMirror::applyContinuations(

@@ -35,7 +35,9 @@ test('negotiateVersion picks the highest common version', () => {
   assert.equal(negotiateVersion([4, 5]), 5);
   assert.equal(negotiateVersion([1, 2, 3, 4, 5]), 5);
   assert.equal(negotiateVersion([4, 5], [4, 3, 2, 1]), 4);
-  assert.equal(negotiateVersion([6, 7]), null);
+  assert.equal(negotiateVersion([5, 6]), 6);
+  assert.equal(negotiateVersion([1, 2, 3, 4, 5, 6]), 6);
+  assert.equal(negotiateVersion([7, 8]), null);
 });
 
 // Seeded mutations of valid frames: the decoder answers, never throws, and whatever decodes

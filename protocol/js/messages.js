@@ -167,6 +167,8 @@ export const SERVER_MESSAGES = {
     list('ko', 'knockouts', KNOCKOUT, 1024),
     list('score', 'scores', SCORE, 256),
     intList('rm', 'removed', 0, MAX_ID16, 1024),
+    // Version 6: avatars that left the client's interest, dropped as if removed (README.md).
+    intList('far', 'far', 0, MAX_ID16, 1024),
     intList('left', 'left', 1, MAX_ID16, 256),
     optInt('rnd', 'round', 1, MAX_U32),
     optInt('rend', 'round_end_ms', 0, MAX_U32),

@@ -345,6 +345,8 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     toSession(session, protocol::encode(protocol::ServerMessage(w)));
     m_pending.joined.push_back({p.id, p.role, p.name});
     p.version = *version;
+    p.has_interest =
+        p.version >= 6 && (p.role == protocol::Role::Pilot || p.role == protocol::Role::Shooter);
     m_players[session] = p;
     if (p.avatar) {
         m_pilot_by_slot[p.avatar->index] = session;
@@ -368,12 +370,19 @@ void Room::flushKeyframes() {
         if (it == frames.end()) {
             it = frames.emplace(due.version, keyframeFrames(keyframe(), due.version)).first;
         }
+        Player& player = m_players.at(due.session);
+        if (player.has_interest) {
+            // The keyframe holds the whole room: the next publish drops what is far.
+            player.interest.holdAll(avatarPositions());
+            player.next_interest_s = 0.0;
+        }
         bool first = true;
         for (const std::shared_ptr<const std::string>& frame : it->second) {
             RoomOutput out;
             out.session = due.session;
             out.payload = frame;
             out.joined = due.joined && first;
+            out.own_stream = out.joined && player.has_interest;
             out.keyframe = true;
             out.version = due.version;
             m_out.push_back(std::move(out));
@@ -676,12 +685,98 @@ void Room::publish() {
     countRockets(events);
     // Each version its stream (Stream.h, forVersion): 1 every segment, 2 all but the
     // predictable ones, 3 the continuing ones in a binary frame before the events.
+    // and 6 to a pilot or shooter the avatars of its interest only (publishInterest).
     std::set<int> versions;
-    for (const auto& [session, player] : m_players) {
-        versions.insert(player.version);
+    std::vector<std::pair<std::uint64_t, Player*>> own;
+    for (auto& [session, player] : m_players) {
+        if (player.has_interest) {
+            own.emplace_back(session, &player);
+        } else {
+            versions.insert(player.version);
+        }
     }
     for (RoomOutput& out : tickBroadcasts(ev, segments, versions, m_respawned)) {
         m_out.push_back(std::move(out));
+    }
+    if (!own.empty()) {
+        publishInterest(ev, segments, own, now_ms);
+    }
+}
+
+std::vector<std::optional<glm::vec2>> Room::avatarPositions() const {
+    std::vector<std::optional<glm::vec2>> positions(m_avatar_by_id.size());
+    for (std::size_t id = 0; id < m_avatar_by_id.size(); ++id) {
+        if (const std::optional<motion::Placement> p = m_sim->placementOf(m_avatar_by_id[id])) {
+            positions[id] = p->position;
+        }
+    }
+    return positions;
+}
+
+void Room::publishInterest(const protocol::Events& events, const std::vector<TickSegment>& segments,
+                           const std::vector<std::pair<std::uint64_t, Player*>>& own,
+                           std::int64_t now_ms) {
+    constexpr double kInterestPeriodS = 0.25;
+    const world::World& w = m_sim->world();
+    const double now = w.time();
+    const VersionedTick tick = forVersion(events, segments, 6, m_respawned);
+    const InterestRules rules{m_scenario.stream.interest_m, m_scenario.stream.interest_m + 5.0,
+                              static_cast<std::size_t>(m_scenario.stream.interest_avatars)};
+    std::optional<std::vector<std::optional<glm::vec2>>> positions;  // taken once, if due
+    for (const auto& [session, player] : own) {
+        InterestChange change;
+        if (now + 1e-9 >= player->next_interest_s) {
+            // Staggered by session, so that a crowd of clients spreads over the period.
+            player->next_interest_s =
+                now + kInterestPeriodS * (1.0 + static_cast<double>(session % 8) / 64.0);
+            if (!positions) {
+                positions = avatarPositions();
+            }
+            std::optional<glm::vec2> centre;
+            if (player->avatar) {
+                if (const auto p = m_sim->placementOf(*player->avatar)) {
+                    centre = p->position;
+                }
+            } else if (player->has_camera) {
+                centre = glm::vec2(player->camera_position.x, player->camera_position.z);
+            }
+            change = player->interest.update(*positions, centre, rules);
+        }
+        std::vector<protocol::AvatarSpawned> entered_spawns;
+        std::vector<protocol::SegmentEvent> entered_segments;
+        for (const protocol::AvatarId id : change.entered) {
+            const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
+            if (a == nullptr) {
+                continue;
+            }
+            const Player* pilot = pilotOf(m_avatar_by_id[id]);
+            entered_spawns.push_back(
+                {id, static_cast<float>(a->health),
+                 pilot ? std::optional<protocol::PlayerId>(pilot->id) : std::nullopt});
+            for (const motion::MotionSegment& s : a->segments) {
+                entered_segments.push_back(segmentEvent(id, s, now_ms));
+            }
+        }
+        const VersionedTick mine =
+            forInterest(tick, player->interest, change, entered_spawns, entered_segments);
+        const auto send = [&, id = session](std::string payload, bool binary) {
+            RoomOutput out;
+            out.session = id;
+            out.payload = std::make_shared<const std::string>(std::move(payload));
+            out.binary = binary;
+            out.droppable = true;
+            out.version = player->version;
+            m_out.push_back(std::move(out));
+        };
+        if (mine.continuations) {
+            send(protocol::encodeContinuations(*mine.continuations), true);
+        }
+        if (mine.rockets) {
+            send(protocol::encodeRockets(*mine.rockets), true);
+        }
+        for (protocol::Events& part : splitEvents(mine.events)) {
+            send(protocol::encode(protocol::ServerMessage(std::move(part))), false);
+        }
     }
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "net/Interest.h"
 #include "net/LatencyHistogram.h"
 #include "net/RoomGame.h"
 #include "net/RoomInput.h"
@@ -135,6 +136,11 @@ class Room {
         int pose_rate_hz = 0;
         std::vector<protocol::AvatarId> pose_avatars;
         double next_pose_s = 0.0;
+        /// A pilot or shooter of protocol 6 gets its own stream, of the avatars of its interest
+        /// (protocol/README.md, "Interest"), taken again at next_interest_s.
+        bool has_interest = false;
+        Interest interest;
+        double next_interest_s = 0.0;
     };
 
     void build();
@@ -165,6 +171,13 @@ class Room {
     /// out, the knocked-out ones due stand again at their spawn, a round may turn.
     void gamePhase();
     void publish();
+    /// The tick's stream for each player with an interest (`own`): version 6's tick filtered
+    /// to the avatars it holds, with those that entered or left its interest.
+    void publishInterest(const protocol::Events& events, const std::vector<TickSegment>& segments,
+                         const std::vector<std::pair<std::uint64_t, Player*>>& own,
+                         std::int64_t now_ms);
+    /// Where every avatar stands now, by protocol id (none for an id without an avatar).
+    std::vector<std::optional<glm::vec2>> avatarPositions() const;
     void sendTrees();
     void sendPoses();
     protocol::Keyframe keyframe() const;

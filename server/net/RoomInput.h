@@ -34,6 +34,9 @@ struct RoomOutput {
     bool close_after = false;
     /// The session joined: it now receives the room's broadcasts.
     bool joined = false;
+    /// With `joined`: the session gets a stream of its own (frames addressed to it), not the
+    /// room's broadcasts (an interest, protocol 6).
+    bool own_stream = false;
     /// A keyframe (or a part of one) for the session: the whole state. A session whose
     /// droppable frames were skipped gets them again from here (continuations need the segments
     /// before them, so nothing droppable goes out between a skip and the next keyframe).

@@ -54,6 +54,7 @@ struct Session {
     bool hello_sent = false;  // a hello is in flight or accepted
     bool joined = false;      // receives the room's broadcasts
     int version = 0;          // the protocol version it speaks, once joined
+    bool own_stream = false;  // gets frames addressed to it, not the room's broadcasts
     protocol::Role role = protocol::Role::Spectator;
     double tokens = 0.0;  // input token bucket
     Clock::time_point refill = Clock::now();
@@ -282,6 +283,7 @@ struct Server::Impl {
                 if (out.joined) {
                     s.joined = true;
                     s.version = out.version;
+                    s.own_stream = out.own_stream;
                 }
                 if (out.close_after) {
                     close(s, websocketpp::close::status::policy_violation, "refused");
@@ -289,7 +291,8 @@ struct Server::Impl {
                 continue;
             }
             for (auto& [hdl, s] : sessions) {
-                if (s.joined && s.room == room && (out.version == 0 || out.version == s.version)) {
+                if (s.joined && !s.own_stream && s.room == room &&
+                    (out.version == 0 || out.version == s.version)) {
                     send(s, out.payload, out.binary, out.droppable);
                 }
             }

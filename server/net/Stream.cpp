@@ -13,7 +13,7 @@ namespace {
 bool emptyEvents(const protocol::Events& e) {
     return e.joined.empty() && e.spawned.empty() && e.segments.empty() && e.launched.empty() &&
            e.ended.empty() && e.health.empty() && e.knockouts.empty() && e.scores.empty() &&
-           e.removed.empty() && e.left.empty() && !e.round;
+           e.removed.empty() && e.far.empty() && e.left.empty() && !e.round;
 }
 
 /// Moves the items of one list into the messages, starting a new message when the last one's
@@ -356,6 +356,7 @@ std::vector<protocol::Events> splitEvents(const protocol::Events& events) {
     take(out, events.knockouts, &Events::knockouts, protocol::kMaxEventList);
     take(out, events.scores, &Events::scores, protocol::kMaxEventPlayers);
     take(out, events.removed, &Events::removed, protocol::kMaxEventList);
+    take(out, events.far, &Events::far, protocol::kMaxEventList);
     take(out, events.left, &Events::left, protocol::kMaxEventPlayers);
     // A new round goes first: it resets the scores that the lists then set.
     out.front().round = events.round;

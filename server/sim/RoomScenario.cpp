@@ -174,6 +174,11 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         r.game.respawn_s = g.value("respawn_s", r.game.respawn_s);
         r.game.round_s = g.value("round_s", r.game.round_s);
     }
+    if (doc.contains("stream")) {
+        const nlohmann::json& st = doc["stream"];
+        r.stream.interest_m = st.value("interest_m", r.stream.interest_m);
+        r.stream.interest_avatars = st.value("interest_avatars", r.stream.interest_avatars);
+    }
     if (doc.contains("fire")) {
         const nlohmann::json& f = doc["fire"];
         r.fire.min_interval_s = f.value("min_interval_s", r.fire.min_interval_s);

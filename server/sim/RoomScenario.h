@@ -37,6 +37,13 @@ struct GameRules {
     double round_s = 0.0;    ///< length of a round (scores start again); 0: one endless round
 };
 
+/// What a room streams to its clients (the room file's `stream`): a pilot's or shooter's
+/// interest in protocol 6 (protocol/README.md, "Interest").
+struct StreamRules {
+    double interest_m = 60.0;    ///< avatars this near its avatar or camera are in its interest
+    int interest_avatars = 256;  ///< the nearest this many at most
+};
+
 /// What a room starts with (scenarios/rooms/NAME.json, schema room.schema.json).
 struct RoomScenario {
     std::string name;
@@ -77,6 +84,7 @@ struct RoomScenario {
     SimulationSettings simulation;
     FireRules fire;
     GameRules game;
+    StreamRules stream;
 
     /// Reads and validates a scenario file; throws RoomScenarioError naming the file and field.
     static RoomScenario load(const std::string& path);

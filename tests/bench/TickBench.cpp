@@ -362,11 +362,17 @@ int main(int argc, char** argv) {
         constexpr int kVersions = 5;
         std::array<std::size_t, kVersions + 1> broadcast_bytes{};
         std::array<std::size_t, kVersions + 1> binary_bytes{};
+        // And a pilot of protocol 6 in the middle of the crowd: its own stream, of its interest.
+        constexpr std::uint64_t kPilotSession = 100;
+        std::size_t interest_bytes = 0;
         const double rss_before = residentBytes();
         auto room = std::make_unique<net::Room>(
             "bench", scenario, scene, graph, volumes, 1, nullptr,
             [&](std::vector<net::RoomOutput> outs) {
                 for (const net::RoomOutput& o : outs) {
+                    if (o.session == kPilotSession) {
+                        interest_bytes += o.payload->size();
+                    }
                     if (o.session == 0 && o.version >= 1 && o.version <= kVersions) {
                         const auto v = static_cast<std::size_t>(o.version);
                         broadcast_bytes[v] += o.payload->size();
@@ -382,6 +388,14 @@ int main(int argc, char** argv) {
             hello.room = "bench";
             room->post({net::RoomInput::Kind::Join, static_cast<std::uint64_t>(version), hello});
         }
+        {
+            protocol::Hello hello;
+            hello.versions = {6};
+            hello.role = protocol::Role::Pilot;
+            hello.room = "bench";
+            hello.avatar = static_cast<protocol::AvatarId>(n / 2);
+            room->post({net::RoomInput::Kind::Join, kPilotSession, hello});
+        }
         using Clock = std::chrono::steady_clock;
         const auto period =
             std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / 60.0));
@@ -393,6 +407,7 @@ int main(int argc, char** argv) {
         Clock::time_point next = Clock::now();
         std::array<std::size_t, kVersions + 1> bytes_at_warmup{};
         std::array<std::size_t, kVersions + 1> binary_at_warmup{};
+        std::size_t interest_at_warmup = 0;
         std::map<std::string, std::int64_t> ended_at_warmup;  // rockets by outcome
         // Trees in line for new threats (not choosing this tick) that took them, and those that
         // waited a tick for them (steady state).
@@ -408,6 +423,7 @@ int main(int argc, char** argv) {
                 bytes_at_warmup = broadcast_bytes;
                 ended_at_warmup = room->summary().rockets_ended;
                 binary_at_warmup = binary_bytes;
+                interest_at_warmup = interest_bytes;
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
@@ -468,6 +484,12 @@ int main(int argc, char** argv) {
             "left out: %.1f; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
             n, stream(5), binary(5), stream(4), binary(4), stream(3), binary(3), stream(2),
             stream(1), static_cast<double>(protocol::kPoseAvatarBytes));
+        std::printf(
+            "%7d interest: %.1f B/avatar/s of the room to a pilot of protocol 6 in its middle "
+            "(the avatars within %.0f m, %d at most; %.0f B/s in all)\n",
+            n, perAvatarSecond(interest_bytes, interest_at_warmup), scenario.stream.interest_m,
+            scenario.stream.interest_avatars,
+            perAvatarSecond(interest_bytes, interest_at_warmup) * n);
         std::printf(
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
             "avatar-minute (steady state; avoid_avatars %s; %.2f choices an avatar-minute "

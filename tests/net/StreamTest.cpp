@@ -13,6 +13,9 @@
 #include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include <fstream>
 #include <map>
@@ -422,4 +425,250 @@ TEST_CASE(
             CHECK(at < e->second);
         }
     }
+}
+
+namespace {
+
+const std::string kInterestRoom = "interest_crowd";
+constexpr double kInterestM = 10.0;
+constexpr int kInterestAvatars = 64;
+
+/// quiet_field with 400 avatars 3 m apart (about 60 m across), interest within 10 m, 64 at most.
+std::string writeInterestScenario() {
+    std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/quiet_field.json");
+    json room = json::parse(in);
+    room["name"] = kInterestRoom;
+    room["description"] = "A crowd wider than a client's interest, for the interest tests.";
+    room["avatars"] = {{"count", 400}, {"spacing_m", 3.0}, {"health", 100}};
+    room["budget"] = {{"nodes_per_tick", 2}};
+    room["stream"] = {{"interest_m", kInterestM}, {"interest_avatars", kInterestAvatars}};
+    const std::string path = kInterestRoom + ".json";
+    std::ofstream(path) << room.dump(1);
+    return path;
+}
+
+/// Where each avatar of a keyframe stands: the start of the segment it plays (the last one
+/// started by the keyframe's time).
+std::map<int, glm::vec2> keyframePositions(const json& keyframe) {
+    std::map<int, std::pair<int, glm::vec2>> best;  // avatar -> (dt, position)
+    for (const json& s : keyframe.value("seg", json::array())) {
+        const int a = s[0].get<int>();
+        const int dt = s[2].get<int>();
+        const glm::vec2 p(s[3].get<float>() / 1000.0f, s[4].get<float>() / 1000.0f);
+        auto it = best.find(a);
+        if (it == best.end() || (dt <= 0 && (it->second.first > 0 || dt > it->second.first))) {
+            best[a] = {dt, p};
+        }
+    }
+    std::map<int, glm::vec2> out;
+    for (const auto& [a, e] : best) {
+        out[a] = e.second;
+    }
+    return out;
+}
+
+/// Follows a client's stream as a client of protocol 6 holds avatars: the keyframe's, then
+/// spawns and `far`. Every segment, continuation, health change or knockout must be of an
+/// avatar held by then; an avatar that comes in must bring its segments.
+struct Holding {
+    std::set<int> held;
+    int errors = 0;
+    std::vector<std::string> first_errors;
+    int far = 0;
+    std::vector<std::pair<std::int64_t, std::set<int>>> after_far;  // (t, held) at each far
+    std::map<int, glm::vec2> entered;                               // avatar -> where it came in
+    std::size_t bytes = 0;
+
+    void error(const std::string& what) {
+        ++errors;
+        if (first_errors.size() < 5) {
+            first_errors.push_back(what);
+        }
+    }
+    void expectHeld(int a, const char* what) {
+        if (held.count(a) == 0) {
+            error(std::string(what) + " of avatar " + std::to_string(a) + ", not held");
+        }
+    }
+};
+
+void follow(TestClient& c, Holding& h, std::size_t& seen, std::int64_t until_ms) {
+    bool done = false;
+    while (!done) {
+        REQUIRE(c.waitFor([&] { return c.frameCountLocked() > seen; }, 20.0));
+        for (const TestClient::Frame& f : c.framesFrom(seen)) {
+            ++seen;
+            h.bytes += f.payload.size();
+            if (f.binary && feint::protocol::binaryFrameKind(f.payload) == 2) {
+                const auto r = feint::protocol::decodeContinuations(f.payload);
+                const auto* frame = std::get_if<feint::protocol::ContinuationFrame>(&r);
+                REQUIRE(frame != nullptr);
+                done = done || frame->time_ms > until_ms;
+                for (const auto& k : frame->continuations) {
+                    h.expectHeld(k.avatar, "a continuation");
+                }
+                continue;
+            }
+            if (f.binary) {
+                const auto r = feint::protocol::decodeRockets(f.payload);
+                const auto* frame = std::get_if<feint::protocol::RocketFrame>(&r);
+                REQUIRE(frame != nullptr);
+                for (const auto& hp : frame->health) {
+                    h.expectHeld(hp.avatar, "a health change");
+                }
+                continue;
+            }
+            REQUIRE(refusal(f.payload).empty());
+            const json j = json::parse(f.payload);
+            if (j.value("type", "") != "events") {
+                continue;
+            }
+            const std::int64_t t = j["t"].get<std::int64_t>();
+            done = done || t > until_ms;
+            std::map<int, glm::vec2> brought;  // this message's segments, by avatar
+            for (const json& s : j.value("seg", json::array())) {
+                brought[s[0].get<int>()] = {s[3].get<float>() / 1000.0f,
+                                            s[4].get<float>() / 1000.0f};
+            }
+            for (const json& a : j.value("spawn", json::array())) {
+                const int id = a["a"].get<int>();
+                if (h.held.count(id) == 0) {
+                    if (brought.count(id) == 0) {
+                        h.error("avatar " + std::to_string(id) + " came in without segments");
+                    } else {
+                        h.entered[id] = brought[id];
+                    }
+                    h.held.insert(id);
+                }
+            }
+            for (const auto& [id, p] : brought) {
+                h.expectHeld(id, "a segment");
+            }
+            for (const json& k : j.value("ko", json::array())) {
+                h.expectHeld(k["a"].get<int>(), "a knockout");
+            }
+            for (const json& a : j.value("rm", json::array())) {
+                h.held.erase(a.get<int>());
+            }
+            if (j.contains("far")) {
+                for (const json& a : j["far"]) {
+                    h.expectHeld(a.get<int>(), "far");
+                    h.held.erase(a.get<int>());
+                    ++h.far;
+                }
+                h.after_far.emplace_back(t, h.held);
+            }
+        }
+    }
+}
+
+json helloAs(const std::string& role, int version) {
+    return {{"type", "hello"}, {"v", version}, {"role", role}, {"room", kInterestRoom}};
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Stream: a pilot and a shooter of version 6 get the avatars around them; a spectator the "
+    "whole room") {
+    ServerProcess server(
+        {"--scenario", writeInterestScenario(), "--planner-threads", "1", "--seed", "3"});
+    TestClient pilot(server.wsUrl());
+    TestClient shooter(server.wsUrl());
+    TestClient watcher(server.wsUrl());
+    json pilot_hello = helloAs("pilot", 6);
+    pilot_hello["a"] = 210;
+    pilot.send(pilot_hello);
+    shooter.send(helloAs("shooter", 6));
+    watcher.send(helloAs("spectator", 6));
+    for (TestClient* c : {&pilot, &shooter, &watcher}) {
+        const auto w = c->waitType("welcome", 60.0);
+        REQUIRE(w);
+        CHECK((*w)["v"] == 6);
+    }
+    std::size_t pilot_seen = 0;
+    std::size_t shooter_seen = 0;
+    std::size_t watcher_seen = 0;
+    const auto kp = pilot.waitJson([](const json& j) { return j.value("type", "") == "keyframe"; },
+                                   60.0, &pilot_seen);
+    const auto ks = shooter.waitJson(
+        [](const json& j) { return j.value("type", "") == "keyframe"; }, 60.0, &shooter_seen);
+    const auto kw = watcher.waitJson(
+        [](const json& j) { return j.value("type", "") == "keyframe"; }, 60.0, &watcher_seen);
+    REQUIRE(kp);
+    REQUIRE(ks);
+    REQUIRE(kw);
+    REQUIRE(!kp->contains("parts"));  // 400 avatars: one keyframe
+    const std::map<int, glm::vec2> at = keyframePositions(*kp);
+    REQUIRE(at.size() == 400);
+    REQUIRE(at.count(210) == 1);
+    Holding hp;
+    Holding hs;
+    Holding hw;
+    for (const auto& [a, p] : at) {
+        hp.held.insert(a);
+        hs.held.insert(a);
+        hw.held.insert(a);
+    }
+    // The shooter looks from one corner of the crowd, then from its middle.
+    glm::vec2 lo(1e9f);
+    glm::vec2 hi(-1e9f);
+    for (const auto& [a, p] : at) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec2 corner = lo;
+    const glm::vec2 middle = 0.5f * (lo + hi);
+    shooter.send({{"type", "cam"},
+                  {"seq", 1},
+                  {"p", {std::lround(corner.x * 1000), 1600, std::lround(corner.y * 1000)}},
+                  {"yaw", 0},
+                  {"pitch", 0}});
+    const std::int64_t t0 = (*kp)["t"].get<std::int64_t>();
+    follow(pilot, hp, pilot_seen, t0 + 3000);
+    follow(shooter, hs, shooter_seen, t0 + 1500);
+    shooter.send({{"type", "cam"},
+                  {"seq", 2},
+                  {"p", {std::lround(middle.x * 1000), 1600, std::lround(middle.y * 1000)}},
+                  {"yaw", 0},
+                  {"pitch", 0}});
+    const std::size_t entered_before = hs.entered.size();
+    follow(shooter, hs, shooter_seen, t0 + 4000);
+    follow(watcher, hw, watcher_seen, t0 + 3000);
+
+    INFO("pilot: " << (hp.first_errors.empty() ? "" : hp.first_errors.front()));
+    INFO("shooter: " << (hs.first_errors.empty() ? "" : hs.first_errors.front()));
+    CHECK(hp.errors == 0);
+    CHECK(hs.errors == 0);
+    CHECK(hw.errors == 0);
+    // The pilot: its keyframe's crowd narrowed to those near its avatar, in the first far.
+    REQUIRE(!hp.after_far.empty());
+    const std::set<int>& near = hp.after_far.front().second;
+    CHECK(hp.far >= 300);
+    CHECK(near.size() <= static_cast<std::size_t>(kInterestAvatars));
+    const glm::vec2 me = at.at(210);
+    int should = 0;
+    for (const auto& [a, p] : at) {
+        const float d = glm::length(p - me);
+        if (near.count(a) != 0) {
+            CHECK(d < kInterestM + 5.0 + 2.0);  // within keep_m, and its walk since
+        } else if (d < kInterestM - 2.0) {
+            ++should;
+        }
+    }
+    CHECK(should == 0);  // every avatar well within the radius is held
+    CHECK(near.count(210) == 1);
+    for (const auto& [t, held] : hp.after_far) {
+        CHECK(held.size() <= static_cast<std::size_t>(kInterestAvatars));
+    }
+    // The shooter: avatars came into its view as it moved, where it looks.
+    CHECK(hs.entered.size() > entered_before + 10);
+    for (const auto& [a, p] : hs.entered) {
+        CHECK(glm::length(p - middle) < kInterestM + 2.0);
+    }
+    // The spectator: the whole room, nothing far; the pilot's stream a fraction of it.
+    CHECK(hw.far == 0);
+    CHECK(hw.held.size() == 400);
+    INFO("pilot " << hp.bytes << " B, spectator " << hw.bytes << " B over 3 s (about 1:4 here)");
+    CHECK(hp.bytes * 2 < hw.bytes);
 }

@@ -57,6 +57,27 @@ TEST_CASE("Room scenario: the trees' node bound is read, a negative or fractiona
     requireRefused(doc, "tree_nodes_total");
 }
 
+TEST_CASE(
+    "Room scenario: a client's interest is read, a radius under a metre or a fraction of "
+    "an avatar refused") {
+    nlohmann::json doc = quietField();
+    const sim::RoomScenario plain = sim::RoomScenario::parse(doc, "room");
+    CHECK(plain.stream.interest_m == 60.0);
+    CHECK(plain.stream.interest_avatars == 256);
+    doc["stream"] = {{"interest_m", 25.5}, {"interest_avatars", 100}};
+    const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
+    CHECK(r.stream.interest_m == 25.5);
+    CHECK(r.stream.interest_avatars == 100);
+    doc["stream"]["interest_m"] = 0.5;
+    requireRefused(doc, "interest_m");
+    doc["stream"]["interest_m"] = 25.5;
+    doc["stream"]["interest_avatars"] = 2.5;
+    requireRefused(doc, "interest_avatars");
+    doc["stream"].erase("interest_avatars");
+    doc["stream"]["radius"] = 3;
+    requireRefused(doc, "radius");
+}
+
 TEST_CASE("Room scenario: each avatar's launcher may have a cap of its own beside the room's") {
     nlohmann::json doc = quietField();
     doc["avatars"]["max"] = 2000;

@@ -169,7 +169,7 @@ export class RoomState extends EventTarget {
 
   /**
    * Applies an events message, in the protocol's order (after a continuation frame waiting for
-   * the library, it waits too).
+   * the library, it waits too). `far` (protocol 6) drops avatars as `removed` does.
    */
   applyEvents(e) {
     if (this.m_waiting.length > 0) {
@@ -218,6 +218,11 @@ export class RoomState extends EventTarget {
     if (e.round !== undefined) this.setRound(e.round, e.round_end_ms, e.time_ms);
     for (const s of e.scores ?? []) this.setScore(s);
     for (const id of e.removed) this.avatars.delete(id);
+    // Protocol 6: an avatar gone beyond the page's interest is dropped as if removed (nothing
+    // more of it comes), so a later spawn of its id starts a new avatar with a new track. One
+    // the page does not hold changes nothing.
+    let dropped = 0;
+    for (const id of e.far ?? []) if (this.avatars.delete(id)) ++dropped;
     for (const id of e.left) {
       this.players.delete(id);
       if (this.scores.delete(id)) scored = true;
@@ -228,7 +233,7 @@ export class RoomState extends EventTarget {
     }
     if (scored) this.dispatchEvent(new Event('scores'));
     ++this.updates;
-    if (added || e.spawned.length || e.removed.length || e.joined.length || e.left.length) {
+    if (added || e.spawned.length || e.removed.length || dropped > 0 || e.joined.length || e.left.length) {
       this.dispatchEvent(new Event('avatars'));
       this.dispatchEvent(new Event('players'));
     }

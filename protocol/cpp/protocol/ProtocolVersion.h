@@ -5,12 +5,13 @@
 
 namespace feint::protocol {
 
-/// The newest protocol version this codec speaks (5: rocket launches, ends and health changes in
+/// The newest protocol version this codec speaks (6: pilots and shooters get the avatars of their
+/// interest only; 5: rocket launches, ends and health changes in
 /// a binary frame; 4: knockouts, respawns, scores and rounds;
 /// 3: segments that follow their predecessor
 /// sent as binary continuations; 2: predictable segments left out of events, split keyframes;
 /// 1: every segment sent).
-inline constexpr int kProtocolVersion = 5;
+inline constexpr int kProtocolVersion = 6;
 /// The format version of binary pose frames (byte 2 of a frame); unchanged since version 1.
 inline constexpr int kPoseFrameVersion = 1;
 

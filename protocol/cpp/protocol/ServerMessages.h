@@ -112,22 +112,23 @@ struct PlayerJoined {
 };
 
 /// Everything that happened in one tick, batched. Clients apply the lists in this order:
-/// joined, spawned, segments, launched, ended, health, knockouts, scores, removed, left, and a
+/// joined, spawned, segments, launched, ended, health, knockouts, scores, removed, far, left, and a
 /// new round (round, round_end_ms) resets every score before this message's scores.
 struct Events {
     static constexpr std::string_view kType = "events";
-    std::int64_t time_ms = 0;                  ///< room clock of the tick (milliseconds)
-    std::vector<PlayerJoined> joined;          ///< players who joined
-    std::vector<AvatarSpawned> spawned;        ///< avatars that appeared
-    std::vector<SegmentEvent> segments;        ///< segments committed
-    std::vector<RocketLaunched> launched;      ///< rockets launched
-    std::vector<RocketEnded> ended;            ///< rockets ended
-    std::vector<HealthChanged> health;         ///< health changes
-    std::vector<KnockedOut> knockouts;         ///< avatars knocked out (version 4)
-    std::vector<PlayerScore> scores;           ///< scores that changed (version 4)
-    std::vector<AvatarId> removed;             ///< avatars removed
-    std::vector<PlayerId> left;                ///< players who left
-    std::optional<std::int64_t> round;         ///< a round began at time_ms: its number (version 4)
+    std::int64_t time_ms = 0;              ///< room clock of the tick (milliseconds)
+    std::vector<PlayerJoined> joined;      ///< players who joined
+    std::vector<AvatarSpawned> spawned;    ///< avatars that appeared
+    std::vector<SegmentEvent> segments;    ///< segments committed
+    std::vector<RocketLaunched> launched;  ///< rockets launched
+    std::vector<RocketEnded> ended;        ///< rockets ended
+    std::vector<HealthChanged> health;     ///< health changes
+    std::vector<KnockedOut> knockouts;     ///< avatars knocked out (version 4)
+    std::vector<PlayerScore> scores;       ///< scores that changed (version 4)
+    std::vector<AvatarId> removed;         ///< avatars removed
+    std::vector<AvatarId> far;          ///< avatars gone beyond this client's interest (version 6)
+    std::vector<PlayerId> left;         ///< players who left
+    std::optional<std::int64_t> round;  ///< a round began at time_ms: its number (version 4)
     std::optional<std::int64_t> round_end_ms;  ///< with round: when it ends (room clock, ms)
 };
 

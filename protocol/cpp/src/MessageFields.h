@@ -187,6 +187,7 @@ FEINT_FIELDS(Events) {
     v.structList("ko", "knockouts", m.knockouts, kMaxEventList, false);
     v.structList("score", "scores", m.scores, kMaxEventPlayers, false);
     v.intList("rm", "removed", m.removed, 0, kMaxId16, kMaxEventList);
+    v.intList("far", "far", m.far, 0, kMaxId16, kMaxEventList);
     v.intList("left", "left", m.left, 1, kMaxId16, kMaxEventPlayers);
     v.optInteger("rnd", "round", m.round, 1, kMaxU32);
     v.optInteger("rend", "round_end_ms", m.round_end_ms, 0, kMaxU32);

@@ -58,7 +58,7 @@ test('a page joins 2500 avatars through a split keyframe and draws every one', {
     assert.equal(state.withHealth, AVATARS, 'every avatar known from the keyframe\'s parts');
     // The stream goes on: a few more seconds of events, posed from implicit segments too, and
     // segments that came as continuations.
-    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 5);
+    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 6);
     const posedBefore = await page.evaluate(() => window.feint.stats.frames);
     await waitFor(page, (f) => window.feint.stats.frames >= f + 30, posedBefore, '30 more frames', 60000);
     await waitFor(page, () => window.feint.room.continued > 0, undefined, 'a continuation applied', 60000);

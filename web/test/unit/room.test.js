@@ -1,10 +1,12 @@
 // The room state (src/room.js): which events messages announce a change of the avatar set,
-// split keyframes, continuation frames (protocol 3) and rocket event frames (protocol 5).
+// split keyframes, continuation frames (protocol 3), rocket event frames (protocol 5) and the
+// avatars gone beyond the page's interest (`far`, protocol 6).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
 import { RoomState } from '../../src/room.js';
 import { MotionLibrary, composePlacement } from '../../src/motion.js';
+import { decodeServerMessage } from '../../../protocol/js/codec.js';
 import { decodeContinuations, encodeContinuations } from '../../../protocol/js/continuationCodec.js';
 import { decodeRocketEvents, encodeRocketEvents } from '../../../protocol/js/rocketCodec.js';
 
@@ -153,4 +155,59 @@ test('a rocket event frame before its tick\'s spawn: an end and a health record 
   // The tick's events then spawn avatar 8: its health is the spawn's, as after the tick.
   room.applyEvents(events({ time_ms: 2000, spawned: [{ avatar: 8, health: 100 }], segments: [segment(8)] }));
   assert.equal(room.avatars.get(8).health, 100);
+});
+
+// Protocol 6: an avatar that leaves the page's interest is listed in `far`, and the page drops
+// it as if removed; when it comes back, its spawn (and segments) make it a new avatar.
+test('far drops an avatar as removed does; a later spawn of its id brings it back fresh', () => {
+  const room = new RoomState();
+  room.applyEvents(events({ spawned: [spawn(12), spawn(40)], segments: [segment(12), segment(40)] }));
+  room.applyEvents(events({
+    time_ms: 1500, segments: [{ ...segment(12), clip: 2 }], health: [{ avatar: 12, health: 0 }],
+    knockouts: [{ avatar: 12, by: 3 }],
+  }));
+  const before = room.avatars.get(12);
+  assert.equal(before.track.size, 2);
+  assert.equal(before.knocked_out, true);
+  let announced = 0;
+  const respawns = [];
+  room.addEventListener('avatars', () => ++announced);
+  room.addEventListener('respawn', (e) => respawns.push(e.detail.avatar));
+  room.applyEvents(events({ time_ms: 2000, far: [12] }));
+  assert.deepEqual([...room.avatars.keys()], [40]);
+  assert.equal(announced, 1, 'the set changed');
+  room.applyEvents(events({ time_ms: 3000, spawned: [{ avatar: 12, health: 80 }], segments: [{ ...segment(12), x_m: 5 }] }));
+  const again = room.avatars.get(12);
+  assert.notEqual(again, before, 'a new avatar, not the one dropped');
+  assert.equal(again.track.size, 1, 'only the new spawn\'s segment');
+  assert.equal(again.track.segment(0).x_m, 5);
+  assert.equal(again.track.segment(0).start_time_s, 3);
+  assert.equal(again.health, 80);
+  assert.equal(again.knocked_out, false);
+  assert.deepEqual(respawns, [], 'not a respawn: the page did not hold it');
+  assert.equal(announced, 2);
+});
+
+test('the version 6 vector applies: its far avatars go, its spawn comes with its segment', () => {
+  const vector = JSON.parse(readFileSync(new URL('../../../protocol/vectors/server.json', import.meta.url), 'utf8'))
+    .find((v) => v.name === 'an avatar goes beyond the client\'s interest, another comes into it (version 6)');
+  const decoded = decodeServerMessage(vector.encoded);
+  assert.equal(decoded.ok, true, JSON.stringify(decoded.error));
+  const room = new RoomState();
+  room.applyEvents(events({ spawned: [spawn(5), spawn(12), spawn(40)], segments: [segment(5), segment(12), segment(40)] }));
+  room.applyEvents(decoded.message);
+  assert.deepEqual([...room.avatars.keys()].sort((a, b) => a - b), [5, 31]);
+  assert.equal(room.avatars.get(31).track.size, 1);
+  assert.equal(room.avatars.get(31).health, 100);
+});
+
+test('a far naming an avatar the page does not hold is ignored', () => {
+  const room = new RoomState();
+  room.applyEvents(events({ spawned: [spawn(7)], segments: [segment(7)] }));
+  let announced = 0;
+  room.addEventListener('avatars', () => ++announced);
+  room.applyEvents(events({ time_ms: 2000, far: [8, 65535] }));
+  assert.deepEqual([...room.avatars.keys()], [7]);
+  assert.equal(room.avatars.get(7).track.size, 1);
+  assert.equal(announced, 0, 'nothing changed, nothing announced');
 });

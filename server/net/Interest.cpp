@@ -1,0 +1,124 @@
+#include "net/Interest.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace feint::net {
+
+void Interest::holdAll(const std::vector<std::optional<glm::vec2>>& positions) {
+    m_held.assign(positions.size(), 0);
+    m_count = 0;
+    for (std::size_t id = 0; id < positions.size(); ++id) {
+        if (positions[id]) {
+            m_held[id] = 1;
+            ++m_count;
+        }
+    }
+}
+
+InterestChange Interest::update(const std::vector<std::optional<glm::vec2>>& positions,
+                                const std::optional<glm::vec2>& centre,
+                                const InterestRules& rules) {
+    // The avatars near enough, nearest first: those it holds stay until beyond keep_m.
+    struct Near {
+        float distance2;
+        protocol::AvatarId id;
+    };
+    std::vector<Near> near;
+    const float radius2 = static_cast<float>(rules.radius_m * rules.radius_m);
+    const float keep2 = static_cast<float>(rules.keep_m * rules.keep_m);
+    for (std::size_t id = 0; id < positions.size(); ++id) {
+        if (!positions[id]) {
+            continue;
+        }
+        const auto a = static_cast<protocol::AvatarId>(id);
+        const glm::vec2 d = centre ? *positions[id] - *centre : glm::vec2(0.0f);
+        const float d2 = glm::dot(d, d);
+        if (d2 <= radius2 || (holds(a) && d2 <= keep2)) {
+            near.push_back({d2, a});
+        }
+    }
+    if (centre && near.size() > rules.max_avatars) {  // no centre: the whole room
+        const auto nearer = [](const Near& x, const Near& y) {
+            return x.distance2 < y.distance2 || (x.distance2 == y.distance2 && x.id < y.id);
+        };
+        std::nth_element(near.begin(),
+                         near.begin() + static_cast<std::ptrdiff_t>(rules.max_avatars), near.end(),
+                         nearer);
+        near.resize(rules.max_avatars);
+    }
+    std::vector<char> in(positions.size(), 0);
+    for (const Near& n : near) {
+        in[n.id] = 1;
+    }
+    InterestChange change;
+    m_held.resize(std::max(m_held.size(), positions.size()), 0);
+    for (std::size_t id = 0; id < positions.size(); ++id) {
+        const auto a = static_cast<protocol::AvatarId>(id);
+        if (in[id] != 0 && m_held[id] == 0) {
+            change.entered.push_back(a);
+        } else if (in[id] == 0 && m_held[id] != 0 && positions[id]) {
+            change.far.push_back(a);
+        }
+        if (positions[id]) {
+            m_held[id] = in[id];
+        }
+    }
+    m_count = static_cast<std::size_t>(std::count(m_held.begin(), m_held.end(), 1));
+    return change;
+}
+
+void Interest::drop(protocol::AvatarId id) {
+    if (holds(id)) {
+        m_held[id] = 0;
+        --m_count;
+    }
+}
+
+VersionedTick forInterest(const VersionedTick& tick, Interest& interest,
+                          const InterestChange& change,
+                          const std::vector<protocol::AvatarSpawned>& entered_spawns,
+                          const std::vector<protocol::SegmentEvent>& entered_segments) {
+    // What the client held before this tick's events and still holds: the entered ones come
+    // whole in their spawn, the far ones are dropped.
+    const auto known = [&](protocol::AvatarId a) {
+        return interest.holds(a) &&
+               !std::binary_search(change.entered.begin(), change.entered.end(), a);
+    };
+    const auto keep = [&](auto& list, auto avatar_of) {
+        list.erase(std::remove_if(list.begin(), list.end(),
+                                  [&](const auto& item) { return !known(avatar_of(item)); }),
+                   list.end());
+    };
+    VersionedTick out = tick;
+    if (out.continuations) {
+        keep(out.continuations->continuations,
+             [](const protocol::SegmentContinuation& c) { return c.avatar; });
+        if (out.continuations->continuations.empty()) {
+            out.continuations.reset();
+        }
+    }
+    if (out.rockets) {
+        keep(out.rockets->health, [](const protocol::HealthChanged& h) { return h.avatar; });
+        if (out.rockets->launched.empty() && out.rockets->ended.empty() &&
+            out.rockets->health.empty()) {
+            out.rockets.reset();
+        }
+    }
+    protocol::Events& e = out.events;
+    keep(e.spawned, [](const protocol::AvatarSpawned& a) { return a.avatar; });
+    keep(e.segments, [](const protocol::SegmentEvent& s) { return s.avatar; });
+    keep(e.health, [](const protocol::HealthChanged& h) { return h.avatar; });
+    keep(e.knockouts, [](const protocol::KnockedOut& k) { return k.avatar; });
+    keep(e.removed, [](protocol::AvatarId a) { return a; });
+    for (const protocol::AvatarId a : e.removed) {
+        interest.drop(a);
+    }
+    e.spawned.insert(e.spawned.end(), entered_spawns.begin(), entered_spawns.end());
+    e.segments.insert(e.segments.end(), entered_segments.begin(), entered_segments.end());
+    e.far = change.far;
+    return out;
+}
+
+}  // namespace feint::net

@@ -1,0 +1,60 @@
+#pragma once
+
+#include "net/Stream.h"
+#include "protocol/ServerMessages.h"
+
+#include <glm/vec2.hpp>
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+namespace feint::net {
+
+/// How far a client's interest reaches (the room file's `stream`; protocol/README.md,
+/// "Interest"): the avatars within `radius_m` of its centre, kept until beyond `keep_m`, the
+/// nearest `max_avatars` at most.
+struct InterestRules {
+    double radius_m = 60.0;
+    double keep_m = 65.0;
+    std::size_t max_avatars = 256;
+};
+
+/// What one update of an interest changed: the avatars that came into it and those that left.
+struct InterestChange {
+    std::vector<protocol::AvatarId> entered;  ///< by id
+    std::vector<protocol::AvatarId> far;      ///< by id
+};
+
+/// The avatars a client of protocol 6 holds, by protocol id: those of its interest, as its
+/// stream told it (a keyframe holds them all; each update enters the near and drops the far).
+class Interest {
+  public:
+    /// Every avatar that has a position in `positions` (by id), as after a keyframe.
+    void holdAll(const std::vector<std::optional<glm::vec2>>& positions);
+    /// Takes the interest again around `centre` (none: the whole room, uncapped) from every
+    /// avatar's position (by id; none for an id without an avatar), and holds what it gives.
+    InterestChange update(const std::vector<std::optional<glm::vec2>>& positions,
+                          const std::optional<glm::vec2>& centre, const InterestRules& rules);
+    bool holds(protocol::AvatarId id) const { return id < m_held.size() && m_held[id] != 0; }
+    /// An avatar removed from the room: the client drops it with the `rm` it gets.
+    void drop(protocol::AvatarId id);
+    /// How many avatars the client holds.
+    std::size_t held() const { return m_count; }
+
+  private:
+    std::vector<char> m_held;
+    std::size_t m_count = 0;
+};
+
+/// Version 6's tick (`tick`, forVersion's) for one client of interest `interest` (already
+/// updated by `change`): everything of the avatars it holds from before the tick, the rest of
+/// the room's events and every rocket, then a spawn with all its segments for each avatar that
+/// entered (`entered_spawns`, `entered_segments`), and `far` for those that left. An avatar
+/// `rm` removes is dropped from `interest`.
+VersionedTick forInterest(const VersionedTick& tick, Interest& interest,
+                          const InterestChange& change,
+                          const std::vector<protocol::AvatarSpawned>& entered_spawns,
+                          const std::vector<protocol::SegmentEvent>& entered_segments);
+
+}  // namespace feint::net

@@ -1,0 +1,110 @@
+// A client's interest (protocol 6): which avatars it holds as they move, and the tick it gets.
+
+#include "net/Interest.h"
+
+#include <catch2/catch.hpp>
+
+using namespace feint;
+using net::Interest;
+using net::InterestChange;
+using net::InterestRules;
+using Positions = std::vector<std::optional<glm::vec2>>;
+
+namespace {
+
+/// Avatars 0..n-1 on a line along x, a metre apart; id 3 has no avatar.
+Positions line(int n) {
+    Positions p(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) {
+        p[static_cast<std::size_t>(i)] = glm::vec2(static_cast<float>(i), 0.0f);
+    }
+    p[3].reset();
+    return p;
+}
+
+}  // namespace
+
+TEST_CASE("Interest: the avatars near the centre, kept until beyond keep_m, the nearest at most") {
+    const InterestRules rules{5.0, 7.0, 100};
+    Positions p = line(20);
+    // After a keyframe it holds them all: around x = 0 those within keep_m stay (6 and 7),
+    // 8..19 go far.
+    Interest all;
+    all.holdAll(p);
+    CHECK(all.held() == 19);
+    InterestChange c = all.update(p, glm::vec2(0.0f), rules);
+    CHECK(c.entered.empty());
+    CHECK(c.far.size() == 12);
+    CHECK(c.far.front() == 8);
+    CHECK(all.holds(7));
+    // From nothing, around x = 0: 0..5 come in (3 has no avatar).
+    Interest interest;
+    c = interest.update(p, glm::vec2(0.0f), rules);
+    CHECK(c.entered == std::vector<protocol::AvatarId>{0, 1, 2, 4, 5});
+    CHECK(interest.held() == 5);
+    CHECK_FALSE(interest.holds(3));
+    // The centre moves 2 m: 6 and 7 come in, 0..5 stay (within keep_m).
+    c = interest.update(p, glm::vec2(2.0f, 0.0f), rules);
+    CHECK(c.entered == std::vector<protocol::AvatarId>{6, 7});
+    CHECK(c.far.empty());
+    // 4 m on: 0 (6 m away) stays, as near as keep_m allows; then at 8 m on it goes.
+    c = interest.update(p, glm::vec2(6.0f, 0.0f), rules);
+    CHECK(interest.holds(0));
+    c = interest.update(p, glm::vec2(8.0f, 0.0f), rules);
+    CHECK_FALSE(interest.holds(0));
+    CHECK(std::find(c.far.begin(), c.far.end(), 0) != c.far.end());
+    // A cap of 3: the nearest 3.
+    Interest capped;
+    capped.holdAll(p);
+    c = capped.update(p, glm::vec2(10.0f, 0.0f), InterestRules{5.0, 7.0, 3});
+    CHECK(capped.held() == 3);
+    CHECK(capped.holds(9));
+    CHECK(capped.holds(10));
+    CHECK(capped.holds(11));
+    // No centre: the whole room, whatever the cap.
+    Interest whole;
+    c = whole.update(p, std::nullopt, InterestRules{5.0, 7.0, 3});
+    CHECK(c.entered.size() == 19);
+    CHECK(whole.held() == 19);
+}
+
+TEST_CASE("Interest: a client's tick keeps what it holds, spawns what entered, drops what left") {
+    const InterestRules rules{5.0, 7.0, 100};
+    Interest interest;
+    const Positions p = line(20);
+    (void)interest.update(p, glm::vec2(0.0f), rules);  // holds 0, 1, 2, 4, 5
+    net::VersionedTick tick;
+    tick.events.time_ms = 1000;
+    tick.continuations = protocol::ContinuationFrame{1000, {{1, 7, 0}, {6, 7, 0}, {9, 8, 2}}};
+    tick.rockets =
+        protocol::rocketFrame(1000, {{50, 0, {}, {}, 1000}}, {}, {{2, 90.0f}, {9, 80.0f}});
+    tick.events.knockouts = {{9, 0}, {4, 1}};
+    tick.events.removed = {5, 11};
+    tick.events.spawned = {{19, 100.0f, std::nullopt}};
+    // The centre moves 3 m: 6, 7 and 8 enter; nothing goes far (0 is 3 m away).
+    const InterestChange change = interest.update(p, glm::vec2(3.0f, 0.0f), rules);
+    REQUIRE(change.entered == std::vector<protocol::AvatarId>{6, 7, 8});
+    const net::VersionedTick mine =
+        net::forInterest(tick, interest, change, {{6, 100.0f, std::nullopt}},
+                         {protocol::SegmentEvent{6, 13, -100, {}, std::nullopt}});
+    // Continuations of held avatars only: not 9 (far off), not 6 (its spawn carries them).
+    REQUIRE(mine.continuations);
+    REQUIRE(mine.continuations->continuations.size() == 1);
+    CHECK(mine.continuations->continuations[0].avatar == 1);
+    // Every rocket, the health of held avatars.
+    REQUIRE(mine.rockets);
+    CHECK(mine.rockets->launched.size() == 1);
+    REQUIRE(mine.rockets->health.size() == 1);
+    CHECK(mine.rockets->health[0].avatar == 2);
+    REQUIRE(mine.events.knockouts.size() == 1);
+    CHECK(mine.events.knockouts[0].avatar == 4);
+    // The room's spawn of 19 (not held) is left out; 6 enters with its segment.
+    REQUIRE(mine.events.spawned.size() == 1);
+    CHECK(mine.events.spawned[0].avatar == 6);
+    REQUIRE(mine.events.segments.size() == 1);
+    CHECK(mine.events.segments[0].avatar == 6);
+    // 5 is removed and was held: rm, and dropped; 11 was not held.
+    CHECK(mine.events.removed == std::vector<protocol::AvatarId>{5});
+    CHECK_FALSE(interest.holds(5));
+    CHECK(mine.events.far.empty());
+}
