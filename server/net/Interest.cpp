@@ -3,10 +3,12 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace feint::net {
 
 void Interest::holdAll(const std::vector<std::optional<glm::vec2>>& positions) {
+    m_centre.reset();
     m_held.assign(positions.size(), 0);
     m_count = 0;
     for (std::size_t id = 0; id < positions.size(); ++id) {
@@ -20,6 +22,7 @@ void Interest::holdAll(const std::vector<std::optional<glm::vec2>>& positions) {
 InterestChange Interest::update(const std::vector<std::optional<glm::vec2>>& positions,
                                 const std::optional<glm::vec2>& centre,
                                 const InterestRules& rules) {
+    m_centre = centre;
     // The avatars near enough, nearest first: those it holds stay until beyond keep_m.
     struct Near {
         float distance2;
@@ -49,9 +52,13 @@ InterestChange Interest::update(const std::vector<std::optional<glm::vec2>>& pos
         near.resize(rules.max_avatars);
     }
     std::vector<char> in(positions.size(), 0);
+    float farthest2 = 0.0f;
     for (const Near& n : near) {
         in[n.id] = 1;
+        farthest2 = std::max(farthest2, n.distance2);
     }
+    constexpr double kRocketMarginM = 5.0;
+    m_reach = std::min(rules.keep_m, std::sqrt(static_cast<double>(farthest2)) + kRocketMarginM);
     InterestChange change;
     m_held.resize(std::max(m_held.size(), positions.size()), 0);
     for (std::size_t id = 0; id < positions.size(); ++id) {
@@ -76,10 +83,40 @@ void Interest::drop(protocol::AvatarId id) {
     }
 }
 
+void Interest::holdRockets(const std::vector<protocol::RocketId>& in_flight) {
+    m_rockets.clear();
+    m_rockets.insert(in_flight.begin(), in_flight.end());
+}
+
+bool Interest::takesLaunch(const protocol::RocketLaunched& launch, protocol::PlayerId player) {
+    bool near = !m_centre || (player != 0 && launch.shooter == player);
+    if (!near) {
+        // The nearest point of its flight on the ground, from here to where it expires.
+        const glm::vec2 from(launch.position_m.x, launch.position_m.z);
+        const glm::vec2 way = glm::vec2(launch.velocity_mps.x, launch.velocity_mps.z) *
+                              (static_cast<float>(launch.life_ms) / 1000.0f);
+        const float length2 = glm::dot(way, way);
+        const float along = length2 > 0.0f
+                                ? std::clamp(glm::dot(*m_centre - from, way) / length2, 0.0f, 1.0f)
+                                : 0.0f;
+        const glm::vec2 d = from + along * way - *m_centre;
+        near = glm::dot(d, d) <= static_cast<float>(m_reach * m_reach);
+    }
+    if (near) {
+        m_rockets.insert(launch.rocket);
+    }
+    return near;
+}
+
+bool Interest::takesEnd(protocol::RocketId rocket) {
+    return m_rockets.erase(rocket) != 0;
+}
+
 VersionedTick forInterest(const VersionedTick& tick, Interest& interest,
                           const InterestChange& change,
                           const std::vector<protocol::AvatarSpawned>& entered_spawns,
-                          const std::vector<protocol::SegmentEvent>& entered_segments) {
+                          const std::vector<protocol::SegmentEvent>& entered_segments,
+                          protocol::PlayerId player) {
     // What the client held before this tick's events and still holds: the entered ones come
     // whole in their spawn, the far ones are dropped.
     const auto known = [&](protocol::AvatarId a) {
@@ -100,6 +137,18 @@ VersionedTick forInterest(const VersionedTick& tick, Interest& interest,
         }
     }
     if (out.rockets) {
+        auto& launched = out.rockets->launched;
+        launched.erase(std::remove_if(launched.begin(), launched.end(),
+                                      [&](const protocol::RocketLaunched& l) {
+                                          return !interest.takesLaunch(l, player);
+                                      }),
+                       launched.end());
+        auto& ended = out.rockets->ended;
+        ended.erase(std::remove_if(ended.begin(), ended.end(),
+                                   [&](const protocol::RocketEnded& e) {
+                                       return !interest.takesEnd(e.rocket);
+                                   }),
+                    ended.end());
         keep(out.rockets->health, [](const protocol::HealthChanged& h) { return h.avatar; });
         if (out.rockets->launched.empty() && out.rockets->ended.empty() &&
             out.rockets->health.empty()) {

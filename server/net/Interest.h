@@ -7,6 +7,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <unordered_set>
 #include <vector>
 
 namespace feint::net {
@@ -39,22 +40,38 @@ class Interest {
     bool holds(protocol::AvatarId id) const { return id < m_held.size() && m_held[id] != 0; }
     /// An avatar removed from the room: the client drops it with the `rm` it gets.
     void drop(protocol::AvatarId id);
+    /// The rockets in flight that a keyframe gave the client: their ends follow.
+    void holdRockets(const std::vector<protocol::RocketId>& in_flight);
+    /// Whether the client gets a rocket launched now: its own (fired by `player`), or one whose
+    /// flight passes within reach() of the centre (any, without a centre). A rocket it gets, it
+    /// gets the end of.
+    bool takesLaunch(const protocol::RocketLaunched& launch, protocol::PlayerId player);
+    /// How far from the centre rockets matter: 5 m beyond the farthest avatar held, at most
+    /// keep_m (as of the last update).
+    double reach() const { return m_reach; }
+    /// Whether the client gets a rocket's end: of a rocket whose launch (or keyframe) it got.
+    bool takesEnd(protocol::RocketId rocket);
     /// How many avatars the client holds.
     std::size_t held() const { return m_count; }
 
   private:
     std::vector<char> m_held;
     std::size_t m_count = 0;
+    std::optional<glm::vec2> m_centre;  // of the last update
+    double m_reach = 0.0;
+    std::unordered_set<protocol::RocketId> m_rockets;  // in flight, as the client knows them
 };
 
-/// Version 6's tick (`tick`, forVersion's) for one client of interest `interest` (already
-/// updated by `change`): everything of the avatars it holds from before the tick, the rest of
-/// the room's events and every rocket, then a spawn with all its segments for each avatar that
-/// entered (`entered_spawns`, `entered_segments`), and `far` for those that left. An avatar
-/// `rm` removes is dropped from `interest`.
+/// Version 6's tick (`tick`, forVersion's) for client `player` of interest `interest` (already
+/// updated by `change`): everything of the avatars it holds from before the tick, the rockets
+/// that fly near it (Interest::takesLaunch) and their ends, the rest of
+/// the room's events, then a spawn with all its segments for each avatar that entered
+/// (`entered_spawns`, `entered_segments`), and `far` for those that left. An avatar `rm`
+/// removes is dropped from `interest`.
 VersionedTick forInterest(const VersionedTick& tick, Interest& interest,
                           const InterestChange& change,
                           const std::vector<protocol::AvatarSpawned>& entered_spawns,
-                          const std::vector<protocol::SegmentEvent>& entered_segments);
+                          const std::vector<protocol::SegmentEvent>& entered_segments,
+                          protocol::PlayerId player);
 
 }  // namespace feint::net

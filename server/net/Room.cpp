@@ -374,6 +374,11 @@ void Room::flushKeyframes() {
         if (player.has_interest) {
             // The keyframe holds the whole room: the next publish drops what is far.
             player.interest.holdAll(avatarPositions());
+            std::vector<protocol::RocketId> rockets;
+            for (const world::RocketHandle h : m_sim->world().rockets()) {
+                rockets.push_back(m_sim->world().rocket(h)->id);
+            }
+            player.interest.holdRockets(rockets);
             player.next_interest_s = 0.0;
         }
         bool first = true;
@@ -757,8 +762,8 @@ void Room::publishInterest(const protocol::Events& events, const std::vector<Tic
                 entered_segments.push_back(segmentEvent(id, s, now_ms));
             }
         }
-        const VersionedTick mine =
-            forInterest(tick, player->interest, change, entered_spawns, entered_segments);
+        const VersionedTick mine = forInterest(tick, player->interest, change, entered_spawns,
+                                               entered_segments, player->id);
         const auto send = [&, id = session](std::string payload, bool binary) {
             RoomOutput out;
             out.session = id;

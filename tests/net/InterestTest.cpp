@@ -68,7 +68,9 @@ TEST_CASE("Interest: the avatars near the centre, kept until beyond keep_m, the 
     CHECK(whole.held() == 19);
 }
 
-TEST_CASE("Interest: a client's tick keeps what it holds, spawns what entered, drops what left") {
+TEST_CASE(
+    "Interest: a client's tick keeps what it holds and the rockets near it, spawns what entered, "
+    "drops what left") {
     const InterestRules rules{5.0, 7.0, 100};
     Interest interest;
     const Positions p = line(20);
@@ -76,24 +78,42 @@ TEST_CASE("Interest: a client's tick keeps what it holds, spawns what entered, d
     net::VersionedTick tick;
     tick.events.time_ms = 1000;
     tick.continuations = protocol::ContinuationFrame{1000, {{1, 7, 0}, {6, 7, 0}, {9, 8, 2}}};
-    tick.rockets =
-        protocol::rocketFrame(1000, {{50, 0, {}, {}, 1000}}, {}, {{2, 90.0f}, {9, 80.0f}});
+    // Rockets: 50 near, 51 far off, 52 far off but the client's own (player 7), 53 passing by
+    // from 23 m away; the ends of 40 (in flight at its keyframe) and of 41 (never sent to it).
+    tick.rockets = protocol::rocketFrame(1000,
+                                         {{50, 0, {0.0f, 1.0f, 0.0f}, {}, 1000},
+                                          {51, 0, {30.0f, 1.0f, 30.0f}, {0.0f, 0.0f, 20.0f}, 1000},
+                                          {52, 7, {30.0f, 1.0f, 30.0f}, {0.0f, 0.0f, 20.0f}, 1000},
+                                          {53, 0, {-20.0f, 1.0f, 1.0f}, {20.0f, 0.0f, 0.0f}, 2000}},
+                                         {{40, protocol::RocketOutcome::Expired, {}, {}, {}, {}},
+                                          {41, protocol::RocketOutcome::Expired, {}, {}, {}, {}}},
+                                         {{2, 90.0f}, {9, 80.0f}});
+    interest.holdRockets({40});
     tick.events.knockouts = {{9, 0}, {4, 1}};
     tick.events.removed = {5, 11};
     tick.events.spawned = {{19, 100.0f, std::nullopt}};
     // The centre moves 3 m: 6, 7 and 8 enter; nothing goes far (0 is 3 m away).
     const InterestChange change = interest.update(p, glm::vec2(3.0f, 0.0f), rules);
     REQUIRE(change.entered == std::vector<protocol::AvatarId>{6, 7, 8});
+    CHECK(interest.reach() == Approx(7.0));  // 8 is 5 m off, 5 m beyond it: keep_m bounds it
     const net::VersionedTick mine =
         net::forInterest(tick, interest, change, {{6, 100.0f, std::nullopt}},
-                         {protocol::SegmentEvent{6, 13, -100, {}, std::nullopt}});
+                         {protocol::SegmentEvent{6, 13, -100, {}, std::nullopt}}, 7);
     // Continuations of held avatars only: not 9 (far off), not 6 (its spawn carries them).
     REQUIRE(mine.continuations);
     REQUIRE(mine.continuations->continuations.size() == 1);
     CHECK(mine.continuations->continuations[0].avatar == 1);
-    // Every rocket, the health of held avatars.
+    // The rockets that fly near it and its own, the ends of those it knows; the health of held
+    // avatars.
     REQUIRE(mine.rockets);
-    CHECK(mine.rockets->launched.size() == 1);
+    REQUIRE(mine.rockets->launched.size() == 3);
+    CHECK(mine.rockets->launched[0].rocket == 50);
+    CHECK(mine.rockets->launched[1].rocket == 52);
+    CHECK(mine.rockets->launched[2].rocket == 53);
+    REQUIRE(mine.rockets->ended.size() == 1);
+    CHECK(mine.rockets->ended[0].rocket == 40);
+    CHECK(interest.takesEnd(53));  // its end will follow
+    CHECK_FALSE(interest.takesEnd(51));
     REQUIRE(mine.rockets->health.size() == 1);
     CHECK(mine.rockets->health[0].avatar == 2);
     REQUIRE(mine.events.knockouts.size() == 1);
