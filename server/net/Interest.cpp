@@ -9,6 +9,8 @@ namespace feint::net {
 
 void Interest::holdAll(const std::vector<std::optional<glm::vec2>>& positions) {
     m_centre.reset();
+    m_last_update_s = -1.0;  // the keyframe and the far list after it are not the stream's rate
+    m_bytes = 0;
     m_held.assign(positions.size(), 0);
     m_count = 0;
     for (std::size_t id = 0; id < positions.size(); ++id) {
@@ -20,9 +22,28 @@ void Interest::holdAll(const std::vector<std::optional<glm::vec2>>& positions) {
 }
 
 InterestChange Interest::update(const std::vector<std::optional<glm::vec2>>& positions,
-                                const std::optional<glm::vec2>& centre,
-                                const InterestRules& rules) {
+                                const std::optional<glm::vec2>& centre, const InterestRules& rules,
+                                double now_s) {
     m_centre = centre;
+    if (m_cap == 0 || rules.budget_bytes_per_s <= 0.0) {
+        m_cap = rules.max_avatars;
+    }
+    if (rules.budget_bytes_per_s > 0.0 && m_last_update_s >= 0.0 && now_s > m_last_update_s) {
+        // Smoothed over about a second: a tick's burst of rockets does not narrow it at once.
+        const double dt = now_s - m_last_update_s;
+        const double a = std::min(1.0, dt / 1.0);
+        m_rate += a * (static_cast<double>(m_bytes) / dt - m_rate);
+        const double budget = rules.budget_bytes_per_s;
+        if (m_rate > budget) {
+            m_cap =
+                std::max(kInterestMinAvatars,
+                         static_cast<std::size_t>(static_cast<double>(m_cap) * budget / m_rate));
+        } else if (m_rate < 0.8 * budget) {
+            m_cap = std::min(rules.max_avatars, m_cap + std::max<std::size_t>(1, m_cap / 8));
+        }
+    }
+    m_bytes = 0;
+    m_last_update_s = now_s;
     // The avatars near enough, nearest first: those it holds stay until beyond keep_m.
     struct Near {
         float distance2;
@@ -42,14 +63,13 @@ InterestChange Interest::update(const std::vector<std::optional<glm::vec2>>& pos
             near.push_back({d2, a});
         }
     }
-    if (centre && near.size() > rules.max_avatars) {  // no centre: the whole room
+    if (centre && near.size() > m_cap) {  // no centre: the whole room
         const auto nearer = [](const Near& x, const Near& y) {
             return x.distance2 < y.distance2 || (x.distance2 == y.distance2 && x.id < y.id);
         };
-        std::nth_element(near.begin(),
-                         near.begin() + static_cast<std::ptrdiff_t>(rules.max_avatars), near.end(),
-                         nearer);
-        near.resize(rules.max_avatars);
+        std::nth_element(near.begin(), near.begin() + static_cast<std::ptrdiff_t>(m_cap),
+                         near.end(), nearer);
+        near.resize(m_cap);
     }
     std::vector<char> in(positions.size(), 0);
     float farthest2 = 0.0f;

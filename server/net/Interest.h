@@ -14,12 +14,16 @@ namespace feint::net {
 
 /// How far a client's interest reaches (the room file's `stream`; protocol/README.md,
 /// "Interest"): the avatars within `radius_m` of its centre, kept until beyond `keep_m`, the
-/// nearest `max_avatars` at most.
+/// nearest `max_avatars` at most; with a byte budget, fewer while its stream costs more.
 struct InterestRules {
     double radius_m = 60.0;
     double keep_m = 65.0;
     std::size_t max_avatars = 256;
+    double budget_bytes_per_s = 0.0;  ///< 0: none
 };
+
+/// The fewest avatars a byte budget narrows an interest to.
+inline constexpr std::size_t kInterestMinAvatars = 16;
 
 /// What one update of an interest changed: the avatars that came into it and those that left.
 struct InterestChange {
@@ -33,10 +37,20 @@ class Interest {
   public:
     /// Every avatar that has a position in `positions` (by id), as after a keyframe.
     void holdAll(const std::vector<std::optional<glm::vec2>>& positions);
-    /// Takes the interest again around `centre` (none: the whole room, uncapped) from every
-    /// avatar's position (by id; none for an id without an avatar), and holds what it gives.
+    /// Takes the interest again at `now_s` around `centre` (none: the whole room, uncapped) from
+    /// every avatar's position (by id; none for an id without an avatar), and holds what it
+    /// gives. With a budget, the cap follows the bytes sent since the update before (sent()):
+    /// over the budget it narrows in proportion, down to kInterestMinAvatars; under 80% of it
+    /// it widens by an eighth, up to max_avatars.
     InterestChange update(const std::vector<std::optional<glm::vec2>>& positions,
-                          const std::optional<glm::vec2>& centre, const InterestRules& rules);
+                          const std::optional<glm::vec2>& centre, const InterestRules& rules,
+                          double now_s = 0.0);
+    /// Bytes of the client's stream sent since the last update.
+    void sent(std::size_t bytes) { m_bytes += bytes; }
+    /// The most avatars it holds now (max_avatars, or fewer under a byte budget).
+    std::size_t cap() const { return m_cap; }
+    /// The stream's bytes a second, smoothed over about a second (with a budget).
+    double bytesPerSecond() const { return m_rate; }
     bool holds(protocol::AvatarId id) const { return id < m_held.size() && m_held[id] != 0; }
     /// An avatar removed from the room: the client drops it with the `rm` it gets.
     void drop(protocol::AvatarId id);
@@ -59,6 +73,10 @@ class Interest {
     std::size_t m_count = 0;
     std::optional<glm::vec2> m_centre;  // of the last update
     double m_reach = 0.0;
+    std::size_t m_cap = 0;          // 0: max_avatars (no update under a budget yet)
+    std::size_t m_bytes = 0;        // sent since the last update
+    double m_last_update_s = -1.0;  // -1: none since the keyframe (its burst is not counted)
+    double m_rate = 0.0;
     std::unordered_set<protocol::RocketId> m_rockets;  // in flight, as the client knows them
 };
 

@@ -726,7 +726,8 @@ void Room::publishInterest(const protocol::Events& events, const std::vector<Tic
     const double now = w.time();
     const VersionedTick tick = forVersion(events, segments, 6, m_respawned);
     const InterestRules rules{m_scenario.stream.interest_m, m_scenario.stream.interest_m + 5.0,
-                              static_cast<std::size_t>(m_scenario.stream.interest_avatars)};
+                              static_cast<std::size_t>(m_scenario.stream.interest_avatars),
+                              m_scenario.stream.interest_bytes_per_s};
     std::optional<std::vector<std::optional<glm::vec2>>> positions;  // taken once, if due
     for (const auto& [session, player] : own) {
         InterestChange change;
@@ -745,7 +746,7 @@ void Room::publishInterest(const protocol::Events& events, const std::vector<Tic
             } else if (player->has_camera) {
                 centre = glm::vec2(player->camera_position.x, player->camera_position.z);
             }
-            change = player->interest.update(*positions, centre, rules);
+            change = player->interest.update(*positions, centre, rules, now);
         }
         std::vector<protocol::AvatarSpawned> entered_spawns;
         std::vector<protocol::SegmentEvent> entered_segments;
@@ -765,6 +766,7 @@ void Room::publishInterest(const protocol::Events& events, const std::vector<Tic
         const VersionedTick mine = forInterest(tick, player->interest, change, entered_spawns,
                                                entered_segments, player->id);
         const auto send = [&, id = session](std::string payload, bool binary) {
+            player->interest.sent(payload.size());
             RoomOutput out;
             out.session = id;
             out.payload = std::make_shared<const std::string>(std::move(payload));

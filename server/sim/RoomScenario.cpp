@@ -178,6 +178,8 @@ RoomScenario RoomScenario::parse(const nlohmann::json& doc, const std::string& o
         const nlohmann::json& st = doc["stream"];
         r.stream.interest_m = st.value("interest_m", r.stream.interest_m);
         r.stream.interest_avatars = st.value("interest_avatars", r.stream.interest_avatars);
+        r.stream.interest_bytes_per_s =
+            st.value("interest_bytes_per_s", r.stream.interest_bytes_per_s);
     }
     if (doc.contains("fire")) {
         const nlohmann::json& f = doc["fire"];

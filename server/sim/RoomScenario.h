@@ -42,6 +42,8 @@ struct GameRules {
 struct StreamRules {
     double interest_m = 60.0;    ///< avatars this near its avatar or camera are in its interest
     int interest_avatars = 256;  ///< the nearest this many at most
+    /// A client's stream's budget (bytes a second; 0: none): over it, its interest narrows.
+    double interest_bytes_per_s = 0.0;
 };
 
 /// What a room starts with (scenarios/rooms/NAME.json, schema room.schema.json).

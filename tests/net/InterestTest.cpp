@@ -128,3 +128,47 @@ TEST_CASE(
     CHECK_FALSE(interest.holds(5));
     CHECK(mine.events.far.empty());
 }
+
+TEST_CASE(
+    "Interest: under a byte budget it narrows while its stream costs more, and widens again") {
+    const InterestRules rules{1000.0, 1005.0, 100, 1000.0};  // everyone near; 1000 B/s
+    Positions p(200);
+    for (std::size_t i = 0; i < p.size(); ++i) {
+        p[i] = glm::vec2(static_cast<float>(i), 0.0f);
+    }
+    Interest interest;
+    interest.holdAll(p);
+    double t = 0.0;
+    (void)interest.update(p, glm::vec2(0.0f), rules, t);
+    CHECK(interest.held() == 100);
+    // A stream at 4000 B/s: narrower at each update, to 16 at least, the nearest.
+    std::size_t last = interest.cap();
+    for (int i = 0; i < 12; ++i) {
+        interest.sent(1000);
+        t += 0.25;
+        (void)interest.update(p, glm::vec2(0.0f), rules, t);
+        CHECK(interest.cap() <= last);
+        last = interest.cap();
+    }
+    CHECK(interest.cap() == net::kInterestMinAvatars);
+    CHECK(interest.held() == net::kInterestMinAvatars);
+    CHECK(interest.holds(15));
+    CHECK_FALSE(interest.holds(16));
+    CHECK(interest.bytesPerSecond() > 3000.0);
+    // Quiet: once under 80% of the budget it widens, back to its cap.
+    for (int i = 0; i < 60; ++i) {
+        interest.sent(100);
+        t += 0.25;
+        (void)interest.update(p, glm::vec2(0.0f), rules, t);
+    }
+    CHECK(interest.cap() == 100);
+    CHECK(interest.held() == 100);
+    // Without a budget the cap is the rules' whatever the bytes.
+    Interest free;
+    free.holdAll(p);
+    for (int i = 0; i < 8; ++i) {
+        free.sent(100000);
+        (void)free.update(p, glm::vec2(0.0f), InterestRules{1000.0, 1005.0, 100}, 0.25 * i);
+    }
+    CHECK(free.cap() == 100);
+}

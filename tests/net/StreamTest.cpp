@@ -434,15 +434,17 @@ constexpr double kInterestM = 10.0;
 constexpr int kInterestAvatars = 64;
 
 /// quiet_field with 400 avatars 3 m apart (about 60 m across), interest within 10 m, 64 at most.
-std::string writeInterestScenario() {
+std::string writeInterestScenario(double budget_bytes_per_s = 0.0) {
     std::ifstream in(std::string(FEINT_SCENARIOS_DIR) + "/rooms/quiet_field.json");
     json room = json::parse(in);
     room["name"] = kInterestRoom;
     room["description"] = "A crowd wider than a client's interest, for the interest tests.";
     room["avatars"] = {{"count", 400}, {"spacing_m", 3.0}, {"health", 100}};
     room["budget"] = {{"nodes_per_tick", 2}};
-    room["stream"] = {{"interest_m", kInterestM}, {"interest_avatars", kInterestAvatars}};
-    const std::string path = kInterestRoom + ".json";
+    room["stream"] = {{"interest_m", kInterestM},
+                      {"interest_avatars", kInterestAvatars},
+                      {"interest_bytes_per_s", budget_bytes_per_s}};
+    const std::string path = kInterestRoom + (budget_bytes_per_s > 0.0 ? "_budget" : "") + ".json";
     std::ofstream(path) << room.dump(1);
     return path;
 }
@@ -671,4 +673,36 @@ TEST_CASE(
     CHECK(hw.held.size() == 400);
     INFO("pilot " << hp.bytes << " B, spectator " << hw.bytes << " B over 3 s (about 1:4 here)");
     CHECK(hp.bytes * 2 < hw.bytes);
+}
+
+TEST_CASE(
+    "Stream: a pilot of version 6 whose stream costs more than its budget gets fewer avatars") {
+    // 100 B/s: less than the 64 nearest avatars cost, even standing.
+    ServerProcess server(
+        {"--scenario", writeInterestScenario(100.0), "--planner-threads", "1", "--seed", "3"});
+    TestClient pilot(server.wsUrl());
+    json hello = helloAs("pilot", 6);
+    hello["a"] = 210;
+    pilot.send(hello);
+    std::size_t seen = 0;
+    const auto k = pilot.waitJson([](const json& j) { return j.value("type", "") == "keyframe"; },
+                                  60.0, &seen);
+    REQUIRE(k);
+    const std::map<int, glm::vec2> at = keyframePositions(*k);
+    Holding h;
+    for (const auto& [a, p] : at) {
+        h.held.insert(a);
+    }
+    follow(pilot, h, seen, (*k)["t"].get<std::int64_t>() + 6000);
+    INFO((h.first_errors.empty() ? "" : h.first_errors.front()));
+    CHECK(h.errors == 0);
+    // From the 64 of its cap down toward the budget's floor (16), the nearest kept.
+    REQUIRE(h.after_far.size() >= 2);
+    CHECK(h.after_far.front().second.size() > 32);
+    CHECK(h.held.size() < 32);
+    CHECK(h.held.size() >= 16);
+    CHECK(h.held.count(210) == 1);
+    for (const int a : h.held) {
+        CHECK(glm::length(at.at(a) - at.at(210)) < kInterestM);
+    }
 }

@@ -64,16 +64,22 @@ TEST_CASE(
     const sim::RoomScenario plain = sim::RoomScenario::parse(doc, "room");
     CHECK(plain.stream.interest_m == 60.0);
     CHECK(plain.stream.interest_avatars == 256);
-    doc["stream"] = {{"interest_m", 25.5}, {"interest_avatars", 100}};
+    CHECK(plain.stream.interest_bytes_per_s == 0.0);
+    doc["stream"] = {
+        {"interest_m", 25.5}, {"interest_avatars", 100}, {"interest_bytes_per_s", 4000}};
     const sim::RoomScenario r = sim::RoomScenario::parse(doc, "room");
     CHECK(r.stream.interest_m == 25.5);
     CHECK(r.stream.interest_avatars == 100);
+    CHECK(r.stream.interest_bytes_per_s == 4000.0);
     doc["stream"]["interest_m"] = 0.5;
     requireRefused(doc, "interest_m");
     doc["stream"]["interest_m"] = 25.5;
     doc["stream"]["interest_avatars"] = 2.5;
     requireRefused(doc, "interest_avatars");
     doc["stream"].erase("interest_avatars");
+    doc["stream"]["interest_bytes_per_s"] = -1;
+    requireRefused(doc, "interest_bytes_per_s");
+    doc["stream"].erase("interest_bytes_per_s");
     doc["stream"]["radius"] = 3;
     requireRefused(doc, "radius");
 }
