@@ -371,16 +371,7 @@ void Room::flushKeyframes() {
             it = frames.emplace(due.version, keyframeFrames(keyframe(), due.version)).first;
         }
         Player& player = m_players.at(due.session);
-        if (player.has_interest) {
-            // The keyframe holds the whole room: the next publish drops what is far.
-            player.interest.holdAll(avatarPositions());
-            std::vector<protocol::RocketId> rockets;
-            for (const world::RocketHandle h : m_sim->world().rockets()) {
-                rockets.push_back(m_sim->world().rocket(h)->id);
-            }
-            player.interest.holdRockets(rockets);
-            player.next_interest_s = 0.0;
-        }
+        keyframeSent(player);
         bool first = true;
         for (const std::shared_ptr<const std::string>& frame : it->second) {
             RoomOutput out;
@@ -526,7 +517,8 @@ void Room::reset(std::uint64_t session) {
     m_pending = protocol::Events{};
     m_pending_segments.clear();
     std::map<int, std::vector<std::shared_ptr<const std::string>>> frames;  // by version
-    for (const auto& [s, pl] : m_players) {
+    for (auto& [s, pl] : m_players) {
+        keyframeSent(pl);
         auto it = frames.find(pl.version);
         if (it == frames.end()) {
             it = frames.emplace(pl.version, keyframeFrames(keyframe(), pl.version)).first;
@@ -706,6 +698,20 @@ void Room::publish() {
     if (!own.empty()) {
         publishInterest(ev, segments, own, now_ms);
     }
+}
+
+void Room::keyframeSent(Player& player) {
+    if (!player.has_interest) {
+        return;
+    }
+    // The keyframe holds the whole room: the next publish drops what is far.
+    player.interest.holdAll(avatarPositions());
+    std::vector<protocol::RocketId> rockets;
+    for (const world::RocketHandle h : m_sim->world().rockets()) {
+        rockets.push_back(m_sim->world().rocket(h)->id);
+    }
+    player.interest.holdRockets(rockets);
+    player.next_interest_s = 0.0;
 }
 
 std::vector<std::optional<glm::vec2>> Room::avatarPositions() const {

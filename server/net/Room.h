@@ -176,6 +176,8 @@ class Room {
     void publishInterest(const protocol::Events& events, const std::vector<TickSegment>& segments,
                          const std::vector<std::pair<std::uint64_t, Player*>>& own,
                          std::int64_t now_ms);
+    /// A keyframe goes to the player: its interest (if it has one) holds the whole room again.
+    void keyframeSent(Player& player);
     /// Where every avatar stands now, by protocol id (none for an id without an avatar).
     std::vector<std::optional<glm::vec2>> avatarPositions() const;
     void sendTrees();

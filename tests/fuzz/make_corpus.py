@@ -185,6 +185,12 @@ def room_seeds():
             "4" + hello("operator", v=5, token="t"),
             "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "2" + cam, "t9", "2" + fire(2),
             "t30", "2" + fire(3), "t30", "r1", "t30", "x2", "t30"],
+        "06-interest-of-version-6.txt": [
+            "1" + hello("pilot", v=6, a=0), "2" + hello("shooter", v=6),
+            "4" + hello("operator", v=6, token="t"),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "t20", "2" + cam, "t20",
+            "2" + fire(2), "t30", "r2", "t20",
+            "4" + json.dumps({"type": "op_reset", **op}), "t20", "r1", "t20"],
     }
     for name, lines in scripts.items():
         write("FuzzRoom", name, "\n".join(lines) + "\n")
