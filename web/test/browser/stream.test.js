@@ -1,7 +1,8 @@
 // A room larger than one keyframe holds: a spectator's page joins 2500 avatars, gets the
-// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 4
+// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 6
 // (as version 3, it leaves out the segments the page predicts and sends the others that follow
-// their predecessor as continuation frames) without a decode error or a lost continuation.
+// their predecessor as continuation frames) without a decode error or a lost continuation; a
+// shooter's page holds and draws only the avatars of its interest.
 import { after, before, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -62,6 +63,33 @@ test('a page joins 2500 avatars through a split keyframe and draws every one', {
     const posedBefore = await page.evaluate(() => window.feint.stats.frames);
     await waitFor(page, (f) => window.feint.stats.frames >= f + 30, posedBefore, '30 more frames', 60000);
     await waitFor(page, () => window.feint.room.continued > 0, undefined, 'a continuation applied', 60000);
+    const errors = await page.evaluate(() => window.feint.stats.errors.slice());
+    assert.deepEqual(errors, [], 'no decode, keyframe or continuation error on the page');
+    assert.deepEqual(page.errors, []);
+    await page.close();
+  } finally {
+    await server.stop();
+  }
+});
+
+// Protocol 6: a shooter's page in the same crowd gets the avatars of its interest only (the
+// room's default: the 256 nearest its camera within 60 m), draws them, and plays on.
+test('a shooter\'s page in 2500 avatars holds and draws the 256 of its interest', { skip: skip || false, timeout: 180000 }, async () => {
+  const server = await startServer(['--scenario', writeScenario(), '--planner-threads', '1', '--duration', '170']);
+  try {
+    const page = await newPage(browser);
+    await page.goto(`${server.url}?room=${ROOM}&role=shooter&name=near`);
+    await waitFor(page, () => window.feint && window.feint.conn.state === 'joined', undefined, 'the page to join');
+    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 6);
+    // The keyframe holds the whole room; once its camera is known the far ones go.
+    await waitFor(page, () => window.feint.motionsLoaded && window.feint.room.keyframeComplete
+      && window.feint.room.avatars.size === 256 && window.feint.avatarsDrawn === 256,
+    undefined, '256 avatars held and drawn', 120000);
+    const posedBefore = await page.evaluate(() => window.feint.stats.frames);
+    await waitFor(page, (f) => window.feint.stats.frames >= f + 30, posedBefore, '30 more frames', 60000);
+    await waitFor(page, () => window.feint.room.continued > 0, undefined, 'a continuation applied', 60000);
+    const held = await page.evaluate(() => window.feint.room.avatars.size);
+    assert.ok(held <= 256, `${held} avatars held`);
     const errors = await page.evaluate(() => window.feint.stats.errors.slice());
     assert.deepEqual(errors, [], 'no decode, keyframe or continuation error on the page');
     assert.deepEqual(page.errors, []);
