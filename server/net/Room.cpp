@@ -757,38 +757,16 @@ void Room::publishInterest(const protocol::Events& events, const std::vector<Tic
         std::vector<protocol::AvatarSpawned> entered_spawns;
         std::vector<protocol::SegmentEvent> entered_segments;
         for (const protocol::AvatarId id : change.entered) {
-            const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
-            if (a == nullptr) {
-                continue;
-            }
             const Player* pilot = pilotOf(m_avatar_by_id[id]);
-            entered_spawns.push_back(
-                {id, static_cast<float>(a->health),
-                 pilot ? std::optional<protocol::PlayerId>(pilot->id) : std::nullopt});
-            for (const motion::MotionSegment& s : a->segments) {
-                entered_segments.push_back(segmentEvent(id, s, now_ms));
-            }
+            addAvatarState(w, m_avatar_by_id[id], id,
+                           pilot ? std::optional<protocol::PlayerId>(pilot->id) : std::nullopt,
+                           now_ms, entered_spawns, entered_segments);
         }
         const VersionedTick mine = forInterest(tick, player->interest, change, entered_spawns,
                                                entered_segments, player->id);
-        const auto send = [&, id = session](std::string payload, bool binary) {
-            player->interest.sent(payload.size());
-            RoomOutput out;
-            out.session = id;
-            out.payload = std::make_shared<const std::string>(std::move(payload));
-            out.binary = binary;
-            out.droppable = true;
-            out.version = player->version;
+        for (RoomOutput& out : tickFrames(mine, session, player->version)) {
+            player->interest.sent(out.payload->size());
             m_out.push_back(std::move(out));
-        };
-        if (mine.continuations) {
-            send(protocol::encodeContinuations(*mine.continuations), true);
-        }
-        if (mine.rockets) {
-            send(protocol::encodeRockets(*mine.rockets), true);
-        }
-        for (protocol::Events& part : splitEvents(mine.events)) {
-            send(protocol::encode(protocol::ServerMessage(std::move(part))), false);
         }
     }
 }

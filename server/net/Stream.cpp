@@ -184,6 +184,20 @@ void addRocketEvents(protocol::Events& out, const world::World& world,
     }
 }
 
+void addAvatarState(const world::World& world, world::AvatarHandle h, protocol::AvatarId id,
+                    std::optional<protocol::PlayerId> pilot, std::int64_t now_ms,
+                    std::vector<protocol::AvatarSpawned>& avatars,
+                    std::vector<protocol::SegmentEvent>& segments) {
+    const world::Avatar* a = world.avatar(h);
+    if (a == nullptr) {
+        return;
+    }
+    avatars.push_back({id, static_cast<float>(a->health), pilot});
+    for (const motion::MotionSegment& seg : a->segments) {
+        segments.push_back(segmentEvent(id, seg, now_ms));
+    }
+}
+
 protocol::Keyframe worldKeyframe(
     const world::World& world, const StreamIds& ids,
     const std::function<std::optional<protocol::PlayerId>(world::AvatarHandle)>& pilot_of,
@@ -191,14 +205,9 @@ protocol::Keyframe worldKeyframe(
     protocol::Keyframe k;
     k.time_ms = now_ms;
     for (std::size_t i = 0; i < ids.by_id.size(); ++i) {
-        const world::Avatar* a = world.avatar(ids.by_id[i]);
-        if (a == nullptr) {
-            continue;
-        }
-        const auto id = static_cast<protocol::AvatarId>(i);
-        k.avatars.push_back({id, static_cast<float>(a->health), pilot_of(ids.by_id[i])});
-        for (const motion::MotionSegment& seg : a->segments) {
-            k.segments.push_back(segmentEvent(id, seg, k.time_ms));
+        if (world.avatar(ids.by_id[i]) != nullptr) {
+            addAvatarState(world, ids.by_id[i], static_cast<protocol::AvatarId>(i),
+                           pilot_of(ids.by_id[i]), k.time_ms, k.avatars, k.segments);
         }
     }
     for (const world::RocketHandle h : world.rockets()) {
@@ -291,30 +300,38 @@ VersionedTick forVersion(const protocol::Events& events, const std::vector<TickS
     return out;
 }
 
-std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
-                                       const std::vector<TickSegment>& segments,
-                                       const std::set<int>& versions,
-                                       const std::set<protocol::AvatarId>& respawned) {
+std::vector<RoomOutput> tickFrames(const VersionedTick& tick, std::uint64_t session, int version) {
     std::vector<RoomOutput> outs;
-    const auto broadcast = [&](std::string payload, bool binary, int version) {
+    const auto frame = [&](std::string payload, bool binary) {
         RoomOutput out;
-        out.session = 0;
+        out.session = session;
         out.payload = std::make_shared<const std::string>(std::move(payload));
         out.binary = binary;
         out.droppable = true;
         out.version = version;
         outs.push_back(std::move(out));
     };
+    if (tick.continuations) {
+        frame(protocol::encodeContinuations(*tick.continuations), true);
+    }
+    if (tick.rockets) {
+        frame(protocol::encodeRockets(*tick.rockets), true);
+    }
+    for (protocol::Events& part : splitEvents(tick.events)) {
+        frame(protocol::encode(protocol::ServerMessage(std::move(part))), false);
+    }
+    return outs;
+}
+
+std::vector<RoomOutput> tickBroadcasts(const protocol::Events& events,
+                                       const std::vector<TickSegment>& segments,
+                                       const std::set<int>& versions,
+                                       const std::set<protocol::AvatarId>& respawned) {
+    std::vector<RoomOutput> outs;
     for (const int version : versions) {
-        VersionedTick tick = forVersion(events, segments, version, respawned);
-        if (tick.continuations) {
-            broadcast(protocol::encodeContinuations(*tick.continuations), true, version);
-        }
-        if (tick.rockets) {
-            broadcast(protocol::encodeRockets(*tick.rockets), true, version);
-        }
-        for (protocol::Events& part : splitEvents(tick.events)) {
-            broadcast(protocol::encode(protocol::ServerMessage(std::move(part))), false, version);
+        for (RoomOutput& out :
+             tickFrames(forVersion(events, segments, version, respawned), 0, version)) {
+            outs.push_back(std::move(out));
         }
     }
     return outs;

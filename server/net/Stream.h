@@ -83,6 +83,14 @@ std::vector<TickSegment> tickSegments(const world::World& world,
 void addRocketEvents(protocol::Events& out, const world::World& world,
                      const std::vector<world::WorldEvent>& events, const StreamIds& ids);
 
+/// Appends avatar `id` (world avatar `h`) as a keyframe lists it: its spawn (its health, its
+/// pilot) to `avatars` and every segment it holds to `segments`, in a message of time `now_ms`.
+/// Nothing for a handle the world does not know.
+void addAvatarState(const world::World& world, world::AvatarHandle h, protocol::AvatarId id,
+                    std::optional<protocol::PlayerId> pilot, std::int64_t now_ms,
+                    std::vector<protocol::AvatarSpawned>& avatars,
+                    std::vector<protocol::SegmentEvent>& segments);
+
 /// The world's part of a keyframe at `now_ms`: every avatar (its health, `pilot_of` it) with
 /// its segments, and the rockets in flight. The players are the room's to add.
 protocol::Keyframe worldKeyframe(
@@ -99,6 +107,11 @@ protocol::Keyframe worldKeyframe(
 /// launches, ends and health changes in a rocket frame instead of the events.
 VersionedTick forVersion(const protocol::Events& events, const std::vector<TickSegment>& segments,
                          int version, const std::set<protocol::AvatarId>& respawned = {});
+
+/// A tick's frames for `session` (0: every session of `version`), in the order they go out: its
+/// continuation frame, its rocket frame, then its events messages split to fit the limits
+/// (splitEvents). All droppable: a client that skips one waits for its next keyframe.
+std::vector<RoomOutput> tickFrames(const VersionedTick& tick, std::uint64_t session, int version);
 
 /// A tick's broadcasts to the sessions of each of `versions`, in the order they go out: for
 /// each version (forVersion), its continuation frame, its rocket frame, then its events messages
