@@ -404,14 +404,34 @@ TEST_CASE("PlannerSettings: the horizon, idle and dodge-analysis fields load and
                       Catch::Contains("idle_match"));
 }
 
-TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and setThreats") {
-    Fixture f(test::boxScene({}));
+namespace {
+
+/// A standing avatar's tree grown by 20 nodes, and a rocket crossing in front of it: what the
+/// threat-serial tests ask about, before the second rocket (secondRocket) of the next ticks.
+struct WaitingTree {
+    Fixture f{test::boxScene({})};
     MotionTree tree = f.tree();
-    tree.reset(standing(), 100.0f);
     PlanBudget budget = PlanBudget::nodes(20);
-    tree.grow(budget);
     Threats sky;
-    sky.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+
+    WaitingTree() {
+        tree.reset(standing(), 100.0f);
+        tree.grow(budget);
+        sky.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    }
+};
+
+/// The rocket of the next ticks, crossing the other way.
+RocketThreat secondRocket() {
+    return {2, {10.0f, 1.2f, -1.0f}, {-10.0f, 0.0f, 0.0f}, 0.0, 3.0};
+}
+
+}  // namespace
+
+TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and setThreats") {
+    WaitingTree w;
+    MotionTree& tree = w.tree;
+    const Threats& sky = w.sky;
     // No serial: every call looks.
     const std::int64_t before = tree.counters().threat_looks;
     const std::int64_t work = tree.threatWork(sky);
@@ -421,7 +441,7 @@ TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and
     // A serial: threatWork looks, setThreats uses its answer; after setThreats the tree has
     // changed, so the next question looks again and finds nothing left to do.
     Threats numbered = sky;
-    numbered.rockets.push_back({2, {10.0f, 1.2f, -1.0f}, {-10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    numbered.rockets.push_back(secondRocket());
     numbered.serial = 7;
     const std::int64_t looked = tree.counters().threat_looks;
     CHECK(tree.threatWork(numbered) > 0);
@@ -437,20 +457,16 @@ TEST_CASE("MotionTree: threats with a serial are matched once for threatWork and
 }
 
 TEST_CASE("MotionTree: a tree left waiting answers its last look's work without looking again") {
-    Fixture f(test::boxScene({}));
-    MotionTree tree = f.tree();
-    tree.reset(standing(), 100.0f);
-    PlanBudget budget = PlanBudget::nodes(20);
-    tree.grow(budget);
-    Threats sky;
-    sky.rockets.push_back({1, {-10.0f, 1.2f, 1.0f}, {10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    WaitingTree w;
+    MotionTree& tree = w.tree;
+    Threats& sky = w.sky;
     sky.serial = 1;
     const std::int64_t looked = tree.counters().threat_looks;
     const std::int64_t work = tree.threatWork(sky);
     CHECK(work > 0);
     // The next ticks' threats, the tree unchanged (it waited): the same work, no new look.
     Threats later = sky;
-    later.rockets.push_back({2, {10.0f, 1.2f, -1.0f}, {-10.0f, 0.0f, 0.0f}, 0.0, 3.0});
+    later.rockets.push_back(secondRocket());
     later.serial = 2;
     CHECK(tree.threatWork(later) == work);
     later.serial = 3;
@@ -461,7 +477,7 @@ TEST_CASE("MotionTree: a tree left waiting answers its last look's work without 
     CHECK(tree.counters().threat_looks == looked + 2);
     CHECK(tree.counters().rockets_tracked == 2);
     // A tree that grew has changed: it looks again.
-    tree.grow(budget);
+    tree.grow(w.budget);
     later.serial = 4;
     tree.threatWork(later);
     CHECK(tree.counters().threat_looks == looked + 3);
