@@ -681,8 +681,8 @@ void Room::publish() {
     addRocketEvents(ev, w, events, ids);
     countRockets(events);
     // Each version its stream (Stream.h, forVersion): 1 every segment, 2 all but the
-    // predictable ones, 3 the continuing ones in a binary frame before the events.
-    // and 6 to a pilot or shooter the avatars of its interest only (publishInterest).
+    // predictable ones, 3 the continuing ones in a binary frame before the events, 5 the
+    // rockets in one too; 6 gives a pilot or shooter its interest only (publishInterest).
     std::set<int> versions;
     std::vector<std::pair<std::uint64_t, Player*>> own;
     for (auto& [session, player] : m_players) {
