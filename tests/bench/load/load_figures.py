@@ -39,11 +39,17 @@ def merged(reports):
         return sum(w * r["per_connection"][key]["mean"]
                    for w, r in zip(weights, reports)) / sum(weights)
 
+    # The mean of each connection's rate over its own time joined counts a late joiner's
+    # keyframe over a fraction of a second; the bytes of them all over the run do not.
+    connects = total("connects")
+    seconds = max(r["duration_s"] for r in reports)
     return {
-        "connects": total("connects"),
+        "connects": connects,
         "disconnects": total("disconnects"),
         "protocol_errors": total("protocol_errors"),
         "bytes_per_s_per_client": per_client("bytes_per_s"),
+        "bytes_per_s_per_client_over_run": (total("bytes_received") / connects / seconds
+                                            if connects > 0 and seconds > 0 else 0.0),
         "messages_per_s_per_client": per_client("messages_per_s"),
         "rtt_p99_ms": max(r["rtt_ms"]["p99"] for r in reports),
         "event_latency_p99_ms": max(r["event_latency_ms"]["p99"] for r in reports),
