@@ -119,42 +119,40 @@ TEST_CASE("random mutations of pose frames never throw and re-encode", "[protoco
     CHECK(decoded > 100);
 }
 
-TEST_CASE("random mutations of continuation frames never throw and re-encode", "[protocol]") {
-    std::mt19937 rng(7u);
-    const auto frames = validFrames("continuations.json", true);
+namespace {
+
+/// 20000 seeded mutations of the valid frames of `file`: the decoder never throws, and a
+/// frame it takes is in its shortest form, so it re-encodes to its bytes.
+template <class Frame, class Decode, class Encode>
+void mutateBinaryFrames(const char* file, std::uint32_t seed, Decode decode, Encode encode) {
+    std::mt19937 rng(seed);
+    const auto frames = validFrames(file, true);
     std::string alphabet;
     for (int c = 0; c < 256; ++c)
         alphabet.push_back(static_cast<char>(c));
     int decoded = 0;
     for (int i = 0; i < 20000; ++i) {
         const std::string frame = mutate(frames[rng() % frames.size()], rng, alphabet);
-        ContinuationDecodeResult result;
-        REQUIRE_NOTHROW(result = decodeContinuations(frame));
-        if (const auto* decoded_frame = std::get_if<ContinuationFrame>(&result)) {
+        decltype(decode(frame)) result;
+        REQUIRE_NOTHROW(result = decode(frame));
+        if (const auto* decoded_frame = std::get_if<Frame>(&result)) {
             ++decoded;
-            // A frame the decoder takes is in its shortest form: it re-encodes to its bytes.
-            CHECK(encodeContinuations(*decoded_frame) == frame);
+            CHECK(encode(*decoded_frame) == frame);
         }
     }
     CHECK(decoded > 100);
 }
 
+}  // namespace
+
+TEST_CASE("random mutations of continuation frames never throw and re-encode", "[protocol]") {
+    mutateBinaryFrames<ContinuationFrame>(
+        "continuations.json", 7u, [](const std::string& f) { return decodeContinuations(f); },
+        [](const ContinuationFrame& f) { return encodeContinuations(f); });
+}
+
 TEST_CASE("random mutations of rocket events frames never throw and re-encode", "[protocol]") {
-    std::mt19937 rng(11u);
-    const auto frames = validFrames("rockets.json", true);
-    std::string alphabet;
-    for (int c = 0; c < 256; ++c)
-        alphabet.push_back(static_cast<char>(c));
-    int decoded = 0;
-    for (int i = 0; i < 20000; ++i) {
-        const std::string frame = mutate(frames[rng() % frames.size()], rng, alphabet);
-        RocketDecodeResult result;
-        REQUIRE_NOTHROW(result = decodeRockets(frame));
-        if (const auto* decoded_frame = std::get_if<RocketFrame>(&result)) {
-            ++decoded;
-            // A frame the decoder takes is in its shortest form: it re-encodes to its bytes.
-            CHECK(encodeRockets(*decoded_frame) == frame);
-        }
-    }
-    CHECK(decoded > 100);
+    mutateBinaryFrames<RocketFrame>(
+        "rockets.json", 11u, [](const std::string& f) { return decodeRockets(f); },
+        [](const RocketFrame& f) { return encodeRockets(f); });
 }

@@ -68,14 +68,22 @@ class Reader {
         }
     }
 
+    /// The next varint; false (and the failure kept) when it is not one or a read failed before.
+    bool next(std::uint32_t& v, const std::string& field, const char* message = "not a varint") {
+        if (failed()) {
+            return false;
+        }
+        if (!varint::get(m_in, m_at, v)) {
+            fail("bad_binary", message, field);
+            return false;
+        }
+        return true;
+    }
+
     /// An unsigned varint of at most `max`.
     std::uint32_t unsignedValue(std::int64_t max, const std::string& field) {
         std::uint32_t v = 0;
-        if (failed()) {
-            return 0;
-        }
-        if (!varint::get(m_in, m_at, v)) {
-            fail("bad_binary", "not a varint", field);
+        if (!next(v, field)) {
             return 0;
         }
         if (v > max) {
@@ -88,11 +96,7 @@ class Reader {
     /// A zigzag varint within ±max.
     std::int64_t signedValue(std::int64_t max, const std::string& field) {
         std::uint32_t v = 0;
-        if (failed()) {
-            return 0;
-        }
-        if (!varint::get(m_in, m_at, v)) {
-            fail("bad_binary", "not a varint", field);
+        if (!next(v, field)) {
             return 0;
         }
         const std::int64_t value = varint::unzigzag(v);
@@ -118,11 +122,7 @@ class Reader {
     std::int64_t id(std::int64_t previous, std::size_t i, std::int64_t max,
                     const std::string& field, const char* order_message) {
         std::uint32_t delta = 0;
-        if (failed()) {
-            return 0;
-        }
-        if (!varint::get(m_in, m_at, delta)) {
-            fail("bad_binary", "not a varint", field);
+        if (!next(delta, field)) {
             return 0;
         }
         const std::int64_t id = (i == 0 ? 0 : previous) + delta;
@@ -140,11 +140,7 @@ class Reader {
     /// A list's count, checked against the bytes left.
     std::uint32_t count(const char* list, std::size_t min_record_bytes, const char* what) {
         std::uint32_t n = 0;
-        if (failed()) {
-            return 0;
-        }
-        if (!varint::get(m_in, m_at, n)) {
-            fail("bad_binary", "the count is not a varint", list);
+        if (!next(n, list, "the count is not a varint")) {
             return 0;
         }
         if (n > left() / min_record_bytes) {
