@@ -4,6 +4,7 @@ add_library(feint_protocol STATIC
   cpp/src/ContinuationCodec.cpp
   cpp/src/JsonCodec.cpp
   cpp/src/PoseCodec.cpp
+  cpp/src/PoseStreamCodec.cpp
   cpp/src/ProtocolVersion.cpp
   cpp/src/RocketCodec.cpp)
 add_library(feint::protocol ALIAS feint_protocol)

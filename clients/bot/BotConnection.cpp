@@ -120,6 +120,7 @@ void BotConnection::onClose(bool failed) {
     }
     const bool was_joined = m_state == State::Joined || m_state == State::Open;
     m_welcome.reset();
+    m_poses = protocol::PoseStreamDecoder{};  // the next connection's frames start with a key
     m_clock.reset();
     m_pings.clear();
     m_stats.unacked += static_cast<long long>(m_pending_acks.size());
@@ -475,15 +476,31 @@ void BotConnection::onRockets(const std::string& payload) {
 
 void BotConnection::onPoses(const std::string& payload) {
     ++m_stats.pose_frames;
-    protocol::PoseDecodeResult decoded = protocol::decodePoseSnapshot(payload);
-    if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
-        m_stats.protocolError("undecodable pose frame: " + err->code + ": " + err->message);
-        return;
+    m_stats.pose_bytes += static_cast<long long>(payload.size());
+    protocol::PoseSnapshot snap;
+    if (payload.size() > 2 && payload[2] == protocol::kPoseStreamFrameVersion) {
+        protocol::PoseStreamDecodeResult decoded = m_poses.decode(payload);
+        if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+            if (err->code == "bad_reference") {
+                ++m_stats.pose_breaks;  // skipped as a slow consumer: a key frame follows
+            } else {
+                m_stats.protocolError("undecodable pose frame: " + err->code + ": " + err->message);
+            }
+            return;
+        }
+        snap = protocol::toSnapshot(std::get<protocol::PoseStreamFrame>(decoded));
+    } else {
+        protocol::PoseDecodeResult decoded = protocol::decodePoseSnapshot(payload);
+        if (const auto* err = std::get_if<protocol::ProtocolError>(&decoded)) {
+            m_stats.protocolError("undecodable pose frame: " + err->code + ": " + err->message);
+            return;
+        }
+        snap = std::move(std::get<protocol::PoseSnapshot>(decoded));
     }
+    m_stats.pose_avatars += static_cast<long long>(snap.avatars.size());
     if (m_library == nullptr) {
         return;
     }
-    const protocol::PoseSnapshot& snap = std::get<protocol::PoseSnapshot>(decoded);
     const double t = snap.time_ms / 1000.0;
     const motion::Skeleton& skeleton = m_library->skeleton();
     for (const protocol::AvatarPose& ap : snap.avatars) {

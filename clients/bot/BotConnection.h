@@ -10,6 +10,7 @@
 #include "bot/SharedData.h"
 #include "bot/WsClient.h"
 #include "protocol/ClientMessages.h"
+#include "protocol/PoseStreamCodec.h"
 #include "protocol/ServerMessages.h"
 
 #include <chrono>
@@ -123,6 +124,7 @@ class BotConnection {
     const motion::MotionLibrary* m_library = nullptr;
     const SceneObstacles* m_scene = nullptr;
     AvatarMirror m_mirror;
+    protocol::PoseStreamDecoder m_poses;              // protocol 7's predicted pose frames
     int m_keyframe_next_part = 0;                     // of a split keyframe: the part expected next
     std::set<protocol::RocketId> m_keyframe_rockets;  // live rockets of the keyframe's parts
     ClockSync m_clock;

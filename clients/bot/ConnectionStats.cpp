@@ -48,6 +48,9 @@ void ConnectionStats::merge(const ConnectionStats& o) {
         }
     }
     pose_frames += o.pose_frames;
+    pose_bytes += o.pose_bytes;
+    pose_avatars += o.pose_avatars;
+    pose_breaks += o.pose_breaks;
     continuation_frames += o.continuation_frames;
     rocket_frames += o.rocket_frames;
     pose_checks += o.pose_checks;

@@ -55,6 +55,9 @@ struct ConnectionStats {
 
     // watch
     long long pose_frames = 0;
+    long long pose_bytes = 0;     ///< of the pose frames
+    long long pose_avatars = 0;   ///< avatar records in them
+    long long pose_breaks = 0;    ///< predicted frames (protocol 7) that did not follow: a skip
     long long pose_checks = 0;    ///< avatar poses compared
     long long pose_failures = 0;  ///< over the tolerance, or not evaluable locally
     double pose_max_error_m = 0.0;

@@ -456,6 +456,7 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
         player.pose_rate_hz = sub->rate_hz;
         player.pose_avatars = sub->avatars;
         player.next_pose_s = m_sim->world().time();
+        player.poses.reset();  // a new subscription starts with a key frame
         return;
     }
     if (player.role == Role::Operator) {
@@ -701,6 +702,8 @@ void Room::publish() {
 }
 
 void Room::keyframeSent(Player& player) {
+    // A session that skipped frames gets this keyframe: its next pose frame is a key frame.
+    player.poses.reset();
     if (!player.has_interest) {
         return;
     }
@@ -974,7 +977,8 @@ void Room::sendPoses() {
         }
         RoomOutput out;
         out.session = session;
-        out.payload = std::make_shared<const std::string>(protocol::encodePoseSnapshot(snap));
+        out.payload = std::make_shared<const std::string>(
+            player.version >= 7 ? player.poses.encode(snap) : protocol::encodePoseSnapshot(snap));
         out.binary = true;
         out.droppable = true;
         m_out.push_back(std::move(out));

@@ -5,6 +5,7 @@
 #include "net/RoomGame.h"
 #include "net/RoomInput.h"
 #include "net/Stream.h"
+#include "protocol/PoseStreamCodec.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/CrossingGroups.h"
@@ -136,6 +137,8 @@ class Room {
         int pose_rate_hz = 0;
         std::vector<protocol::AvatarId> pose_avatars;
         double next_pose_s = 0.0;
+        /// Protocol 7: its sampled poses, each frame predicted from the one before.
+        protocol::PoseStreamEncoder poses;
         /// A pilot or shooter of protocol 6 gets its own stream, of the avatars of its interest
         /// (protocol/README.md, "Interest"), taken again at next_interest_s.
         bool has_interest = false;

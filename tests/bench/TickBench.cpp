@@ -11,7 +11,9 @@
 
 #include "motion/MotionLibraryFile.h"
 #include "net/Room.h"
+#include "protocol/ContinuationCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/PoseStreamCodec.h"
 #include "sim/RoomScenario.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
@@ -318,6 +320,11 @@ int main(int argc, char** argv) {
     app.add_flag("--avoid-avatars", avoid_avatars,
                  "Avatars are obstacles to each other's trees (the planner's avoid_avatars); "
                  "overlapping avatar-ticks are counted either way");
+    int pose_hz = 0;
+    app.add_option("--pose-hz", pose_hz,
+                   "Sampled poses of every avatar at this rate to a spectator of protocol 7 "
+                   "(predicted frames) and one of 6 (0: none; their sampling costs tick time)")
+        ->check(CLI::Range(0, 30));
     CLI11_PARSE(app, argc, argv);
 
     const motion::MotionLibrary library =
@@ -365,13 +372,55 @@ int main(int argc, char** argv) {
         // And a pilot of protocol 6 in the middle of the crowd: its own stream, of its interest.
         constexpr std::uint64_t kPilotSession = 100;
         std::size_t interest_bytes = 0;
+        // And spectators of protocols 7 and 6 subscribed to sampled poses (--pose-hz): the
+        // bytes and avatar records of their frames after the start-up, key frames apart.
+        constexpr std::uint64_t kPredictedSession = 101;
+        constexpr std::uint64_t kSampledSession = 102;
+        bool counting_poses = false;
+        struct PoseBytes {
+            std::size_t bytes = 0;
+            std::size_t records = 0;
+            std::size_t key_bytes = 0;
+            std::size_t key_records = 0;
+            std::size_t key_frames = 0;
+        };
+        PoseBytes predicted_poses;
+        PoseBytes sampled_poses;
         const double rss_before = residentBytes();
+        protocol::PoseStreamDecoder pose_decoder;
         auto room = std::make_unique<net::Room>(
             "bench", scenario, scene, graph, volumes, 1, nullptr,
             [&](std::vector<net::RoomOutput> outs) {
                 for (const net::RoomOutput& o : outs) {
                     if (o.session == kPilotSession) {
                         interest_bytes += o.payload->size();
+                    }
+                    if (counting_poses && o.binary &&
+                        (o.session == kPredictedSession || o.session == kSampledSession) &&
+                        protocol::binaryFrameKind(*o.payload) == 1) {
+                        const bool predicted = o.session == kPredictedSession;
+                        std::size_t records = 0;
+                        bool key = false;
+                        if (predicted) {
+                            const auto r = pose_decoder.decode(*o.payload);
+                            const auto* f = std::get_if<protocol::PoseStreamFrame>(&r);
+                            if (f == nullptr) {
+                                std::fprintf(stderr, "a predicted pose frame refused\n");
+                                std::exit(1);
+                            }
+                            records = f->avatars.size();
+                            key = f->key;
+                        } else {
+                            records = (o.payload->size() - protocol::kPoseHeaderBytes) /
+                                      protocol::kPoseAvatarBytes;
+                        }
+                        PoseBytes& into = predicted ? predicted_poses : sampled_poses;
+                        into.key_frames += key ? 1 : 0;
+                        (key ? into.key_bytes : into.bytes) += o.payload->size();
+                        (key ? into.key_records : into.records) += records;
+                    } else if (o.session == kPredictedSession && o.binary &&
+                               protocol::binaryFrameKind(*o.payload) == 1) {
+                        pose_decoder.decode(*o.payload);  // the chain, before counting
                     }
                     if (o.session == 0 && o.version >= 1 && o.version <= kVersions) {
                         const auto v = static_cast<std::size_t>(o.version);
@@ -395,6 +444,23 @@ int main(int argc, char** argv) {
             hello.room = "bench";
             hello.avatar = static_cast<protocol::AvatarId>(n / 2);
             room->post({net::RoomInput::Kind::Join, kPilotSession, hello});
+        }
+        if (pose_hz > 0) {
+            for (const auto& [session, version] :
+                 {std::pair{kPredictedSession, 7}, std::pair{kSampledSession, 6}}) {
+                protocol::Hello hello;
+                hello.versions = {version};
+                hello.role = protocol::Role::Spectator;
+                hello.room = "bench";
+                room->post({net::RoomInput::Kind::Join, session, hello});
+                protocol::SubscribePoses sub;
+                sub.rate_hz = pose_hz;
+                net::RoomInput input;
+                input.kind = net::RoomInput::Kind::Message;
+                input.session = session;
+                input.message = sub;
+                room->post(input);
+            }
         }
         using Clock = std::chrono::steady_clock;
         const auto period =
@@ -424,6 +490,7 @@ int main(int argc, char** argv) {
                 ended_at_warmup = room->summary().rockets_ended;
                 binary_at_warmup = binary_bytes;
                 interest_at_warmup = interest_bytes;
+                counting_poses = true;
             }
             const sim::TickProfile& p = room->lastProfile();
             (t < warmup ? startup : steady).add(p, ms, n);
@@ -481,7 +548,9 @@ int main(int argc, char** argv) {
             "%7d stream: %.1f B/avatar/s per client (protocol 5, rocket events and continuations "
             "in binary frames: %.1f of it; protocol 4: %.1f, %.1f binary; protocol 3, "
             "continuations in binary frames: %.1f, %.1f binary; protocol 2, predictable segments "
-            "left out: %.1f; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot\n",
+            "left out: %.1f; protocol 1, every segment: %.1f), %.0f B/avatar per pose snapshot up "
+            "to "
+            "protocol 6 (--pose-hz: protocol 7)\n",
             n, stream(5), binary(5), stream(4), binary(4), stream(3), binary(3), stream(2),
             stream(1), static_cast<double>(protocol::kPoseAvatarBytes));
         std::printf(
@@ -490,6 +559,19 @@ int main(int argc, char** argv) {
             n, perAvatarSecond(interest_bytes, interest_at_warmup), scenario.stream.interest_m,
             scenario.stream.interest_avatars,
             perAvatarSecond(interest_bytes, interest_at_warmup) * n);
+        if (pose_hz > 0) {
+            const auto per = [](std::size_t bytes, std::size_t records) {
+                return records > 0 ? static_cast<double>(bytes) / static_cast<double>(records)
+                                   : 0.0;
+            };
+            std::printf(
+                "%7d poses: %.1f B/avatar per snapshot at %d Hz to protocol 7 (predicted "
+                "frames, headers included; %zu key frames, %.1f B/avatar), %.1f to protocol 6\n",
+                n, per(predicted_poses.bytes, predicted_poses.records), pose_hz,
+                predicted_poses.key_frames,
+                per(predicted_poses.key_bytes, predicted_poses.key_records),
+                per(sampled_poses.bytes + sampled_poses.key_bytes, sampled_poses.records));
+        }
         std::printf(
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
             "avatar-minute (steady state; avoid_avatars %s; %.2f choices an avatar-minute "

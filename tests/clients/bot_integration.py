@@ -159,6 +159,10 @@ def case_watch(bin_dir, tmp, graph="thesis"):
     pc = r["pose_check"]
     if pc["failures"] != 0 or pc["checks"] < 12 * 50:
         fail("pose checks: %d failures of %d" % (pc["failures"], pc["checks"]))
+    # Protocol 7's predicted pose frames: an unbroken chain, and the byte goal (a work counter).
+    if pc["breaks"] != 0 or not 0 < pc["bytes_per_avatar"] <= 32:
+        fail("predicted pose frames: %d breaks, %.1f bytes an avatar" %
+             (pc["breaks"], pc["bytes_per_avatar"]))
     if graph == "warps" and warped == 0:
         fail("no avatar played a warped clip")
     print("PASS")

@@ -15,12 +15,14 @@
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/PoseStreamCodec.h"
 #include "protocol/RocketCodec.h"
 #include "world/ClipVolumes.h"
 #include "world/Scene.h"
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -56,7 +58,11 @@ struct Fixture {
     }();
 };
 
-void checkFrames(const std::vector<net::RoomOutput>& outs) {
+/// Protocol 7's predicted pose frames, by session: each must follow the one before (the room
+/// hands every frame over here, none is skipped).
+using PoseDecoders = std::map<std::uint64_t, protocol::PoseStreamDecoder>;
+
+void checkFrames(const std::vector<net::RoomOutput>& outs, PoseDecoders& poses) {
     for (const net::RoomOutput& out : outs) {
         FEINT_FUZZ_CHECK(out.payload != nullptr, "a frame without a payload");
         if (out.binary && protocol::binaryFrameKind(*out.payload) == 2) {
@@ -65,6 +71,11 @@ void checkFrames(const std::vector<net::RoomOutput>& outs) {
             FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
         } else if (out.binary && protocol::binaryFrameKind(*out.payload) == 3) {
             const auto decoded = protocol::decodeRockets(*out.payload);
+            const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
+            FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
+        } else if (out.binary && out.payload->size() > 2 &&
+                   (*out.payload)[2] == protocol::kPoseStreamFrameVersion) {
+            const auto decoded = poses[out.session].decode(*out.payload);
             const auto* error = std::get_if<protocol::ProtocolError>(&decoded);
             FEINT_FUZZ_CHECK(error == nullptr, error->message.c_str());
         } else if (out.binary) {
@@ -85,8 +96,9 @@ void checkFrames(const std::vector<net::RoomOutput>& outs) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
     static const Fixture fixture;
+    PoseDecoders poses;
     net::Room room("fuzz", fixture.scenario, fixture.scene, fixture.graph, fixture.volumes, 1,
-                   nullptr, [](std::vector<net::RoomOutput> outs) { checkFrames(outs); });
+                   nullptr, [&poses](std::vector<net::RoomOutput> outs) { checkFrames(outs, poses); });
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     // As the server admits them: one hello per session, nothing from a session that left.
     enum class State { New, Joined, Left };

@@ -10,6 +10,8 @@
 
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
+#include "protocol/PoseCodec.h"
+#include "protocol/PoseStreamCodec.h"
 #include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
@@ -17,6 +19,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include <chrono>
 #include <fstream>
 #include <map>
 #include <set>
@@ -705,4 +708,120 @@ TEST_CASE(
     for (const int a : h.held) {
         CHECK(glm::length(at.at(a) - at.at(210)) < kInterestM);
     }
+}
+
+namespace {
+
+/// The binary frames a client holds of one kind (byte 1) and format (byte 2) after its frame
+/// `after` (all: -1), in order, with the index of each among all its frames.
+std::vector<std::pair<std::size_t, std::string>> binaryFramesOf(TestClient& c, int kind, int format,
+                                                                long after = -1) {
+    std::vector<std::pair<std::size_t, std::string>> out;
+    const auto frames = c.framesFrom(0);
+    for (std::size_t i = 0; i < frames.size(); ++i) {
+        const std::string& p = frames[i].payload;
+        if (static_cast<long>(i) > after && frames[i].binary && p.size() > 2 && p[1] == kind &&
+            p[2] == format) {
+            out.emplace_back(i, p);
+        }
+    }
+    return out;
+}
+
+/// binaryFramesOf once there are at least n of them, or when timeout_s has passed.
+std::vector<std::pair<std::size_t, std::string>> waitBinaryFrames(TestClient& c, int kind,
+                                                                  int format, std::size_t n,
+                                                                  long after, double timeout_s) {
+    const auto deadline =
+        std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    for (;;) {
+        auto frames = binaryFramesOf(c, kind, format, after);
+        const auto left =
+            std::chrono::duration<double>(deadline - std::chrono::steady_clock::now());
+        if (frames.size() >= n || left.count() <= 0.0) {
+            return frames;
+        }
+        const std::size_t count = c.frameCount();
+        c.waitFor([&] { return c.frameCountLocked() > count; }, left.count());
+    }
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Stream: a spectator of version 7 gets its sampled poses as predicted frames of at most 32 "
+    "bytes an avatar, a key frame again after the room's reset") {
+    ServerProcess server(
+        {"--scenario", "arena_crowd", "--planner-threads", "1", "--operator-token", "t"});
+    TestClient v7(server.wsUrl());
+    TestClient v6(server.wsUrl());
+    v7.send({{"type", "hello"}, {"v", 7}, {"role", "spectator"}, {"room", "arena_crowd"}});
+    v6.send({{"type", "hello"}, {"v", 6}, {"role", "spectator"}, {"room", "arena_crowd"}});
+    for (TestClient* c : {&v7, &v6}) {
+        REQUIRE(c->waitType("keyframe", 30.0));
+        c->send({{"type", "sub_pose"}, {"hz", 10}});
+    }
+    constexpr std::size_t kFrames = 40;
+    const auto predicted = waitBinaryFrames(v7, 1, 2, kFrames, -1, 60.0);
+    const auto sampled = waitBinaryFrames(v6, 1, 1, kFrames, -1, 60.0);
+    REQUIRE(predicted.size() >= kFrames);
+    REQUIRE(sampled.size() >= kFrames);
+    CHECK(binaryFramesOf(v7, 1, 1).empty());  // version 7 gets format 2 only
+
+    feint::protocol::PoseStreamDecoder decoder;
+    std::size_t bytes = 0;
+    std::size_t records = 0;
+    for (std::size_t i = 0; i < predicted.size(); ++i) {
+        const auto r = decoder.decode(predicted[i].second);
+        const auto* e = std::get_if<feint::protocol::ProtocolError>(&r);
+        INFO("frame " << i << ": " << (e != nullptr ? e->code + " " + e->message : ""));
+        REQUIRE(e == nullptr);
+        const auto& frame = std::get<feint::protocol::PoseStreamFrame>(r);
+        CHECK(frame.key == (i == 0));
+        CHECK(frame.seq == i);
+        CHECK(frame.avatars.size() == 12);
+        if (!frame.key) {
+            bytes += predicted[i].second.size();
+            records += frame.avatars.size();
+        }
+    }
+    const double per_avatar = static_cast<double>(bytes) / static_cast<double>(records);
+    INFO("predicted: " << per_avatar << " bytes an avatar (frame header included)");
+    CHECK(per_avatar <= 32.0);
+    for (const auto& [index, frame] : sampled) {
+        const auto r = feint::protocol::decodePoseSnapshot(frame);
+        REQUIRE(std::holds_alternative<feint::protocol::PoseSnapshot>(r));
+        CHECK(frame.size() ==
+              feint::protocol::kPoseHeaderBytes + 12 * feint::protocol::kPoseAvatarBytes);
+    }
+
+    // The operator's reset sends every session a keyframe: the next pose frame is a key frame.
+    const std::size_t before_reset = v7.frameCount();
+    TestClient op(server.wsUrl());
+    op.send({{"type", "hello"},
+             {"v", 7},
+             {"role", "operator"},
+             {"room", "arena_crowd"},
+             {"token", "t"}});
+    REQUIRE(op.waitType("welcome"));
+    op.send({{"type", "op_reset"}, {"token", "t"}, {"room", "arena_crowd"}});
+    std::size_t seen = before_reset;
+    REQUIRE(
+        v7.waitJson([](const json& j) { return j.value("type", "") == "keyframe"; }, 30.0, &seen));
+    const std::size_t reset_at = seen - 1;
+    const auto after = waitBinaryFrames(v7, 1, 2, 3, static_cast<long>(reset_at), 30.0);
+    REQUIRE(after.size() >= 3);
+    // Frames sent before the keyframe still follow the chain; the decoder takes them in order.
+    for (const auto& f : binaryFramesOf(v7, 1, 2)) {
+        if (f.first > predicted.back().first && f.first < reset_at) {
+            REQUIRE(
+                std::holds_alternative<feint::protocol::PoseStreamFrame>(decoder.decode(f.second)));
+        }
+    }
+    for (std::size_t i = 0; i < after.size(); ++i) {
+        const auto r = decoder.decode(after[i].second);
+        REQUIRE(std::holds_alternative<feint::protocol::PoseStreamFrame>(r));
+        CHECK(std::get<feint::protocol::PoseStreamFrame>(r).key == (i == 0));
+    }
+    CHECK(server.stop() == 0);
 }

@@ -2,6 +2,7 @@ feint_unit_tests(feint_protocol_tests
   SOURCES
     FuzzTest.cpp
     PoseCodecTest.cpp
+    PoseStreamCodecTest.cpp
     ProtocolDocument.cpp
     ProtocolDocumentTest.cpp
     ProtocolVersionTest.cpp

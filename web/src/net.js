@@ -66,7 +66,7 @@ export class ServerClock {
 const PING_INTERVAL_MS = 1000;
 
 /** The protocol versions the page speaks (its hello offers them all; the server picks one). */
-export const PAGE_VERSIONS = Object.freeze([1, 2, 3, 4, 5, 6]);
+export const PAGE_VERSIONS = Object.freeze([1, 2, 3, 4, 5, 6, 7]);
 
 /**
  * A rocket event frame's meaning (protocol 5) as the events message codec.js would decode from

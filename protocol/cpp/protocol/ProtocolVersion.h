@@ -5,14 +5,16 @@
 
 namespace feint::protocol {
 
-/// The newest protocol version this codec speaks (6: pilots and shooters get the avatars of their
+/// The newest protocol version this codec speaks (7: sampled poses as predicted pose frames,
+/// frame format 2; 6: pilots and shooters get the avatars of their
 /// interest only; 5: rocket launches, ends and health changes in
 /// a binary frame; 4: knockouts, respawns, scores and rounds;
 /// 3: segments that follow their predecessor
 /// sent as binary continuations; 2: predictable segments left out of events, split keyframes;
 /// 1: every segment sent).
-inline constexpr int kProtocolVersion = 6;
-/// The format version of binary pose frames (byte 2 of a frame); unchanged since version 1.
+inline constexpr int kProtocolVersion = 7;
+/// The format version of sampled pose frames (byte 2 of a frame) up to version 6; version 7
+/// sends format 2 (protocol/PoseStreamCodec.h).
 inline constexpr int kPoseFrameVersion = 1;
 
 /// Every version this codec speaks, newest first.

@@ -5,7 +5,7 @@
 namespace feint::protocol {
 
 std::vector<int> supportedVersions() {
-    return {kProtocolVersion, 5, 4, 3, 2, 1};
+    return {kProtocolVersion, 6, 5, 4, 3, 2, 1};
 }
 
 std::optional<int> negotiateVersion(const std::vector<int>& offered,
