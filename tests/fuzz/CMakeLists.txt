@@ -6,6 +6,7 @@ set(FEINT_FUZZ_TARGETS
   FuzzClientMessage feint::protocol
   FuzzServerMessage feint::protocol
   FuzzPoseSnapshot feint::protocol
+  FuzzPoseStream feint::protocol
   FuzzContinuations feint::protocol
   FuzzRockets feint::protocol
   FuzzScene feint::world

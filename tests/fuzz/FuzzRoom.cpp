@@ -98,7 +98,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const Fixture fixture;
     PoseDecoders poses;
     net::Room room("fuzz", fixture.scenario, fixture.scene, fixture.graph, fixture.volumes, 1,
-                   nullptr, [&poses](std::vector<net::RoomOutput> outs) { checkFrames(outs, poses); });
+                   nullptr,
+                   [&poses](std::vector<net::RoomOutput> outs) { checkFrames(outs, poses); });
     const std::string_view text(reinterpret_cast<const char*>(data), size);
     // As the server admits them: one hello per session, nothing from a session that left.
     enum class State { New, Joined, Left };

@@ -38,6 +38,14 @@ def protocol_seeds():
         write("FuzzContinuations", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
     for i, v in enumerate(vectors("rockets.json")):
         write("FuzzRockets", f"{i:02d}-{slug(v['name'])}.bin", base64.b64decode(v["encoded"]))
+    # Every frame of the predicted pose sequences: key frames decode after the target's own
+    # chain, the others try its refusals.
+    n = 0
+    for sequence in vectors("pose-stream.json"):
+        for j, frame in enumerate(sequence["frames"]):
+            write("FuzzPoseStream", f"{n:02d}-{slug(sequence['name'])}-{j}.bin",
+                  base64.b64decode(frame["encoded"]))
+            n += 1
 
 
 def scene_seeds():
@@ -191,6 +199,16 @@ def room_seeds():
             "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "t20", "2" + cam, "t20",
             "2" + fire(2), "t30", "r2", "t20",
             "4" + json.dumps({"type": "op_reset", **op}), "t20", "r1", "t20"],
+        "07-predicted-poses-of-version-7.txt": [
+            "1" + hello("spectator", v=7), "2" + hello("pilot", v=7, a=1),
+            "3" + hello("spectator", v=6), "4" + hello("operator", v=7, token="t"),
+            "1" + json.dumps({"type": "sub_pose", "hz": 30}),
+            "2" + json.dumps({"type": "sub_pose", "hz": 10, "a": [1, 0, 3]}),
+            "3" + json.dumps({"type": "sub_pose", "hz": 30}),
+            "4" + json.dumps({"type": "op_fill", **op, "n": 16}), "t20", "r1", "t20",
+            "1" + json.dumps({"type": "sub_pose", "hz": 20}), "t20",
+            "4" + json.dumps({"type": "op_spawn", **op, "p": [3000, 2000], "y": 0}), "t20",
+            "4" + json.dumps({"type": "op_reset", **op}), "t20", "x2", "t20"],
     }
     for name, lines in scripts.items():
         write("FuzzRoom", name, "\n".join(lines) + "\n")
@@ -239,8 +257,8 @@ def json_dictionary():
 
 
 if __name__ == "__main__":
-    for target in ("FuzzClientMessage", "FuzzServerMessage", "FuzzPoseSnapshot", "FuzzScene",
-                   "FuzzMotionLibrary", "FuzzBvh", "FuzzRoom"):
+    for target in ("FuzzClientMessage", "FuzzServerMessage", "FuzzPoseSnapshot", "FuzzPoseStream",
+                   "FuzzScene", "FuzzMotionLibrary", "FuzzBvh", "FuzzRoom"):
         shutil.rmtree(CORPUS / target, ignore_errors=True)
     protocol_seeds()
     scene_seeds()

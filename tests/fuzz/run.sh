@@ -16,7 +16,7 @@ cd "$(dirname "$0")/../.."
 
 seconds=${1:-60}
 shift || true
-all=(FuzzClientMessage FuzzServerMessage FuzzPoseSnapshot FuzzContinuations FuzzRockets FuzzScene FuzzMotionLibrary FuzzBvh FuzzRoom)
+all=(FuzzClientMessage FuzzServerMessage FuzzPoseSnapshot FuzzPoseStream FuzzContinuations FuzzRockets FuzzScene FuzzMotionLibrary FuzzBvh FuzzRoom)
 targets=("$@")
 ((${#targets[@]})) || targets=("${all[@]}")
 parallel=${FEINT_FUZZ_PARALLEL:-1}
@@ -27,7 +27,7 @@ parallel=${FEINT_FUZZ_PARALLEL:-1}
 
 dict_of() {
     case "$1" in
-        FuzzPoseSnapshot | FuzzContinuations | FuzzRockets) echo "" ;;
+        FuzzPoseSnapshot | FuzzPoseStream | FuzzContinuations | FuzzRockets) echo "" ;;
         FuzzBvh) echo tests/fuzz/dict/bvh.dict ;;
         *) echo tests/fuzz/dict/json.dict ;;
     esac

@@ -2,6 +2,7 @@
 #include "protocol/ContinuationCodec.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/PoseCodec.h"
+#include "protocol/PoseStreamCodec.h"
 #include "protocol/RocketCodec.h"
 
 #include <catch2/catch.hpp>
@@ -253,4 +254,57 @@ TEST_CASE("a typical segment event costs at most 32 bytes in a batch", "[protoco
     INFO(one);
     CHECK(two.size() - one.size() <= 32);        // each further event in the same message
     CHECK(one.size() - empty.size() <= 32 + 8);  // the first adds the "seg" key
+}
+
+TEST_CASE(
+    "every predicted pose sequence decodes frame by frame to its meanings, refuses what it "
+    "must without losing what it holds, and re-encodes to its bytes",
+    "[protocol]") {
+    const nlohmann::json sequences = loadVectors("pose-stream.json");
+    REQUIRE(sequences.is_array());
+    std::size_t valid_frames = 0;
+    std::size_t refused_frames = 0;
+    for (const nlohmann::json& sequence : sequences) {
+        INFO(sequence["name"].get<std::string>());
+        PoseStreamDecoder decoder;
+        std::vector<std::pair<std::string, nlohmann::json>> decoded;  // bytes, meaning
+        for (const nlohmann::json& vector : sequence["frames"]) {
+            const std::string bytes = base64Decode(vector["encoded"].get<std::string>());
+            const PoseStreamDecodeResult result = decoder.decode(bytes);
+            if (!vector["valid"].get<bool>()) {
+                ++refused_frames;
+                const auto* error = std::get_if<ProtocolError>(&result);
+                REQUIRE(error != nullptr);
+                CHECK(error->code == vector["error"]["code"]);
+                CHECK(error->field == vector["error"]["field"]);
+                continue;
+            }
+            ++valid_frames;
+            const auto* error = std::get_if<ProtocolError>(&result);
+            INFO((error != nullptr ? error->code + " at " + error->field + ": " + error->message
+                                   : std::string()));
+            REQUIRE(error == nullptr);
+            const PoseStreamFrame& frame = std::get<PoseStreamFrame>(result);
+            CHECK(toMeaning(frame) == vector["decoded"]);
+            decoded.emplace_back(bytes, vector["decoded"]);
+        }
+        if (!sequence.value("encodes", false)) {
+            continue;
+        }
+        PoseStreamEncoder encoder;
+        for (std::size_t i = 0; i < decoded.size(); ++i) {
+            PoseStreamFrame meaning;
+            REQUIRE(poseStreamFromMeaning(decoded[i].second, meaning));
+            if (meaning.key && i > 0) {
+                encoder.reset();
+            }
+            std::vector<std::pair<AvatarId, QuantizedPose>> states;
+            for (const PredictedAvatar& a : meaning.avatars) {
+                states.emplace_back(a.avatar, a.pose);
+            }
+            CHECK(encoder.encode(meaning.time_ms, states) == decoded[i].first);
+        }
+    }
+    CHECK(valid_frames >= 10);
+    CHECK(refused_frames >= 20);
 }

@@ -60,7 +60,8 @@ using PoseStreamDecodeResult = std::variant<PoseStreamFrame, ProtocolError>;
 
 /// A pose in the frame's integers. Each rotation takes the sign of the two that lies nearer
 /// `near` (the same part's rotation there), or with w ≥ 0 without one; a zero or non-finite
-/// quaternion is the identity, a root beyond the limit is clamped.
+/// quaternion is the identity, a root coordinate beyond the limit is clamped to it, a
+/// non-finite one is 0.
 QuantizedPose quantizePose(const AvatarPose& pose, const QuantizedPose* near = nullptr);
 /// The pose the integers stand for (each rotation normalised).
 AvatarPose dequantizePose(AvatarId avatar, const QuantizedPose& pose);
@@ -107,8 +108,9 @@ class PoseStreamEncoder {
     void reset() { m_history.clear(); }
     /// Encodes a snapshot's avatars (sorted by id, the first of each id kept).
     std::string encode(const PoseSnapshot& snapshot);
-    /// Encodes exact states, by id strictly increasing; each avatar gets the prediction that
-    /// takes the fewest bits (on a tie the later of Extrapolate, Hold, None).
+    /// Encodes exact states, by id strictly increasing (a record whose id is not above the one
+    /// before is left out); each avatar gets the prediction that takes the fewest bits (on a
+    /// tie the later of Extrapolate, Hold, None).
     std::string encode(std::uint32_t time_ms,
                        const std::vector<std::pair<AvatarId, QuantizedPose>>& avatars);
     /// The frame encode() last wrote.

@@ -117,9 +117,6 @@ class BitReader {
             }
             coded = (coded << 1) | bit;
         }
-        if (coded - 1 > 0xffffffffull) {
-            return false;
-        }
         value = static_cast<std::uint32_t>(coded - 1);
         return true;
     }

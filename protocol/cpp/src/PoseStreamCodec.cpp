@@ -81,6 +81,11 @@ std::string avatarField(std::size_t i, const std::string& rest) {
     return "/avatars/" + std::to_string(i) + "/" + rest;
 }
 
+/// The field of a record's k-th integer: its root, or the rotation it belongs to.
+std::string valueField(std::size_t i, std::size_t k) {
+    return avatarField(i, k < 3 ? "root_mm" : "rotations/" + std::to_string((k - 3) / 4));
+}
+
 const char* predictionName(PosePrediction p) {
     switch (p) {
         case PosePrediction::None:
@@ -168,9 +173,13 @@ PoseStreamDecodeResult decodeFrame(std::string_view in, const DecodeLimits& limi
             for (std::size_t k = 0; k < kValueCount; ++k) {
                 std::uint32_t raw = 0;
                 if (!r.get(wholeWidthOf(k), raw)) {
-                    return refused("bad_binary", "pose cut short", avatarField(i, "root_mm"));
+                    return refused("bad_binary", "pose cut short", valueField(i, k));
                 }
-                valueAt(a.pose, k) = signExtend(raw, wholeWidthOf(k));
+                const std::int32_t value = signExtend(raw, wholeWidthOf(k));
+                if (value < -limitOf(k)) {
+                    return refused("out_of_range", "a value beyond its range", valueField(i, k));
+                }
+                valueAt(a.pose, k) = value;
             }
         } else {
             const PoseHistory::Entry* entry = base.find(a.avatar);
@@ -185,14 +194,11 @@ PoseStreamDecodeResult decodeFrame(std::string_view in, const DecodeLimits& limi
             for (std::size_t k = 0; k < kValueCount; ++k) {
                 std::int64_t residual = 0;
                 if (!r.getSigned(residual)) {
-                    return refused("bad_binary", "residuals cut short", avatarField(i, "root_mm"));
+                    return refused("bad_binary", "residuals cut short", valueField(i, k));
                 }
                 const std::int64_t value = valueAt(a.pose, k) + residual;
                 if (value < -limitOf(k) || value > limitOf(k)) {
-                    return refused(
-                        "out_of_range", "a value beyond its range",
-                        avatarField(
-                            i, k < 3 ? "root_mm" : "rotations/" + std::to_string((k - 3) / 4)));
+                    return refused("out_of_range", "a value beyond its range", valueField(i, k));
                 }
                 valueAt(a.pose, k) = static_cast<std::int32_t>(value);
             }
@@ -372,6 +378,9 @@ std::string PoseStreamEncoder::encode(
     bits::BitWriter w(out);
     std::int64_t previous = -1;
     for (const auto& [id, pose] : avatars) {
+        if (static_cast<std::int64_t>(id) <= previous) {
+            continue;
+        }
         PredictedAvatar a;
         a.avatar = id;
         a.pose = pose;
@@ -462,12 +471,18 @@ bool poseStreamFromMeaning(const nlohmann::json& meaning, PoseStreamFrame& frame
                 j["rotations"].size() != kPartCount) {
                 return false;
             }
+            if (j["avatar"].get<std::uint64_t>() > 65535) {
+                return false;
+            }
             a.avatar = j["avatar"].get<AvatarId>();
             a.pose.root_mm = j["root_mm"].get<std::array<std::int32_t, 3>>();
             for (std::size_t part = 0; part < kPartCount; ++part) {
                 a.pose.rotations[part] = j["rotations"][part].get<std::array<std::int32_t, 4>>();
             }
             const std::string p = j.value("prediction", std::string("none"));
+            if (p != "none" && p != "hold" && p != "extrapolate") {
+                return false;
+            }
             a.prediction = p == "hold"          ? PosePrediction::Hold
                            : p == "extrapolate" ? PosePrediction::Extrapolate
                                                 : PosePrediction::None;
