@@ -9,7 +9,7 @@ export const CLIENT_LIMITS = Object.freeze({ maxFrameBytes: 4096, maxNesting: 16
 export const SERVER_LIMITS = Object.freeze({ maxFrameBytes: 1 << 20, maxNesting: 16 });
 
 /** The protocol versions this codec speaks, newest first. */
-export const SUPPORTED_VERSIONS = Object.freeze([6, 5, 4, 3, 2, 1]);
+export const SUPPORTED_VERSIONS = Object.freeze([7, 6, 5, 4, 3, 2, 1]);
 
 /** The highest version in both lists, or null. */
 export function negotiateVersion(offered, supported = SUPPORTED_VERSIONS) {

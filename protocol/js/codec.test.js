@@ -37,7 +37,8 @@ test('negotiateVersion picks the highest common version', () => {
   assert.equal(negotiateVersion([4, 5], [4, 3, 2, 1]), 4);
   assert.equal(negotiateVersion([5, 6]), 6);
   assert.equal(negotiateVersion([1, 2, 3, 4, 5, 6]), 6);
-  assert.equal(negotiateVersion([7, 8]), null);
+  assert.equal(negotiateVersion([6, 7]), 7);
+  assert.equal(negotiateVersion([8, 9]), null);
 });
 
 // Seeded mutations of valid frames: the decoder answers, never throws, and whatever decodes

@@ -243,7 +243,7 @@ TEST_CASE("Server: hello gets welcome then keyframe, an unknown version is refus
     old.send({{"type", "hello"}, {"v", 99}, {"role", "spectator"}, {"room", "quiet_field"}});
     const auto e = errorWith(old, "unsupported_version");
     REQUIRE(e);
-    CHECK((*e)["versions"] == json::array({6, 5, 4, 3, 2, 1}));
+    CHECK((*e)["versions"] == json::array({7, 6, 5, 4, 3, 2, 1}));
     CHECK(old.waitClosed());
 }
 

@@ -27,7 +27,7 @@ const serve = (room) => startServer(['--scenario', roomFile(room), '--seed', '5'
 async function joinAsSpectator(page, url, room) {
   await page.goto(`${url}?room=${room}&role=spectator&name=watcher`);
   await waitFor(page, () => window.feint && window.feint.conn.state === 'joined' && window.feint.motionsLoaded
-    && window.feint.conn.welcome.version === 6 && window.feint.room.avatars.size > 0 && window.feint.stats.frames > 5,
+    && window.feint.conn.welcome.version === 7 && window.feint.room.avatars.size > 0 && window.feint.stats.frames > 5,
   undefined, `the page to join ${room} in protocol 6`);
 }
 

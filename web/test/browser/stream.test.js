@@ -1,5 +1,5 @@
 // A room larger than one keyframe holds: a spectator's page joins 2500 avatars, gets the
-// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 6
+// keyframe in parts, holds and draws every avatar, and plays the stream of protocol version 7
 // (as version 3, it leaves out the segments the page predicts and sends the others that follow
 // their predecessor as continuation frames) without a decode error or a lost continuation; a
 // shooter's page holds and draws only the avatars of its interest.
@@ -59,7 +59,7 @@ test('a page joins 2500 avatars through a split keyframe and draws every one', {
     assert.equal(state.withHealth, AVATARS, 'every avatar known from the keyframe\'s parts');
     // The stream goes on: a few more seconds of events, posed from implicit segments too, and
     // segments that came as continuations.
-    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 6);
+    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 7);
     const posedBefore = await page.evaluate(() => window.feint.stats.frames);
     await waitFor(page, (f) => window.feint.stats.frames >= f + 30, posedBefore, '30 more frames', 60000);
     await waitFor(page, () => window.feint.room.continued > 0, undefined, 'a continuation applied', 60000);
@@ -80,7 +80,7 @@ test('a shooter\'s page in 2500 avatars holds and draws the 256 of its interest'
     const page = await newPage(browser);
     await page.goto(`${server.url}?room=${ROOM}&role=shooter&name=near`);
     await waitFor(page, () => window.feint && window.feint.conn.state === 'joined', undefined, 'the page to join');
-    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 6);
+    assert.equal(await page.evaluate(() => window.feint.conn.welcome.version), 7);
     // The keyframe holds the whole room; once its camera is known the far ones go.
     await waitFor(page, () => window.feint.motionsLoaded && window.feint.room.keyframeComplete
       && window.feint.room.avatars.size === 256 && window.feint.avatarsDrawn === 256,

@@ -35,7 +35,7 @@ test('reconnection waits double from the first delay up to the cap, jitter withi
 
 test('the page offers version 6 (interest: far) and the older ones', () => {
   assert.deepEqual([...PAGE_VERSIONS].sort(), [1, 2, 3, 4, 5, 6, 7]);
-  assert.equal(negotiateVersion(PAGE_VERSIONS), 6);
+  assert.equal(negotiateVersion(PAGE_VERSIONS), 7);
   assert.equal(negotiateVersion(PAGE_VERSIONS, [5, 4, 3, 2, 1]), 5, 'a server of version 5 still gets 5');
   assert.equal(negotiateVersion(PAGE_VERSIONS, [4, 3, 2, 1]), 4, 'a server of version 4 still gets 4');
   assert.equal(negotiateVersion(PAGE_VERSIONS, [3, 2, 1]), 3, 'a server of version 3 still gets 3');
