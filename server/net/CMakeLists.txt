@@ -10,11 +10,14 @@ add_library(feint_net STATIC
   RecordFile.cpp
   Room.cpp
   RoomGame.cpp
+  SampledPoses.cpp
   Interest.cpp
   Stream.cpp
   Server.cpp
   ServerConfig.cpp
   SlowConsumer.cpp
+  Subscriptions.cpp
+  TreeMessage.cpp
   StaticFiles.cpp
 )
 add_library(feint::net ALIAS feint_net)

@@ -1,10 +1,10 @@
 #include "net/Room.h"
 
-#include "motion/SegmentPlayback.h"
 #include "net/Metrics.h"
+#include "net/SampledPoses.h"
 #include "net/Stream.h"
+#include "net/TreeMessage.h"
 #include "protocol/JsonCodec.h"
-#include "protocol/PoseCodec.h"
 #include "protocol/ProtocolVersion.h"
 #include "sim/CommandDirection.h"
 #include "world/AvatarCollision.h"
@@ -446,17 +446,11 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             reject(session, "unknown_avatar", "no such avatar", "/avatar");
             return;
         }
-        player.tree_avatar = sub->avatar;
-        player.tree_rate_hz = sub->rate_hz;
-        player.tree_max_nodes = sub->max_nodes;
-        player.next_tree_s = m_sim->world().time();
+        player.subscriptions.subscribe(*sub, m_sim->world().time());
         return;
     }
     if (const auto* sub = std::get_if<protocol::SubscribePoses>(&m)) {
-        player.pose_rate_hz = sub->rate_hz;
-        player.pose_avatars = sub->avatars;
-        player.next_pose_s = m_sim->world().time();
-        player.poses.reset();  // a new subscription starts with a key frame
+        player.subscriptions.subscribe(*sub, m_sim->world().time());
         return;
     }
     if (player.role == Role::Operator) {
@@ -703,7 +697,7 @@ void Room::publish() {
 
 void Room::keyframeSent(Player& player) {
     // A session that skipped frames gets this keyframe: its next pose frame is a key frame.
-    player.poses.reset();
+    player.subscriptions.restartPoses();
     if (!player.has_interest) {
         return;
     }
@@ -798,64 +792,20 @@ void Room::countRockets(const std::vector<world::WorldEvent>& events) {
 
 void Room::sendTrees() {
     const double now = m_sim->world().time();
-    const std::int64_t now_ms = nowMs();
     for (auto& [session, player] : m_players) {
-        if (player.tree_rate_hz <= 0 || now + 1e-9 < player.next_tree_s) {
+        Subscriptions& sub = player.subscriptions;
+        if (!sub.treeDue(now)) {
             continue;
         }
-        player.next_tree_s = now + 1.0 / player.tree_rate_hz;
-        if (player.tree_avatar >= m_avatar_by_id.size()) {
-            player.tree_rate_hz = 0;  // the avatar is gone with a reset: the subscription ends
+        if (sub.treeAvatar() >= m_avatar_by_id.size()) {
+            sub.endTree();  // the avatar is gone with a reset: the subscription ends
             continue;
         }
-        const planner::MotionTree* tree = m_sim->tree(m_avatar_by_id[player.tree_avatar]);
-        if (tree == nullptr) {
-            continue;
+        if (const planner::MotionTree* tree = m_sim->tree(m_avatar_by_id[sub.treeAvatar()])) {
+            toSession(session, protocol::encode(protocol::ServerMessage(
+                                   treeMessage(*tree, sub.treeAvatar(), sub.treeMaxNodes(), nowMs(),
+                                               m_sim->lastProfile().nodes_per_avatar))));
         }
-        const planner::NodePool& pool = tree->pool();
-        protocol::TreeDebug t;
-        t.time_ms = now_ms;
-        t.avatar = player.tree_avatar;
-        t.total_nodes = static_cast<int>(tree->nodeCount());
-        // Breadth-first from the root, so the cap keeps the nearest future.
-        std::map<planner::NodeIndex, int> index_of;
-        std::vector<planner::NodeIndex> queue{tree->root()};
-        for (std::size_t q = 0;
-             q < queue.size() && static_cast<int>(t.nodes.size()) < player.tree_max_nodes; ++q) {
-            const planner::NodeIndex i = queue[q];
-            const planner::TreeNode& n = pool[i];
-            protocol::TreeNode out;
-            out.parent = n.parent == planner::kNoNode || index_of.count(n.parent) == 0
-                             ? -1
-                             : index_of[n.parent];
-            out.clip = n.clip;
-            out.position_m = n.placement.position;
-            out.start_offset_ms =
-                static_cast<int>(std::llround((tree->rootTime() + n.t_rel_s) * 1000.0) - now_ms);
-            out.priority = n.priority;
-            out.dead = n.dead();
-            index_of[i] = static_cast<int>(t.nodes.size());
-            t.nodes.push_back(out);
-            for (planner::NodeIndex c = n.first_child; c != planner::kNoNode;
-                 c = pool[c].next_sibling) {
-                queue.push_back(c);
-            }
-        }
-        const planner::TreeCounters& k = tree->counters();
-        t.last_remaining = k.last_remaining;
-        t.last_deleted = k.last_deleted;
-        t.last_expansions = k.last_expansions;
-        t.expansions_since_commit = k.expansions_since_commit;
-        t.budget_nodes = m_sim->lastProfile().nodes_per_avatar;
-        t.best_path.push_back(0);
-        for (planner::NodeIndex i : tree->bestPath()) {
-            auto it = index_of.find(i);
-            if (it == index_of.end()) {
-                break;
-            }
-            t.best_path.push_back(it->second);
-        }
-        toSession(session, protocol::encode(protocol::ServerMessage(t)));
     }
 }
 
@@ -930,55 +880,17 @@ void Room::wanderPhase() {
 }
 
 void Room::sendPoses() {
-    const double now = m_sim->world().time();
-    const world::World& w = m_sim->world();
     for (auto& [session, player] : m_players) {
-        if (player.pose_rate_hz <= 0 || now + 1e-9 < player.next_pose_s) {
+        Subscriptions& sub = player.subscriptions;
+        if (!sub.posesDue(m_sim->world().time())) {
             continue;
         }
-        player.next_pose_s = now + 1.0 / player.pose_rate_hz;
-        protocol::PoseSnapshot snap;
-        snap.time_ms = static_cast<std::uint32_t>(nowMs());
-        snap.bounds_min_m = {m_scene.bounds().min.x, -1.0f, m_scene.bounds().min.y};
-        snap.bounds_max_m = {m_scene.bounds().max.x, 5.0f, m_scene.bounds().max.y};
-        auto add = [&](protocol::AvatarId id) {
-            if (id >= m_avatar_by_id.size()) {
-                return;
-            }
-            const world::Avatar* a = w.avatar(m_avatar_by_id[id]);
-            if (a == nullptr || a->segments.empty()) {
-                return;
-            }
-            // The segment playing now is the last one that has started; blend with the one before.
-            std::size_t cur = 0;
-            for (std::size_t i = 0; i < a->segments.size(); ++i) {
-                if (a->segments[i].start_time_s <= now + 1e-9) {
-                    cur = i;
-                }
-            }
-            const motion::MotionSegment* prev = cur > 0 ? &a->segments[cur - 1] : nullptr;
-            const motion::Pose pose = motion::segmentPose(m_library, a->segments[cur], prev, now);
-            protocol::AvatarPose ap;
-            ap.avatar = id;
-            ap.root_m = pose.root;
-            for (std::size_t p = 0; p < protocol::kPartCount; ++p) {
-                ap.rotations[p] = pose.rotations[p];
-            }
-            snap.avatars.push_back(ap);
-        };
-        if (player.pose_avatars.empty()) {
-            for (std::size_t i = 0; i < m_avatar_by_id.size(); ++i) {
-                add(static_cast<protocol::AvatarId>(i));
-            }
-        } else {
-            for (protocol::AvatarId id : player.pose_avatars) {
-                add(id);
-            }
-        }
+        const protocol::PoseSnapshot snap =
+            samplePoses(m_library, m_sim->world(), m_avatar_by_id, sub.poseAvatars(),
+                        m_scene.bounds(), static_cast<std::uint32_t>(nowMs()));
         RoomOutput out;
         out.session = session;
-        out.payload = std::make_shared<const std::string>(
-            player.version >= 7 ? player.poses.encode(snap) : protocol::encodePoseSnapshot(snap));
+        out.payload = std::make_shared<const std::string>(sub.encodePoses(snap, player.version));
         out.binary = true;
         out.droppable = true;
         m_out.push_back(std::move(out));

@@ -5,7 +5,7 @@
 #include "net/RoomGame.h"
 #include "net/RoomInput.h"
 #include "net/Stream.h"
-#include "protocol/PoseStreamCodec.h"
+#include "net/Subscriptions.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/CrossingGroups.h"
@@ -130,15 +130,7 @@ class Room {
         glm::vec3 camera_position{0.0f};
         glm::vec3 camera_view{0.0f, 0.0f, 1.0f};
         double last_fire_s = -1e30;
-        int tree_rate_hz = 0;
-        protocol::AvatarId tree_avatar = 0;
-        int tree_max_nodes = 256;
-        double next_tree_s = 0.0;
-        int pose_rate_hz = 0;
-        std::vector<protocol::AvatarId> pose_avatars;
-        double next_pose_s = 0.0;
-        /// Protocol 7: its sampled poses, each frame predicted from the one before.
-        protocol::PoseStreamEncoder poses;
+        Subscriptions subscriptions;  // sampled poses, the debug tree
         /// A pilot or shooter of protocol 6 gets its own stream, of the avatars of its interest
         /// (protocol/README.md, "Interest"), taken again at next_interest_s.
         bool has_interest = false;
