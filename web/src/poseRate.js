@@ -25,24 +25,65 @@ export function isPoseDue(frame, slot, interval) {
 // How finely an avatar is drawn, by its distance from the camera, and whether it is in view.
 // Under a software renderer (SwiftShader) every vertex of the draw range is shaded, clipped or
 // not, so the crowd draws only the avatars in the camera's view, each with the figure of its
-// level: the 16 boxes within LEVEL_REACH_M[0], then 11 boxes (hands and feet folded into the
+// level: the 16 boxes within the first reach, then 11 boxes (hands and feet folded into the
 // forearms and shins, the abdomen into the pelvis), then 6 (one box for the trunk, each leg and
-// each arm) from LEVEL_REACH_M[1] on. At 640x360 and 70 degrees an avatar 15 m off is 31 pixels
-// tall (a hand 3), one 30 m off 15.
+// each arm) from the second reach on. The reaches are the farthest of REACHES_M whose boxes, for
+// the avatars in view in the frame before, fit BOX_BUDGET: a few avatars are drawn in full
+// wherever they stand, a crowd coarser from nearer. At 640x360 and 70 degrees an avatar 15 m off
+// is 31 pixels tall (a hand 3), one 30 m off 15, one 20 m off 23. With the reaches fixed at
+// 15 and 30 m, 200 avatars seen from the open field's first camera spot (1640 boxes) drew 24-36
+// frames a second under SwiftShader; at 12 and 20 m (1320 boxes) 1.34 times as many (the median
+// of three paired runs).
 
-/** Distances (metres) from which an avatar is drawn at level 1, then level 2. */
-export const LEVEL_REACH_M = Object.freeze([15, 30]);
+/** The reaches (metres) from which an avatar is drawn at level 1, then level 2, finest first. */
+export const REACHES_M = Object.freeze([[15, 30], [13, 26], [12, 22], [11, 20], [10, 18]].map(Object.freeze));
+/** The finest reaches: a crowd whose boxes fit the budget is drawn so. */
+export const LEVEL_REACH_M = REACHES_M[0];
+/** Boxes of each level's figure. */
+export const LEVEL_BOX_COUNTS = Object.freeze([16, 11, 6]);
+/** Boxes the avatars in view may cost a frame (at 8 corners a box): what 200 cost at 12 and 20 m. */
+export const BOX_BUDGET = 1400;
+/** Distances counted for the budget, in 1 m buckets; farther ones fall in the last. */
+export const REACH_BUCKETS = 64;
+
 /** Levels of detail (0: the full figure). */
 export const LEVELS = LEVEL_REACH_M.length + 1;
 /** Radius (metres) of the sphere about the pelvis that holds an avatar in any pose. */
 export const AVATAR_RADIUS_M = 1.3;
 
 /** The level of detail (0, 1 or 2) an avatar at distanceM from the camera is drawn with. */
-export function crowdLevel(distanceM) {
+export function crowdLevel(distanceM, reaches = LEVEL_REACH_M) {
   // NaN (an avatar never posed) fails every comparison: level 0.
   let level = 0;
-  while (level < LEVEL_REACH_M.length && distanceM >= LEVEL_REACH_M[level]) ++level;
+  while (level < reaches.length && distanceM >= reaches[level]) ++level;
   return level;
+}
+
+/** The bucket of REACH_BUCKETS that counts an avatar at distanceM (NaN: the first). */
+export function reachBucket(distanceM) {
+  return distanceM >= 0 ? Math.min(REACH_BUCKETS - 1, Math.floor(distanceM)) : 0;
+}
+
+/**
+ * The finest reaches of REACHES_M whose boxes fit `budget` for avatars counted by distance in
+ * `histogram` (REACH_BUCKETS counts: avatars in view, by reachBucket), else the coarsest.
+ */
+export function crowdReaches(histogram, budget = BOX_BUDGET) {
+  let total = 0;
+  for (let b = 0; b < REACH_BUCKETS; ++b) total += histogram[b];
+  for (const reaches of REACHES_M) {
+    // Avatars within each reach (the reaches are whole metres, so buckets count them exactly).
+    let within0 = 0;
+    let within1 = 0;
+    for (let b = 0; b < reaches[1] && b < REACH_BUCKETS; ++b) {
+      if (b < reaches[0]) within0 += histogram[b];
+      within1 += histogram[b];
+    }
+    const boxes = LEVEL_BOX_COUNTS[0] * within0 + LEVEL_BOX_COUNTS[1] * (within1 - within0)
+      + LEVEL_BOX_COUNTS[2] * (total - within1);
+    if (boxes <= budget) return reaches;
+  }
+  return REACHES_M[REACHES_M.length - 1];
 }
 
 /**

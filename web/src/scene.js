@@ -9,7 +9,7 @@ import { PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR } from './poseBuffer.js';
 import { CrowdMesh } from './crowdMesh.js';
 import { CrowdLabels, LABEL_CELLS, labelCodes } from './crowdLabels.js';
 import {
-  AVATAR_RADIUS_M, LEVELS, MAX_POSE_INTERVAL, crowdLevel, frustumPlanes, isPoseDue, poseInterval, sphereInView,
+  AVATAR_RADIUS_M, LEVELS, LEVEL_REACH_M, MAX_POSE_INTERVAL, REACH_BUCKETS, crowdLevel, crowdReaches, reachBucket, frustumPlanes, isPoseDue, poseInterval, sphereInView,
 } from './poseRate.js';
 
 const DEG = Math.PI / 180;
@@ -136,6 +136,9 @@ export class AvatarView {
     this.m_planes = new Float64Array(24);
     /** Avatars of each level of detail drawn in the last frame (in view). */
     this.levels = new Int32Array(LEVELS);
+    /** The reaches of the levels of detail in the last frame (poseRate.js, crowdReaches). */
+    this.reaches = LEVEL_REACH_M;
+    this.m_reach_counts = new Int32Array(REACH_BUCKETS);  // avatars in view by distance
     /** World pelvis positions by avatar id, updated when the avatar is posed (cameras, picking). */
     this.pelvis = new Map();
     /** World head positions by avatar id. */
@@ -196,6 +199,10 @@ export class AvatarView {
     const pos = this.m_positions;
     const levels = this.levels;
     levels.fill(0);
+    // The levels' reaches from the avatars in view in the frame before, then counted anew.
+    const reaches = crowdReaches(this.m_reach_counts);
+    const counts = this.m_reach_counts;
+    counts.fill(0);
     this.m_mesh.fit();
     const lists = this.m_mesh.lists;
     const capacity = poses.capacity;
@@ -240,7 +247,8 @@ export class AvatarView {
       } else if (!seen) {
         continue;
       }
-      const level = crowdLevel(distance);
+      ++counts[reachBucket(distance)];
+      const level = crowdLevel(distance, reaches);
       const e = 4 * (level * capacity + levels[level]++);
       const t = 4 * (slot * TEXELS_PER_AVATAR + SHIRT_TEXEL);
       lists[e] = slot;
@@ -252,6 +260,7 @@ export class AvatarView {
     this.m_labels.update(poses.count);
     this.posed = posed;
     this.drawn = drawn;
+    this.reaches = reaches;
     let inView = 0;
     for (let level = 0; level < LEVELS; ++level) inView += levels[level];
     this.inView = inView;

@@ -3,7 +3,8 @@
 // avatars drawn, and the JS time per frame to pose 1000 avatars, both in node (the motion module
 // alone, every avatar every frame) and in the page (the AvatarView: posing by the far-posing
 // rule, pose texture written).
-// Run: node test/figures/measure.js   (after building feint-server)
+// Run: node test/figures/measure.js   (after building feint-server); FEINT_FIGURES_AVATARS=200,1000
+// measures only those crowd sizes.
 import { readFileSync } from 'node:fs';
 import { performance } from 'node:perf_hooks';
 import { MotionLibrary, SegmentTrack, createPose, forwardKinematics } from '../../src/motion.js';
@@ -83,12 +84,13 @@ async function browserFigure(browser, server, n, seconds) {
     frames: window.feint.stats.frames, t: performance.now(), pose_ms: window.feint.stats.pose_ms,
     avatars: window.feint.room.avatars.size, drawn: window.feint.avatarsDrawn, gl: window.glDraws.frame,
     inView: window.feint.avatars.inView, levels: Array.from(window.feint.avatars.levels ?? []),
+    reaches: Array.from(window.feint.avatars.reaches ?? []),
   }));
   await screenshot(page, `figures-${n}-avatars`);
   await page.close();
   return {
     avatars: b.avatars, fps: (1000 * (b.frames - a.frames)) / (b.t - a.t), pose_ms: b.pose_ms, gl: b.gl, drawn: b.drawn,
-    inView: b.inView, levels: b.levels,
+    inView: b.inView, levels: b.levels, reaches: b.reaches,
   };
 }
 
@@ -146,7 +148,8 @@ async function pagePoseFigure(browser, server, count, frames) {
 // A fresh server per crowd size: the fill's spawn spiral starts from the centre every time.
 const browser = await launchBrowser();
 try {
-  for (const n of [50, 200, 1000]) {
+  const counts = (process.env.FEINT_FIGURES_AVATARS ?? '50,200,1000').split(',').map(Number);
+  for (const n of counts) {
     const server = await startServer(['--scenario', ROOM, '--operator-token', TOKEN, '--duration', '600']);
     try {
       if (n === 1000) {
@@ -156,7 +159,7 @@ try {
       }
       const r = await browserFigure(browser, server, n, 5);
       console.log(`chromium 640x360, ${r.avatars} avatars (fill to ${n}, ${r.drawn ?? '?'} drawn): ` +
-        `${r.fps.toFixed(1)} frames/s, ${r.inView ?? '?'} in view (by level of detail ${r.levels.join(' / ')}), ` +
+        `${r.fps.toFixed(1)} frames/s, ${r.inView ?? '?'} in view (by level of detail ${r.levels.join(' / ')}, from ${r.reaches.join(' and ')} m), ` +
         ` ${r.gl.calls} WebGL draw calls a frame (${r.gl.draws} draws in SwiftShader), ` +
         `JS posing ${r.pose_ms.toFixed(2)} ms per frame`);
     } finally {

@@ -9,7 +9,8 @@ import {
   AVATARS_PER_ROW, CAPACITY_CHUNK, PoseBuffer, SHIRT_TEXEL, TEXELS_PER_AVATAR, TEXTURE_WIDTH,
 } from '../../src/poseBuffer.js';
 import {
-  AVATAR_RADIUS_M, EVERY_FRAME_WITHIN_M, LEVEL_REACH_M, LEVELS, MAX_POSE_INTERVAL, crowdLevel, frustumPlanes, isPoseDue,
+  AVATAR_RADIUS_M, BOX_BUDGET, EVERY_FRAME_WITHIN_M, LEVEL_BOX_COUNTS, LEVEL_REACH_M, LEVELS, MAX_POSE_INTERVAL,
+  REACH_BUCKETS, REACHES_M, crowdLevel, crowdReaches, reachBucket, frustumPlanes, isPoseDue,
   poseInterval, sphereInView,
 } from '../../src/poseRate.js';
 import { LABEL_CELLS, labelCodes } from '../../src/crowdLabels.js';
@@ -190,7 +191,42 @@ test('the level of detail grows with the distance: 16 boxes near, coarser from e
   assert.equal(crowdLevel(1e6), 2);
   assert.equal(crowdLevel(NaN), 0);
   // Near avatars are posed every frame and drawn in full.
-  assert.ok(LEVEL_REACH_M[0] >= EVERY_FRAME_WITHIN_M);
+  for (const reaches of REACHES_M) assert.ok(reaches[0] >= EVERY_FRAME_WITHIN_M);
+  // Other reaches move the levels.
+  assert.equal(crowdLevel(12, [10, 18]), 1);
+  assert.equal(crowdLevel(18, [10, 18]), 2);
+  // Each level's figure has the boxes the budget counts.
+  for (let level = 0; level < LEVELS; ++level) {
+    assert.equal(levelTemplate(level).positions.length / 24, LEVEL_BOX_COUNTS[level]);
+  }
+});
+
+test('the reaches are the finest whose boxes fit the budget, for the avatars in view by distance', () => {
+  const counts = new Int32Array(REACH_BUCKETS);
+  // Nothing in view, or a few avatars: drawn in full wherever they stand.
+  assert.deepEqual(crowdReaches(counts), REACHES_M[0]);
+  counts[reachBucket(5)] = 12;
+  counts[reachBucket(25)] = 20;
+  assert.deepEqual(crowdReaches(counts), REACHES_M[0]);  // 12 x 16 + 20 x 11 boxes
+  // 200 avatars 22-40 m off, as the open field's first camera spot sees a fill of 200.
+  counts.fill(0);
+  for (let i = 0; i < 200; ++i) ++counts[reachBucket(22 + (18 * i) / 200)];
+  const reaches = crowdReaches(counts);
+  assert.notDeepEqual(reaches, REACHES_M[0]);  // 200 x 11 boxes at 15 and 30 m: over the budget
+  let boxes = 0;
+  for (let b = 0; b < REACH_BUCKETS; ++b) boxes += counts[b] * LEVEL_BOX_COUNTS[crowdLevel(b, reaches)];
+  assert.ok(boxes <= BOX_BUDGET, `${boxes} boxes at ${reaches}`);
+  // The finest that fits: the reaches before it do not.
+  const finer = REACHES_M[REACHES_M.indexOf(reaches) - 1];
+  let finerBoxes = 0;
+  for (let b = 0; b < REACH_BUCKETS; ++b) finerBoxes += counts[b] * LEVEL_BOX_COUNTS[crowdLevel(b, finer)];
+  assert.ok(finerBoxes > BOX_BUDGET);
+  // A crowd that nothing fits: the coarsest; distances beyond the last bucket count in it.
+  counts.fill(0);
+  counts[reachBucket(1e6)] = 1000;
+  assert.equal(reachBucket(1e6), REACH_BUCKETS - 1);
+  assert.equal(reachBucket(NaN), 0);
+  assert.deepEqual(crowdReaches(counts), REACHES_M[REACHES_M.length - 1]);
 });
 
 test('the view test keeps the avatars in the camera\'s frustum and agrees with three.js', () => {
