@@ -17,8 +17,15 @@ class BitWriter {
 
     /// The low `width` bits of `value` (width ≤ 32), the highest first.
     void put(std::uint32_t value, int width) {
-        for (int i = width - 1; i >= 0; --i) {
-            putBit((value >> i) & 1u);
+        if (width == 0) {
+            return;
+        }
+        const std::uint64_t low = width == 32 ? value : value & ((1u << width) - 1);
+        m_bits = (m_bits << width) | low;  // m_used < 8 before: at most 39 bits held
+        m_used += width;
+        while (m_used >= 8) {
+            m_used -= 8;
+            m_out.push_back(static_cast<char>((m_bits >> m_used) & 0xffu));
         }
     }
 
@@ -26,11 +33,14 @@ class BitWriter {
     void putUnsigned(std::uint32_t value) {
         const std::uint64_t coded = static_cast<std::uint64_t>(value) + 1;
         const int n = significantBits(coded) - 1;
-        for (int i = 0; i < n; ++i) {
-            putBit(0);
-        }
-        for (int i = n; i >= 0; --i) {
-            putBit(static_cast<std::uint32_t>((coded >> i) & 1u));
+        if (n < 32) {
+            put(0, n);
+            put(static_cast<std::uint32_t>(coded >> n), 1);  // the leading 1
+            put(static_cast<std::uint32_t>(coded), n);       // the n bits under it
+        } else {
+            put(0, 32);  // value + 1 = 2^32: 32 zeros, a 1, 32 zeros
+            put(1, 1);
+            put(0, 32);
         }
     }
 
@@ -40,8 +50,8 @@ class BitWriter {
     /// Pads the last byte with zero bits.
     void flush() {
         if (m_used > 0) {
-            m_out.push_back(static_cast<char>(m_byte << (8 - m_used)));
-            m_byte = 0;
+            m_out.push_back(static_cast<char>((m_bits << (8 - m_used)) & 0xffu));
+            m_bits = 0;
             m_used = 0;
         }
     }
@@ -54,26 +64,11 @@ class BitWriter {
     static int signedBits(std::int32_t value) { return unsignedBits(varint::zigzag(value)); }
 
   private:
-    static int significantBits(std::uint64_t v) {
-        int n = 0;
-        while (v != 0) {
-            ++n;
-            v >>= 1;
-        }
-        return n;
-    }
-
-    void putBit(std::uint32_t bit) {
-        m_byte = static_cast<std::uint8_t>((m_byte << 1) | bit);
-        if (++m_used == 8) {
-            m_out.push_back(static_cast<char>(m_byte));
-            m_byte = 0;
-            m_used = 0;
-        }
-    }
+    /// Bits of v above its leading zeros (v > 0).
+    static int significantBits(std::uint64_t v) { return 64 - __builtin_clzll(v); }
 
     std::string& m_out;
-    std::uint8_t m_byte = 0;
+    std::uint64_t m_bits = 0;  // the low m_used bits are not written yet
     int m_used = 0;
 };
 

@@ -302,8 +302,18 @@ QuantizedPose PoseHistory::predict(const Entry& entry, PosePrediction prediction
     if (dt0 == 0 || dt0 > kMaxExtrapolationMs || dt1 > kMaxExtrapolationMs) {
         return entry.last;
     }
-    // last + (last − before) · dt1 / dt0, rounded half up, clamped to the value's range.
+    // last + (last − before) · dt1 / dt0, rounded half up, clamped to the value's range: at an
+    // even rate (dt1 = dt0) exactly 2 · last − before.
     QuantizedPose p = entry.last;
+    if (dt1 == dt0) {
+        for (std::size_t k = 0; k < kValueCount; ++k) {
+            const std::int64_t v =
+                2 * static_cast<std::int64_t>(valueAt(entry.last, k)) - valueAt(entry.before, k);
+            valueAt(p, k) =
+                static_cast<std::int32_t>(std::clamp<std::int64_t>(v, -limitOf(k), limitOf(k)));
+        }
+        return p;
+    }
     for (std::size_t k = 0; k < kValueCount; ++k) {
         const std::int64_t v = valueAt(entry.last, k);
         const std::int64_t velocity = v - valueAt(entry.before, k);
@@ -366,6 +376,7 @@ std::string PoseStreamEncoder::encode(
     frame.time_ms = time_ms;
     frame.seq = m_next_seq++;
     frame.key = !m_history.holds();
+    frame.avatars.reserve(avatars.size());
     std::string out;
     out.reserve(16 + avatars.size() * 32);
     out.push_back(static_cast<char>(kMagic));
