@@ -880,17 +880,20 @@ void Room::wanderPhase() {
 }
 
 void Room::sendPoses() {
+    std::optional<SampledPoses> sampled;  // each avatar sampled once, for every session due
     for (auto& [session, player] : m_players) {
         Subscriptions& sub = player.subscriptions;
         if (!sub.posesDue(m_sim->world().time())) {
             continue;
         }
-        const protocol::PoseSnapshot snap =
-            samplePoses(m_library, m_sim->world(), m_avatar_by_id, sub.poseAvatars(),
-                        m_scene.bounds(), static_cast<std::uint32_t>(nowMs()));
+        if (!sampled) {
+            sampled.emplace(m_library, m_sim->world(), m_avatar_by_id, m_scene.bounds(),
+                            static_cast<std::uint32_t>(nowMs()));
+        }
         RoomOutput out;
         out.session = session;
-        out.payload = std::make_shared<const std::string>(sub.encodePoses(snap, player.version));
+        out.payload = std::make_shared<const std::string>(
+            sub.encodePoses(sampled->snapshot(sub.poseAvatars()), player.version));
         out.binary = true;
         out.droppable = true;
         m_out.push_back(std::move(out));
