@@ -76,6 +76,14 @@ export class PoseBuffer {
     return slot;
   }
 
+  /** Avatar id starts over (spawned again): not drawn until posed, and posed at once. */
+  restart(id) {
+    const slot = this.slotOf.get(id);
+    if (slot === undefined) return;
+    this.posedFrame[slot] = -1;
+    this.texels.fill(0, slot * FLOATS, (slot + 1) * FLOATS);
+  }
+
   /** Removes avatar id's slot; the last slot moves into it. */
   remove(id) {
     const slot = this.slotOf.get(id);

@@ -77,7 +77,7 @@ export class RoomState extends EventTarget {
   avatar(id) {
     let a = this.avatars.get(id);
     if (!a) {
-      a = { id, track: new SegmentTrack(), health: 0, max_health: 100, pilot: undefined, knocked_out: false };
+      a = { id, track: new SegmentTrack(), health: 0, max_health: 100, pilot: undefined, knocked_out: false, spawns: 0 };
       this.avatars.set(id, a);
     }
     return a;
@@ -192,6 +192,7 @@ export class RoomState extends EventTarget {
       a.max_health = Math.max(a.max_health, s.health);
       a.pilot = s.pilot;
       a.knocked_out = false;
+      ++a.spawns;  // the view poses it anew, not where it was
     }
     const added = this.addSegments(e.time_ms, e.segments);
     for (const r of e.launched) this.launch(e.time_ms, r);

@@ -143,6 +143,9 @@ export class AvatarView {
     this.pelvis = new Map();
     /** World head positions by avatar id. */
     this.head = new Map();
+    // Each avatar as last synced and its spawn count: one that spawned again (a respawn, or a
+    // new avatar of the id after it left the interest) is posed anew at once.
+    this.m_seen = new Map();
     /** The avatar drawn highlighted (followed), or null. */
     this.selected = null;
     /** Avatars posed in the last frame (the others kept their pose). */
@@ -162,11 +165,16 @@ export class AvatarView {
     for (const id of [...poses.slotOf.keys()]) {
       if (room.avatars.has(id)) continue;
       poses.remove(id);
+      this.m_seen.delete(id);
       this.pelvis.delete(id);
       this.head.delete(id);
     }
     for (const a of room.avatars.values()) {
       poses.add(a.id);
+      const seen = this.m_seen.get(a.id);
+      if (seen !== undefined && (seen.avatar !== a || seen.spawns !== a.spawns)) poses.restart(a.id);
+      if (seen === undefined || seen.avatar !== a) this.m_seen.set(a.id, { avatar: a, spawns: a.spawns });
+      else seen.spawns = a.spawns;
       if (!this.pelvis.has(a.id)) {
         this.pelvis.set(a.id, new THREE.Vector3());
         this.head.set(a.id, new THREE.Vector3());
