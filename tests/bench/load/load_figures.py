@@ -56,7 +56,7 @@ def merged(reports):
     }
 
 
-def run(bin_dir, scenario, seconds, ramp, connections, bots, tmp):
+def run(bin_dir, scenario, seconds, ramp, connections, bots, bot_nice, tmp):
     summary = os.path.join(tmp, "summary-%d.json" % connections)
     report = os.path.join(tmp, "report-%d.json" % connections)
     srv = subprocess.Popen([os.path.join(bin_dir, "feint-server"), "--port", "0", "--scenario",
@@ -96,7 +96,7 @@ def run(bin_dir, scenario, seconds, ramp, connections, bots, tmp):
                 [os.path.join(bin_dir, "feint-bot"), "load", "--url", url["u"], "--room",
                  scenario, "--connections", str(share), "--ramp", str(ramp), "--duration",
                  str(seconds), "--seed", str(k + 1), "--name", "load%d-" % k, "--progress", "0",
-                 "--out", out])))
+                 "--out", out], preexec_fn=(lambda: os.nice(bot_nice)) if bot_nice else None)))
         bot_exit = max(p.wait() for _, p in procs)
         r = merged([json.load(open(out)) for out, _ in procs])
     else:
@@ -131,12 +131,14 @@ def main():
     parser.add_argument("--ramp", type=float, default=5.0)
     parser.add_argument("--bots", type=int, default=1,
                         help="bot processes the connections are split over")
+    parser.add_argument("--bot-nice", type=int, default=0,
+                        help="niceness of the bot processes (19: they take only what the server leaves)")
     a = parser.parse_intermixed_args()
     if a.bots < 1:
         parser.error("--bots must be 1 or more")
     with tempfile.TemporaryDirectory() as tmp:
         for n in a.connections:
-            print(json.dumps(run(a.bin_dir, a.scenario, a.seconds, a.ramp, n, a.bots, tmp)), flush=True)
+            print(json.dumps(run(a.bin_dir, a.scenario, a.seconds, a.ramp, n, a.bots, a.bot_nice, tmp)), flush=True)
 
 
 if __name__ == "__main__":
