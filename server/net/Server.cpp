@@ -228,8 +228,25 @@ struct Server::Impl {
 
     // ---- sending -------------------------------------------------------------------------
 
+    /// A frame as it goes on the wire, uncompressed and unmasked (a server's frames): the same
+    /// for every client, so one serves every session of a broadcast, queued as it is.
+    static WsServer::message_ptr preparedFrame(const std::string& payload, bool binary) {
+        const auto op =
+            binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text;
+        auto msg = websocketpp::lib::make_shared<websocketpp::config::asio::message_type>(
+            websocketpp::config::asio::message_type::con_msg_man_ptr(), op, payload.size());
+        msg->set_payload(payload);
+        msg->set_header(websocketpp::frame::prepare_header(
+            websocketpp::frame::basic_header(op, payload.size(), true, false, false),
+            websocketpp::frame::extended_header(payload.size())));
+        msg->set_prepared(true);
+        return msg;
+    }
+
+    /// Sends a frame to a session: `prepared` if given (a broadcast's frame, made once for
+    /// every session), else the payload copied into a frame of its own.
     void send(Session& s, const std::shared_ptr<const std::string>& payload, bool binary,
-              bool droppable) {
+              bool droppable, const WsServer::message_ptr& prepared = nullptr) {
         std::error_code ec;
         WsServer::connection_ptr con = ws.get_con_from_hdl(s.hdl, ec);
         if (ec || !con || con->get_state() != websocketpp::session::state::open) {
@@ -239,9 +256,15 @@ struct Server::Impl {
             metrics.addSlowClient("skipped");
             return;
         }
-        // The raw-buffer overload: sent as is (no per-message deflate), one copy into the queue.
-        ws.send(s.hdl, payload->data(), payload->size(),
-                binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text, ec);
+        if (prepared) {
+            ec = con->send(prepared);
+        } else {
+            // The raw-buffer overload: sent as is (no per-message deflate), one copy into the
+            // queue.
+            ws.send(s.hdl, payload->data(), payload->size(),
+                    binary ? websocketpp::frame::opcode::binary : websocketpp::frame::opcode::text,
+                    ec);
+        }
         if (!ec) {
             metrics.addBytesOut(static_cast<double>(payload->size()));
             metrics.addMessageOut(1.0);
@@ -290,10 +313,14 @@ struct Server::Impl {
                 }
                 continue;
             }
+            WsServer::message_ptr prepared;  // made for the first session it goes to
             for (auto& [hdl, s] : sessions) {
                 if (s.joined && !s.own_stream && s.room == room &&
                     (out.version == 0 || out.version == s.version)) {
-                    send(s, out.payload, out.binary, out.droppable);
+                    if (!prepared) {
+                        prepared = preparedFrame(*out.payload, out.binary);
+                    }
+                    send(s, out.payload, out.binary, out.droppable, prepared);
                 }
             }
         }
