@@ -2,6 +2,7 @@
 // into their meaning (snake_case names, SI units, every list present) and encodes meanings as
 // text frames. Mirrors the C++ codec (protocol/cpp/); both pass protocol/vectors/.
 
+import { Failure, fail } from './failure.js';
 import { CLIENT_MESSAGES, SERVER_MESSAGES } from './messages.js';
 
 /** Default frame limits (bytes, nesting) for each direction. */
@@ -18,16 +19,6 @@ export function negotiateVersion(offered, supported = SUPPORTED_VERSIONS) {
   return best;
 }
 
-class Failure extends Error {
-  constructor(code, message, field) {
-    super(message);
-    this.error = { code, message, field };
-  }
-}
-
-const fail = (code, message, field) => {
-  throw new Failure(code, message, field);
-};
 
 /** Byte length of a string in UTF-8, without allocating. */
 export function utf8Length(text) {

@@ -4,6 +4,7 @@
 // the same codes and fields) are those of the C++ codec (protocol/cpp/src/PoseStreamCodec.cpp),
 // so that both write the same bytes and refuse the same frames.
 
+import { Failure, fail } from './failure.js';
 import { PART_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
@@ -454,18 +455,6 @@ export class PoseStreamEncoder {
 
 // ---- decoding ------------------------------------------------------------------------------
 
-// A check that fails throws its answer, so that each record reads as one line a field; the
-// decoder catches it (as rocketCodec.js does) and never throws itself.
-class Failure extends Error {
-  constructor(code, message, field) {
-    super(message);
-    this.error = { code, message, field };
-  }
-}
-
-const fail = (code, message, field) => {
-  throw new Failure(code, message, field);
-};
 const avatarField = (i, rest) => `/avatars/${i}/${rest}`;
 /** The field of a record's k-th integer: its root, or the rotation it belongs to. */
 const valueField = (i, k) => avatarField(i, k < 3 ? 'root_mm' : `rotations/${Math.floor((k - 3) / 4)}`);

@@ -3,6 +3,7 @@
 // validation, in the same order, as the C++ codec (protocol/cpp/src/RocketCodec.cpp).
 
 import { BinaryFrameKind } from './continuationCodec.js';
+import { Failure, fail } from './failure.js';
 import { MAX_U32, PART_NAMES, ROCKET_OUTCOME_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
@@ -24,18 +25,6 @@ const MIN_HEALTH_BYTES = 2;
 
 const error = (code, message, field) => ({ ok: false, error: { code, message, field } });
 
-// A check that fails throws its answer, so that each record reads as one line a field;
-// decodeRocketEvents catches it (as codec.js does): the decoder itself never throws.
-class Failure extends Error {
-  constructor(code, message, field) {
-    super(message);
-    this.result = error(code, message, field);
-  }
-}
-
-const fail = (code, message, field) => {
-  throw new Failure(code, message, field);
-};
 
 function varint(bytes, reader, field) {
   const v = readVarint(bytes, reader);
@@ -154,7 +143,7 @@ export function decodeRocketEvents(data, maxFrameBytes = 1 << 20) {
     readEnds(bytes, reader, frame);
     readHealth(bytes, reader, frame);
   } catch (e) {
-    if (e instanceof Failure) return e.result;
+    if (e instanceof Failure) return { ok: false, error: e.error };
     return error('internal', `decoder failure: ${e.message}`, '');
   }
   if (reader.at !== bytes.length) {
