@@ -10,6 +10,7 @@ add_library(feint_net STATIC
   RecordFile.cpp
   Room.cpp
   RoomGame.cpp
+  RoomStream.cpp
   SampledPoses.cpp
   Interest.cpp
   Stream.cpp

@@ -1,9 +1,7 @@
 #include "net/Room.h"
 
 #include "net/Metrics.h"
-#include "net/SampledPoses.h"
 #include "net/Stream.h"
-#include "net/TreeMessage.h"
 #include "protocol/JsonCodec.h"
 #include "protocol/ProtocolVersion.h"
 #include "sim/CommandDirection.h"
@@ -76,7 +74,8 @@ Room::Room(std::string name, sim::RoomScenario scenario, const world::Scene& sce
       m_seed(seed),
       m_metrics(metrics),
       m_deliver(std::move(deliver)),
-      m_wander_rng(seed * 7919u + 17u) {
+      m_wander_rng(seed * 7919u + 17u),
+      m_stream(m_library, m_scene.bounds(), m_scenario.stream) {
     m_summary.name = m_name;
     // A room runs for as long as the server does: nothing of it reads the clips' sequence.
     m_scenario.simulation.record_clip_sequence = false;
@@ -234,21 +233,13 @@ std::int64_t Room::nowMs() const {
     return static_cast<std::int64_t>(std::llround(m_sim->world().time() * 1000.0));
 }
 
-void Room::toSession(std::uint64_t session, std::string payload, bool binary) {
-    RoomOutput out;
-    out.session = session;
-    out.payload = std::make_shared<const std::string>(std::move(payload));
-    out.binary = binary;
-    m_out.push_back(std::move(out));
-}
-
 void Room::reject(std::uint64_t session, const std::string& code, const std::string& message,
                   const std::string& field) {
     protocol::ErrorMessage e;
     e.code = code;
     e.message = message;
     e.field = field;
-    toSession(session, protocol::encode(protocol::ServerMessage(e)));
+    m_stream.toSession(session, protocol::encode(protocol::ServerMessage(e)));
     if (m_metrics != nullptr) {
         m_metrics->addError(code);
     }
@@ -268,9 +259,8 @@ void Room::applyInput(const RoomInput& input) {
             leave(input.session);
             return;
         case RoomInput::Kind::Resync: {
-            auto it = m_players.find(input.session);
-            if (it != m_players.end()) {
-                sendKeyframe(input.session, it->second.version, false);
+            if (m_players.count(input.session) != 0) {
+                m_stream.keyframeDue(input.session, false);
             }
             return;
         }
@@ -297,7 +287,7 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
         out.payload =
             std::make_shared<const std::string>(protocol::encode(protocol::ServerMessage(e)));
         out.close_after = true;
-        m_out.push_back(std::move(out));
+        m_stream.push(std::move(out));
         return;
     }
     Player p;
@@ -342,50 +332,20 @@ void Room::join(std::uint64_t session, const protocol::Hello& hello) {
     w.scene_url = "/scenes/" + m_scene.name() + ".json";
     w.bounds_min_m = {m_scene.bounds().min.x, 0.0f, m_scene.bounds().min.y};
     w.bounds_max_m = {m_scene.bounds().max.x, 10.0f, m_scene.bounds().max.y};
-    toSession(session, protocol::encode(protocol::ServerMessage(w)));
+    m_stream.toSession(session, protocol::encode(protocol::ServerMessage(w)));
     m_pending.joined.push_back({p.id, p.role, p.name});
-    p.version = *version;
-    p.has_interest =
-        p.version >= 6 && (p.role == protocol::Role::Pilot || p.role == protocol::Role::Shooter);
+    const bool has_interest =
+        *version >= 6 && (p.role == protocol::Role::Pilot || p.role == protocol::Role::Shooter);
+    m_stream.open(session, p.id, *version, has_interest);
     m_players[session] = p;
     if (p.avatar) {
         m_pilot_by_slot[p.avatar->index] = session;
     }
-    sendKeyframe(session, p.version, true);
-}
-
-void Room::sendKeyframe(std::uint64_t session, int version, bool joined) {
-    m_keyframes_due.push_back({session, version, joined});
+    m_stream.keyframeDue(session, true);
 }
 
 void Room::flushKeyframes() {
-    // One keyframe (of each version asked for) serves every session that asked this tick: it
-    // is the same state for all of them, and a crowd's costs milliseconds to build and encode.
-    std::map<int, std::vector<std::shared_ptr<const std::string>>> frames;  // by version
-    for (const KeyframeDue& due : m_keyframes_due) {
-        if (m_players.count(due.session) == 0) {
-            continue;  // left in the same tick
-        }
-        auto it = frames.find(due.version);
-        if (it == frames.end()) {
-            it = frames.emplace(due.version, keyframeFrames(keyframe(), due.version)).first;
-        }
-        Player& player = m_players.at(due.session);
-        keyframeSent(player);
-        bool first = true;
-        for (const std::shared_ptr<const std::string>& frame : it->second) {
-            RoomOutput out;
-            out.session = due.session;
-            out.payload = frame;
-            out.joined = due.joined && first;
-            out.own_stream = out.joined && player.has_interest;
-            out.keyframe = true;
-            out.version = due.version;
-            m_out.push_back(std::move(out));
-            first = false;
-        }
-    }
-    m_keyframes_due.clear();
+    m_stream.flushKeyframes(m_sim->world(), streamIds(), [&] { return keyframe(); });
 }
 
 const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
@@ -395,6 +355,13 @@ const Room::Player* Room::pilotOf(world::AvatarHandle avatar) const {
     }
     auto p = m_players.find(it->second);
     return p != m_players.end() && p->second.avatar == avatar ? &p->second : nullptr;
+}
+
+std::optional<protocol::PlayerId> Room::pilotIdOf(world::AvatarHandle avatar) const {
+    if (const Player* p = pilotOf(avatar)) {
+        return p->id;
+    }
+    return std::nullopt;
 }
 
 void Room::leave(std::uint64_t session) {
@@ -409,6 +376,7 @@ void Room::leave(std::uint64_t session) {
     m_pending.left.push_back(it->second.id);
     m_game.forgetPlayer(it->second.id);
     m_players.erase(it);
+    m_stream.close(session);
 }
 
 void Room::handleMessage(std::uint64_t session, Player& player, const protocol::ClientMessage& m) {
@@ -446,11 +414,11 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             reject(session, "unknown_avatar", "no such avatar", "/avatar");
             return;
         }
-        player.subscriptions.subscribe(*sub, m_sim->world().time());
+        m_stream.find(session)->subscriptions.subscribe(*sub, m_sim->world().time());
         return;
     }
     if (const auto* sub = std::get_if<protocol::SubscribePoses>(&m)) {
-        player.subscriptions.subscribe(*sub, m_sim->world().time());
+        m_stream.find(session)->subscriptions.subscribe(*sub, m_sim->world().time());
         return;
     }
     if (player.role == Role::Operator) {
@@ -477,7 +445,7 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
                     r.avatars.push_back(*id);
                 }
             }
-            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            m_stream.toSession(session, protocol::encode(protocol::ServerMessage(r)));
             return;
         }
         if (const auto* spawn = std::get_if<protocol::SpawnAvatar>(&m)) {
@@ -493,7 +461,7 @@ void Room::handleMessage(std::uint64_t session, Player& player, const protocol::
             if (const auto id = spawnAvatar(p)) {
                 r.avatars.push_back(*id);
             }
-            toSession(session, protocol::encode(protocol::ServerMessage(r)));
+            m_stream.toSession(session, protocol::encode(protocol::ServerMessage(r)));
             return;
         }
         if (std::holds_alternative<protocol::ResetRoom>(m)) {
@@ -511,25 +479,12 @@ void Room::reset(std::uint64_t session) {
     build();
     m_pending = protocol::Events{};
     m_pending_segments.clear();
-    std::map<int, std::vector<std::shared_ptr<const std::string>>> frames;  // by version
-    for (auto& [s, pl] : m_players) {
-        keyframeSent(pl);
-        auto it = frames.find(pl.version);
-        if (it == frames.end()) {
-            it = frames.emplace(pl.version, keyframeFrames(keyframe(), pl.version)).first;
-        }
-        for (const std::shared_ptr<const std::string>& frame : it->second) {
-            RoomOutput out;
-            out.session = s;
-            out.payload = frame;
-            out.keyframe = true;
-            m_out.push_back(std::move(out));
-        }
-    }
+    m_stream.keyframeAll();
+    flushKeyframes();
     protocol::OperatorResult r;
     r.op = "op_reset";
     r.room = m_name;
-    toSession(session, protocol::encode(protocol::ServerMessage(r)));
+    m_stream.toSession(session, protocol::encode(protocol::ServerMessage(r)));
 }
 
 void Room::fire(std::uint64_t session, Player& player, const protocol::FireRequest& request) {
@@ -543,7 +498,7 @@ void Room::fire(std::uint64_t session, Player& player, const protocol::FireReque
         r.seq = request.seq;
         r.accepted = false;
         r.reason = reason;
-        toSession(session, protocol::encode(protocol::ServerMessage(r)));
+        m_stream.toSession(session, protocol::encode(protocol::ServerMessage(r)));
         if (m_metrics != nullptr) {
             m_metrics->addError(reason);
         }
@@ -580,7 +535,7 @@ void Room::fire(std::uint64_t session, Player& player, const protocol::FireReque
     r.seq = request.seq;
     r.accepted = true;
     r.rocket = m_sim->world().rocket(*rocket)->id;
-    toSession(session, protocol::encode(protocol::ServerMessage(r)));
+    m_stream.toSession(session, protocol::encode(protocol::ServerMessage(r)));
 }
 
 StreamIds Room::streamIds() const {
@@ -589,14 +544,7 @@ StreamIds Room::streamIds() const {
 
 protocol::Keyframe Room::keyframe() const {
     protocol::Keyframe k = worldKeyframe(
-        m_sim->world(), streamIds(),
-        [&](world::AvatarHandle h) -> std::optional<protocol::PlayerId> {
-            if (const Player* p = pilotOf(h)) {
-                return p->id;
-            }
-            return std::nullopt;
-        },
-        nowMs());
+        m_sim->world(), streamIds(), [&](world::AvatarHandle h) { return pilotIdOf(h); }, nowMs());
     for (const auto& [s, p] : m_players) {
         k.players.push_back({p.id, p.role, p.name});
     }
@@ -663,109 +611,26 @@ void Room::gamePhase() {
 }
 
 void Room::publish() {
-    const std::int64_t now_ms = nowMs();
-    const world::World& w = m_sim->world();
     const std::vector<world::WorldEvent>& events = m_sim->events();
     protocol::Events ev = std::move(m_pending);
     m_pending = protocol::Events{};
-    ev.time_ms = now_ms;
-    const StreamIds ids = streamIds();
-    const std::vector<TickSegment> segments =
-        tickSegments(w, m_library, events, m_pending_segments, ids, now_ms);
-    m_pending_segments.clear();
-    addRocketEvents(ev, w, events, ids);
     countRockets(events);
-    // Each version its stream (Stream.h, forVersion): 1 every segment, 2 all but the
-    // predictable ones, 3 the continuing ones in a binary frame before the events, 5 the
-    // rockets in one too; 6 gives a pilot or shooter its interest only (publishInterest).
-    std::set<int> versions;
-    std::vector<std::pair<std::uint64_t, Player*>> own;
-    for (auto& [session, player] : m_players) {
-        if (player.has_interest) {
-            own.emplace_back(session, &player);
-        } else {
-            versions.insert(player.version);
-        }
-    }
-    for (RoomOutput& out : tickBroadcasts(ev, segments, versions, m_respawned)) {
-        m_out.push_back(std::move(out));
-    }
-    if (!own.empty()) {
-        publishInterest(ev, segments, own, now_ms);
-    }
-}
-
-void Room::keyframeSent(Player& player) {
-    // A session that skipped frames gets this keyframe: its next pose frame is a key frame.
-    player.subscriptions.restartPoses();
-    if (!player.has_interest) {
-        return;
-    }
-    // The keyframe holds the whole room: the next publish drops what is far.
-    player.interest.holdAll(avatarPositions());
-    std::vector<protocol::RocketId> rockets;
-    for (const world::RocketHandle h : m_sim->world().rockets()) {
-        rockets.push_back(m_sim->world().rocket(h)->id);
-    }
-    player.interest.holdRockets(rockets);
-    player.next_interest_s = 0.0;
-}
-
-std::vector<std::optional<glm::vec2>> Room::avatarPositions() const {
-    std::vector<std::optional<glm::vec2>> positions(m_avatar_by_id.size());
-    for (std::size_t id = 0; id < m_avatar_by_id.size(); ++id) {
-        if (const std::optional<motion::Placement> p = m_sim->placementOf(m_avatar_by_id[id])) {
-            positions[id] = p->position;
-        }
-    }
-    return positions;
-}
-
-void Room::publishInterest(const protocol::Events& events, const std::vector<TickSegment>& segments,
-                           const std::vector<std::pair<std::uint64_t, Player*>>& own,
-                           std::int64_t now_ms) {
-    constexpr double kInterestPeriodS = 0.25;
-    const world::World& w = m_sim->world();
-    const double now = w.time();
-    const VersionedTick tick = forVersion(events, segments, 6, m_respawned);
-    const InterestRules rules{m_scenario.stream.interest_m, m_scenario.stream.interest_m + 5.0,
-                              static_cast<std::size_t>(m_scenario.stream.interest_avatars),
-                              m_scenario.stream.interest_bytes_per_s};
-    std::optional<std::vector<std::optional<glm::vec2>>> positions;  // taken once, if due
-    for (const auto& [session, player] : own) {
-        InterestChange change;
-        if (now + 1e-9 >= player->next_interest_s) {
-            // Staggered by session, so that a crowd of clients spreads over the period.
-            player->next_interest_s =
-                now + kInterestPeriodS * (1.0 + static_cast<double>(session % 8) / 64.0);
-            if (!positions) {
-                positions = avatarPositions();
-            }
-            std::optional<glm::vec2> centre;
-            if (player->avatar) {
-                if (const auto p = m_sim->placementOf(*player->avatar)) {
-                    centre = p->position;
+    m_stream.publishTick(
+        m_sim->world(), std::move(ev), events, m_pending_segments, m_respawned, streamIds(),
+        [&](world::AvatarHandle h) { return pilotIdOf(h); },
+        [&](std::uint64_t session) -> std::optional<glm::vec2> {
+            const Player& player = m_players.at(session);
+            if (player.avatar) {
+                if (const auto p = m_sim->placementOf(*player.avatar)) {
+                    return p->position;
                 }
-            } else if (player->has_camera) {
-                centre = glm::vec2(player->camera_position.x, player->camera_position.z);
+            } else if (player.has_camera) {
+                return glm::vec2(player.camera_position.x, player.camera_position.z);
             }
-            change = player->interest.update(*positions, centre, rules, now);
-        }
-        std::vector<protocol::AvatarSpawned> entered_spawns;
-        std::vector<protocol::SegmentEvent> entered_segments;
-        for (const protocol::AvatarId id : change.entered) {
-            const Player* pilot = pilotOf(m_avatar_by_id[id]);
-            addAvatarState(w, m_avatar_by_id[id], id,
-                           pilot ? std::optional<protocol::PlayerId>(pilot->id) : std::nullopt,
-                           now_ms, entered_spawns, entered_segments);
-        }
-        const VersionedTick mine = forInterest(tick, player->interest, change, entered_spawns,
-                                               entered_segments, player->id);
-        for (RoomOutput& out : tickFrames(mine, session, player->version)) {
-            player->interest.sent(out.payload->size());
-            m_out.push_back(std::move(out));
-        }
-    }
+            return std::nullopt;
+        },
+        nowMs());
+    m_pending_segments.clear();
 }
 
 void Room::countRockets(const std::vector<world::WorldEvent>& events) {
@@ -786,25 +651,6 @@ void Room::countRockets(const std::vector<world::WorldEvent>& events) {
             if (m_metrics != nullptr) {
                 m_metrics->addRocketOutcome(outcome);
             }
-        }
-    }
-}
-
-void Room::sendTrees() {
-    const double now = m_sim->world().time();
-    for (auto& [session, player] : m_players) {
-        Subscriptions& sub = player.subscriptions;
-        if (!sub.treeDue(now)) {
-            continue;
-        }
-        if (sub.treeAvatar() >= m_avatar_by_id.size()) {
-            sub.endTree();  // the avatar is gone with a reset: the subscription ends
-            continue;
-        }
-        if (const planner::MotionTree* tree = m_sim->tree(m_avatar_by_id[sub.treeAvatar()])) {
-            toSession(session, protocol::encode(protocol::ServerMessage(
-                                   treeMessage(*tree, sub.treeAvatar(), sub.treeMaxNodes(), nowMs(),
-                                               m_sim->lastProfile().nodes_per_avatar))));
         }
     }
 }
@@ -879,27 +725,6 @@ void Room::wanderPhase() {
     }
 }
 
-void Room::sendPoses() {
-    std::optional<SampledPoses> sampled;  // each avatar sampled once, for every session due
-    for (auto& [session, player] : m_players) {
-        Subscriptions& sub = player.subscriptions;
-        if (!sub.posesDue(m_sim->world().time())) {
-            continue;
-        }
-        if (!sampled) {
-            sampled.emplace(m_library, m_sim->world(), m_avatar_by_id, m_scene.bounds(),
-                            static_cast<std::uint32_t>(nowMs()));
-        }
-        RoomOutput out;
-        out.session = session;
-        out.payload = std::make_shared<const std::string>(
-            sub.encodePoses(sampled->snapshot(sub.poseAvatars()), player.version));
-        out.binary = true;
-        out.droppable = true;
-        m_out.push_back(std::move(out));
-    }
-}
-
 void Room::tickOnce() {
     std::vector<RoomInput> inputs;
     {
@@ -939,10 +764,9 @@ void Room::tickOnce() {
     const auto publish_start = std::chrono::steady_clock::now();
     gamePhase();
     publish();
-    sendTrees();
-    sendPoses();
-    std::vector<RoomOutput> out;
-    out.swap(m_out);
+    m_stream.sendTrees(*m_sim, streamIds(), nowMs());
+    m_stream.sendPoses(m_sim->world(), streamIds(), nowMs());
+    std::vector<RoomOutput> out = m_stream.take();
     if (!out.empty()) {
         m_deliver(std::move(out));
     }

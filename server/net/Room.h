@@ -4,8 +4,8 @@
 #include "net/LatencyHistogram.h"
 #include "net/RoomGame.h"
 #include "net/RoomInput.h"
+#include "net/RoomStream.h"
 #include "net/Stream.h"
-#include "net/Subscriptions.h"
 #include "protocol/ProtocolVersion.h"
 #include "protocol/ServerMessages.h"
 #include "sim/CrossingGroups.h"
@@ -123,19 +123,12 @@ class Room {
     struct Player {
         protocol::PlayerId id = 0;
         protocol::Role role = protocol::Role::Spectator;
-        int version = protocol::kProtocolVersion;  // the protocol version it speaks
         std::string name;
         std::optional<world::AvatarHandle> avatar;  // pilot
         bool has_camera = false;
         glm::vec3 camera_position{0.0f};
         glm::vec3 camera_view{0.0f, 0.0f, 1.0f};
         double last_fire_s = -1e30;
-        Subscriptions subscriptions;  // sampled poses, the debug tree
-        /// A pilot or shooter of protocol 6 gets its own stream, of the avatars of its interest
-        /// (protocol/README.md, "Interest"), taken again at next_interest_s.
-        bool has_interest = false;
-        Interest interest;
-        double next_interest_s = 0.0;
     };
 
     void build();
@@ -165,30 +158,19 @@ class Room {
     /// The game's phase, after the simulation's tick: the tick's hits score and knock avatars
     /// out, the knocked-out ones due stand again at their spawn, a round may turn.
     void gamePhase();
+    /// The tick's stream (RoomStream::publishTick): the phases' events, the world's segments
+    /// and rockets.
     void publish();
-    /// The tick's stream for each player with an interest (`own`): version 6's tick filtered
-    /// to the avatars it holds, with those that entered or left its interest.
-    void publishInterest(const protocol::Events& events, const std::vector<TickSegment>& segments,
-                         const std::vector<std::pair<std::uint64_t, Player*>>& own,
-                         std::int64_t now_ms);
-    /// A keyframe goes to the player: its interest (if it has one) holds the whole room again.
-    void keyframeSent(Player& player);
-    /// Where every avatar stands now, by protocol id (none for an id without an avatar).
-    std::vector<std::optional<glm::vec2>> avatarPositions() const;
-    void sendTrees();
-    void sendPoses();
     protocol::Keyframe keyframe() const;
-    /// Asks for a keyframe for one session, sent at the end of the tick's inputs
-    /// (flushKeyframes); `joined`: its first frame makes it a room member.
-    void sendKeyframe(std::uint64_t session, int version, bool joined);
-    /// Sends the keyframes asked for this tick, each version built once for all of them.
+    /// Sends the keyframes asked for this tick (RoomStream::flushKeyframes).
     void flushKeyframes();
     /// The ids the stream gives the room's avatars.
     StreamIds streamIds() const;
+    /// The id of the player piloting the avatar, if any.
+    std::optional<protocol::PlayerId> pilotIdOf(world::AvatarHandle avatar) const;
     /// The summary's and the metrics' counts of the tick's rocket launches and ends.
     void countRockets(const std::vector<world::WorldEvent>& events);
     std::int64_t nowMs() const;
-    void toSession(std::uint64_t session, std::string payload, bool binary = false);
     void run();
 
     std::string m_name;
@@ -225,13 +207,7 @@ class Room {
     std::vector<double> m_wander_next_s;  // by AvatarId: when its command changes next
     protocol::Events m_pending;           // this tick's joined/left/spawned/health
     std::vector<protocol::AvatarId> m_pending_segments;  // spawned this tick: first segments
-    struct KeyframeDue {
-        std::uint64_t session = 0;
-        int version = 0;
-        bool joined = false;  ///< its first frame marks the session joined
-    };
-    std::vector<KeyframeDue> m_keyframes_due;  // asked for in this tick's inputs
-    std::vector<RoomOutput> m_out;
+    RoomStream m_stream;                      // what the sessions are sent, queued for delivery
     std::optional<std::uint64_t> m_reset_by;  // the session whose op_reset waits for the tick's end
 
     std::mutex m_inbox_mutex;

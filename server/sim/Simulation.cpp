@@ -293,12 +293,7 @@ const planner::MotionTree* Simulation::tree(world::AvatarHandle avatar) const {
 }
 
 std::optional<motion::Placement> Simulation::placementOf(world::AvatarHandle avatar) const {
-    const std::optional<world::MotionSample> sample = m_world.sampleMotion(avatar, m_world.time());
-    if (!sample) {
-        return std::nullopt;
-    }
-    const motion::Clip& clip = m_library.clip(sample->segment.clip);
-    return sample->segment.placement.compose(clip.ground[static_cast<std::size_t>(sample->frame)]);
+    return m_world.groundAt(avatar, m_world.time());
 }
 
 const AvatarStats* Simulation::stats(world::AvatarHandle avatar) const {

@@ -177,6 +177,15 @@ std::optional<MotionSample> World::sampleMotion(AvatarHandle handle, double t_s)
     return out;
 }
 
+std::optional<motion::Placement> World::groundAt(AvatarHandle handle, double t_s) const {
+    const std::optional<MotionSample> sample = sampleMotion(handle, t_s);
+    if (!sample) {
+        return std::nullopt;
+    }
+    const motion::Clip& clip = m_library.clip(sample->segment.clip);
+    return sample->segment.placement.compose(clip.ground[static_cast<std::size_t>(sample->frame)]);
+}
+
 bool World::motionDuring(AvatarHandle handle, double t0_s, double t1_s,
                          std::vector<motion::MotionSegment>& out) const {
     return forEachSegmentDuring(handle, t0_s, t1_s,

@@ -95,6 +95,9 @@ class World {
     /// Where the avatar's committed motion has it at time t_s; past the queue, the last clip
     /// is assumed to play again and again ("keeps playing what it plays").
     std::optional<MotionSample> sampleMotion(AvatarHandle avatar, double t_s) const;
+    /// Where the avatar stands at time t_s: the ground of the frame it plays then (see
+    /// sampleMotion), placed; nullopt when stale.
+    std::optional<motion::Placement> groundAt(AvatarHandle avatar, double t_s) const;
     /// The segments of the avatar's committed motion that play over [t0_s, t1_s], in time
     /// order, appended to `out`: the one playing at t0_s, then each starting by t1_s (past the
     /// queue, the last clip again, as sampleMotion predicts it); false when stale.

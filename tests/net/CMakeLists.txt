@@ -44,5 +44,5 @@ set_tests_properties(deploy.agones_manifests_refuse_bad PROPERTIES
 # In-process pieces of the server.
 feint_unit_tests(feint_net_unit_tests SOURCES LatencyHistogramTest.cpp RoomGameTest.cpp
                  InterestTest.cpp SampledPosesTest.cpp SlowConsumerTest.cpp StreamSplitTest.cpp
-                 SubscriptionsTest.cpp
+                 SubscriptionsTest.cpp RoomStreamTest.cpp
                  LIBS feint::net feint_world_test_support)
