@@ -218,6 +218,8 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     a->down = true;
+    a->prepared.clear();
+    retakeRestarted(*a);
     if (latest && !clear) {
         ++m_crowded_knockouts;
     }
@@ -225,7 +227,6 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         m_down_slots.resize(avatar.index + 1, 0);
     }
     m_down_slots[avatar.index] = 1;
-    a->prepared.clear();
     a->loop.reset();
     m_moved.push_back(avatar);  // the neighbours' trees look again
     for (world::WorldEvent& e : m_world.drainEvents()) {
@@ -246,6 +247,7 @@ bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& pl
         m_down_slots[avatar.index] = 0;
     }
     a->prepared.clear();
+    retakeRestarted(*a);
     a->loop.reset();
     a->health.reset();
     a->accrued_nodes = 0.0;
@@ -257,6 +259,14 @@ bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& pl
         m_events.push_back(std::move(e));
     }
     return true;
+}
+
+void Simulation::retakeRestarted(const Agent& a) {
+    const std::size_t hint = static_cast<std::size_t>(&a - m_agents.data());
+    if (const std::optional<std::size_t> i = m_forecast.indexOf(a.handle, hint);
+        i && m_stops != nullptr) {
+        m_forecast.retakeRestarted(*i, m_world);
+    }
 }
 
 bool Simulation::knockedOut(world::AvatarHandle avatar) const {
@@ -467,6 +477,9 @@ void Simulation::reserve(std::size_t i, std::size_t first, const std::vector<std
         m_forecast.retake(i, m_world, &a.prepared);
     } else if (!taken) {
         m_forecast.retake(i, m_world, &a.prepared);
+    }
+    if (!taken) {
+        m_forecast.refreshReach();  // a late commit (the world phase's): none follows
     }
     m_moved.push_back(a.handle);
 }

@@ -150,6 +150,9 @@ class Simulation {
         world::AvatarHandle target;
     };
 
+    /// The forecast takes the avatar's window again after a knockout or a respawn started its
+    /// motion over (AvatarForecast::retakeRestarted).
+    void retakeRestarted(const Agent& a);
     void worldPhase();
     void planPhase();
     /// body(i) for every i in [0, n): on the worker pool when there is one, else in turn.

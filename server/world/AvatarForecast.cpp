@@ -48,6 +48,7 @@ void AvatarForecast::build(const World& world, const std::vector<AvatarHandle>& 
     };
     forEachIndex(each, avatars.size(), one);
     m_taken = static_cast<std::size_t>(std::count(stale.begin(), stale.end(), 1));
+    m_restarted.clear();  // the grid has them where they stand now
     m_reach_m = 0.0f;
     for (const float r : m_strays) {
         m_reach_m = std::max(m_reach_m, r);
@@ -58,6 +59,14 @@ void AvatarForecast::retake(std::size_t i, const World& world, const std::vector
     std::vector<motion::MotionSegment> scratch;
     take(i, world, m_avatars[i], planned, scratch);
     m_strays[i] = strays(i);
+}
+
+void AvatarForecast::retakeRestarted(std::size_t i, const World& world) {
+    retake(i, world, nullptr);
+    refreshReach();
+    if (std::find(m_restarted.begin(), m_restarted.end(), i) == m_restarted.end()) {
+        m_restarted.push_back(i);
+    }
 }
 
 void AvatarForecast::refreshReach() {
@@ -274,16 +283,21 @@ std::optional<double> AvatarForecast::firstContact(const AvatarGrid& grid, std::
     const glm::vec2 center{0.5f * (all.min.x + all.max.x), 0.5f * (all.min.z + all.max.z)};
     const glm::vec2 half{0.5f * (all.max.x - all.min.x), 0.5f * (all.max.z - all.min.z)};
     std::vector<std::size_t> near;
-    grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + m_reach_m, [&](std::size_t i) {
+    const auto consider = [&](std::size_t i) {
         if (i != self && i < m_windows.size() && m_windows[i].pieces > 0 &&
             m_windows[i].box.overlaps(all) && (only == nullptr || (*only)[i] != 0)) {
             near.push_back(i);
         }
-    });
+    };
+    grid.forEachNear(center, std::sqrt(glm::dot(half, half)) + m_reach_m, consider);
+    for (const std::size_t i : m_restarted) {
+        consider(i);  // perhaps far from where the grid has it
+    }
     if (near.empty()) {
         return std::nullopt;
     }
     std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
     // When this motion rests (its last clip) and a neighbour does, with boxes that do not meet,
     // nothing after both rest can meet: the neighbour is done with from then on.
     const motion::MotionSegment& last = motion.back();

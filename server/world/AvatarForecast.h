@@ -71,6 +71,12 @@ class AvatarForecast {
     void retake(std::size_t i, const World& world, const std::vector<int>* planned);
     /// reach() again, after retakes.
     void refreshReach();
+    /// Takes avatar i's window again after the world started its motion over outside a commit
+    /// since the last build (a knockout, a respawn), with reach() again. The grid firstContact
+    /// is given still has the avatar where it stood, so until the next build the avatar is a
+    /// neighbour of every motion checked, wherever it stands now: the knockouts and respawns of
+    /// one moment, and the commits before the next build, see each other's.
+    void retakeRestarted(std::size_t i, const World& world);
 
     /// Avatar `avatar`'s index (as built), looked for from `hint` on; nullopt when absent.
     std::optional<std::size_t> indexOf(AvatarHandle avatar, std::size_t hint = 0) const;
@@ -163,6 +169,7 @@ class AvatarForecast {
     std::vector<motion::Aabb> m_slots;  ///< avatar i's span boxes: [i * kSlots, (i + 1) * kSlots)
     std::vector<float> m_strays;        ///< strays(i), by avatar
     std::vector<std::uint8_t> m_stale;  ///< build()'s scratch: avatar i is taken again
+    std::vector<std::size_t> m_restarted;  ///< retakeRestarted's avatars since the last build
 };
 
 }  // namespace feint::world

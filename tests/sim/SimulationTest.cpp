@@ -197,3 +197,68 @@ TEST_CASE("Simulation: a knockout with a neighbour every way it could fall is co
     REQUIRE(run.sim.knockOut(down, clipNamed("Collapse")));
     CHECK(run.sim.crowdedKnockouts() == 1);
 }
+
+TEST_CASE("Simulation: avatars knocked out in the same moment fall clear of each other's fall") {
+    // Face to face 2.5 m apart: each alone could fall forward, clear of the other standing, but
+    // the two falls forward would meet. The second knockout sees the first's fall (before it
+    // did, the two lay inside each other for 272 avatar-ticks).
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    settings.planner.avoid_avatars = true;
+    settings.count_overlaps = true;
+    test::SceneRun run("open_field", settings);
+    motion::Placement first = run.scene.spawnPoints().front().placement;
+    first.yaw = 0.0f;  // faces +Z
+    motion::Placement second = first;
+    second.position.y += 2.5f;
+    second.yaw = 3.14159265f;  // faces the first
+    const world::AvatarHandle a = *run.sim.addAvatar(first);
+    const world::AvatarHandle b = *run.sim.addAvatar(second);
+    for (int t = 0; t < 6; ++t) {
+        run.sim.tick();
+    }
+    const int collapse = clipNamed("Collapse");
+    const motion::Placement b_at = *run.sim.placementOf(b);
+    REQUIRE(run.sim.knockOut(a, collapse));
+    const motion::MotionSegment a_fall = run.sim.world().avatar(a)->segments.back();
+    REQUIRE(run.sim.knockOut(b, collapse));
+    const motion::MotionSegment& b_fall = run.sim.world().avatar(b)->segments.back();
+    // The first fell forward (nothing in its way); the second not onto it.
+    CHECK(std::abs(motion::wrapAngle(a_fall.placement.yaw - first.yaw)) < 0.05f);
+    CHECK(std::abs(motion::wrapAngle(b_fall.placement.yaw - b_at.yaw)) > 0.5f);
+    std::int64_t overlaps = 0;
+    while (run.sim.world().time() < 3.0) {
+        run.sim.tick();
+        overlaps += run.sim.lastProfile().overlap_ticks;
+    }
+    CHECK(overlaps == 0);
+    CHECK(run.sim.crowdedKnockouts() == 0);
+}
+
+TEST_CASE(
+    "Simulation: a respawn sees the respawns of the same moment: two never stand up in "
+    "one place") {
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    settings.planner.avoid_avatars = true;
+    test::SceneRun run("open_field", settings);
+    motion::Placement spawn = run.scene.spawnPoints().front().placement;
+    motion::Placement left = spawn;
+    left.position.x -= 4.0f;
+    motion::Placement right = spawn;
+    right.position.x += 4.0f;
+    const world::AvatarHandle a = *run.sim.addAvatar(left);
+    const world::AvatarHandle b = *run.sim.addAvatar(right);
+    for (int t = 0; t < 6; ++t) {
+        run.sim.tick();
+    }
+    const int stand = clipNamed("Stand");
+    REQUIRE(run.sim.placeIsClear(a, spawn, stand));
+    REQUIRE(run.sim.placeIsClear(b, spawn, stand));
+    REQUIRE(run.sim.respawn(a, spawn, stand));
+    // Between two builds of the forecast, the first now stands where it did not before.
+    CHECK_FALSE(run.sim.placeIsClear(b, spawn, stand));
+    motion::Placement beside = spawn;
+    beside.position.x += 2.0f;
+    CHECK(run.sim.placeIsClear(b, beside, stand));
+}
