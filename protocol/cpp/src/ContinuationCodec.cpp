@@ -1,6 +1,7 @@
 #include "protocol/ContinuationCodec.h"
 
 #include "ByteOrder.h"
+#include "FrameHeader.h"
 #include "Varint.h"
 
 #include <nlohmann/json.hpp>
@@ -13,8 +14,14 @@ namespace {
 using varint::unzigzag;
 using varint::zigzag;
 
-constexpr std::uint8_t kMagic = 0x46;  // 'F'
-constexpr std::uint8_t kKindContinuations = 0x02;
+constexpr binary::HeaderRules kContinuationRules{
+    binary::kKindContinuations,
+    static_cast<std::uint8_t>(kContinuationFrameVersion),
+    0,
+    kContinuationHeaderBytes + 1,
+    "shorter than the continuation header",
+    "not a continuation frame",
+    "continuation frame of another format version"};
 constexpr std::uint32_t kMaxClip = 65535;
 constexpr std::uint32_t kMaxAvatar = 65535;
 constexpr std::int64_t kMaxOffsetMs = 600000;
@@ -32,11 +39,8 @@ ProtocolError error(std::string code, std::string message, std::string field) {
 std::string encodeContinuations(const ContinuationFrame& frame) {
     std::string out;
     out.reserve(kContinuationHeaderBytes + 5 + 4 * frame.continuations.size());
-    out.push_back(static_cast<char>(kMagic));
-    out.push_back(static_cast<char>(kKindContinuations));
-    out.push_back(static_cast<char>(kContinuationFrameVersion));
-    out.push_back(0);
-    bytes::putU32(out, frame.time_ms);
+    binary::putHeader(out, binary::kKindContinuations,
+                      static_cast<std::uint8_t>(kContinuationFrameVersion), 0, frame.time_ms);
     varint::put(out, static_cast<std::uint32_t>(frame.continuations.size()));
     std::uint32_t avatar = 0;
     for (const SegmentContinuation& c : frame.continuations) {
@@ -49,37 +53,19 @@ std::string encodeContinuations(const ContinuationFrame& frame) {
 }
 
 int binaryFrameKind(std::string_view in) {
-    if (in.size() < 2 || static_cast<std::uint8_t>(in[0]) != kMagic) {
+    if (in.size() < 2 || static_cast<std::uint8_t>(in[0]) != binary::kMagic) {
         return -1;
     }
     return static_cast<std::uint8_t>(in[1]);
 }
 
 ContinuationDecodeResult decodeContinuations(std::string_view in, const DecodeLimits& limits) {
-    if (in.size() > limits.max_frame_bytes) {
-        return error("frame_too_large",
-                     "frame of " + std::to_string(in.size()) + " bytes exceeds " +
-                         std::to_string(limits.max_frame_bytes),
-                     "");
-    }
-    if (in.size() < kContinuationHeaderBytes + 1) {
-        return error("bad_binary", "shorter than the continuation header", "");
-    }
-    if (static_cast<std::uint8_t>(in[0]) != kMagic) {
-        return error("bad_binary", "not a Feint binary frame", "/magic");
-    }
-    if (static_cast<std::uint8_t>(in[1]) != kKindContinuations) {
-        return error("bad_binary", "not a continuation frame", "/kind");
-    }
-    if (static_cast<std::uint8_t>(in[2]) != kContinuationFrameVersion) {
-        return error("unsupported_version", "continuation frame of another format version",
-                     "/version");
-    }
-    if (in[3] != 0) {
-        return error("bad_value", "flags must be 0", "/flags");
+    if (const std::optional<ProtocolError> refused =
+            binary::checkHeader(in, limits, kContinuationRules)) {
+        return *refused;
     }
     ContinuationFrame frame;
-    frame.time_ms = bytes::getU32(in, 4);
+    frame.time_ms = binary::timeOf(in);
     std::size_t at = kContinuationHeaderBytes;
     std::uint32_t count = 0;
     if (!varint::get(in, at, count)) {

@@ -3,6 +3,7 @@
 #include "protocol/ProtocolVersion.h"
 
 #include "ByteOrder.h"
+#include "FrameHeader.h"
 
 #include <nlohmann/json.hpp>
 
@@ -14,8 +15,13 @@
 namespace feint::protocol {
 namespace {
 
-constexpr std::uint8_t kMagic = 0x46;  // 'F'
-constexpr std::uint8_t kKindPose = 0x01;
+constexpr binary::HeaderRules kPoseRules{binary::kKindPose,
+                                         static_cast<std::uint8_t>(kPoseFrameVersion),
+                                         0,
+                                         kPoseHeaderBytes,
+                                         "shorter than the pose header",
+                                         "not a pose snapshot",
+                                         "pose frame of another protocol version"};
 constexpr double kSqrt2 = 1.4142135623730951;
 constexpr std::uint32_t kComponentMax = 1022;  // 1023 levels: 511 is exactly zero
 constexpr double kRootLevels = 65535.0;
@@ -53,29 +59,11 @@ std::string path(std::size_t avatar, const char* field) {
 }
 
 PoseDecodeResult decode(std::string_view in, const DecodeLimits& limits) {
-    if (in.size() > limits.max_frame_bytes) {
-        return ProtocolError{"frame_too_large",
-                             "frame of " + std::to_string(in.size()) + " bytes exceeds " +
-                                 std::to_string(limits.max_frame_bytes),
-                             ""};
+    if (const std::optional<ProtocolError> refused = binary::checkHeader(in, limits, kPoseRules)) {
+        return *refused;
     }
-    if (in.size() < kPoseHeaderBytes) {
-        return ProtocolError{"bad_binary", "shorter than the pose header", ""};
-    }
-    if (static_cast<std::uint8_t>(in[0]) != kMagic) {
-        return ProtocolError{"bad_binary", "not a Feint binary frame", "/magic"};
-    }
-    if (static_cast<std::uint8_t>(in[1]) != kKindPose) {
-        return ProtocolError{"bad_binary", "not a pose snapshot", "/kind"};
-    }
-    if (static_cast<std::uint8_t>(in[2]) != kPoseFrameVersion) {
-        return ProtocolError{"unsupported_version", "pose frame of another protocol version",
-                             "/version"};
-    }
-    if (in[3] != 0)
-        return ProtocolError{"bad_value", "flags must be 0", "/flags"};
     PoseSnapshot snapshot;
-    snapshot.time_ms = getU32(in, 4);
+    snapshot.time_ms = binary::timeOf(in);
     for (int axis = 0; axis < 3; ++axis) {
         snapshot.bounds_min_m[axis] = getF32(in, 8 + 4 * static_cast<std::size_t>(axis));
         snapshot.bounds_max_m[axis] = getF32(in, 20 + 4 * static_cast<std::size_t>(axis));
@@ -184,11 +172,8 @@ std::string encodePoseSnapshot(const PoseSnapshot& snapshot) {
     std::string out;
     const std::size_t count = std::min<std::size_t>(snapshot.avatars.size(), 65535);
     out.reserve(kPoseHeaderBytes + count * kPoseAvatarBytes);
-    out.push_back(static_cast<char>(kMagic));
-    out.push_back(static_cast<char>(kKindPose));
-    out.push_back(static_cast<char>(kPoseFrameVersion));
-    out.push_back(0);
-    putU32(out, snapshot.time_ms);
+    binary::putHeader(out, binary::kKindPose, static_cast<std::uint8_t>(kPoseFrameVersion), 0,
+                      snapshot.time_ms);
     for (int axis = 0; axis < 3; ++axis)
         putF32(out, snapshot.bounds_min_m[axis]);
     for (int axis = 0; axis < 3; ++axis)

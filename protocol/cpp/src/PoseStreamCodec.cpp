@@ -2,6 +2,7 @@
 
 #include "BitStream.h"
 #include "ByteOrder.h"
+#include "FrameHeader.h"
 #include "Varint.h"
 
 #include <nlohmann/json.hpp>
@@ -13,10 +14,16 @@
 namespace feint::protocol {
 namespace {
 
-constexpr std::uint8_t kMagic = 0x46;  // 'F'
-constexpr std::uint8_t kKindPose = 0x01;
 constexpr std::uint8_t kFlagKey = 0x01;
-constexpr std::size_t kFixedHeaderBytes = 8;  // magic, kind, format, flags, time
+constexpr binary::HeaderRules kPoseStreamRules{
+    binary::kKindPose,
+    static_cast<std::uint8_t>(kPoseStreamFrameVersion),
+    kFlagKey,
+    binary::kHeaderBytes + 2,  // a seq and a count at least
+    "shorter than the pose header",
+    "not a pose snapshot",
+    "pose frame of another format",
+    "flags other than key must be 0"};
 constexpr std::uint32_t kMaxAvatars = 65536;
 constexpr std::uint32_t kMaxExtrapolationMs = 60000;
 constexpr int kRootBits = 24;
@@ -100,32 +107,15 @@ const char* predictionName(PosePrediction p) {
 
 PoseStreamDecodeResult decodeFrame(std::string_view in, const DecodeLimits& limits,
                                    const PoseHistory& held, PoseHistory& next) {
-    if (in.size() > limits.max_frame_bytes) {
-        return refused("frame_too_large",
-                       "frame of " + std::to_string(in.size()) + " bytes exceeds " +
-                           std::to_string(limits.max_frame_bytes),
-                       "");
+    if (const std::optional<ProtocolError> header =
+            binary::checkHeader(in, limits, kPoseStreamRules)) {
+        return *header;
     }
-    if (in.size() < kFixedHeaderBytes + 2) {
-        return refused("bad_binary", "shorter than the pose header", "");
-    }
-    if (static_cast<std::uint8_t>(in[0]) != kMagic) {
-        return refused("bad_binary", "not a Feint binary frame", "/magic");
-    }
-    if (static_cast<std::uint8_t>(in[1]) != kKindPose) {
-        return refused("bad_binary", "not a pose snapshot", "/kind");
-    }
-    if (static_cast<std::uint8_t>(in[2]) != kPoseStreamFrameVersion) {
-        return refused("unsupported_version", "pose frame of another format", "/version");
-    }
-    const auto flags = static_cast<std::uint8_t>(in[3]);
-    if ((flags & ~kFlagKey) != 0) {
-        return refused("bad_value", "flags other than key must be 0", "/flags");
-    }
+    const std::uint8_t flags = binary::flagsOf(in);
     PoseStreamFrame frame;
     frame.key = (flags & kFlagKey) != 0;
-    frame.time_ms = bytes::getU32(in, 4);
-    std::size_t at = kFixedHeaderBytes;
+    frame.time_ms = binary::timeOf(in);
+    std::size_t at = binary::kHeaderBytes;
     std::uint32_t count = 0;
     if (!varint::get(in, at, frame.seq)) {
         return refused("bad_binary", "seq is not a varint", "/seq");
@@ -379,11 +369,8 @@ std::string PoseStreamEncoder::encode(
     frame.avatars.reserve(avatars.size());
     std::string out;
     out.reserve(16 + avatars.size() * 32);
-    out.push_back(static_cast<char>(kMagic));
-    out.push_back(static_cast<char>(kKindPose));
-    out.push_back(static_cast<char>(kPoseStreamFrameVersion));
-    out.push_back(static_cast<char>(frame.key ? kFlagKey : 0));
-    bytes::putU32(out, time_ms);
+    binary::putHeader(out, binary::kKindPose, static_cast<std::uint8_t>(kPoseStreamFrameVersion),
+                      frame.key ? kFlagKey : 0, time_ms);
     varint::put(out, frame.seq);
     varint::put(out, static_cast<std::uint32_t>(avatars.size()));
     bits::BitWriter w(out);

@@ -2,6 +2,7 @@
 
 #include "ByteOrder.h"
 #include "FieldRules.h"
+#include "FrameHeader.h"
 #include "Varint.h"
 #include "protocol/JsonCodec.h"
 
@@ -24,8 +25,13 @@ using detail::kMaxSpeedMmps;
 using detail::kMaxU32;
 using detail::kMetres;
 
-constexpr std::uint8_t kMagic = 0x46;  // 'F'
-constexpr std::uint8_t kKindRockets = 0x03;
+constexpr binary::HeaderRules kRocketRules{binary::kKindRockets,
+                                           static_cast<std::uint8_t>(kRocketFrameVersion),
+                                           0,
+                                           kRocketHeaderBytes + 3,
+                                           "shorter than the rocket events header",
+                                           "not a rocket events frame",
+                                           "rocket events frame of another format version"};
 constexpr std::uint32_t kMaxPart = 15;
 // The fewest bytes a record takes: a frame's count beyond what is left cannot be right.
 constexpr std::size_t kMinLaunchBytes = 9;
@@ -185,11 +191,8 @@ std::string encodeRockets(const RocketFrame& frame) {
     std::string out;
     out.reserve(kRocketHeaderBytes + 3 + 24 * frame.launched.size() + 16 * frame.ended.size() +
                 4 * frame.health.size());
-    out.push_back(static_cast<char>(kMagic));
-    out.push_back(static_cast<char>(kKindRockets));
-    out.push_back(static_cast<char>(kRocketFrameVersion));
-    out.push_back(0);
-    bytes::putU32(out, frame.time_ms);
+    binary::putHeader(out, binary::kKindRockets, static_cast<std::uint8_t>(kRocketFrameVersion), 0,
+                      frame.time_ms);
     varint::put(out, static_cast<std::uint32_t>(frame.launched.size()));
     RocketId rocket = 0;
     for (const RocketLaunched& l : frame.launched) {
@@ -227,30 +230,12 @@ std::string encodeRockets(const RocketFrame& frame) {
 }
 
 RocketDecodeResult decodeRockets(std::string_view in, const DecodeLimits& limits) {
-    if (in.size() > limits.max_frame_bytes) {
-        return error("frame_too_large",
-                     "frame of " + std::to_string(in.size()) + " bytes exceeds " +
-                         std::to_string(limits.max_frame_bytes),
-                     "");
-    }
-    if (in.size() < kRocketHeaderBytes + 3) {
-        return error("bad_binary", "shorter than the rocket events header", "");
-    }
-    if (static_cast<std::uint8_t>(in[0]) != kMagic) {
-        return error("bad_binary", "not a Feint binary frame", "/magic");
-    }
-    if (static_cast<std::uint8_t>(in[1]) != kKindRockets) {
-        return error("bad_binary", "not a rocket events frame", "/kind");
-    }
-    if (static_cast<std::uint8_t>(in[2]) != kRocketFrameVersion) {
-        return error("unsupported_version", "rocket events frame of another format version",
-                     "/version");
-    }
-    if (in[3] != 0) {
-        return error("bad_value", "flags must be 0", "/flags");
+    if (const std::optional<ProtocolError> refused =
+            binary::checkHeader(in, limits, kRocketRules)) {
+        return *refused;
     }
     RocketFrame frame;
-    frame.time_ms = bytes::getU32(in, 4);
+    frame.time_ms = binary::timeOf(in);
     Reader r(in);
     const char* const kRocketOrder = "rockets must be in increasing order";
 
