@@ -2,6 +2,7 @@
 // and decode, with the same layout and validation, in the same order, as the C++ codec
 // (protocol/cpp/src/ContinuationCodec.cpp).
 
+import { MAGIC, headerRefusal, pushHeader } from './frameHeader.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
 /** The kind byte (offset 1) of each Feint binary frame. */
@@ -9,13 +10,20 @@ export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2, ROCKET
 
 /** Bytes of a continuation frame's fixed header (magic, kind, format, flags, time). */
 export const CONTINUATION_HEADER_BYTES = 8;
-const MAGIC = 0x46;
 const VERSION = 1;
 const MAX_CLIP = 65535;
 const MAX_AVATAR = 65535;
 const MAX_OFFSET_MS = 600000;
 
 const error = (code, message, field) => ({ ok: false, error: { code, message, field } });
+const HEADER_RULES = {
+  kind: BinaryFrameKind.CONTINUATIONS,
+  format: VERSION,
+  minBytes: CONTINUATION_HEADER_BYTES + 1,
+  tooShort: 'shorter than the continuation header',
+  otherKind: 'not a continuation frame',
+  otherFormat: 'continuation frame of another format version',
+};
 const path = (i, field) => `/continuations/${i}/${field}`;
 
 /**
@@ -35,18 +43,8 @@ export function binaryFrameKind(data) {
  */
 export function decodeContinuations(data, maxFrameBytes = 1 << 20) {
   const bytes = asBytes(data);
-  if (bytes.length > maxFrameBytes) {
-    return error('frame_too_large', `frame of ${bytes.length} bytes exceeds ${maxFrameBytes}`, '');
-  }
-  if (bytes.length < CONTINUATION_HEADER_BYTES + 1) {
-    return error('bad_binary', 'shorter than the continuation header', '');
-  }
-  if (bytes[0] !== MAGIC) return error('bad_binary', 'not a Feint binary frame', '/magic');
-  if (bytes[1] !== BinaryFrameKind.CONTINUATIONS) return error('bad_binary', 'not a continuation frame', '/kind');
-  if (bytes[2] !== VERSION) {
-    return error('unsupported_version', 'continuation frame of another format version', '/version');
-  }
-  if (bytes[3] !== 0) return error('bad_value', 'flags must be 0', '/flags');
+  const refused = headerRefusal(bytes, maxFrameBytes, HEADER_RULES);
+  if (refused) return { ok: false, error: refused };
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const frame = { time_ms: view.getUint32(4, true), continuations: [] };
   const reader = { at: CONTINUATION_HEADER_BYTES };
@@ -88,9 +86,8 @@ export function decodeContinuations(data, maxFrameBytes = 1 << 20) {
  * gives them.
  */
 export function encodeContinuations(frame) {
-  const out = [MAGIC, BinaryFrameKind.CONTINUATIONS, VERSION, 0];
-  const time = frame.time_ms >>> 0;
-  for (let i = 0; i < 4; ++i) out.push((time >>> (8 * i)) & 0xff);
+  const out = [];
+  pushHeader(out, BinaryFrameKind.CONTINUATIONS, VERSION, 0, frame.time_ms);
   writeVarint(out, frame.continuations.length);
   let avatar = 0;
   for (const c of frame.continuations) {

@@ -1,13 +1,21 @@
 // Binary sampled-pose frames (protocol/README.md, "Sampled poses"): encode and decode, with the
 // same layout, quantization and validation as the C++ codec (protocol/cpp/src/PoseCodec.cpp).
 
+import { MAGIC, headerRefusal } from './frameHeader.js';
 import { PART_NAMES } from './messages.js';
 
 export const POSE_HEADER_BYTES = 34;
 export const POSE_AVATAR_BYTES = 72;
-const MAGIC = 0x46;
 const KIND_POSE = 0x01;
 const VERSION = 1;
+const HEADER_RULES = {
+  kind: KIND_POSE,
+  format: VERSION,
+  minBytes: POSE_HEADER_BYTES,
+  tooShort: 'shorter than the pose header',
+  otherKind: 'not a pose snapshot',
+  otherFormat: 'pose frame of another protocol version',
+};
 const SQRT2 = 1.4142135623730951;
 const COMPONENT_MAX = 1022;
 const ROOT_LEVELS = 65535;
@@ -67,16 +75,8 @@ export function decodePoseSnapshot(data, maxFrameBytes = 1 << 20) {
   const bytes = data instanceof ArrayBuffer ? new Uint8Array(data)
     : new Uint8Array(data.buffer, data.byteOffset, data.byteLength);
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
-  if (bytes.length > maxFrameBytes) {
-    return error('frame_too_large', `frame of ${bytes.length} bytes exceeds ${maxFrameBytes}`, '');
-  }
-  if (bytes.length < POSE_HEADER_BYTES) return error('bad_binary', 'shorter than the pose header', '');
-  if (bytes[0] !== MAGIC) return error('bad_binary', 'not a Feint binary frame', '/magic');
-  if (bytes[1] !== KIND_POSE) return error('bad_binary', 'not a pose snapshot', '/kind');
-  if (bytes[2] !== VERSION) {
-    return error('unsupported_version', 'pose frame of another protocol version', '/version');
-  }
-  if (bytes[3] !== 0) return error('bad_value', 'flags must be 0', '/flags');
+  const refused = headerRefusal(bytes, maxFrameBytes, HEADER_RULES);
+  if (refused) return { ok: false, error: refused };
   const snapshot = { time_ms: view.getUint32(4, true), bounds_min_m: [], bounds_max_m: [], avatars: [] };
   for (let axis = 0; axis < 3; ++axis) {
     const lo = view.getFloat32(8 + 4 * axis, true);

@@ -5,6 +5,7 @@
 // so that both write the same bytes and refuse the same frames.
 
 import { Failure, fail } from './failure.js';
+import { headerRefusal, pushHeader } from './frameHeader.js';
 import { PART_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
@@ -23,9 +24,18 @@ export const MAX_EXTRAPOLATION_MS = 60000;
 /** The predictions by their number on the wire. */
 export const PREDICTION_NAMES = Object.freeze(['none', 'hold', 'extrapolate']);
 
-const MAGIC = 0x46;
 const KIND_POSE = 0x01;
 const FLAG_KEY = 0x01;
+const HEADER_RULES = {
+  kind: KIND_POSE,
+  format: POSE_STREAM_FRAME_VERSION,
+  flags: FLAG_KEY,
+  minBytes: POSE_STREAM_HEADER_BYTES + 2, // a seq and a count at least
+  tooShort: 'shorter than the pose header',
+  otherKind: 'not a pose snapshot',
+  otherFormat: 'pose frame of another format',
+  otherFlags: 'flags other than key must be 0',
+};
 const PART_COUNT = PART_NAMES.length;
 const MAX_AVATAR = 65535;
 const NONE = 0;
@@ -329,9 +339,9 @@ const EMPTY = new PoseHistory();
  */
 export function encodePoseStreamFrame(frame, history) {
   const base = frame.key ? EMPTY : history;
-  const out = [MAGIC, KIND_POSE, POSE_STREAM_FRAME_VERSION, frame.key ? FLAG_KEY : 0];
   const time = frame.time_ms >>> 0;
-  for (let i = 0; i < 4; ++i) out.push((time >>> (8 * i)) & 0xff);
+  const out = [];
+  pushHeader(out, KIND_POSE, POSE_STREAM_FRAME_VERSION, frame.key ? FLAG_KEY : 0, time);
   writeVarint(out, frame.seq);
   writeVarint(out, frame.avatars.length);
   const w = new BitWriter(out);
@@ -461,15 +471,9 @@ const valueField = (i, k) => avatarField(i, k < 3 ? 'root_mm' : `rotations/${Mat
 
 // The frame of `bytes` coded against `held`, and the history after it; throws a Failure.
 function readFrame(bytes, maxFrameBytes, held) {
-  if (bytes.length > maxFrameBytes) {
-    fail('frame_too_large', `frame of ${bytes.length} bytes exceeds ${maxFrameBytes}`, '');
-  }
-  if (bytes.length < POSE_STREAM_HEADER_BYTES + 2) fail('bad_binary', 'shorter than the pose header', '');
-  if (bytes[0] !== MAGIC) fail('bad_binary', 'not a Feint binary frame', '/magic');
-  if (bytes[1] !== KIND_POSE) fail('bad_binary', 'not a pose snapshot', '/kind');
-  if (bytes[2] !== POSE_STREAM_FRAME_VERSION) fail('unsupported_version', 'pose frame of another format', '/version');
+  const refused = headerRefusal(bytes, maxFrameBytes, HEADER_RULES);
+  if (refused) fail(refused.code, refused.message, refused.field);
   const flags = bytes[3];
-  if ((flags & ~FLAG_KEY) !== 0) fail('bad_value', 'flags other than key must be 0', '/flags');
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const frame = { time_ms: view.getUint32(4, true), seq: 0, key: (flags & FLAG_KEY) !== 0, avatars: [] };
   const reader = { at: POSE_STREAM_HEADER_BYTES };

@@ -4,12 +4,12 @@
 
 import { BinaryFrameKind } from './continuationCodec.js';
 import { Failure, fail } from './failure.js';
+import { headerRefusal, pushHeader } from './frameHeader.js';
 import { MAX_U32, PART_NAMES, ROCKET_OUTCOME_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
 /** Bytes of a rocket event frame's fixed header (magic, kind, format, flags, time). */
 export const ROCKET_HEADER_BYTES = 8;
-const MAGIC = 0x46;
 const VERSION = 1;
 const MAX_ID16 = 65535;
 const MAX_MM = 1000000;
@@ -24,6 +24,14 @@ const MIN_END_BYTES = 5;
 const MIN_HEALTH_BYTES = 2;
 
 const error = (code, message, field) => ({ ok: false, error: { code, message, field } });
+const HEADER_RULES = {
+  kind: BinaryFrameKind.ROCKETS,
+  format: VERSION,
+  minBytes: ROCKET_HEADER_BYTES + 3, // the header and the three counts, one byte each at least
+  tooShort: 'shorter than the rocket events header',
+  otherKind: 'not a rocket events frame',
+  otherFormat: 'rocket events frame of another format version',
+};
 
 
 function varint(bytes, reader, field) {
@@ -122,19 +130,8 @@ function readHealth(bytes, reader, frame) {
  */
 export function decodeRocketEvents(data, maxFrameBytes = 1 << 20) {
   const bytes = asBytes(data);
-  if (bytes.length > maxFrameBytes) {
-    return error('frame_too_large', `frame of ${bytes.length} bytes exceeds ${maxFrameBytes}`, '');
-  }
-  // The header and the three counts, one byte each at least.
-  if (bytes.length < ROCKET_HEADER_BYTES + 3) {
-    return error('bad_binary', 'shorter than the rocket events header', '');
-  }
-  if (bytes[0] !== MAGIC) return error('bad_binary', 'not a Feint binary frame', '/magic');
-  if (bytes[1] !== BinaryFrameKind.ROCKETS) return error('bad_binary', 'not a rocket events frame', '/kind');
-  if (bytes[2] !== VERSION) {
-    return error('unsupported_version', 'rocket events frame of another format version', '/version');
-  }
-  if (bytes[3] !== 0) return error('bad_value', 'flags must be 0', '/flags');
+  const refused = headerRefusal(bytes, maxFrameBytes, HEADER_RULES);
+  if (refused) return { ok: false, error: refused };
   const view = new DataView(bytes.buffer, bytes.byteOffset, bytes.byteLength);
   const frame = { time_ms: view.getUint32(4, true), launched: [], ended: [], health: [] };
   const reader = { at: ROCKET_HEADER_BYTES };
@@ -178,9 +175,8 @@ function nameIndex(names, name, what) {
  * that has no name in the protocol.
  */
 export function encodeRocketEvents(frame) {
-  const out = [MAGIC, BinaryFrameKind.ROCKETS, VERSION, 0];
-  const time = frame.time_ms >>> 0;
-  for (let i = 0; i < 4; ++i) out.push((time >>> (8 * i)) & 0xff);
+  const out = [];
+  pushHeader(out, BinaryFrameKind.ROCKETS, VERSION, 0, frame.time_ms);
   writeVarint(out, frame.launched.length);
   let rocket = 0;
   for (const r of frame.launched) {
