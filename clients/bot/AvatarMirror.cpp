@@ -187,11 +187,9 @@ std::optional<glm::vec3> AvatarMirror::partCentreAt(const motion::MotionLibrary&
 void AvatarMirror::forgetBefore(double time_s) {
     for (auto& [id, list] : m_segments) {
         // Keep the segment before the one playing at time_s: it may still blend in.
-        std::size_t playing = 0;
-        for (std::size_t i = 0; i < list.size(); ++i) {
-            if (list[i].start_time_s <= time_s) {
-                playing = i;
-            }
+        std::size_t playing = 0;  // the list is in start order
+        while (playing + 1 < list.size() && list[playing + 1].start_time_s <= time_s) {
+            ++playing;
         }
         if (playing >= 2) {
             list.erase(list.begin(), list.begin() + static_cast<std::ptrdiff_t>(playing - 1));

@@ -584,7 +584,12 @@ void BotConnection::tick(double now_ms) {
             m_pings.erase(m_pings.begin());
         }
     }
-    m_mirror.forgetBefore(serverNowS() - 5.0);
+    if (now_ms >= m_next_forget_ms) {
+        // Once a second: a crowd's segments, looked through at every tick of every connection,
+        // would cost a load run's bots more than their messages.
+        m_mirror.forgetBefore(serverNowS() - 5.0);
+        m_next_forget_ms = now_ms + 1000.0;
+    }
     if (m_draining) {
         const bool settled =
             m_pending_acks.empty() &&

@@ -131,6 +131,7 @@ class BotConnection {
     std::map<std::uint32_t, double> m_pings;  // id -> sent (client ms)
     std::uint32_t m_next_ping = 1;
     double m_next_ping_ms = 0.0;
+    double m_next_forget_ms = 0.0;  ///< when the mirror next drops what has played
     std::uint32_t m_seq = 0;
     double m_last_events_ms = -1.0;
 
