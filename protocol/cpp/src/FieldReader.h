@@ -25,17 +25,47 @@ namespace feint::protocol::detail {
 template <class M>
 struct Fields;
 
+/// Where a value lies in a message, as a JSON Pointer ("/seg/3/c"), written out only when a
+/// refusal names it: a parent's pointer and a key or an index, on the reader's stack, so that
+/// reading a field whose value is fine builds no string. The parent must outlive it.
+class Pointer {
+  public:
+    Pointer() = default;  // the message itself: ""
+    Pointer(const Pointer& parent, std::string_view key) : m_parent(&parent), m_key(key) {}
+    Pointer(const Pointer& parent, std::size_t index)
+        : m_parent(&parent), m_index(index), m_is_index(true) {}
+
+    std::string str() const {
+        if (m_parent == nullptr)
+            return "";
+        std::string out = m_parent->str();
+        out += '/';
+        if (m_is_index)
+            out += std::to_string(m_index);
+        else
+            out += m_key;
+        return out;
+    }
+
+  private:
+    const Pointer* m_parent = nullptr;
+    std::string_view m_key;
+    std::size_t m_index = 0;
+    bool m_is_index = false;
+};
+
 class FieldReader {
   public:
-    /// Reads from `object` (an object, or an array in tuple mode) whose JSON Pointer is `path`.
-    FieldReader(const nlohmann::json& container, std::string path, bool meaning, bool tuple)
-        : m_container(container), m_path(std::move(path)), m_meaning(meaning), m_tuple(tuple) {}
+    /// Reads from `object` (an object, or an array in tuple mode) at `at`, which must outlive
+    /// the reader.
+    FieldReader(const nlohmann::json& container, const Pointer& at, bool meaning, bool tuple)
+        : m_container(container), m_at(at), m_meaning(meaning), m_tuple(tuple) {}
 
     bool failed() const { return m_error.has_value(); }
     const std::optional<ProtocolError>& error() const { return m_error; }
-    void fail(std::string code, std::string message, std::string field) {
+    void fail(std::string code, std::string message, const Pointer& at) {
         if (!m_error)
-            m_error = ProtocolError{std::move(code), std::move(message), std::move(field)};
+            m_error = ProtocolError{std::move(code), std::move(message), at.str()};
     }
     /// Marks a key as read without reading it (the `type` of a message).
     void consume(const char* key) { m_consumed.emplace_back(key); }
@@ -47,7 +77,7 @@ class FieldReader {
         if (m_tuple) {
             if (m_container.size() > m_index) {
                 fail("unknown_field", "tuple has more elements than its layout",
-                     m_path + "/" + std::to_string(m_index));
+                     Pointer(m_at, m_index));
             }
             return;
         }
@@ -59,13 +89,13 @@ class FieldReader {
             }
         }
         if (first)
-            fail("unknown_field", "unknown field '" + *first + "'", m_path + "/" + *first);
+            fail("unknown_field", "unknown field '" + *first + "'", Pointer(m_at, *first));
     }
 
     template <class T>
     void integer(const char* wire, const char* meaning, T& value, std::int64_t lo,
                  std::int64_t hi) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         std::int64_t v = 0;
         if (item && readInteger(*item, path, lo, hi, v))
@@ -75,7 +105,7 @@ class FieldReader {
     template <class T>
     void optInteger(const char* wire, const char* meaning, std::optional<T>& value, std::int64_t lo,
                     std::int64_t hi) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.reset();
         std::int64_t v = 0;
@@ -86,7 +116,7 @@ class FieldReader {
     template <class T>
     void fixed(const char* wire, const char* meaning, T& value, double scale, std::int64_t lo,
                std::int64_t hi) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         if (item)
             readFixed(*item, path, scale, lo, hi, value);
@@ -95,7 +125,7 @@ class FieldReader {
     template <class T>
     void optFixed(const char* wire, const char* meaning, std::optional<T>& value, double scale,
                   std::int64_t lo, std::int64_t hi) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.reset();
         T v{};
@@ -106,7 +136,7 @@ class FieldReader {
     template <int N, class Vec>
     void fixedVec(const char* wire, const char* meaning, Vec& value, double scale, std::int64_t lo,
                   std::int64_t hi) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         if (!item)
             return;
@@ -119,15 +149,15 @@ class FieldReader {
         }
         for (int i = 0; i < N; ++i) {
             float component = 0.0f;
-            if (!readFixed((*item)[static_cast<std::size_t>(i)], path + "/" + std::to_string(i),
-                           scale, lo, hi, component))
+            if (!readFixed((*item)[static_cast<std::size_t>(i)],
+                           Pointer(path, static_cast<std::size_t>(i)), scale, lo, hi, component))
                 return;
             value[i] = component;
         }
     }
 
     void flag(const char* wire, const char* meaning, bool& value) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         if (!item)
             return;
@@ -143,7 +173,7 @@ class FieldReader {
     }
 
     void string(const char* wire, const char* meaning, std::string& value, StringRule rule) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         if (item)
             readString(*item, path, rule, value);
@@ -151,7 +181,7 @@ class FieldReader {
 
     void optString(const char* wire, const char* meaning, std::optional<std::string>& value,
                    StringRule rule) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.reset();
         std::string v;
@@ -162,7 +192,7 @@ class FieldReader {
     template <class E, std::size_t N>
     void enumeration(const char* wire, const char* meaning, E& value,
                      const std::array<std::string_view, N>& names) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         std::size_t index = 0;
         if (item && readName(*item, path, names, index))
@@ -172,7 +202,7 @@ class FieldReader {
     template <std::size_t N>
     void optNameIndex(const char* wire, const char* meaning, std::optional<int>& value,
                       const std::array<std::string_view, N>& names) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.reset();
         std::size_t index = 0;
@@ -184,7 +214,7 @@ class FieldReader {
     template <class T>
     void intList(const char* wire, const char* meaning, std::vector<T>& value, std::int64_t lo,
                  std::int64_t hi, std::size_t max_count) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.clear();
         if (!item)
@@ -193,7 +223,7 @@ class FieldReader {
             return;
         for (std::size_t i = 0; i < item->size(); ++i) {
             std::int64_t v = 0;
-            if (!readInteger((*item)[i], path + "/" + std::to_string(i), lo, hi, v))
+            if (!readInteger((*item)[i], Pointer(path, i), lo, hi, v))
                 return;
             value.push_back(static_cast<T>(v));
         }
@@ -201,7 +231,7 @@ class FieldReader {
 
     /// Protocol versions: one integer or a non-empty array of them.
     void versions(const char* wire, const char* meaning, std::vector<int>& value) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = required(wire, meaning, path);
         value.clear();
         if (!item)
@@ -213,7 +243,7 @@ class FieldReader {
                 return;
             for (std::size_t i = 0; i < item->size(); ++i) {
                 std::int64_t v = 0;
-                if (!readInteger((*item)[i], path + "/" + std::to_string(i), 1, 65535, v))
+                if (!readInteger((*item)[i], Pointer(path, i), 1, 65535, v))
                     return;
                 value.push_back(static_cast<int>(v));
             }
@@ -232,7 +262,7 @@ class FieldReader {
     template <class S>
     void structList(const char* wire, const char* meaning, std::vector<S>& value,
                     std::size_t max_count, bool tuple_on_wire) {
-        std::string path;
+        Pointer path;
         const nlohmann::json* item = optional(wire, meaning, path);
         value.clear();
         if (!item)
@@ -242,7 +272,7 @@ class FieldReader {
         const bool tuple = tuple_on_wire && !m_meaning;
         for (std::size_t i = 0; i < item->size(); ++i) {
             const nlohmann::json& element = (*item)[i];
-            const std::string element_path = path + "/" + std::to_string(i);
+            const Pointer element_path(path, i);
             if (tuple ? !element.is_array() : !element.is_object()) {
                 return fail("wrong_type", tuple ? "expected an array" : "expected an object",
                             element_path);
@@ -260,33 +290,33 @@ class FieldReader {
     }
 
   private:
-    const nlohmann::json* lookup(const char* wire, const char* meaning, std::string& path) {
+    const nlohmann::json* lookup(const char* wire, const char* meaning, Pointer& path) {
         if (failed())
             return nullptr;
         if (m_tuple) {
             const std::size_t index = m_index++;
-            path = m_path + "/" + std::to_string(index);
+            path = Pointer(m_at, index);
             return index < m_container.size() ? &m_container[index] : nullptr;
         }
         const char* key = m_meaning ? meaning : wire;
         m_consumed.emplace_back(key);
-        path = m_path + "/" + key;
+        path = Pointer(m_at, key);
         const auto it = m_container.find(key);
         return it == m_container.end() ? nullptr : &*it;
     }
 
-    const nlohmann::json* required(const char* wire, const char* meaning, std::string& path) {
+    const nlohmann::json* required(const char* wire, const char* meaning, Pointer& path) {
         const nlohmann::json* item = lookup(wire, meaning, path);
         if (!item && !failed())
             fail("missing_field", "missing required field", path);
         return item;
     }
 
-    const nlohmann::json* optional(const char* wire, const char* meaning, std::string& path) {
+    const nlohmann::json* optional(const char* wire, const char* meaning, Pointer& path) {
         return lookup(wire, meaning, path);
     }
 
-    bool checkArray(const nlohmann::json& item, const std::string& path, std::size_t max_count) {
+    bool checkArray(const nlohmann::json& item, const Pointer& path, std::size_t max_count) {
         if (!item.is_array()) {
             fail("wrong_type", "expected an array", path);
             return false;
@@ -298,7 +328,7 @@ class FieldReader {
         return true;
     }
 
-    bool readInteger(const nlohmann::json& item, const std::string& path, std::int64_t lo,
+    bool readInteger(const nlohmann::json& item, const Pointer& path, std::int64_t lo,
                      std::int64_t hi, std::int64_t& out) {
         if (item.is_number_unsigned()) {
             const auto u = item.get<std::uint64_t>();
@@ -332,8 +362,8 @@ class FieldReader {
     }
 
     template <class T>
-    bool readFixed(const nlohmann::json& item, const std::string& path, double scale,
-                   std::int64_t lo, std::int64_t hi, T& out) {
+    bool readFixed(const nlohmann::json& item, const Pointer& path, double scale, std::int64_t lo,
+                   std::int64_t hi, T& out) {
         std::int64_t q = 0;
         if (m_meaning) {
             if (!item.is_number()) {
@@ -353,7 +383,7 @@ class FieldReader {
         return true;
     }
 
-    bool readString(const nlohmann::json& item, const std::string& path, StringRule rule,
+    bool readString(const nlohmann::json& item, const Pointer& path, StringRule rule,
                     std::string& out) {
         if (!item.is_string()) {
             fail("wrong_type", "expected a string", path);
@@ -376,7 +406,7 @@ class FieldReader {
     }
 
     template <std::size_t N>
-    bool readName(const nlohmann::json& item, const std::string& path,
+    bool readName(const nlohmann::json& item, const Pointer& path,
                   const std::array<std::string_view, N>& names, std::size_t& index) {
         if (!item.is_string()) {
             fail("wrong_type", "expected a string", path);
@@ -398,11 +428,11 @@ class FieldReader {
     }
 
     const nlohmann::json& m_container;
-    std::string m_path;
+    const Pointer& m_at;
     bool m_meaning;
     bool m_tuple;
     std::size_t m_index = 0;
-    std::vector<std::string> m_consumed;
+    std::vector<std::string_view> m_consumed;  // keys: the fields' names, string literals
     std::optional<ProtocolError> m_error;
 };
 

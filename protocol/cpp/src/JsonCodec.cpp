@@ -19,6 +19,7 @@ namespace {
 using detail::FieldReader;
 using detail::Fields;
 using detail::MeaningWriter;
+using detail::Pointer;
 using detail::TextWriter;
 
 std::string indexPath(const char* list, std::size_t i, const char* field = nullptr) {
@@ -127,7 +128,8 @@ std::optional<ProtocolError> semanticCheck(const M&) {
 /// Reads message type M from an object whose `type` is known to be M's.
 template <class M>
 std::variant<M, ProtocolError> readMessage(const nlohmann::json& object, bool meaning) {
-    FieldReader reader(object, "", meaning, false);
+    const Pointer root;  // the message itself
+    FieldReader reader(object, root, meaning, false);
     reader.consume("type");
     M message{};
     Fields<M>::visit(reader, message);
