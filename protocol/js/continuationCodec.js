@@ -2,11 +2,8 @@
 // and decode, with the same layout and validation, in the same order, as the C++ codec
 // (protocol/cpp/src/ContinuationCodec.cpp).
 
-import { MAGIC, headerRefusal, pushHeader } from './frameHeader.js';
+import { BinaryFrameKind, headerRefusal, pushHeader } from './frameHeader.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
-
-/** The kind byte (offset 1) of each Feint binary frame. */
-export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2, ROCKETS: 3 });
 
 /** Bytes of a continuation frame's fixed header (magic, kind, format, flags, time). */
 export const CONTINUATION_HEADER_BYTES = 8;
@@ -26,15 +23,6 @@ const HEADER_RULES = {
 };
 const path = (i, field) => `/continuations/${i}/${field}`;
 
-/**
- * The kind byte of a Feint binary frame (ArrayBuffer, typed array or DataView): 1 for pose
- * snapshots, 2 for continuations, 3 for rocket events (BinaryFrameKind), any other byte as it
- * is; -1 when it is not a Feint frame (shorter than 2 bytes or another magic).
- */
-export function binaryFrameKind(data) {
-  const bytes = asBytes(data);
-  return bytes.length < 2 || bytes[0] !== MAGIC ? -1 : bytes[1];
-}
 
 /**
  * Decodes a continuation frame (ArrayBuffer, typed array or DataView) into its meaning:

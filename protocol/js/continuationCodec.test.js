@@ -3,7 +3,8 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { BinaryFrameKind, binaryFrameKind, decodeContinuations, encodeContinuations } from './continuationCodec.js';
+import { decodeContinuations, encodeContinuations } from './continuationCodec.js';
+import { BinaryFrameKind, binaryFrameKind } from './frameHeader.js';
 
 const load = (file) => JSON.parse(readFileSync(new URL(`../vectors/${file}`, import.meta.url), 'utf8'));
 const vectors = load('continuations.json');

@@ -3,9 +3,24 @@
 // format version, a byte of flags, then the frame's time (u32 ms, little-endian). Written and
 // checked here for every codec, in the order of the C++ codecs' protocol/cpp/src/FrameHeader.h.
 
+import { asBytes } from './varint.js';
+
 export const MAGIC = 0x46;
+/** The kind byte (offset 1) of each Feint binary frame. */
+export const BinaryFrameKind = Object.freeze({ POSE: 1, CONTINUATIONS: 2, ROCKETS: 3 });
 /** Bytes of the header: magic, kind, format, flags, time. */
 export const HEADER_BYTES = 8;
+
+/**
+ * The kind byte of a Feint binary frame (ArrayBuffer, typed array or DataView): 1 for pose
+ * snapshots (sampled or predicted), 2 for continuations, 3 for rocket events (BinaryFrameKind),
+ * any other byte as it is; -1 when it is not a Feint frame (shorter than 2 bytes or another
+ * magic).
+ */
+export function binaryFrameKind(data) {
+  const bytes = asBytes(data);
+  return bytes.length < 2 || bytes[0] !== MAGIC ? -1 : bytes[1];
+}
 
 /** Appends the header of a frame of `kind` and `format` with `flags` at `timeMs` to `out`. */
 export function pushHeader(out, kind, format, flags, timeMs) {

@@ -1,15 +1,14 @@
 // Binary sampled-pose frames (protocol/README.md, "Sampled poses"): encode and decode, with the
 // same layout, quantization and validation as the C++ codec (protocol/cpp/src/PoseCodec.cpp).
 
-import { MAGIC, headerRefusal } from './frameHeader.js';
+import { BinaryFrameKind, headerRefusal, pushHeader } from './frameHeader.js';
 import { PART_NAMES } from './messages.js';
 
 export const POSE_HEADER_BYTES = 34;
 export const POSE_AVATAR_BYTES = 72;
-const KIND_POSE = 0x01;
 const VERSION = 1;
 const HEADER_RULES = {
-  kind: KIND_POSE,
+  kind: BinaryFrameKind.POSE,
   format: VERSION,
   minBytes: POSE_HEADER_BYTES,
   tooShort: 'shorter than the pose header',
@@ -114,11 +113,9 @@ export function encodePoseSnapshot(snapshot) {
   const count = Math.min(snapshot.avatars.length, 65535);
   const bytes = new Uint8Array(POSE_HEADER_BYTES + count * POSE_AVATAR_BYTES);
   const view = new DataView(bytes.buffer);
-  bytes[0] = MAGIC;
-  bytes[1] = KIND_POSE;
-  bytes[2] = VERSION;
-  bytes[3] = 0;
-  view.setUint32(4, snapshot.time_ms >>> 0, true);
+  const header = [];
+  pushHeader(header, BinaryFrameKind.POSE, VERSION, 0, snapshot.time_ms);
+  bytes.set(header);
   const lo = snapshot.bounds_min_m.map(f32);
   const hi = snapshot.bounds_max_m.map(f32);
   for (let axis = 0; axis < 3; ++axis) {

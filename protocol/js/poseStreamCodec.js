@@ -5,7 +5,7 @@
 // so that both write the same bytes and refuse the same frames.
 
 import { Failure, fail } from './failure.js';
-import { headerRefusal, pushHeader } from './frameHeader.js';
+import { BinaryFrameKind, headerRefusal, pushHeader } from './frameHeader.js';
 import { PART_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 
@@ -24,10 +24,9 @@ export const MAX_EXTRAPOLATION_MS = 60000;
 /** The predictions by their number on the wire. */
 export const PREDICTION_NAMES = Object.freeze(['none', 'hold', 'extrapolate']);
 
-const KIND_POSE = 0x01;
 const FLAG_KEY = 0x01;
 const HEADER_RULES = {
-  kind: KIND_POSE,
+  kind: BinaryFrameKind.POSE,
   format: POSE_STREAM_FRAME_VERSION,
   flags: FLAG_KEY,
   minBytes: POSE_STREAM_HEADER_BYTES + 2, // a seq and a count at least
@@ -341,7 +340,7 @@ export function encodePoseStreamFrame(frame, history) {
   const base = frame.key ? EMPTY : history;
   const time = frame.time_ms >>> 0;
   const out = [];
-  pushHeader(out, KIND_POSE, POSE_STREAM_FRAME_VERSION, frame.key ? FLAG_KEY : 0, time);
+  pushHeader(out, BinaryFrameKind.POSE, POSE_STREAM_FRAME_VERSION, frame.key ? FLAG_KEY : 0, time);
   writeVarint(out, frame.seq);
   writeVarint(out, frame.avatars.length);
   const w = new BitWriter(out);

@@ -7,7 +7,7 @@ import {
   BitReader, BitWriter, PoseHistory, PoseStreamDecoder, PoseStreamEncoder, ROOT_LIMIT_MM,
   dequantizePose, encodePoseStreamFrame, quantizePose,
 } from './poseStreamCodec.js';
-import { BinaryFrameKind, binaryFrameKind } from './continuationCodec.js';
+import { BinaryFrameKind, binaryFrameKind } from './frameHeader.js';
 
 const sequences = JSON.parse(readFileSync(new URL('../vectors/pose-stream.json', import.meta.url), 'utf8'));
 const bytesOf = (frame) => Buffer.from(frame.encoded, 'base64');

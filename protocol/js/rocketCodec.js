@@ -2,9 +2,8 @@
 // launches, rocket ends and health changes. Encode and decode, with the same layout and
 // validation, in the same order, as the C++ codec (protocol/cpp/src/RocketCodec.cpp).
 
-import { BinaryFrameKind } from './continuationCodec.js';
 import { Failure, fail } from './failure.js';
-import { headerRefusal, pushHeader } from './frameHeader.js';
+import { BinaryFrameKind, headerRefusal, pushHeader } from './frameHeader.js';
 import { MAX_U32, PART_NAMES, ROCKET_OUTCOME_NAMES } from './messages.js';
 import { asBytes, readVarint, unzigzag, writeVarint, zigzag } from './varint.js';
 

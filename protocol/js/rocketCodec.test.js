@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFileSync } from 'node:fs';
-import { BinaryFrameKind, binaryFrameKind } from './continuationCodec.js';
+import { BinaryFrameKind, binaryFrameKind } from './frameHeader.js';
 import { decodeServerMessage } from './codec.js';
 import { decodeRocketEvents, encodeRocketEvents } from './rocketCodec.js';
 

@@ -2,7 +2,8 @@
 // the server clock (ping/pong offset), and reconnection with backoff that restores the role.
 
 import { decodeServerMessage, encode } from '/protocol/codec.js';
-import { BinaryFrameKind, binaryFrameKind, decodeContinuations } from '/protocol/continuationCodec.js';
+import { decodeContinuations } from '/protocol/continuationCodec.js';
+import { BinaryFrameKind, binaryFrameKind } from '/protocol/frameHeader.js';
 import { decodeRocketEvents } from '/protocol/rocketCodec.js';
 
 /** Connection states shown in the HUD. */

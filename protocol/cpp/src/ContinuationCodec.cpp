@@ -1,6 +1,5 @@
 #include "protocol/ContinuationCodec.h"
 
-#include "ByteOrder.h"
 #include "FrameHeader.h"
 #include "Varint.h"
 

@@ -1,7 +1,6 @@
 #include "protocol/PoseStreamCodec.h"
 
 #include "BitStream.h"
-#include "ByteOrder.h"
 #include "FrameHeader.h"
 #include "Varint.h"
 

@@ -1,6 +1,5 @@
 #include "protocol/RocketCodec.h"
 
-#include "ByteOrder.h"
 #include "FieldRules.h"
 #include "FrameHeader.h"
 #include "Varint.h"
