@@ -97,9 +97,6 @@ class RoomStream {
     /// The debug trees due; a subscription whose avatar is gone (a reset) ends.
     void sendTrees(const sim::Simulation& sim, const StreamIds& ids, std::int64_t now_ms);
 
-    /// Sessions open (the room's players).
-    std::size_t size() const { return m_sessions.size(); }
-
   private:
     struct KeyframeDue {
         std::uint64_t session = 0;

@@ -23,6 +23,21 @@ int clipNamed(const std::string& name) {
     return 0;
 }
 
+/// Settings of the tests whose avatars see each other: 20 expansions a tick, avoidance on.
+sim::SimulationSettings avoiding() {
+    sim::SimulationSettings settings;
+    settings.budget.nodes_per_tick = 20;
+    settings.planner.avoid_avatars = true;
+    return settings;
+}
+
+/// A tenth of a second: the avatars added have committed and the forecast holds them.
+void settle(test::SceneRun& run) {
+    for (int t = 0; t < 6; ++t) {
+        run.sim.tick();
+    }
+}
+
 }  // namespace
 
 TEST_CASE("Simulation: a knocked-out avatar collapses where it stands, lies and plans nothing") {
@@ -137,10 +152,7 @@ TEST_CASE(
     "Simulation: a knocked-out avatar falls clear of a neighbour standing where it would fall") {
     // Two avatars that see each other, 1.2 m apart: the collapse's metre forward (yaw 0 faces
     // +Z) would fall onto the one in front.
-    sim::SimulationSettings settings;
-    settings.budget.nodes_per_tick = 20;
-    settings.planner.avoid_avatars = true;
-    test::SceneRun run("open_field", settings);
+    test::SceneRun run("open_field", avoiding());
     const motion::Placement spawn = run.scene.spawnPoints().front().placement;
     motion::Placement facing = spawn;
     facing.yaw = 0.0f;
@@ -148,9 +160,7 @@ TEST_CASE(
     motion::Placement ahead = facing;
     ahead.position.y += 1.2f;
     const world::AvatarHandle other = *run.sim.addAvatar(ahead);
-    for (int t = 0; t < 6; ++t) {
-        run.sim.tick();
-    }
+    settle(run);
     const int collapse = clipNamed("Collapse");
     const motion::Placement where = *run.sim.placementOf(down);
     REQUIRE(std::abs(where.yaw) < 0.05f);
@@ -176,10 +186,7 @@ TEST_CASE(
 }
 
 TEST_CASE("Simulation: a knockout with a neighbour every way it could fall is counted crowded") {
-    sim::SimulationSettings settings;
-    settings.budget.nodes_per_tick = 20;
-    settings.planner.avoid_avatars = true;
-    test::SceneRun run("open_field", settings);
+    test::SceneRun run("open_field", avoiding());
     motion::Placement centre = run.scene.spawnPoints().front().placement;
     centre.yaw = 0.0f;
     const world::AvatarHandle down = *run.sim.addAvatar(centre);
@@ -191,9 +198,7 @@ TEST_CASE("Simulation: a knockout with a neighbour every way it could fall is co
         around.yaw = heading;
         REQUIRE(run.sim.addAvatar(around));
     }
-    for (int t = 0; t < 6; ++t) {
-        run.sim.tick();
-    }
+    settle(run);
     REQUIRE(run.sim.knockOut(down, clipNamed("Collapse")));
     CHECK(run.sim.crowdedKnockouts() == 1);
 }
@@ -202,9 +207,7 @@ TEST_CASE("Simulation: avatars knocked out in the same moment fall clear of each
     // Face to face 2.5 m apart: each alone could fall forward, clear of the other standing, but
     // the two falls forward would meet. The second knockout sees the first's fall (before it
     // did, the two lay inside each other for 272 avatar-ticks).
-    sim::SimulationSettings settings;
-    settings.budget.nodes_per_tick = 20;
-    settings.planner.avoid_avatars = true;
+    sim::SimulationSettings settings = avoiding();
     settings.count_overlaps = true;
     test::SceneRun run("open_field", settings);
     motion::Placement first = run.scene.spawnPoints().front().placement;
@@ -214,9 +217,7 @@ TEST_CASE("Simulation: avatars knocked out in the same moment fall clear of each
     second.yaw = 3.14159265f;  // faces the first
     const world::AvatarHandle a = *run.sim.addAvatar(first);
     const world::AvatarHandle b = *run.sim.addAvatar(second);
-    for (int t = 0; t < 6; ++t) {
-        run.sim.tick();
-    }
+    settle(run);
     const int collapse = clipNamed("Collapse");
     const motion::Placement b_at = *run.sim.placementOf(b);
     REQUIRE(run.sim.knockOut(a, collapse));
@@ -238,10 +239,7 @@ TEST_CASE("Simulation: avatars knocked out in the same moment fall clear of each
 TEST_CASE(
     "Simulation: a respawn sees the respawns of the same moment: two never stand up in "
     "one place") {
-    sim::SimulationSettings settings;
-    settings.budget.nodes_per_tick = 20;
-    settings.planner.avoid_avatars = true;
-    test::SceneRun run("open_field", settings);
+    test::SceneRun run("open_field", avoiding());
     motion::Placement spawn = run.scene.spawnPoints().front().placement;
     motion::Placement left = spawn;
     left.position.x -= 4.0f;
@@ -249,9 +247,7 @@ TEST_CASE(
     right.position.x += 4.0f;
     const world::AvatarHandle a = *run.sim.addAvatar(left);
     const world::AvatarHandle b = *run.sim.addAvatar(right);
-    for (int t = 0; t < 6; ++t) {
-        run.sim.tick();
-    }
+    settle(run);
     const int stand = clipNamed("Stand");
     REQUIRE(run.sim.placeIsClear(a, spawn, stand));
     REQUIRE(run.sim.placeIsClear(b, spawn, stand));
