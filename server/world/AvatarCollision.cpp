@@ -29,6 +29,7 @@ std::optional<int> framesAgainst(const Scene& scene, const ClipVolumes& volumes,
         return touches;
     };
     PlacedParts parts;
+    thread_local std::vector<motion::Aabb> during;  // a mover's boxes over a frame's span
     for (int f = frame_begin; f < frame_end;) {
         const int chunk = f / ClipVolumes::kChunkFrames;
         const int chunk_end = std::min(frame_end, (chunk + 1) * ClipVolumes::kChunkFrames);
@@ -54,10 +55,14 @@ std::optional<int> framesAgainst(const Scene& scene, const ClipVolumes& volumes,
                     return f;
                 }
             }
+            // The frame is held until the next one: the world may sample it at any time of
+            // that span (its ticks need not fall on frames), and the object moves meanwhile.
             const double t = start_time_s + f / fps;
+            const double t_next = start_time_s + (f + 1) / fps;
             for (int m : movers) {
-                for (std::size_t p = 0; p < motion::kBodyPartCount; ++p) {
-                    if (moving[static_cast<std::size_t>(m)].overlapsAt(parts.box(p), t)) {
+                moving[static_cast<std::size_t>(m)].boxesDuring(t, t_next, during);
+                for (const motion::Aabb& b : during) {
+                    if (parts.anyOverlaps(b)) {
                         return f;
                     }
                 }
@@ -144,10 +149,10 @@ std::optional<int> firstCollidingFrameBruteForce(const Scene& scene, const ClipV
     frame_begin = std::max(frame_begin, 0);
     frame_end = std::min(frame_end, n);
     motion::PartBoxes parts{};
-    std::vector<motion::Aabb> moving_boxes;
     for (int f = frame_begin; f < frame_end; ++f) {
         volumes.partBoxes(clip, f, placement, parts);
         const double t = start_time_s + f / static_cast<double>(volumes.fps());
+        const double t_next = start_time_s + (f + 1) / static_cast<double>(volumes.fps());
         for (const motion::Aabb& part : parts) {
             if (!scene.bounds().contains(part)) {
                 return f;
@@ -158,11 +163,8 @@ std::optional<int> firstCollidingFrameBruteForce(const Scene& scene, const ClipV
                 }
             }
             for (const MovingObject& m : scene.movingObjects()) {
-                m.boxesAt(t, moving_boxes);
-                for (const motion::Aabb& mb : moving_boxes) {
-                    if (mb.overlaps(part)) {
-                        return f;
-                    }
+                if (m.overlapsDuring(part, t, t_next)) {
+                    return f;
                 }
             }
         }

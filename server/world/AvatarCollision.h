@@ -11,7 +11,8 @@ namespace feint::world {
 
 /// The avatar against the scene, frame by frame: the first frame in [frame_begin, frame_end)
 /// of a clip instance starting at start_time_s (frame f plays at start + f / fps) at which any
-/// of its 16 part boxes overlaps a static box, a moving box at that frame's time, or leaves the
+/// of its 16 part boxes overlaps a static box, a moving box anywhere it goes while that frame is
+/// held (from the frame's time to the next frame's: MovingObject::overlapsDuring), or leaves the
 /// field's bounds; nullopt when every frame is clear. Early rejects (clip bound against the
 /// broadphase and the moving objects' swept bounds, then each frame's bound) come first; the
 /// result is identical to firstCollidingFrameBruteForce. Safe to call from many threads.

@@ -2,6 +2,9 @@
 
 #include "world/SegmentHitsBox.h"
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -132,6 +135,59 @@ bool MovingObject::overlapsAt(const motion::Aabb& box, double t_s) const {
         }
     }
     return false;
+}
+
+bool MovingObject::overlapsDuring(const motion::Aabb& box, double t0_s, double t1_s) const {
+    if (!m_swept.overlaps(box)) {
+        return false;
+    }
+    thread_local std::vector<motion::Aabb> during;
+    boxesDuring(t0_s, t1_s, during);
+    return std::any_of(during.begin(), during.end(),
+                       [&](const motion::Aabb& b) { return b.overlaps(box); });
+}
+
+void MovingObject::boxesDuring(double t0_s, double t1_s, std::vector<motion::Aabb>& out) const {
+    float c0 = 1.0f;
+    float s0 = 0.0f;
+    glm::vec3 shift0(0.0f);
+    float c1 = 1.0f;
+    float s1 = 0.0f;
+    glm::vec3 shift1(0.0f);
+    transformAt(t0_s, c0, s0, shift0);
+    transformAt(t1_s, c1, s1, shift1);
+    const double span_s = std::fabs(t1_s - t0_s);
+    // How far a path strays from its chord over the span: at most its curvature's bound times
+    // span^2 / 8. A point turning at radius r strays r * angle^2 / 8, and a turned box's
+    // half extents (|cos| hx + |sin| hz) by at most |half| * angle^2 / 8. A slide's offset
+    // follows (1 - cos(w t)) / 2, whose second derivative is at most w^2 / 2.
+    glm::vec3 slide_margin(0.0f);
+    double turn_factor = 0.0;
+    if (m_law == MotionLaw::Rotating) {
+        const double angle = std::fabs(m_rate) * span_s;
+        turn_factor = angle * angle / 8.0;
+    } else {
+        const double w = kTwoPi / m_period;
+        slide_margin = glm::abs(m_offset) * static_cast<float>(w * w * span_s * span_s / 16.0);
+    }
+    constexpr float kRounding = 1e-5f;  // metres
+    out.clear();
+    out.reserve(m_pieces.size());
+    for (std::size_t i = 0; i < m_pieces.size(); ++i) {
+        motion::Aabb b = pieceAt(i, c0, s0, shift0);
+        b.merge(pieceAt(i, c1, s1, shift1));
+        glm::vec3 margin = slide_margin + kRounding;
+        if (turn_factor > 0.0) {
+            const motion::Aabb& p = m_pieces[i];
+            const glm::vec3 center = p.center();
+            const float r = glm::length(glm::vec2(center.x - m_pivot.x, center.z - m_pivot.y)) +
+                            glm::length(p.extent() * 0.5f);
+            margin += glm::vec3(static_cast<float>(r * turn_factor));
+        }
+        b.min -= margin;
+        b.max += margin;
+        out.push_back(b);
+    }
 }
 
 std::optional<std::pair<float, int>> MovingObject::firstHitAt(const glm::vec3& p0,

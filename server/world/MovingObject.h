@@ -48,6 +48,14 @@ class MovingObject {
     motion::Aabb sweptBound() const { return m_swept; }
     /// True when any of the object's boxes at time t_s overlaps the box (touching counts).
     bool overlapsAt(const motion::Aabb& box, double t_s) const;
+    /// True when any of the object's boxes at some time in [t0_s, t1_s] may overlap the box
+    /// (conservative: each box's bounds at both ends, merged, and widened by the most its path
+    /// strays from the straight line between them). A frame held over that span is checked
+    /// against everywhere the object goes meanwhile, at whatever times the world samples it.
+    bool overlapsDuring(const motion::Aabb& box, double t0_s, double t1_s) const;
+    /// Replaces `out` with the boxes overlapsDuring tests, one for each box of boxesAt: what
+    /// many boxes checked against one span share.
+    void boxesDuring(double t0_s, double t1_s, std::vector<motion::Aabb>& out) const;
     /// First contact of the segment p0 -> p1 with the object's boxes at time t_s: the entry
     /// fraction in [0, 1] and the index of the box hit (see partOfBox).
     std::optional<std::pair<float, int>> firstHitAt(const glm::vec3& p0, const glm::vec3& p1,

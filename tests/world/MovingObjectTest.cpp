@@ -91,3 +91,41 @@ TEST_CASE("MovingObject: a sliding box goes to its offset and back each period")
     REQUIRE(hit);
     CHECK(hit->first == Approx(0.5f));
 }
+
+TEST_CASE("MovingObject: over a span, every place the object passes meanwhile counts") {
+    // A wing turning at 180 deg/s sweeps 6 degrees in a frame of 1/30 s. A box on the wing's
+    // line halfway through the frame, 6 cm from its line at either end (the wing is 6 cm
+    // thick), is clear at both ends of the span, not during it.
+    const MovingObject d = door(kPi);
+    const double t0 = 0.0;
+    const double t1 = 1.0 / 30.0;
+    const float r = 1.2f;
+    const float a = static_cast<float>(kPi * 0.5 * (t1 - t0));
+    const glm::vec3 p{r * std::cos(a), 1.0f, 5.0f - r * std::sin(a)};
+    const Aabb small{p - glm::vec3(0.004f), p + glm::vec3(0.004f)};
+    CHECK_FALSE(d.overlapsAt(small, t0));
+    CHECK_FALSE(d.overlapsAt(small, t1));
+    CHECK(d.overlapsAt(small, 0.5 * (t0 + t1)));
+    CHECK(d.overlapsDuring(small, t0, t1));
+    // Every time sampled within the span is covered by the span's boxes.
+    std::vector<Aabb> during;
+    std::vector<Aabb> at;
+    d.boxesDuring(t0, t1, during);
+    REQUIRE(during.size() == d.boxCount());
+    for (int k = 0; k <= 16; ++k) {
+        d.boxesAt(t0 + (t1 - t0) * k / 16.0, at);
+        for (std::size_t i = 0; i < at.size(); ++i) {
+            REQUIRE(inside(during[i], at[i].min, 0.0f));
+            REQUIRE(inside(during[i], at[i].max, 0.0f));
+        }
+    }
+    // Far from anywhere the wing goes in the span: clear.
+    CHECK_FALSE(d.overlapsDuring({{-0.5f, 1.0f, 6.0f}, {-0.4f, 1.1f, 6.1f}}, t0, t1));
+    // A slide over a span covers its whole travel meanwhile, the turning point included.
+    const MovingObject s =
+        MovingObject::sliding("crate", {"body"}, {{{0.0f, 0.0f, 0.0f}, {1.0f, 1.0f, 1.0f}}},
+                              {4.0f, 0.0f, 0.0f}, 8.0, 0.0);
+    s.boxesDuring(3.9, 4.1, during);  // the turning point (4 m) at 4.0 s
+    CHECK(during[0].max.x >= 5.0f);
+    CHECK(during[0].min.x <= s.sweptBound().max.x - 1.0f);
+}
