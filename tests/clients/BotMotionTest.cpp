@@ -191,8 +191,28 @@ TEST_CASE("AvatarMirror: segments left out because their clip goes on are played
         }
     }
     m.applyKeyframe(k);
+    // The stream carries start times in whole milliseconds: a part may be where it is half a
+    // millisecond earlier or later, at the fastest speed a part moves in the clips played.
+    float fastest_mps = 0.0f;
+    for (const motion::MotionSegment& s : full) {
+        const std::vector<motion::Pose>& frames = lib.clip(s.clip).frames;
+        for (std::size_t f = 1; f < frames.size(); ++f) {
+            const motion::PartTransforms a = motion::forwardKinematics(lib.skeleton(), frames[f]);
+            const motion::PartTransforms b =
+                motion::forwardKinematics(lib.skeleton(), frames[f - 1]);
+            for (std::size_t p = 0; p < motion::kBodyPartCount; ++p) {
+                fastest_mps =
+                    std::max(fastest_mps, glm::distance(a[p].position, b[p].position) * lib.fps());
+            }
+        }
+    }
+    const float tolerance_m = 0.5e-3f * fastest_mps + 5e-4f;
+    INFO("fastest part " << fastest_mps << " m/s");
+    REQUIRE(tolerance_m < 5e-3f);
+    // Up to the last segment's start, which is played too (it may be an implicit one).
     const double end = full.back().start_time_s;
-    for (double t = 1.0; t < end; t += 0.011) {
+    for (double step = 0.0; step <= (end - 1.0) / 0.011 + 1.0; step += 1.0) {
+        const double t = std::min(1.0 + 0.011 * step, end);
         std::size_t cur = 0;
         for (std::size_t i = 0; i < full.size(); ++i) {
             if (full[i].start_time_s <= t + 1e-9) {
@@ -207,7 +227,7 @@ TEST_CASE("AvatarMirror: segments left out because their clip goes on are played
         const motion::PartTransforms a = motion::forwardKinematics(lib.skeleton(), *got);
         const motion::PartTransforms b = motion::forwardKinematics(lib.skeleton(), want);
         for (std::size_t p = 0; p < motion::kBodyPartCount; ++p) {
-            CHECK(glm::distance(a[p].position, b[p].position) < 2e-3f);
+            CHECK(glm::distance(a[p].position, b[p].position) < tolerance_m);
         }
     }
     // Every segment is held again, the implicit ones where the server has them.

@@ -314,8 +314,10 @@ constexpr int kScarceBudgets[] = {1, 2, 3, 6, 12, 24, 60};
 
 TEST_CASE("Lab trend 6.26, scarce budgets: judged at the leaves, breadth-first is hit most") {
     // Where breadth-first and goal+depth differ (their 95% intervals apart), breadth-first is
-    // hit most of the four and goal+depth least (the goal-directed three tie within 3 points:
-    // they grow the same trees). They differ only while the budget is scarce.
+    // hit most of the four, and goal+depth no more than the other goal-directed two (within
+    // their 95% intervals: the three grow nearly the same trees, and a point is about 150
+    // rockets, so a few rockets either way are noise). They differ only while the budget is
+    // scarce.
     const nlohmann::json r = feint::test::runQuick("fig6_26_scarce_leaves");
     INFO(r["rows"].dump());
     int differ = 0;
@@ -330,7 +332,7 @@ TEST_CASE("Lab trend 6.26, scarce budgets: judged at the leaves, breadth-first i
         for (const std::string other : {"goal_only", "goal_depth_aging"}) {
             const Rate o = strategyAt(r, other, b);
             CHECK(breadth.rate() > o.rate());
-            CHECK(depth.rate() <= o.rate() + 0.03);
+            CHECK(depth.rate() <= o.hi);
         }
     }
     CHECK(differ >= 2);
@@ -340,13 +342,19 @@ TEST_CASE("Lab trend 6.26, scarce budgets: judged at the leaves, breadth-first i
 
 TEST_CASE("Lab trend 6.26, scarce budgets: at the common horizon the strategies tie") {
     // Judged at the common horizon a shallow leaf no longer looks safe, so even at one
-    // expansion a second the orders dodge alike.
+    // expansion a second the orders dodge alike: each within the other's 95% interval (a
+    // point is about 150 rockets), where at the leaves breadth-first is hit far more.
     const nlohmann::json r = feint::test::runQuick("fig6_26_scarce_common");
     INFO(r["rows"].dump());
     for (const int b : kScarceBudgets) {
-        const double depth = strategyAt(r, "goal_depth", b).rate();
+        const Rate depth = strategyAt(r, "goal_depth", b);
         for (const std::string other : {"goal_only", "goal_depth_aging", "breadth_first"}) {
-            CHECK(std::abs(strategyAt(r, other, b).rate() - depth) <= 0.03);
+            const Rate o = strategyAt(r, other, b);
+            INFO(other << " at " << b << " expansions a second");
+            CHECK(o.rate() >= depth.lo);
+            CHECK(o.rate() <= depth.hi);
+            CHECK(depth.rate() >= o.lo);
+            CHECK(depth.rate() <= o.hi);
         }
     }
 }

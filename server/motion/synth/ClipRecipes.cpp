@@ -20,6 +20,11 @@ namespace {
 constexpr float kFootSide = 0.09f;      // feet under the hips (metres to each side of the root)
 constexpr double kForever = 1.0e4;      // a plant that never lifts (frames)
 constexpr double kDoubleSupport = 3.0;  // frames both feet are down after a heel strike
+// A side step's swing: lower than a walk's, clear of the skating threshold (5 cm) all the same
+// (its toes do not lift, so its heel is as high as its ankle's lift), and its knees out.
+constexpr float kSideStepHeight = 0.07f;
+constexpr float kSideStepClearance = 0.052f;
+constexpr float kSideStepKneeOut = 1.2f;  // radians from forward toward the knee's own side
 
 using Curve = RootPath::Curve;
 
@@ -221,8 +226,8 @@ class Recipes {
         const float travel = dir * 0.5f * kPi;
         RootPath path(easedSpeed(2.0 * step, a, b), constant(0.0), constant(travel), -2.0,
                       count + 2.0);
-        StepPlan lead(0.04f);
-        StepPlan trail(0.04f);
+        StepPlan lead(kSideStepHeight, kSideStepClearance);
+        StepPlan trail(kSideStepHeight, kSideStepClearance);
         const float ls = dir * kFootSide;
         lead.add(standing(5, {ls, 0.0f}))
             .add({12, 20, {ls + dir * step, 0.0f}, 0.0f})
@@ -240,6 +245,13 @@ class Recipes {
         const double ramp_out = b - 4.0;
         auto arms = [=](double f, BodyState& s) {
             const float e = static_cast<float>(ease(f, a, ramp_in) * (1.0 - ease(f, ramp_out, b)));
+            // While stepping the knees bend out to the sides, along the travel: a knee bent
+            // forward to lift its foot would deepen the body side-on, which must fit scene C's
+            // narrow gap. At the ends they point forward, as in the neutral stance.
+            for (std::size_t side = 0; side < 2; ++side) {
+                const float out = (side == 0 ? 1.0f : -1.0f) * kSideStepKneeOut * e;
+                s.legs[side].bend_hint = {std::sin(out), 0.0f, std::cos(out)};
+            }
             for (LimbGoal& arm : s.arms) {
                 arm.spread += 0.07f * e;
                 arm.bend -= 0.15f * e;
@@ -351,8 +363,8 @@ class Recipes {
 
     CrawlBuilder crawlStill(CrawlBuilder::Extra extra = {}) const {
         const RootPath path = RootPath::still();
-        std::array<StepPlan, 4> plans{StepPlan(0.06f), StepPlan(0.06f), StepPlan(0.04f),
-                                      StepPlan(0.04f)};
+        std::array<StepPlan, 4> plans{StepPlan(0.06f, 0.0f), StepPlan(0.06f, 0.0f),
+                                      StepPlan(0.04f, 0.0f), StepPlan(0.04f, 0.0f)};
         for (std::size_t i = 0; i < 4; ++i) {
             plans[i].add(
                 standing(kForever, CrawlBuilder::restPosition(m_rig, path, 0.0, kLimbs[i])));
@@ -369,8 +381,8 @@ class Recipes {
         const RootPath path(easedSpeed(distance, a, b), constant(0.0), constant(0.0), -2.0,
                             count + 2.0);
         const RootPath still = RootPath::still();
-        std::array<StepPlan, 4> plans{StepPlan(0.06f), StepPlan(0.06f), StepPlan(0.04f),
-                                      StepPlan(0.04f)};
+        std::array<StepPlan, 4> plans{StepPlan(0.06f, 0.0f), StepPlan(0.06f, 0.0f),
+                                      StepPlan(0.04f, 0.0f), StepPlan(0.04f, 0.0f)};
         // Diagonal pairs: left hand with right knee, then right hand with left knee.
         const double swings[2][2][2] = {{{6, 16}, {28, 38}}, {{17, 27}, {39, 49}}};
         for (std::size_t i = 0; i < 4; ++i) {
@@ -390,8 +402,8 @@ class Recipes {
         const double a = hold() - 1.0;
         const double b = count - hold();
         const RootPath still = RootPath::still();
-        std::array<StepPlan, 4> plans{StepPlan(0.05f), StepPlan(0.05f), StepPlan(0.03f),
-                                      StepPlan(0.03f)};
+        std::array<StepPlan, 4> plans{StepPlan(0.05f, 0.0f), StepPlan(0.05f, 0.0f),
+                                      StepPlan(0.03f, 0.0f), StepPlan(0.03f, 0.0f)};
         const double swings[2][2] = {{5, 12}, {13, 20}};
         for (std::size_t i = 0; i < 4; ++i) {
             const int pair = (i == 0 || i == 3) ? 0 : 1;

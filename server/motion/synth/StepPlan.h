@@ -24,13 +24,24 @@ struct LimbSample {
     bool planted = true;       ///< true while on the ground
 };
 
-/// A limb's contacts, in time order, and the swings between them: a swing eases the limb
-/// from one plant to the next (zero speed at both ends, so nothing skates) and lifts it by a
-/// sine arc of the given height.
+/// A limb's contacts, in time order, and the swings between them: a swing lifts the limb by a
+/// sine arc of the given height and eases it from one plant to the next (zero speed at both
+/// ends). With a clearance, the limb moves across the ground only while it is at least that
+/// high: it rises straight up from its plant until it clears it, and comes straight down to
+/// the next one once it is below it again. A foot near the ground then never moves fast, so
+/// nothing skates (the skating ratio of MotionQuality counts a foot under 5 cm moving faster
+/// than 0.5 m/s).
 class StepPlan {
   public:
-    /// An empty plan with a swing height (metres).
-    explicit StepPlan(float swing_height_m = 0.09f) : m_height(swing_height_m) {}
+    /// An empty plan with a swing height and a clearance (metres; 0: eased over the whole
+    /// swing).
+    explicit StepPlan(float swing_height_m = kFootSwingHeight, float clearance_m = kFootClearance)
+        : m_height(swing_height_m), m_clearance(clearance_m) {}
+
+    /// A foot's swing: how high it lifts, and how high it is before it moves across the ground
+    /// (1 cm over the skating threshold of 5 cm, for the heel lowered by the toes' lift).
+    static constexpr float kFootSwingHeight = 0.12f;
+    static constexpr float kFootClearance = 0.06f;
 
     /// Appends a plant (its land frame must follow the previous plant's lift frame).
     StepPlan& add(const Plant& plant) {
@@ -47,6 +58,7 @@ class StepPlan {
 
   private:
     float m_height;
+    float m_clearance;
     std::vector<Plant> m_plants;
 };
 
