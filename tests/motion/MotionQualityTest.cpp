@@ -74,16 +74,19 @@ TEST_CASE("Motion quality: the shipped clips keep their feet planted and above t
             all.add(pose);
         }
     }
-    // Every clip played through once (measured: MANN 0.188 cm a frame, ratio 0.170; the
-    // walking clips skim the ground at the start and end of each swing: README, "Motion
-    // quality"). Bounds a little above today's, so that a change for the worse shows.
+    // Every clip played through once (measured: MANN 0.156 cm a frame, ratio 0.053; what
+    // skates is the acrobatics' and the crawl transitions' feet: README, "Motion quality").
+    // Bounds a little above today's, so that a change for the worse shows.
     const QualityMeasures q = all.measures();
-    CHECK(q.mann_skating_cm <= 0.22);
-    CHECK(q.skating_ratio <= 0.20);
-    // A walking stride's stance foot does not slide: its skating is the swing's, under 0.1.
-    for (int walk : {kWalkForward1, kWalkForward2}) {
-        INFO("clip " << walk);
-        CHECK(clipQuality(lib, walk).mann_skating_cm <= 0.1);
+    CHECK(q.mann_skating_cm <= 0.18);
+    CHECK(q.skating_ratio <= 0.07);
+    // Every stepping clip (the walks, starts, stops, turns, 45-degree walks and side steps,
+    // and their inverses) meets the goals: its feet clear the ground before they move.
+    for (int stepping : {1, 2, 3, 4, 5, 6, 7, 8, 9, 15, 16, 17, 18, 19, 20}) {
+        const QualityMeasures c = clipQuality(lib, stepping);
+        INFO("clip " << stepping << " " << lib.clip(stepping).name);
+        CHECK(c.mann_skating_cm <= 0.05);
+        CHECK(c.skating_ratio <= 0.02);
     }
 }
 
@@ -129,7 +132,7 @@ TEST_CASE("Motion quality: a dragged foot shows as skating") {
     const QualityMeasures after = framesQuality(lib, frames);
     CHECK(after.mann_skating_cm > before.mann_skating_cm + 1.0);
     CHECK(after.skating_ratio == Approx(1.0));
-    CHECK(before.skating_ratio < 0.5);
+    CHECK(before.skating_ratio <= 0.02);
 }
 
 TEST_CASE("Motion quality: a figure sunk into the floor shows as ground penetration") {
@@ -195,5 +198,6 @@ TEST_CASE("Motion quality: frames added over segments follow the blends as playe
     CHECK(q.max_roughness_cm <= std::max(clipQuality(lib, kWalkForward1).max_roughness_cm,
                                          clipQuality(lib, kWalkForward2).max_roughness_cm) +
                                     0.5f);
-    CHECK(q.mann_skating_cm <= 0.1);
+    CHECK(q.mann_skating_cm <= 0.05);
+    CHECK(q.skating_ratio <= 0.02);
 }
