@@ -60,6 +60,15 @@ TEST_CASE("Motion logs: the lab's scenes and dodging runs measured, on both grap
             // The thesis' 1 -> 3 (Stop to Walk into Walk forward 2) reaches 7.6 cm below the
             // ground; scene D plays it on the thesis' graph.
             CHECK(run["max_penetration_cm"].get<double>() <= 8.0);
+            // Scenes A-C walk, turn and side-step only: on the thesis' graph they meet the
+            // goals (measured: MANN 0.008 cm a frame, ratio 0, nothing below the ground).
+            const std::string name = run["run"].get<std::string>();
+            if (graph == "thesis" &&
+                (name == "scenes/p0" || name == "scenes/p1" || name == "scenes/p2")) {
+                CHECK(run["mann_skating_cm"].get<double>() <= 0.05);
+                CHECK(run["skating_ratio"].get<double>() <= 0.02);
+                CHECK(run["max_penetration_cm"].get<double>() <= 1.0);
+            }
         }
     }
 }
