@@ -41,6 +41,9 @@ MovingObject MovingObject::rotating(std::string name, std::vector<std::string> p
                                          : box.min[axis] + e[axis] * static_cast<float>(k + 1) / n;
             o.m_pieces.push_back(piece);
             o.m_piece_part.push_back(static_cast<int>(b));
+            const glm::vec3 c = piece.center();
+            o.m_piece_reach.push_back(glm::length(glm::vec2(c.x - pivot.x, c.z - pivot.y)) +
+                                      glm::length(piece.extent() * 0.5f));
         }
         for (float x : {box.min.x, box.max.x}) {
             for (float z : {box.min.z, box.max.z}) {
@@ -178,11 +181,7 @@ void MovingObject::boxesDuring(double t0_s, double t1_s, std::vector<motion::Aab
         b.merge(pieceAt(i, c1, s1, shift1));
         glm::vec3 margin = slide_margin + kRounding;
         if (turn_factor > 0.0) {
-            const motion::Aabb& p = m_pieces[i];
-            const glm::vec3 center = p.center();
-            const float r = glm::length(glm::vec2(center.x - m_pivot.x, center.z - m_pivot.y)) +
-                            glm::length(p.extent() * 0.5f);
-            margin += glm::vec3(static_cast<float>(r * turn_factor));
+            margin += glm::vec3(static_cast<float>(m_piece_reach[i] * turn_factor));
         }
         b.min -= margin;
         b.max += margin;

@@ -81,6 +81,9 @@ class MovingObject {
     std::vector<std::string> m_parts;
     std::vector<motion::Aabb> m_pieces;  // at t = 0
     std::vector<int> m_piece_part;
+    /// A rotating object's pieces: the farthest any point of one's bound lies from the pivot
+    /// (its centre's distance plus its half diagonal).
+    std::vector<float> m_piece_reach;
     glm::vec2 m_pivot{0.0f};
     double m_rate = 0.0;
     double m_phase = 0.0;

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <fstream>
 #include <random>
+#include <set>
 
 using namespace feint;
 using namespace feint::bot;
@@ -193,9 +194,13 @@ TEST_CASE("AvatarMirror: segments left out because their clip goes on are played
     m.applyKeyframe(k);
     // The stream carries start times in whole milliseconds: a part may be where it is half a
     // millisecond earlier or later, at the fastest speed a part moves in the clips played.
-    float fastest_mps = 0.0f;
+    std::set<int> played;
     for (const motion::MotionSegment& s : full) {
-        const std::vector<motion::Pose>& frames = lib.clip(s.clip).frames;
+        played.insert(s.clip);
+    }
+    float fastest_mps = 0.0f;
+    for (const int clip : played) {
+        const std::vector<motion::Pose>& frames = lib.clip(clip).frames;
         for (std::size_t f = 1; f < frames.size(); ++f) {
             const motion::PartTransforms a = motion::forwardKinematics(lib.skeleton(), frames[f]);
             const motion::PartTransforms b =
@@ -211,8 +216,12 @@ TEST_CASE("AvatarMirror: segments left out because their clip goes on are played
     REQUIRE(tolerance_m < 5e-3f);
     // Up to the last segment's start, which is played too (it may be an implicit one).
     const double end = full.back().start_time_s;
-    for (double step = 0.0; step <= (end - 1.0) / 0.011 + 1.0; step += 1.0) {
-        const double t = std::min(1.0 + 0.011 * step, end);
+    std::vector<double> times;
+    for (double t = 1.0; t < end; t += 0.011) {
+        times.push_back(t);
+    }
+    times.push_back(end);
+    for (const double t : times) {
         std::size_t cur = 0;
         for (std::size_t i = 0; i < full.size(); ++i) {
             if (full[i].start_time_s <= t + 1e-9) {

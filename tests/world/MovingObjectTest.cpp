@@ -127,5 +127,7 @@ TEST_CASE("MovingObject: over a span, every place the object passes meanwhile co
                               {4.0f, 0.0f, 0.0f}, 8.0, 0.0);
     s.boxesDuring(3.9, 4.1, during);  // the turning point (4 m) at 4.0 s
     CHECK(during[0].max.x >= 5.0f);
-    CHECK(during[0].min.x <= s.sweptBound().max.x - 1.0f);
+    // Widened both ways by no more than the path strays (about 6 mm here): it stays tight.
+    CHECK(during[0].max.x <= 5.01f);
+    CHECK(during[0].min.x >= 3.98f);
 }

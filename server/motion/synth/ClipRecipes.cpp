@@ -240,10 +240,11 @@ class Recipes {
         style.chest_twist_per_m = 0.0f;
         style.lean_at_speed = 0.0f;
         style.toe_lift = 0.0f;
-        // Arms a little out and straighter while stepping, back to the neutral stance at the ends.
+        // Arms a little out and straighter, knees out, while stepping; the neutral stance at the
+        // ends.
         const double ramp_in = a + 4.0;
         const double ramp_out = b - 4.0;
-        auto arms = [=](double f, BodyState& s) {
+        auto stepping = [=](double f, BodyState& s) {
             const float e = static_cast<float>(ease(f, a, ramp_in) * (1.0 - ease(f, ramp_out, b)));
             // While stepping the knees bend out to the sides, along the travel: a knee bent
             // forward to lift its foot would deepen the body side-on, which must fit scene C's
@@ -258,7 +259,7 @@ class Recipes {
             }
         };
         auto g = std::make_shared<GaitBuilder>(m_rig, path, dir > 0 ? lead : trail,
-                                               dir > 0 ? trail : lead, style, arms);
+                                               dir > 0 ? trail : lead, style, stepping);
         return [g](double f) { return g->pose(f); };
     }
 

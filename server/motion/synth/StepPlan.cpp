@@ -15,6 +15,15 @@ constexpr double kMostRise = 0.4;
 
 }  // namespace
 
+StepPlan::StepPlan(float swing_height_m, float clearance_m)
+    : m_height(swing_height_m),
+      m_rise(clearance_m > 0.0f && swing_height_m > 0.0f
+                 ? std::min(kMostRise,
+                            std::asin(std::min(1.0, static_cast<double>(clearance_m) /
+                                                        static_cast<double>(swing_height_m))) /
+                                kPi)
+                 : 0.0) {}
+
 LimbSample StepPlan::at(double frame) const {
     LimbSample out;
     if (m_plants.empty()) {
@@ -37,14 +46,7 @@ LimbSample StepPlan::at(double frame) const {
         }
         if (frame < b.land) {
             const double s = (frame - a.lift) / (b.land - a.lift);
-            // The share of the swing spent rising to the clearance (and coming down from it).
-            const double rise =
-                m_clearance > 0.0f && m_height > 0.0f
-                    ? std::min(kMostRise, std::asin(std::min(
-                                              1.0, static_cast<double>(m_clearance / m_height))) /
-                                              kPi)
-                    : 0.0;
-            const float e = static_cast<float>(smoothstep((s - rise) / (1.0 - 2.0 * rise)));
+            const float e = static_cast<float>(smoothstep((s - m_rise) / (1.0 - 2.0 * m_rise)));
             out.position = a.position + (b.position - a.position) * e;
             out.yaw = a.yaw + wrapAngle(b.yaw - a.yaw) * e;
             out.height = m_height * static_cast<float>(std::sin(kPi * s));

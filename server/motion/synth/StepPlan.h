@@ -35,8 +35,7 @@ class StepPlan {
   public:
     /// An empty plan with a swing height and a clearance (metres; 0: eased over the whole
     /// swing).
-    explicit StepPlan(float swing_height_m = kFootSwingHeight, float clearance_m = kFootClearance)
-        : m_height(swing_height_m), m_clearance(clearance_m) {}
+    explicit StepPlan(float swing_height_m = kFootSwingHeight, float clearance_m = kFootClearance);
 
     /// A foot's swing: how high it lifts, and how high it is before it moves across the ground
     /// (1 cm over the skating threshold of 5 cm, for the heel lowered by the toes' lift).
@@ -58,7 +57,7 @@ class StepPlan {
 
   private:
     float m_height;
-    float m_clearance;
+    double m_rise;  ///< share of a swing spent rising to the clearance (and coming down)
     std::vector<Plant> m_plants;
 };
 
