@@ -24,6 +24,7 @@ add_library(feint_motion STATIC
   StopPaths.cpp
   Skeleton.cpp
   synth/ClipRecipes.cpp
+  synth/ContactAnchor.cpp
   synth/CollapseBuilder.cpp
   synth/CrawlBuilder.cpp
   synth/GaitBuilder.cpp

@@ -51,10 +51,12 @@ TEST_CASE("Motion logs: the lab's scenes and dodging runs measured, on both grap
             CHECK(run["avatars"] == 1);
             CHECK(run["motion_graph"] == graph);
             CHECK(run["frames"].get<int>() > 200);
-            CHECK(run["max_roughness_cm"].get<double>() <= roughest);
+            // (Played frames are placed in the world: a hundredth of a millimetre of rounding.)
+            CHECK(run["max_roughness_cm"].get<double>() <= roughest + 1e-3);
             CHECK(run["max_knee_hyperextension_deg"].get<double>() <= 5.0);
             CHECK(run["max_elbow_hyperextension_deg"].get<double>() <= 5.0);
-            // Measured on the thesis' graph: 0.0001 (standing) to 0.95 (the hand spring).
+            // Measured: 0.0001 (standing) to 0.24 (scene D's crawl) on the thesis' graph, 1.13
+            // on the exits graph (scene B, its transitions found inside clips).
             CHECK(run["mann_skating_cm"].get<double>() <= 1.2);
             CHECK(run["skating_ratio"].get<double>() <= 0.6);
             // The thesis' 1 -> 3 (Stop to Walk into Walk forward 2) reaches 7.6 cm below the
@@ -63,8 +65,12 @@ TEST_CASE("Motion logs: the lab's scenes and dodging runs measured, on both grap
             // Scenes A-C walk, turn and side-step only: on the thesis' graph they meet the
             // goals (measured: MANN 0.008 cm a frame, ratio 0, nothing below the ground).
             const std::string name = run["run"].get<std::string>();
+            // So does every dodging run of Figure 6.25 D, hand springs and flips included
+            // (measured: MANN at most 0.004, ratio 0; on the exits graph, whose transitions
+            // found inside clips slide a little, up to 0.050 and 0.027).
+            const bool dodging = name.rfind("fig6_25d/", 0) == 0;
             if (graph == "thesis" &&
-                (name == "scenes/p0" || name == "scenes/p1" || name == "scenes/p2")) {
+                (dodging || name == "scenes/p0" || name == "scenes/p1" || name == "scenes/p2")) {
                 CHECK(run["mann_skating_cm"].get<double>() <= 0.05);
                 CHECK(run["skating_ratio"].get<double>() <= 0.02);
                 CHECK(run["max_penetration_cm"].get<double>() <= 1.0);

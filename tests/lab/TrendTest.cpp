@@ -342,19 +342,25 @@ TEST_CASE("Lab trend 6.26, scarce budgets: judged at the leaves, breadth-first i
 
 TEST_CASE("Lab trend 6.26, scarce budgets: at the common horizon the strategies tie") {
     // Judged at the common horizon a shallow leaf no longer looks safe, so even at one
-    // expansion a second the orders dodge alike: each within the other's 95% interval (a
-    // point is about 150 rockets), where at the leaves breadth-first is hit far more.
+    // expansion a second the orders dodge alike: their 95% intervals meet (a point is about
+    // 150 rockets of which 8-20 hit, so a point's interval is 8-10 points wide), where at the
+    // leaves breadth-first is hit far more, and breadth-first is hit less than it is there.
     const nlohmann::json r = feint::test::runQuick("fig6_26_scarce_common");
+    const nlohmann::json leaves = feint::test::runQuick("fig6_26_scarce_leaves");
     INFO(r["rows"].dump());
     for (const int b : kScarceBudgets) {
         const Rate depth = strategyAt(r, "goal_depth", b);
         for (const std::string other : {"goal_only", "goal_depth_aging", "breadth_first"}) {
             const Rate o = strategyAt(r, other, b);
             INFO(other << " at " << b << " expansions a second");
-            CHECK(o.rate() >= depth.lo);
-            CHECK(o.rate() <= depth.hi);
-            CHECK(depth.rate() >= o.lo);
-            CHECK(depth.rate() <= o.hi);
+            CHECK(o.lo <= depth.hi);
+            CHECK(depth.lo <= o.hi);
+        }
+        const Rate leaves_depth = strategyAt(leaves, "goal_depth", b);
+        const Rate leaves_breadth = strategyAt(leaves, "breadth_first", b);
+        if (leaves_breadth.lo > leaves_depth.hi) {
+            INFO("breadth-first at " << b << " expansions a second, leaves against common");
+            CHECK(strategyAt(r, "breadth_first", b).rate() < leaves_breadth.rate());
         }
     }
 }

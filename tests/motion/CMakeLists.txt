@@ -4,6 +4,7 @@ feint_unit_tests(feint_motion_tests
     BvhParserTest.cpp
     ClipAnalysisTest.cpp
     ClipWarpTest.cpp
+    ContactAnchorTest.cpp
     DefaultLibraryTest.cpp
     MocapWalkTest.cpp
     MotionGraphTest.cpp

@@ -74,15 +74,16 @@ TEST_CASE("Motion quality: the shipped clips keep their feet planted and above t
             all.add(pose);
         }
     }
-    // Every clip played through once (measured: MANN 0.156 cm a frame, ratio 0.053; what
-    // skates is the acrobatics' and the crawl transitions' feet: README, "Motion quality").
-    // Bounds a little above today's, so that a change for the worse shows.
+    // Every clip played through once (measured: MANN 0.048 cm a frame, ratio 0.022; what
+    // skates is the crawl transitions' feet: README, "Motion quality"). Bounds a little above
+    // today's, so that a change for the worse shows.
     const QualityMeasures q = all.measures();
-    CHECK(q.mann_skating_cm <= 0.18);
-    CHECK(q.skating_ratio <= 0.07);
+    CHECK(q.mann_skating_cm <= 0.055);
+    CHECK(q.skating_ratio <= 0.03);
     // Every stepping clip (the walks, starts, stops, turns, 45-degree walks and side steps,
-    // and their inverses) meets the goals: its feet clear the ground before they move.
-    for (int stepping : {1, 2, 3, 4, 5, 6, 7, 8, 9, 15, 16, 17, 18, 19, 20}) {
+    // and their inverses) meets the goals, its feet clearing the ground before they move; so
+    // do the acrobatics, whose ground path follows what they put on the ground.
+    for (int stepping : {1, 2, 3, 4, 5, 6, 7, 8, 9, 15, 16, 17, 18, 19, 20, 21, 22}) {
         const QualityMeasures c = clipQuality(lib, stepping);
         INFO("clip " << stepping << " " << lib.clip(stepping).name);
         CHECK(c.mann_skating_cm <= 0.05);

@@ -3,6 +3,7 @@
 #include "motion/Clip.h"
 #include "motion/PlacedPose.h"
 #include "motion/synth/CollapseBuilder.h"
+#include "motion/synth/ContactAnchor.h"
 #include "motion/synth/CrawlBuilder.h"
 #include "motion/synth/Curves.h"
 #include "motion/synth/GaitBuilder.h"
@@ -20,6 +21,11 @@ namespace {
 constexpr float kFootSide = 0.09f;      // feet under the hips (metres to each side of the root)
 constexpr double kForever = 1.0e4;      // a plant that never lifts (frames)
 constexpr double kDoubleSupport = 3.0;  // frames both feet are down after a heel strike
+constexpr int kHandSpring = 21;
+constexpr int kFlipTurn = 22;
+// A hand or foot corner this near the ground holds its place (metres): MANN's skating counts a
+// foot below 2.5 cm.
+constexpr float kAnchorContactM = 0.025f;
 // A side step's swing: lower than a walk's, clear of the skating threshold (5 cm) all the same
 // (its toes do not lift, so its heel is as high as its ankle's lift), and its knees out.
 constexpr float kSideStepHeight = 0.07f;
@@ -99,6 +105,11 @@ class Recipes {
         const std::function<Pose(double)> at = recipe(id, count);
         for (int f = 0; f < count; ++f) {
             out.push_back(at(f));
+        }
+        if (id == kHandSpring || id == kFlipTurn) {
+            // Keyed angles and a keyed travel: what the acrobatics put on the ground slides
+            // unless the ground path follows it.
+            anchorContacts(out, m_rig.skeleton(), kAnchorContactM);
         }
         return rebasedFrames(out);
     }
@@ -492,7 +503,7 @@ class Recipes {
                 leg.swing = radians(static_cast<float>(k->hip(f)));
                 leg.bend = radians(static_cast<float>(k->knee(f)));
                 leg.end_pitch = leg.swing - leg.bend;
-                leg.spread = radians(2.0f);
+                leg.spread = 0.0f;
                 LimbGoal& arm = s.arms[side];
                 arm.swing = radians(static_cast<float>(k->shoulder(f)));
                 arm.bend = radians(static_cast<float>(k->elbow(f)));
@@ -516,63 +527,66 @@ class Recipes {
         };
     }
 
+    // A back handspring: sit and swing the arms back (frame 14), reach back into a bridge with
+    // the hands a metre behind the feet (24), kick over the hands (28-32), pike down onto the
+    // feet 0.8 m past them (38) and stand. Something touches the ground in every frame, so
+    // the ground path is the contacts' (anchorContacts): 2.08 m in all; the keyed travel
+    // only ends the clip where they do.
     std::function<Pose(double)> handSpring(int count) const {
-        const float travel = -1.9f;
+        const float travel = -2.05f;
         auto k = std::make_shared<Keys>(Keys{
-            Track{{10, 0},
-                  {14, -0.05},
-                  {20, -0.3},
-                  {27, -0.75},
-                  {33, -1.15},
-                  {39, -1.5},
-                  {45, -1.8},
-                  {51, travel}},
+            Track{{10, 0}, {24, -0.5}, {38, -1.4}, {51, travel}},
             Track{{10, 0},
                   {14, 12},
                   {19, -20},
-                  {24, -100},
-                  {30, -180},
-                  {36, -260},
-                  {42, -330},
-                  {47, -355},
+                  {24, -80},
+                  {28, -140},
+                  {32, -190},
+                  {36, -250},
+                  {39, -275},
+                  {44, -320},
                   {51, -360}},
             Track{{0, 0}},
             Track{{8, 6},
                   {14, 55},
-                  {19, 0},
-                  {24, -12},
-                  {30, 0},
-                  {36, 35},
-                  {42, 45},
-                  {47, 25},
+                  {19, -10},
+                  {24, -50},
+                  {28, -20},
+                  {32, 10},
+                  {36, 100},
+                  {39, 95},
+                  {44, 60},
                   {51, 6}},
             Track{{8, 12},
                   {14, 95},
-                  {19, 8},
-                  {24, 0},
-                  {30, 0},
-                  {36, 25},
-                  {42, 60},
-                  {47, 35},
+                  {19, 50},
+                  {24, 90},
+                  {28, 8},
+                  {32, 8},
+                  {36, 55},
+                  {39, 65},
+                  {44, 60},
                   {51, 12}},
             Track{{8, 0},
                   {13, -40},
                   {20, 150},
-                  {25, 172},
-                  {30, 178},
-                  {36, 170},
-                  {42, 80},
-                  {47, 25},
+                  {24, 150},
+                  {28, 180},
+                  {32, 180},
+                  {36, 130},
+                  {39, 100},
+                  {44, 40},
                   {51, 0}},
-            Track{{8, 11}, {19, 5}, {36, 5}, {47, 20}, {51, 11}},
+            Track{{8, 11}, {19, 5}, {36, 5}, {44, 15}, {51, 11}},
             Track{{10, 0},
                   {14, 20},
-                  {19, -25},
-                  {24, -30},
-                  {30, -10},
+                  {19, -40},
+                  {24, -70},
+                  {28, -50},
+                  {32, -10},
                   {36, 20},
-                  {42, 25},
-                  {47, 8},
+                  {39, 20},
+                  {44, 20},
                   {51, 0}},
             Track{{10, 0}, {19, -20}, {24, -35}, {30, -20}, {42, 15}, {51, 0}},
             Track{{0, 0}},
