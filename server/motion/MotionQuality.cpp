@@ -104,13 +104,18 @@ QualityMeasures QualityMeter::measures() const {
     return out;
 }
 
-QualityMeasures clipQuality(const MotionLibrary& library, int clip,
-                            const QualitySettings& settings) {
+QualityMeasures framesQuality(const MotionLibrary& library, const std::vector<Pose>& frames,
+                              const QualitySettings& settings) {
     QualityMeter meter(library.skeleton(), library.fps(), settings);
-    for (const Pose& pose : library.clip(clip).frames) {
+    for (const Pose& pose : frames) {
         meter.add(pose);
     }
     return meter.measures();
+}
+
+QualityMeasures clipQuality(const MotionLibrary& library, int clip,
+                            const QualitySettings& settings) {
+    return framesQuality(library, library.clip(clip).frames, settings);
 }
 
 QualityMeasures blendQuality(const MotionLibrary& library, int from, int to, int margin,

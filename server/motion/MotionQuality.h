@@ -73,6 +73,10 @@ class QualityMeter {
     std::int64_t m_skating_steps = 0;
 };
 
+/// Frames `1 / fps` apart (world poses of one sequence) measured as played in order.
+QualityMeasures framesQuality(const MotionLibrary& library, const std::vector<Pose>& frames,
+                              const QualitySettings& settings = {});
+
 /// A clip's frames measured as played from start to end.
 QualityMeasures clipQuality(const MotionLibrary& library, int clip,
                             const QualitySettings& settings = {});

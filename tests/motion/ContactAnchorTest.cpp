@@ -17,12 +17,19 @@ namespace {
 constexpr int kStand = 13;
 constexpr float kContactM = 0.025f;
 
-QualityMeasures framesQuality(const MotionLibrary& lib, const std::vector<Pose>& frames) {
-    QualityMeter meter(lib.skeleton(), lib.fps());
-    for (const Pose& pose : frames) {
-        meter.add(pose);
+/// `count` frames of a pose whose keyed root moves `step` a frame, lifted 30 cm from frame
+/// `lift_from` on.
+std::vector<Pose> keyedFrames(const Pose& pose, int count, const glm::vec3& step, int lift_from) {
+    std::vector<Pose> frames;
+    for (int f = 0; f < count; ++f) {
+        Pose p = pose;
+        p.root += step * static_cast<float>(f);
+        if (f >= lift_from) {
+            p.root.y += 0.3f;
+        }
+        frames.push_back(p);
     }
-    return meter.measures();
+    return frames;
 }
 
 }  // namespace
@@ -30,13 +37,8 @@ QualityMeasures framesQuality(const MotionLibrary& lib, const std::vector<Pose>&
 TEST_CASE("Contact anchor: a standing figure carried by its keys stays where its feet are") {
     const MotionLibrary& lib = defaultLibrary();
     const Pose still = lib.clip(kStand).frames.front();
-    std::vector<Pose> frames;
-    for (int f = 0; f < 30; ++f) {
-        Pose p = still;
-        p.root.z += 0.02f * static_cast<float>(f);  // keyed 0.6 m/s along the ground
-        p.root.x -= 0.01f * static_cast<float>(f);
-        frames.push_back(p);
-    }
+    // Keyed 0.67 m/s along the ground.
+    std::vector<Pose> frames = keyedFrames(still, 30, {-0.01f, 0.0f, 0.02f}, 30);
     const QualityMeasures before = framesQuality(lib, frames);
     CHECK(before.skating_ratio > 0.9);  // as keyed, the feet slide all along
     synth::anchorContacts(frames, lib.skeleton(), kContactM);
@@ -53,17 +55,8 @@ TEST_CASE("Contact anchor: a standing figure carried by its keys stays where its
 TEST_CASE("Contact anchor: in the air the figure keeps the ground motion it left with") {
     const MotionLibrary& lib = defaultLibrary();
     const Pose still = lib.clip(kStand).frames.front();
-    std::vector<Pose> frames;
-    for (int f = 0; f < 12; ++f) {
-        Pose p = still;
-        // On the ground for 4 frames, then 30 cm up; the keys move the root 5 cm a frame all
-        // along.
-        p.root.z += 0.05f * static_cast<float>(f);
-        if (f >= 4) {
-            p.root.y += 0.3f;
-        }
-        frames.push_back(p);
-    }
+    // On the ground for 4 frames, then 30 cm up; the keys move the root 5 cm a frame all along.
+    std::vector<Pose> frames = keyedFrames(still, 12, {0.0f, 0.0f, 0.05f}, 4);
     synth::anchorContacts(frames, lib.skeleton(), kContactM);
     // Held on the ground (no motion to leave with), so it stays over the same spot in the air.
     for (const Pose& p : frames) {

@@ -17,14 +17,6 @@ using feint::motion::test::defaultLibrary;
 
 namespace {
 
-QualityMeasures framesQuality(const MotionLibrary& lib, const std::vector<Pose>& frames) {
-    QualityMeter meter(lib.skeleton(), lib.fps());
-    for (const Pose& pose : frames) {
-        meter.add(pose);
-    }
-    return meter.measures();
-}
-
 /// The default library with one clip's frames replaced (a broken copy).
 MotionLibrary withFrames(const MotionLibrary& lib, int id, std::vector<Pose> frames) {
     std::vector<Clip> clips = lib.clips();
