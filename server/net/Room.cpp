@@ -608,6 +608,7 @@ void Room::gamePhase() {
     m_summary.knockouts += static_cast<std::int64_t>(m_pending.knockouts.size());
     m_summary.respawns += static_cast<std::int64_t>(m_respawned.size());
     m_summary.crowded_knockouts = m_sim->crowdedKnockouts();
+    m_summary.staggered_knockouts = m_sim->staggeredKnockouts();
 }
 
 void Room::publish() {

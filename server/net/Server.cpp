@@ -809,6 +809,7 @@ struct Server::Impl {
                                   {"knockouts", s.knockouts},
                                   {"respawns", s.respawns},
                                   {"crowded_knockouts", s.crowded_knockouts},
+                                  {"staggered_knockouts", s.staggered_knockouts},
                                   {"fire_requested", s.fire_requested},
                                   {"fire_accepted", s.fire_accepted},
                                   {"fire_rejected", s.fire_rejected},

@@ -176,13 +176,8 @@ bool Simulation::placeIsClear(world::AvatarHandle avatar, const motion::Placemen
     return !collapseMeetsScene(clip, placement) && !meetsNeighbours(avatar, clip, placement);
 }
 
-bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
-    Agent* a = agent(avatar);
-    std::optional<motion::Placement> at = placementOf(avatar);
-    if (a == nullptr || a->down || !at || clip < 1 ||
-        clip > static_cast<int>(m_graph.source().clips().size())) {
-        return false;
-    }
+Simulation::Fall Simulation::wayToFall(world::AvatarHandle avatar, int clip,
+                                       const motion::Placement& at) {
     // A collapse falls about a metre the way the avatar faces: it falls so, or else a quarter
     // turn to either side, the way back, or an eighth or three eighths of a turn to either side,
     // whichever first meets nothing of the scene nor any neighbour's reservation (its committed
@@ -190,49 +185,86 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
     // latest.
     constexpr float kQuarter = 1.57079633f;
     constexpr float kEighth = 0.5f * kQuarter;
-    std::optional<motion::Placement> latest;
+    Fall latest{at, true};
     double latest_s = -1e300;
-    bool clear = false;
     for (const float turn : {0.0f, kQuarter, -kQuarter, 2.0f * kQuarter, kEighth, -kEighth,
                              3.0f * kEighth, -3.0f * kEighth}) {
-        motion::Placement p = *at;
-        p.yaw = motion::wrapAngle(at->yaw + turn);
+        motion::Placement p = at;
+        p.yaw = motion::wrapAngle(at.yaw + turn);
         if (collapseMeetsScene(clip, p)) {
             continue;
         }
         const std::optional<double> contact_s = meetsNeighbours(avatar, clip, p);
         if (!contact_s) {
-            latest = p;
-            clear = true;
-            break;
+            return {p, true};
         }
         if (*contact_s > latest_s) {
-            latest = p;
+            latest = {p, false};
             latest_s = *contact_s;
         }
     }
-    if (latest) {
-        at = latest;
+    return latest;
+}
+
+bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
+    Agent* a = agent(avatar);
+    std::optional<motion::Placement> at = placementOf(avatar);
+    if (a == nullptr || a->down || !at || clip < 1 ||
+        clip > static_cast<int>(m_graph.source().clips().size())) {
+        return false;
     }
-    if (!m_world.restartMotion(avatar, *at, m_graph.firstPiece(clip))) {
+    const Fall fall = wayToFall(avatar, clip, *at);
+    // No way clear: it staggers on along its reservation, which every neighbour keeps clear
+    // of, if that reservation ends at rest (the way the world phase plays it on).
+    const int last =
+        a->prepared.empty() ? m_world.avatar(avatar)->segments.back().clip : a->prepared.back();
+    if (!fall.clear && m_stops && m_stops->reachesRest(last)) {
+        a->stagger_clip = clip;
+        a->stagger_until_s = m_world.time() + kMostStaggerS;
+        ++m_staggered_knockouts;
+    } else if (!collapse(*a, fall.placement, clip, fall.clear)) {
         return false;
     }
     a->down = true;
-    a->prepared.clear();
-    retakeRestarted(*a);
-    if (latest && !clear) {
-        ++m_crowded_knockouts;
-    }
     if (avatar.index >= m_down_slots.size()) {
         m_down_slots.resize(avatar.index + 1, 0);
     }
     m_down_slots[avatar.index] = 1;
     a->loop.reset();
-    m_moved.push_back(avatar);  // the neighbours' trees look again
+    return true;
+}
+
+bool Simulation::collapse(Agent& a, const motion::Placement& at, int clip, bool clear) {
+    if (!m_world.restartMotion(a.handle, at, m_graph.firstPiece(clip))) {
+        return false;
+    }
+    a.stagger_clip = 0;
+    a.prepared.clear();
+    retakeRestarted(a);
+    if (!clear) {
+        ++m_crowded_knockouts;
+    }
+    m_moved.push_back(a.handle);  // the neighbours' trees look again
     for (world::WorldEvent& e : m_world.drainEvents()) {
         m_events.push_back(std::move(e));
     }
     return true;
+}
+
+void Simulation::fallStaggering() {
+    for (Agent& a : m_agents) {
+        if (a.stagger_clip == 0) {
+            continue;
+        }
+        const std::optional<motion::Placement> at = placementOf(a.handle);
+        if (!at) {
+            continue;
+        }
+        const Fall fall = wayToFall(a.handle, a.stagger_clip, *at);
+        if (fall.clear || m_world.time() >= a.stagger_until_s - 1e-9) {
+            collapse(a, fall.placement, a.stagger_clip, fall.clear);
+        }
+    }
 }
 
 bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& placement, int clip) {
@@ -243,6 +275,7 @@ bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& pl
     }
     const world::Avatar* w = m_world.avatar(avatar);
     a->down = false;
+    a->stagger_clip = 0;
     if (avatar.index < m_down_slots.size()) {
         m_down_slots[avatar.index] = 0;
     }
@@ -327,6 +360,7 @@ void Simulation::tick(const std::function<void()>& apply_inputs) {
     m_profile.plan_s = secondsSince(start);
     start = Clock::now();
     publishPhase();
+    fallStaggering();
     m_profile.publish_s = secondsSince(start);
     ++m_ticks;
     if (m_settings.budget.adaptive) {
@@ -392,14 +426,22 @@ void Simulation::applyCommits(std::size_t i) {
     };
     const double dt = 1.0 / m_settings.tick_hz;
     if (a.down) {
-        // Knocked out: the knockout clip's first successor (it lies on), never the tree's.
+        // Knocked out: the knockout clip's first successor (it lies on), never the tree's;
+        // staggering, its reservation (what its tree chose, then its way to rest).
         for (std::optional<double> due = m_world.nextSegmentTime(a.handle);
              due && *due <= m_world.time() + dt; due = m_world.nextSegmentTime(a.handle)) {
-            const std::vector<int>& next =
-                m_library.clip(m_world.avatar(a.handle)->segments.back().clip).next;
-            if (next.empty() ||
-                m_world.appendSegment(a.handle, next.front()) != world::AppendResult::Appended) {
+            const int last = m_world.avatar(a.handle)->segments.back().clip;
+            const std::vector<int>& next = m_library.clip(last).next;
+            int clip = next.empty() ? 0 : next.front();
+            if (a.stagger_clip != 0) {
+                clip = a.prepared.empty() ? m_stops->next(last) : a.prepared.front();
+            }
+            if (clip == 0 ||
+                m_world.appendSegment(a.handle, clip) != world::AppendResult::Appended) {
                 break;
+            }
+            if (a.stagger_clip != 0 && !a.prepared.empty()) {
+                a.prepared.erase(a.prepared.begin());
             }
             m_moved.push_back(a.handle);
         }

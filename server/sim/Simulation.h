@@ -75,9 +75,16 @@ class Simulation {
     /// Knocks an avatar out, between ticks: from now it plays the source clip `clip` (a
     /// collapse) at the ground placement where it stands, and then that clip's first successor
     /// again and again (a knockout clip lies on); its tree neither grows nor chooses until it
-    /// respawns. The world's events of it join the last tick's (events()). False for an
-    /// unknown avatar or clip, or one knocked out already.
+    /// respawns. It falls the way it faces, or else another of 8 ways, whichever first meets
+    /// nothing of the scene nor any neighbour's reservation. Where every way meets a
+    /// neighbour's reservation (avoid_avatars_reserve), it first staggers: it plays its own
+    /// reservation on (the clips its tree chose, then its way to rest), and falls at the end
+    /// of the first tick in which a way is clear, or after kMostStaggerS the way that meets
+    /// them latest (crowdedKnockouts). The world's events of it join the last tick's
+    /// (events()). False for an unknown avatar or clip, or one knocked out already.
     bool knockOut(world::AvatarHandle avatar, int clip);
+    /// The longest a knocked-out avatar staggers on before it falls (knockOut).
+    static constexpr double kMostStaggerS = 2.0;
     /// Starts a knocked-out avatar over, between ticks: the source clip `clip` from now at a
     /// placement, the health of a new avatar, its tree from scratch, its command kept. The
     /// world's events join the last tick's. False for an unknown avatar or clip.
@@ -92,6 +99,8 @@ class Simulation {
     /// fall met them (the one that met them latest was taken): the one way a knockout puts an
     /// avatar inside another.
     std::int64_t crowdedKnockouts() const { return m_crowded_knockouts; }
+    /// Knockouts so far that staggered before they fell (knockOut), crowded or not.
+    std::int64_t staggeredKnockouts() const { return m_staggered_knockouts; }
     /// Adds a random-rocket launcher (Figure 6.23) aimed at an avatar; it holds its fire while
     /// the avatar is knocked out.
     void addLauncher(const world::RocketLauncherSettings& settings, world::AvatarHandle target);
@@ -144,6 +153,15 @@ class Simulation {
         std::optional<DitherWatch> dither;
         std::optional<std::pair<int, int>> loop;  ///< a loop for the tree to break
         bool down = false;  ///< knocked out: plays its knockout clips, its tree waits
+        /// Knocked out and staggering (knockOut): the collapse it falls with, 0 once fallen.
+        int stagger_clip = 0;
+        double stagger_until_s = 0.0;  ///< when it falls, clear or not
+    };
+    /// Where a knocked-out avatar falls, and whether that way is clear of every neighbour's
+    /// reservation.
+    struct Fall {
+        motion::Placement placement;
+        bool clear = true;
     };
     struct Launcher {
         world::RocketLauncher launcher;
@@ -153,6 +171,16 @@ class Simulation {
     /// The forecast takes the avatar's window again after a knockout or a respawn started its
     /// motion over (AvatarForecast::retakeRestarted).
     void retakeRestarted(const Agent& a);
+    /// The way an avatar standing at `at` falls with the source clip `clip` (knockOut): of the
+    /// 8 ways that meet nothing of the scene, the first that meets no neighbour's reservation,
+    /// else the one that meets them latest (not clear); the way it faces when all meet the
+    /// scene.
+    Fall wayToFall(world::AvatarHandle avatar, int clip, const motion::Placement& at);
+    /// The avatar falls now: its motion starts over with the collapse at a placement.
+    bool collapse(Agent& a, const motion::Placement& at, int clip, bool clear);
+    /// The tick's last step: every staggering avatar falls if a way is clear now, or its time
+    /// is up.
+    void fallStaggering();
     void worldPhase();
     void planPhase();
     /// body(i) for every i in [0, n): on the worker pool when there is one, else in turn.
@@ -217,7 +245,8 @@ class Simulation {
     std::vector<world::WorldEvent> m_pending;  // this tick's, until published
     std::vector<world::WorldEvent> m_events;   // the last tick's, published
     TickProfile m_profile;
-    std::int64_t m_crowded_knockouts = 0;  ///< crowdedKnockouts()
+    std::int64_t m_crowded_knockouts = 0;    ///< crowdedKnockouts()
+    std::int64_t m_staggered_knockouts = 0;  ///< staggeredKnockouts()
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;
     double m_budget_scale = 1.0;

@@ -576,10 +576,12 @@ int main(int argc, char** argv) {
             "%7d overlaps: %.2f avatar-ticks with a part inside another avatar per "
             "avatar-minute (steady state; avoid_avatars %s; %.2f choices an avatar-minute "
             "replaced by the way to rest, as another's choice of the same tick met them; %lld "
-            "knockouts in the run, %lld of them with every way to fall meeting a neighbour)\n",
+            "knockouts in the run, %lld of them staggering as every way to fall met a "
+            "neighbour, %lld of those falling onto one)\n",
             n, steady.overlap_ticks / n / (measured_s / 60.0), avoid_avatars ? "on" : "off",
             static_cast<double>(reserve_overrides) / n / (measured_s / 60.0),
             static_cast<long long>(room->summary().knockouts),
+            static_cast<long long>(room->summary().staggered_knockouts),
             static_cast<long long>(room->summary().crowded_knockouts));
         std::int64_t ended = 0;
         std::int64_t hit = 0;

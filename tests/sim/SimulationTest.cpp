@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <optional>
 
 using namespace feint;
 
@@ -185,22 +186,89 @@ TEST_CASE(
     CHECK(run.sim.crowdedKnockouts() == 0);
 }
 
-TEST_CASE("Simulation: a knockout with a neighbour every way it could fall is counted crowded") {
-    test::SceneRun run("open_field", avoiding());
+namespace {
+
+/// An avatar facing +Z with a neighbour 1.2 m away at each of the 8 headings a collapse may
+/// take, each facing away from it; returns them, the one ahead first.
+std::vector<world::AvatarHandle> surround(test::SceneRun& run, world::AvatarHandle& centre_avatar) {
     motion::Placement centre = run.scene.spawnPoints().front().placement;
     centre.yaw = 0.0f;
-    const world::AvatarHandle down = *run.sim.addAvatar(centre);
-    // A neighbour 1.2 m away at each of the 8 headings a collapse may take.
+    centre_avatar = *run.sim.addAvatar(centre);
+    std::vector<world::AvatarHandle> around;
     for (int k = 0; k < 8; ++k) {
         const float heading = static_cast<float>(k) * 0.785398163f;
-        motion::Placement around = centre;
-        around.position += 1.2f * glm::vec2(std::sin(heading), std::cos(heading));
-        around.yaw = heading;
-        REQUIRE(run.sim.addAvatar(around));
+        motion::Placement p = centre;
+        p.position += 1.2f * glm::vec2(std::sin(heading), std::cos(heading));
+        p.yaw = heading;
+        around.push_back(*run.sim.addAvatar(p));
     }
     settle(run);
+    return around;
+}
+
+bool collapsed(const test::SceneRun& run, world::AvatarHandle avatar) {
+    return test::defaultLibrary()
+        .clip(run.sim.world().avatar(avatar)->segments.back().clip)
+        .knockout;
+}
+
+}  // namespace
+
+TEST_CASE(
+    "Simulation: a knockout with a neighbour every way it could fall staggers, and falls "
+    "crowded when none gives way") {
+    sim::SimulationSettings settings = avoiding();
+    settings.count_overlaps = true;
+    test::SceneRun run("open_field", settings);
+    world::AvatarHandle down;
+    surround(run, down);
+    const motion::Placement where = *run.sim.placementOf(down);
     REQUIRE(run.sim.knockOut(down, clipNamed("Collapse")));
+    CHECK(run.sim.knockedOut(down));
+    CHECK_FALSE(run.sim.knockOut(down, clipNamed("Collapse")));  // once
+    CHECK(run.sim.staggeredKnockouts() == 1);
+    CHECK(run.sim.crowdedKnockouts() == 0);
+    // It stands on where it stood (its way to rest) until its time is up, then falls.
+    const double knocked_s = run.sim.world().time();
+    std::int64_t overlaps_standing = 0;
+    while (!collapsed(run, down) &&
+           run.sim.world().time() < knocked_s + sim::Simulation::kMostStaggerS + 0.1) {
+        CHECK(glm::distance(run.sim.placementOf(down)->position, where.position) < 0.05f);
+        run.sim.tick();
+        overlaps_standing += run.sim.lastProfile().overlap_ticks;
+    }
+    CHECK(overlaps_standing == 0);
+    REQUIRE(collapsed(run, down));
+    CHECK(run.sim.world().time() >= knocked_s + sim::Simulation::kMostStaggerS - 1e-6);
     CHECK(run.sim.crowdedKnockouts() == 1);
+}
+
+TEST_CASE(
+    "Simulation: a staggering knockout falls the way a neighbour leaves clear, inside no one") {
+    sim::SimulationSettings settings = avoiding();
+    settings.count_overlaps = true;
+    test::SceneRun run("open_field", settings);
+    world::AvatarHandle down;
+    const std::vector<world::AvatarHandle> around = surround(run, down);
+    REQUIRE(run.sim.knockOut(down, clipNamed("Collapse")));
+    REQUIRE_FALSE(collapsed(run, down));
+    // The neighbour ahead walks away; the way forward clears before the stagger's time is up.
+    run.sim.setCommand(around.front(), world::Command::Forward);
+    const double knocked_s = run.sim.world().time();
+    std::int64_t overlaps = 0;
+    std::optional<motion::MotionSegment> fall;
+    while (run.sim.world().time() < knocked_s + 5.0) {
+        run.sim.tick();
+        overlaps += run.sim.lastProfile().overlap_ticks;
+        if (!fall && collapsed(run, down)) {
+            fall = run.sim.world().avatar(down)->segments.back();
+        }
+    }
+    REQUIRE(fall);
+    CHECK(fall->start_time_s < knocked_s + sim::Simulation::kMostStaggerS - 1e-6);
+    CHECK(std::abs(motion::wrapAngle(fall->placement.yaw)) < 0.05f);  // forward, +Z
+    CHECK(run.sim.crowdedKnockouts() == 0);
+    CHECK(overlaps == 0);
 }
 
 TEST_CASE("Simulation: avatars knocked out in the same moment fall clear of each other's fall") {
