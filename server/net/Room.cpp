@@ -609,6 +609,7 @@ void Room::gamePhase() {
     m_summary.respawns += static_cast<std::int64_t>(m_respawned.size());
     m_summary.crowded_knockouts = m_sim->crowdedKnockouts();
     m_summary.staggered_knockouts = m_sim->staggeredKnockouts();
+    m_summary.give_ways = m_sim->giveWays();
 }
 
 void Room::publish() {

@@ -65,6 +65,8 @@ struct RoomSummary {
     std::int64_t crowded_knockouts = 0;
     /// Knockouts that staggered before they fell (sim::Simulation::staggeredKnockouts).
     std::int64_t staggered_knockouts = 0;
+    /// Times an avatar held up face to face gave way (sim::Simulation::giveWays).
+    std::int64_t give_ways = 0;
     /// Avatar-ticks in which a part box of one avatar overlapped another's.
     std::int64_t overlap_ticks = 0;
     /// World::hash, taken once a second while ticking (it walks the whole world) and at stop()

@@ -810,6 +810,7 @@ struct Server::Impl {
                                   {"respawns", s.respawns},
                                   {"crowded_knockouts", s.crowded_knockouts},
                                   {"staggered_knockouts", s.staggered_knockouts},
+                                  {"give_ways", s.give_ways},
                                   {"fire_requested", s.fire_requested},
                                   {"fire_accepted", s.fire_accepted},
                                   {"fire_rejected", s.fire_rejected},

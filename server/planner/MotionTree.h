@@ -96,6 +96,9 @@ class MotionTree {
     /// created, so only a commit made since can make it stale (or frames then beyond the horizon:
     /// see commit()).
     void recheckAvatars(const std::vector<world::AvatarHandle>& moved) { recheckNodes(&moved); }
+    /// Whether a threat steers its choices now (a rocket within reach, or a camera), not its
+    /// command alone.
+    bool dodging() const;
 
     /// At most this many nodes in the tree from now on (the pool's capacity at most): a tree's
     /// memory follows the budget its avatar receives. A tree over it keeps its nodes and grows
@@ -153,7 +156,6 @@ class MotionTree {
         double latest_end_s = -1e300;  ///< the latest predicted end of any active rocket
     };
 
-    bool dodging() const;
     /// Whether a rocket's flight from launch to its predicted end comes within reach.
     bool withinReach(const RocketThreat& rocket) const;
     /// Into m_rockets_near: the positions in the index of the rockets that may be within reach (a

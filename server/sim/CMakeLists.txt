@@ -1,5 +1,5 @@
 add_library(feint_sim STATIC AdaptiveBudget.cpp AvatarOverlaps.cpp CommandDirection.cpp CommitSchedule.cpp
-  CrossingGroups.cpp DitherWatch.cpp PilotProbe.cpp
+  CrossingGroups.cpp DitherWatch.cpp PilotProbe.cpp ProgressWatch.cpp
   RoomScenario.cpp RouteFollower.cpp Simulation.cpp WorkerPool.cpp)
 find_package(Threads REQUIRED)
 add_library(feint::sim ALIAS feint_sim)

@@ -132,6 +132,10 @@ void Simulation::setCommandDirection(world::AvatarHandle avatar,
             a->dither->commandChanged();
             a->loop.reset();
         }
+        if (!same) {
+            a->giving_way.reset();  // a new command: whatever it gave way to is its own again
+            a->progress.reset();
+        }
         a->command = direction;
         a->command_dirty = true;
     }
@@ -226,6 +230,8 @@ bool Simulation::knockOut(world::AvatarHandle avatar, int clip) {
         return false;
     }
     a->down = true;
+    a->giving_way.reset();
+    a->progress.reset();
     if (avatar.index >= m_down_slots.size()) {
         m_down_slots.resize(avatar.index + 1, 0);
     }
@@ -276,6 +282,8 @@ bool Simulation::respawn(world::AvatarHandle avatar, const motion::Placement& pl
     const world::Avatar* w = m_world.avatar(avatar);
     a->down = false;
     a->stagger_clip = 0;
+    a->giving_way.reset();
+    a->progress.reset();
     if (avatar.index < m_down_slots.size()) {
         m_down_slots[avatar.index] = 0;
     }
@@ -560,7 +568,7 @@ void Simulation::keepReservationsApart() {
 
 void Simulation::updateTree(Agent& a) {
     if (a.command_dirty) {
-        a.tree->setCommand(a.command);
+        a.tree->setCommand(steering(a));
         a.command_dirty = false;
     }
     if (a.health) {
@@ -698,7 +706,70 @@ planner::Threats Simulation::threatsNow() {
     return threats;
 }
 
+std::optional<glm::vec2> Simulation::steering(const Agent& a) {
+    return a.giving_way ? a.giving_way : a.command;
+}
+
+void Simulation::giveWay() {
+    const world::AvatarGrid& grid = m_overlaps.grid();
+    if (!m_settings.give_way || !m_settings.planner.avoid_avatars ||
+        grid.size() != m_agents.size()) {
+        return;
+    }
+    const double now = m_world.time();
+
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        Agent& a = m_agents[i];
+        if (a.giving_way && now >= a.give_way_until_s) {
+            a.giving_way.reset();
+            a.command_dirty = true;
+            a.progress.reset();
+        }
+        if (a.giving_way) {
+            continue;
+        }
+        if (!a.command || a.down || a.tree->dodging()) {
+            a.progress.reset();  // not steered by its command alone: nothing holds it up
+            continue;
+        }
+        a.progress.observe(now, grid.position(i), *a.command);
+    }
+    for (std::size_t i = 0; i < m_agents.size(); ++i) {
+        Agent& a = m_agents[i];
+        if (a.giving_way || !a.command || a.down || !a.progress.held()) {
+            continue;
+        }
+        const glm::vec2 at = grid.position(i);
+        std::optional<std::size_t> yields_to;
+        bool way_back_free = true;  // no one near behind it: it has the room to give way
+        grid.forEachNear(at, kGiveWayNearM, [&](std::size_t j) {
+            const Agent& b = m_agents[j];
+            if (j == i) {
+                return;
+            }
+            if (glm::dot(grid.position(j) - at, *a.command) <= 0.0f) {
+                way_back_free = false;
+                return;
+            }
+            if (yields_to || b.handle.index >= a.handle.index || !b.command || b.down ||
+                b.giving_way || !b.progress.held() || glm::dot(*a.command, *b.command) > -0.5f) {
+                return;
+            }
+            yields_to = j;
+        });
+        if (!yields_to || !way_back_free) {
+            continue;
+        }
+        a.giving_way = m_agents[*yields_to].command;  // ahead of it, out of its way
+        a.give_way_until_s = now + kGiveWayS;
+        a.command_dirty = true;
+        ++a.stats.give_ways;
+        ++m_give_ways;
+    }
+}
+
 void Simulation::planPhase() {
+    giveWay();
     const planner::Threats threats = threatsNow();
     // The avatars that committed new motion in each of the last avatar_recheck_ticks world
     // phases, and (with avoid_avatars) their union: what a tree whose turn it is to check its

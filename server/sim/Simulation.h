@@ -7,6 +7,7 @@
 #include "sim/AvatarOverlaps.h"
 #include "sim/CommitSchedule.h"
 #include "sim/DitherWatch.h"
+#include "sim/ProgressWatch.h"
 #include "sim/SimulationSettings.h"
 #include "sim/TickProfile.h"
 #include "sim/WorkerPool.h"
@@ -37,6 +38,7 @@ struct AvatarStats {
                                              ///< SimulationSettings::record_clip_sequence)
     std::int64_t loops = 0;  ///< loops between two opposite clips under one command (DitherWatch)
     std::int64_t warped_clips = 0;  ///< clips started as a warps graph's variant
+    std::int64_t give_ways = 0;     ///< times it gave way to a neighbour (Simulation::giveWay)
 };
 
 /// A world whose avatars plan their own motion: the tick of ARCHITECTURE.md without the network.
@@ -45,7 +47,8 @@ struct AvatarStats {
 ///   2. world: launchers fire, the world steps (rockets fly and hit), and every avatar whose clip
 ///      reaches its blend window gets the clip its tree chose in the plan phase before: O(1)
 ///      per avatar, nothing here touches a tree;
-///   3. plan: on the worker pool, every avatar's tree takes its command, health and threats,
+///   3. plan: two avatars held up face to face settle who gives way (giveWay); then on the
+///      worker pool, every avatar's tree takes its command, health and threats,
 ///      grows within its budget and, when its clip reaches its blend window before the next
 ///      world phase is over, chooses and re-roots (the world is read-only here); with an
 ///      adaptive budget the threats' work is bounded a tick, and a tree left out neither takes
@@ -85,6 +88,14 @@ class Simulation {
     bool knockOut(world::AvatarHandle avatar, int clip);
     /// The longest a knocked-out avatar staggers on before it falls (knockOut).
     static constexpr double kMostStaggerS = 2.0;
+    /// Giving way (SimulationSettings::give_way): how near ahead the neighbour it gives way to
+    /// stands, how long both must have been held up, and for how long it walks the
+    /// neighbour's way.
+    static constexpr double kGiveWayHeldS = 5.0;
+    static constexpr float kGiveWayNearM = 3.0f;
+    static constexpr double kGiveWayS = 5.0;
+    /// Times so far that an avatar gave way to a neighbour.
+    std::int64_t giveWays() const { return m_give_ways; }
     /// Starts a knocked-out avatar over, between ticks: the source clip `clip` from now at a
     /// placement, the health of a new avatar, its tree from scratch, its command kept. The
     /// world's events join the last tick's. False for an unknown avatar or clip.
@@ -156,6 +167,12 @@ class Simulation {
         /// Knocked out and staggering (knockOut): the collapse it falls with, 0 once fallen.
         int stagger_clip = 0;
         double stagger_until_s = 0.0;  ///< when it falls, clear or not
+        /// How it makes its way along its command (held up: under 0.5 m in kGiveWayHeldS).
+        ProgressWatch progress{0.5f, kGiveWayHeldS};
+        /// Giving way (giveWay): the direction its tree is steered instead of its command,
+        /// until give_way_until_s.
+        std::optional<glm::vec2> giving_way;
+        double give_way_until_s = 0.0;
     };
     /// Where a knocked-out avatar falls, and whether that way is clear of every neighbour's
     /// reservation.
@@ -171,6 +188,16 @@ class Simulation {
     /// The forecast takes the avatar's window again after a knockout or a respawn started its
     /// motion over (AvatarForecast::retakeRestarted).
     void retakeRestarted(const Agent& a);
+    /// The plan phase's first step (SimulationSettings::give_way): an avatar whose command has
+    /// been held up (ProgressWatch), with a neighbour held up too less than kGiveWayNearM ahead
+    /// of it, steered against it and of a lower handle index, and no one that near behind it,
+    /// gives way: for kGiveWayS its tree is steered the neighbour's way, then by its command
+    /// again. Two who would otherwise wait on each
+    /// other for ever (a corridor too narrow to pass) so get past, one walking back out ahead
+    /// of the other; an avatar in a crowd's jam, with others behind it, has no way to give.
+    void giveWay();
+    /// What the avatar's tree is steered by: its command, or the way it gives way.
+    static std::optional<glm::vec2> steering(const Agent& a);
     /// The way an avatar standing at `at` falls with the source clip `clip` (knockOut): of the
     /// 8 ways that meet nothing of the scene, the first that meets no neighbour's reservation,
     /// else the one that meets them latest (not clear); the way it faces when all meet the
@@ -247,6 +274,7 @@ class Simulation {
     TickProfile m_profile;
     std::int64_t m_crowded_knockouts = 0;    ///< crowdedKnockouts()
     std::int64_t m_staggered_knockouts = 0;  ///< staggeredKnockouts()
+    std::int64_t m_give_ways = 0;            ///< giveWays()
     std::int64_t m_expansions = 0;
     std::int64_t m_ticks = 0;
     double m_budget_scale = 1.0;

@@ -79,6 +79,10 @@ struct SimulationSettings {
     /// and the planner benchmark compare). A room that runs for days turns it off: it grows by
     /// one entry an avatar per commit.
     bool record_clip_sequence = true;
+    /// With planner.avoid_avatars: of two avatars held up face to face, steered against each
+    /// other, the one of the higher handle index gives way for a while (Simulation::giveWay),
+    /// so that neither waits on the other for ever.
+    bool give_way = true;
     /// Planner worker threads besides the tick's own (0: plan on the tick's thread).
     std::size_t planner_threads = 0;
 };

@@ -74,14 +74,16 @@ struct Meeting {
     float north_walker_z = 0.0f;     ///< where the one walking +z got
     float south_walker_z = 0.0f;     ///< where the one walking -z got
     std::int64_t all_collided = 0;   ///< commits with every way colliding, both trees
+    std::int64_t give_ways = 0;      ///< times either gave way to the other
     std::string clips;
 };
 
 // Two walkers face to face, 8 m apart in a corridor, each told to walk on past the other
 // (avoidance with its default rule of who yields).
-Meeting faceToFace(float width_m, double seconds) {
+Meeting faceToFace(float width_m, double seconds, bool give_way = true) {
     const world::Scene scene = corridor(width_m);
     sim::SimulationSettings settings;
+    settings.give_way = give_way;
     settings.budget.nodes_per_tick = 40;
     settings.planner.avoid_avatars = true;
     sim::Simulation sim(scene, test::defaultLibrary(), test::defaultVolumes(), settings);
@@ -96,6 +98,7 @@ Meeting faceToFace(float width_m, double seconds) {
     m.south_walker_z = sim.placementOf(south)->position.y;
     m.all_collided = sim.tree(north)->counters().all_collided_commits +
                      sim.tree(south)->counters().all_collided_commits;
+    m.give_ways = sim.giveWays();
     m.clips = test::clipsUsed(*sim.stats(north)) + "| " + test::clipsUsed(*sim.stats(south));
     return m;
 }
@@ -125,14 +128,26 @@ TEST_CASE("Avoid avatars: face to face in a corridor, one yields and both get pa
     CHECK(m.all_collided == 0);
 }
 
-TEST_CASE("Avoid avatars: in a corridor too narrow to pass, they stop, never inside each other") {
-    // 1.6 m: the one that yields would have to walk back out against its command (known
-    // limit, server/planner/README.md); they must not walk through each other instead.
-    const Meeting m = faceToFace(1.6f, 40.0);
-    INFO(m.overlap_ticks << " ticks inside, north walker at " << m.north_walker_z
-                         << " m, south walker at " << m.south_walker_z << " m");
+TEST_CASE(
+    "Avoid avatars: in a corridor too narrow to pass, one gives way, walking back out ahead of "
+    "the other, and both get past") {
+    // 1.6 m: they stop face to face 0.7 m apart. Left so, they would wait on each other for
+    // ever; the one that yields walks back out ahead of the other, then on its way again.
+    const Meeting stuck = faceToFace(1.6f, 60.0, false);
+    INFO("without giving way: " << stuck.overlap_ticks << " ticks inside, north walker at "
+                                << stuck.north_walker_z << " m, south walker at "
+                                << stuck.south_walker_z << " m");
+    CHECK(stuck.overlap_ticks == 0);
+    CHECK(stuck.north_walker_z < stuck.south_walker_z);  // still face to face
+    CHECK(stuck.give_ways == 0);
+    const Meeting m = faceToFace(1.6f, 150.0);
+    INFO("giving way: " << m.overlap_ticks << " ticks inside, north walker at " << m.north_walker_z
+                        << " m, south walker at " << m.south_walker_z << " m, gave way "
+                        << m.give_ways << " times, clips " << m.clips);
     CHECK(m.overlap_ticks == 0);
-    CHECK(m.north_walker_z < m.south_walker_z);
+    CHECK(m.give_ways > 0);
+    CHECK(m.north_walker_z > 13.0f);  // out of the corridor's far end (12 m)
+    CHECK(m.south_walker_z < -5.0f);  // out of its other end (-4 m), through it
 }
 
 TEST_CASE("Avoid avatars: a crowd that commits in step re-checks its trees in turns") {
@@ -177,6 +192,7 @@ struct Crossing {
     std::int64_t overrides = 0;      ///< clips replaced by a way to rest (same-tick choices)
     std::int64_t stops = 0;          ///< commits that took the way to rest, nothing being clear
     std::int64_t unqueued = 0;       ///< avatars with no next clip due at the end
+    std::int64_t give_ways = 0;      ///< times one gave way to another (Simulation::giveWay)
 };
 
 // Two groups of 20 (4 abreast, 5 deep, 1.5 m apart) walking head-on through each other in the
@@ -205,6 +221,7 @@ Crossing crossGroups(bool reserve, double seconds, std::size_t threads = 0,
         c.overlap_ticks += sim.lastProfile().overlap_ticks;
     }
     c.crossings = groups.crossings();
+    c.give_ways = sim.giveWays();
     for (const auto h : groups.avatars()) {
         c.stops += sim.tree(h)->counters().reserve_stops;
         c.unqueued += sim.world().nextSegmentTime(h) ? 0 : 1;
@@ -218,8 +235,9 @@ TEST_CASE("Avoid avatars: two groups of 20 walk through each other, never inside
     const Crossing reserved = crossGroups(true, 60.0);
     const Crossing held = crossGroups(false, 60.0);
     INFO("reservations: " << reserved.overlap_ticks << " avatar-ticks inside, "
-                          << reserved.crossings << " crossings, " << reserved.overrides
-                          << " overrides, " << reserved.stops << " stops");
+                          << reserved.crossings << " crossings, " << reserved.give_ways
+                          << " give-ways, " << reserved.overrides << " overrides, "
+                          << reserved.stops << " stops");
     INFO("priorities only: " << held.overlap_ticks << " avatar-ticks inside, " << held.crossings
                              << " crossings");
     CHECK(held.overlap_ticks > 0);

@@ -7,6 +7,7 @@ feint_unit_tests(feint_sim_tests
     CommitScheduleTest.cpp
     CrowdTest.cpp
     DitherWatchTest.cpp
+    ProgressWatchTest.cpp
     DodgeTest.cpp
     PilotReversalTest.cpp
     PlanBudgetSettingsTest.cpp
