@@ -1,6 +1,10 @@
 #include "motion/SegmentPlayback.h"
 
+#include "motion/ForwardKinematics.h"
 #include "motion/PlacedPose.h"
+
+#include <algorithm>
+#include <limits>
 
 namespace feint::motion {
 namespace {
@@ -17,6 +21,14 @@ Pose placedSample(const MotionLibrary& library, const MotionSegment& segment, do
 
 }  // namespace
 
+float lowestPoint(const Skeleton& skeleton, const Pose& pose) {
+    float lowest = std::numeric_limits<float>::infinity();
+    for (const Aabb& box : partBoxes(skeleton, forwardKinematics(skeleton, pose))) {
+        lowest = std::min(lowest, box.min.y);
+    }
+    return lowest;
+}
+
 Pose segmentPose(const MotionLibrary& library, const MotionSegment& current,
                  const MotionSegment* previous, double time_s) {
     const double f = (time_s - current.start_time_s) * library.fps();
@@ -32,7 +44,16 @@ Pose segmentPose(const MotionLibrary& library, const MotionSegment& current,
         return cur;
     }
     const Pose prv = placedSample(library, *previous, time_s);
-    return blendPoses(prv, cur, static_cast<float>(f / n));
+    Pose blend = blendPoses(prv, cur, static_cast<float>(f / n));
+    // Legs swung between two poses can reach below the ground that both stood on: lifted back
+    // to it (or to the lower of the two, where one already reached below it).
+    const Skeleton& skeleton = library.skeleton();
+    const float floor = std::min({0.0f, lowestPoint(skeleton, prv), lowestPoint(skeleton, cur)});
+    const float lowest = lowestPoint(skeleton, blend);
+    if (lowest < floor) {
+        blend.root.y += floor - lowest;
+    }
+    return blend;
 }
 
 MotionSegment followingSegment(const MotionLibrary& library, const MotionSegment& segment,

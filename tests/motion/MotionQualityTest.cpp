@@ -103,11 +103,9 @@ TEST_CASE("Motion quality: no transition of either graph is rougher than the rou
                 ++measured;
                 INFO(motionGraphKindName(kind) << ": " << from << " -> " << to);
                 CHECK(q.max_roughness_cm <= roughest);
-                // The thesis' own 1 -> 3 swaps the feet over its blend: the legs pass through
-                // the vertical and reach 7.6 cm into the ground (README, "Motion quality").
-                if (!(from == 1 && to == kWalkForward2)) {
-                    CHECK(q.max_penetration_cm <= 1.0f);
-                }
+                // The thesis' own 1 -> 3 swaps the feet over its blend, the legs passing through
+                // the vertical: the playback lifts it onto the ground (it reached 7.6 cm into it).
+                CHECK(q.max_penetration_cm <= 1.0f);
             }
         }
         CHECK(measured > 100);

@@ -1,7 +1,11 @@
+#include "DefaultLibraryFixture.h"
 #include "TinyLibrary.h"
+#include "motion/PlacedPose.h"
 #include "motion/SegmentPlayback.h"
 
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 
 using namespace feint::motion;
 
@@ -57,4 +61,31 @@ TEST_CASE("SegmentPlayback: placement turns and moves the clip") {
     CHECK(p.root.x == Approx(2.2f));
     CHECK(p.root.z == Approx(3.0f).margin(1e-5));
     CHECK(p.root.y == Approx(0.90f));
+}
+
+TEST_CASE("SegmentPlayback: a blend that would reach below the ground is lifted onto it") {
+    // The thesis' 1 -> 3 (Stop to Walk into Walk forward 2) starts on the other foot: its blend
+    // swings the legs through the vertical, 7.6 cm below the ground where the clips never go.
+    const MotionLibrary& lib = feint::motion::test::defaultLibrary();
+    const MotionSegment first{1, 0.0, {}};
+    const MotionSegment second = followingSegment(lib, first, 3);
+    const double frame = 1.0 / lib.fps();
+    float deepest_blend = 0.0f;  // of the poses blended as they are
+    float lowest = 1.0f;         // of the poses played
+    for (double t = second.start_time_s; t < second.start_time_s + lib.blendFrames() * frame;
+         t += 0.25 * frame) {
+        const Pose played = segmentPose(lib, second, &first, t);
+        const double f = (t - second.start_time_s) * lib.fps();
+        const Pose plain =
+            blendPoses(segmentPose(lib, first, nullptr, t), segmentPose(lib, second, nullptr, t),
+                       static_cast<float>(f / lib.blendFrames()));
+        deepest_blend = std::min(deepest_blend, lowestPoint(lib.skeleton(), plain));
+        lowest = std::min(lowest, lowestPoint(lib.skeleton(), played));
+        // Lifted, and only lifted: the root keeps its ground path.
+        CHECK(played.root.x == Approx(plain.root.x).margin(1e-6));
+        CHECK(played.root.z == Approx(plain.root.z).margin(1e-6));
+        CHECK(played.root.y >= plain.root.y - 1e-6f);
+    }
+    CHECK(deepest_blend < -0.05f);
+    CHECK(lowest == Approx(0.0f).margin(0.005));  // the clips themselves reach 0.2 cm below
 }

@@ -256,7 +256,8 @@ function placedSample(library, segment, timeS, out) {
 /**
  * segmentPose: the world pose at `timeS` (seconds) of an avatar playing segment `current`
  * ({clip, start_time_s, x_m, z_m, yaw_rad, blend_frames?}) after `previous` (or null), blended
- * over the first blend frames of `current`, exactly as server/motion/SegmentPlayback.h states.
+ * over the first blend frames of `current` (a blend lifted onto the ground where it would reach
+ * below it), exactly as server/motion/SegmentPlayback.h states.
  */
 export function segmentPose(library, current, previous, timeS, out) {
   const f = (timeS - current.start_time_s) * library.fps;
@@ -267,7 +268,41 @@ export function segmentPose(library, current, previous, timeS, out) {
   if (!previous || f >= n || goesOn) return placedSample(library, current, timeS, out);
   placedSample(library, current, timeS, scratchCurrent);
   placedSample(library, previous, timeS, scratchPrevious);
-  return blendPoses(scratchPrevious, scratchCurrent, Math.fround(f / n), out);
+  // Legs swung between two poses can reach below the ground that both stood on: lifted back
+  // to it (or to the lower of the two, where one already reached below it).
+  const floor = Math.min(0, lowestPoint(scratchPrevious), lowestPoint(scratchCurrent));
+  blendPoses(scratchPrevious, scratchCurrent, Math.fround(f / n), out);
+  const lowest = lowestPoint(out);
+  if (lowest < floor) out[1] += floor - lowest;
+  return out;
+}
+
+const scratchPositions = new Float64Array(3 * PART_COUNT);
+const scratchRotations = new Float64Array(4 * PART_COUNT);
+
+/**
+ * lowestPoint: the world y of the lowest corner of a pose's 16 part boxes (each oriented box's
+ * axis-aligned bound), as the C++ lowestPoint (server/motion/SegmentPlayback.h).
+ */
+export function lowestPoint(pose, skeleton = STANDARD_SKELETON) {
+  forwardKinematics(pose, scratchPositions, scratchRotations, skeleton);
+  let lowest = Infinity;
+  for (let i = 0; i < PART_COUNT; ++i) {
+    const part = skeleton[i];
+    const o = 4 * i;
+    const x = scratchRotations[o], y = scratchRotations[o + 1];
+    const z = scratchRotations[o + 2], w = scratchRotations[o + 3];
+    // The rotation matrix's world-y row.
+    const r0 = 2 * (x * y + w * z);
+    const r1 = 1 - 2 * (x * x + z * z);
+    const r2 = 2 * (y * z - w * x);
+    const c = part.box_center;
+    const h = part.box_half;
+    const centerY = scratchPositions[3 * i + 1] + r0 * c[0] + r1 * c[1] + r2 * c[2];
+    const halfY = Math.abs(r0) * h[0] + Math.abs(r1) * h[1] + Math.abs(r2) * h[2];
+    lowest = Math.min(lowest, centerY - halfY);
+  }
+  return lowest;
 }
 
 /**
