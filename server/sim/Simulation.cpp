@@ -717,7 +717,6 @@ void Simulation::giveWay() {
         return;
     }
     const double now = m_world.time();
-
     for (std::size_t i = 0; i < m_agents.size(); ++i) {
         Agent& a = m_agents[i];
         if (a.giving_way && now >= a.give_way_until_s) {
